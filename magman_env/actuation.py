@@ -1,0 +1,137 @@
+"""Turn an action into the forces on the bodies, with the resistive inputs each mode implies (SPEC 2, 3, 6).
+
+An actuation is asked for a :class:`Drive` at each physics sub-step (coils mode: the force depends on where
+the balls are) and tells the engine everything it needs: the driving force and torque on each body, the
+normal force and the field-magnitude gradient that set rolling resistance and eddy damping of free balls.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from magman_env.actuators import ActuatorArray
+from magman_env.physics.coil_model import field_magnitude_gradient
+from magman_env.physics.constants import FIELD_A, GRAVITY, VIRTUAL_COIL_DISTANCE
+from magman_env.world import World
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass
+class Drive:
+    """Inputs of one physics sub-step, per body (n bodies).
+
+    Attributes:
+        force: (n, 2) planar driving force, N.
+        torque: (n,) driving torque about the centre of mass, N m.
+        normal: (n,) normal force m g + sum |F_z|, N (rolling resistance of free balls).
+        grad_b: (n, 2) gradient of the total field magnitude, T/m (eddy damping of free balls).
+    """
+
+    force: FloatArray
+    torque: FloatArray
+    normal: FloatArray
+    grad_b: FloatArray
+
+
+class CoilActuation:
+    """Coils mode: the action is every coil's current in amperes (SPEC 6)."""
+
+    def __init__(self, arrays: list[ActuatorArray], world: World, with_eddy: bool = True) -> None:
+        self.arrays = arrays
+        self.world = world
+        self.with_eddy = with_eddy
+        self.split = np.cumsum([len(a) for a in arrays])[:-1]
+        self.currents: list[FloatArray] = [np.zeros(len(a)) for a in arrays]
+        self._weight = world.gravity_mass * GRAVITY
+
+    def set_action(self, currents: FloatArray) -> None:
+        """Currents (M,) in amperes, already saturated to each coil's range."""
+        self.currents = np.split(currents, self.split)
+
+    def magnetic_force(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
+        """(n, 2) planar coil force on each body, N (no resistances)."""
+        w = self.world
+        mag = w.magnetic_positions(positions, angles)
+        force = sum(a.force_function(mag, a.positions, i, w.c, w.d, False).force
+                    for a, i in zip(self.arrays, self.currents, strict=True))
+        return w.gather(force)
+
+    def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
+        """Forces of all coils on all bodies at this configuration."""
+        w = self.world
+        mag = w.magnetic_positions(positions, angles)
+        force = np.zeros_like(mag)
+        fz = np.zeros(len(mag))
+        field = np.zeros((len(mag), 3))
+        jac = np.zeros((len(mag), 3, 2))
+        have_field = False
+        for arr, cur in zip(self.arrays, self.currents, strict=True):
+            inter = arr.force_function(mag, arr.positions, cur, w.c, w.d, self.with_eddy)
+            force += inter.force
+            fz += inter.force_z
+            if inter.field is not None and inter.jacobian is not None:
+                field += inter.field
+                jac += inter.jacobian
+                have_field = True
+        grad = field_magnitude_gradient(field, jac) if have_field else np.zeros_like(mag)
+        if w.all_balls:
+            torque = np.zeros(w.n)
+            return Drive(force, torque, self._weight + np.abs(fz), grad)
+        arm = w.rotated_offsets(angles)
+        torque = w.gather(arm[:, 0] * force[:, 1] - arm[:, 1] * force[:, 0])
+        # Resistances of carried balls are folded into the polygon's casing damping (SPEC 4).
+        normal = self._weight + np.where(w.is_ball, np.abs(w.gather(fz)), 0.0)
+        return Drive(w.gather(force), torque, normal, np.where(w.is_ball[:, None], w.gather(grad), 0.0))
+
+
+class ForceActuation:
+    """Forces mode: the action is the desired planar force on every body (SPEC 6).
+
+    The resistances need F_z and grad|B|, which a bare force does not give. As the source does (seed
+    eq. 3.4-3.16), they are taken from one virtual coil at distance l = pitch / 2 in the direction of the
+    force: F_z = (d / l) |F|; with s = l^2 + d^2 and f^2 = |F| s^3 / (|c| l), |B| = a f / s and
+    grad|B| = 2 a f l / s^2 along the force.
+    """
+
+    def __init__(self, world: World, distance: float = VIRTUAL_COIL_DISTANCE) -> None:
+        self.world = world
+        self.distance = distance
+        # A body's "ball constants" for the virtual coil: the free ball's own; for polygons unused.
+        first = np.searchsorted(world.owner, np.arange(world.n))
+        self._c = np.abs(world.c[first])
+        self._d = world.d[first]
+        self._weight = world.gravity_mass * GRAVITY
+        self._drive = Drive(np.zeros((world.n, 2)), np.zeros(world.n), self._weight.copy(),
+                            np.zeros((world.n, 2)))
+
+    def set_action(self, forces: FloatArray) -> None:
+        """Forces (n, 2) in newtons, already saturated."""
+        mag = np.sqrt((forces * forces).sum(axis=1))
+        l_, d = self.distance, self._d
+        s = l_ * l_ + d * d
+        f = np.sqrt(mag * s**3 / (self._c * l_))
+        grad_mag = 2.0 * FIELD_A * f * l_ / (s * s)
+        unit = forces / np.where(mag > 0.0, mag, 1.0)[:, None]
+        ball = self.world.is_ball
+        self._drive = Drive(
+            force=forces,
+            torque=np.zeros(self.world.n),
+            normal=self._weight + np.where(ball, (d / l_) * mag, 0.0),
+            grad_b=np.where(ball[:, None], unit * grad_mag[:, None], 0.0),
+        )
+
+    def magnetic_force(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
+        """The requested force, N: forces mode assumes the coils deliver it."""
+        return self._drive.force
+
+    def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
+        """The same drive at every sub-step of the control step (the force is held constant)."""
+        return self._drive
+
+
+Actuation = CoilActuation | ForceActuation
+__all__ = ["Actuation", "CoilActuation", "Drive", "ForceActuation"]

@@ -1,0 +1,98 @@
+"""Configuration of a MagMan env: defaults merged with the user's parameters and validated, so a typo or an
+out-of-range value fails loudly (the HighwayEnv pattern). Parameter names are the source's (seed 3.2.7)."""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from magman_env.physics.constants import ARENA_HEIGHT, ARENA_WIDTH, FORCE_ACTION_LIMIT, KINEMATIC_GAIN
+
+SIMULATION_MODES = ("coils", "forces")
+
+
+def platform_defaults() -> dict[str, Any]:
+    """The real platform: 8 x 8 coils, 0.2 m x 0.2 m arena, one 15 mm ball, no noise and no delay.
+
+    width, height: arena in m. simulation_mode: "coils" (action = currents, A) or "forces" (action =
+    planar force per object, N). simulate_dynamics: False for the kinematic engine. actuators: None (MagMan
+    grid), ActuatorArray(s) or (M, 2) coil positions. objects: list of bodies or names ("ball15",
+    "triangle", ...); None means ``n_objects`` 15 mm balls. position_error_mean / _std: camera error, m.
+    delay: frames of loop delay (the real loop has 2). share_velocity: velocities in the observation.
+    force_limit: N per axis of the forces-mode action. kinematic_gain: m/N per step without dynamics.
+    eddy_damping: apply eddy-current damping. reward / reward_weights: the reward object or dotted path and
+    per-term weights (None: the task's). render_size: pixels of the rgb_array frame.
+    """
+    return {
+        "width": ARENA_WIDTH,
+        "height": ARENA_HEIGHT,
+        "simulation_mode": "forces",
+        "simulate_dynamics": True,
+        "actuators": None,
+        "objects": None,
+        "n_objects": 1,
+        "position_error_mean": 0.0,
+        "position_error_std": 0.0,
+        "delay": 0,
+        "share_velocity": True,
+        "force_limit": FORCE_ACTION_LIMIT,
+        "kinematic_gain": KINEMATIC_GAIN,
+        "eddy_damping": True,
+        "reward": None,
+        "reward_weights": None,
+        "render_size": 400,
+    }
+
+
+def _positive(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) and v > 0
+
+
+def _non_negative(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) and v >= 0
+
+
+def _finite(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _count(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
+
+CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "width": (_positive, "a positive number of metres"),
+    "height": (_positive, "a positive number of metres"),
+    "simulation_mode": (lambda v: v in SIMULATION_MODES, f"one of {SIMULATION_MODES}"),
+    "simulate_dynamics": (lambda v: isinstance(v, bool), "True or False"),
+    "n_objects": (lambda v: _count(v) and v >= 1, "an integer >= 1"),
+    "position_error_mean": (_finite, "a finite number of metres"),
+    "position_error_std": (_non_negative, "a non-negative number of metres"),
+    "delay": (_count, "a non-negative integer number of frames"),
+    "share_velocity": (lambda v: isinstance(v, bool), "True or False"),
+    "force_limit": (_positive, "a positive number of newtons"),
+    "kinematic_gain": (_positive, "a positive number of metres per newton"),
+    "eddy_damping": (lambda v: isinstance(v, bool), "True or False"),
+    "render_size": (lambda v: _count(v) and v >= 32, "an integer >= 32"),
+    "reward_weights": (lambda v: v is None or isinstance(v, Mapping), "None or a mapping term -> weight"),
+}
+
+
+def merge_config(defaults: Mapping[str, Any], user: Mapping[str, Any], owner: str) -> dict[str, Any]:
+    """``defaults`` updated with ``user``; an unknown key or a bad value raises ``ValueError`` naming it."""
+    unknown = [k for k in user if k not in defaults]
+    if unknown:
+        hints = []
+        for k in unknown:
+            close = difflib.get_close_matches(k, list(defaults), n=1)
+            hints.append(f"{k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
+        raise ValueError(f"unknown parameter(s) for {owner}: {', '.join(hints)}; valid: {sorted(defaults)}")
+    config = dict(defaults)
+    config.update(user)
+    for key, value in config.items():
+        check = CHECKS.get(key)
+        if check is not None and not check[0](value):
+            raise ValueError(f"{owner}: parameter {key!r} must be {check[1]}, got {value!r}")
+    return config

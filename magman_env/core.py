@@ -1,0 +1,403 @@
+"""MagManEnv: the simulator's Gymnasium face (SPEC 1-7).
+
+One control step, as data: the action is validated and saturated -> the actuation turns it into forces on the
+bodies -> the engine integrates its sub-steps -> the true state is measured (noise, delay) -> the task builds
+the observation and its reward from the true state -> ``info`` carries the true state, the coil forces, the
+reward terms and ``is_success``. Tasks subclass :class:`MagManEnv` and fill in the ``_task_*`` hooks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+
+from magman_env.actuation import CoilActuation, ForceActuation
+from magman_env.actuators import ActuatorArray, parse_actuators
+from magman_env.bodies import Ball, Body, parse_objects
+from magman_env.config import merge_config, platform_defaults
+from magman_env.engines import Engine, KinematicEngine, RigidEngine
+from magman_env.physics.constants import COILS_PHYSICS_DT, CONTROL_PERIOD, FORCES_PHYSICS_DT
+from magman_env.sensing import DelayLine, noisy_positions
+from magman_env.world import World
+from rewards import Reward, load_reward, weighted_sum
+
+FloatArray = NDArray[np.float64]
+MISSING = -1.0  # observation value of an absent object (positions are never negative, SPEC 7)
+
+
+class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
+    """The MagMan platform: an array of coils rolling steel balls and ball-carrying polygons on glass.
+
+    ## Action space
+    - ``simulation_mode="coils"``: ``Box(current_min, current_max, (M,))``, the current of every coil in
+      amperes (MagMan: 0 .. 0.44 A, M = 64), arrays concatenated in order.
+    - ``simulation_mode="forces"``: ``Box(-force_limit, force_limit, (2N,))``, the desired planar force on every
+      object in newtons, ordered (Fx_1, Fy_1, Fx_2, ...). Entries of absent objects are ignored.
+    Out-of-range values saturate like the hardware; NaN, inf or a wrong shape raise ``ValueError``.
+
+    ## Observation space
+    ``Box`` of float32. Per object, in a fixed order: x, y (m, measured with noise) [, vx, vy (m/s, true)]
+    followed by the task's columns (e.g. the goal). An absent object reads -1 in all its columns. With
+    ``delay=k`` the observation is (w_{n-k}, a_{n-k}, ..., a_{n-1}, w_n), w_j measuring the state of step
+    j - k (see :mod:`magman_env.sensing`).
+
+    ## Reward
+    The task's reward object (``reward``) gives named terms; the reward is their weighted sum
+    (``reward_weights``), each term is in ``info["reward_terms"]``. The bare platform has no reward (0).
+
+    ## Starting state
+    Bodies are placed uniformly at random in the arena without overlap, at rest, unless ``reset(options=...)``
+    gives ``starting_positions`` / ``starting_velocities`` ((n_active, 2) or (N, 2) arrays, m and m/s).
+    ``min_objects`` / ``max_objects`` choose a random subset of the objects; ``goals`` fixes a task's goals.
+
+    ## Episode end
+    The task's termination (e.g. all balls at their goals); truncation by ``TimeLimit`` at registration.
+
+    ## Info
+    ``true_positions``, ``true_velocities`` ((N, 2), NaN for absent objects), ``true_angles`` (N,),
+    ``coil_forces`` ((N, 2) N: the planar coil force from this step's action at the start of the step; in
+    forces mode, the requested force), ``active`` (N,) bool, ``time`` (s), ``is_success``, ``reward_terms``.
+
+    ## Arguments
+    See :func:`magman_env.config.platform_defaults` (``width``, ``height``, ``simulation_mode``,
+    ``simulate_dynamics``, ``actuators``, ``objects``, ``n_objects``, ``position_error_mean``,
+    ``position_error_std``, ``delay``, ``share_velocity``, ...) and each task's additions.
+
+    ## Version history
+    - v0: first release.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "human"], "render_fps": 50}
+    default_reward: ClassVar[object | None] = None
+    task_columns: ClassVar[tuple[str, ...]] = ()  # per-object observation columns the task adds
+
+    @classmethod
+    def default_config(cls) -> dict[str, Any]:
+        """The parameters this env takes, with their defaults (tasks extend it)."""
+        return platform_defaults()
+
+    def __init__(self, render_mode: str | None = None, **config: Any) -> None:
+        self.config = merge_config(self.default_config(), config, type(self).__name__)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}, got {render_mode!r}")
+        self.render_mode = render_mode
+        c = self.config
+        self.width: float = float(c["width"])
+        self.height: float = float(c["height"])
+        self.coils_mode = c["simulation_mode"] == "coils"
+        self.objects: list[Body] = parse_objects(
+            c["objects"] if c["objects"] is not None else ["ball15"] * c["n_objects"])
+        if not c["simulate_dynamics"] and not all(isinstance(o, Ball) for o in self.objects):
+            raise ValueError("simulate_dynamics=False supports balls only (seed 3.2.5); remove the polygons")
+        self.arrays: list[ActuatorArray] = parse_actuators(c["actuators"])
+        self.coil_positions = np.concatenate([a.positions for a in self.arrays])
+        self.n_total = len(self.objects)
+        self.reward_fn: Reward | None = None
+        self.reward_weights: dict[str, float] = {}
+        reward_spec = c["reward"] if c["reward"] is not None else self.default_reward
+        if reward_spec is not None:
+            self.reward_fn = load_reward(reward_spec)
+            self.reward_weights = dict(self.reward_fn.DEFAULT_WEIGHTS)
+            for k, w in (c["reward_weights"] or {}).items():
+                if k not in self.reward_fn.TERMS:
+                    raise ValueError(f"unknown reward term {k!r}; this reward's terms: {self.reward_fn.TERMS}")
+                self.reward_weights[k] = float(w)
+        self.action_space = self._make_action_space()
+        self._upper = np.array([self.width, self.height])
+        self._per_object = 2 + (2 if c["share_velocity"] else 0) + len(self.task_columns)
+        self._frame_size = self.n_total * self._per_object
+        self.observation_space = self._make_observation_space()
+        self._delay = DelayLine(int(c["delay"]))
+        self.active = np.ones(self.n_total, dtype=bool)
+        self._build_episode(np.arange(self.n_total))
+        self._last_action = np.zeros(self.action_space.shape, dtype=np.float64)
+        self._last_coil_forces = np.zeros((self.n_total, 2))
+        self._steps = 0
+        self._renderer: Any = None
+
+    # --- spaces ------------------------------------------------------------------------------------
+    def _make_action_space(self) -> gym.spaces.Box:
+        if self.coils_mode:
+            low = np.concatenate([np.full(len(a), a.current_min) for a in self.arrays])
+            high = np.concatenate([np.full(len(a), a.current_max) for a in self.arrays])
+            return gym.spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        lim = float(self.config["force_limit"])
+        return gym.spaces.Box(-lim, lim, (2 * self.n_total,), dtype=np.float32)
+
+    def _task_column_bounds(self) -> tuple[FloatArray, FloatArray]:
+        """Low and high of the task's per-object columns; goals are positions by default."""
+        k = len(self.task_columns)
+        return np.full(k, MISSING), np.tile([self.width, self.height], (k + 1) // 2)[:k]
+
+    def _make_observation_space(self) -> gym.spaces.Box:
+        low = [MISSING, MISSING]
+        high = [self.width, self.height]
+        if self.config["share_velocity"]:
+            low += [-np.inf, -np.inf]
+            high += [np.inf, np.inf]
+        tl, th = self._task_column_bounds()
+        frame_low = np.tile(np.concatenate([low, tl]), self.n_total)
+        frame_high = np.tile(np.concatenate([high, th]), self.n_total)
+        k = int(self.config["delay"])
+        if k:
+            a_low, a_high = self.action_space.low.astype(np.float64), self.action_space.high.astype(np.float64)
+            frame_low = np.concatenate([np.concatenate([frame_low, a_low])] * k + [frame_low])
+            frame_high = np.concatenate([np.concatenate([frame_high, a_high])] * k + [frame_high])
+        return gym.spaces.Box(frame_low.astype(np.float32), frame_high.astype(np.float32), dtype=np.float32)
+
+    # --- episode construction ----------------------------------------------------------------------
+    def _build_episode(self, active_idx: NDArray[np.intp]) -> None:
+        self.active = np.zeros(self.n_total, dtype=bool)
+        self.active[active_idx] = True
+        self.active_idx = active_idx
+        self.world = World.build([self.objects[i] for i in active_idx])
+        c = self.config
+        self.actuation: CoilActuation | ForceActuation
+        if self.coils_mode:
+            self.actuation = CoilActuation(self.arrays, self.world, with_eddy=c["eddy_damping"])
+        else:
+            self.actuation = ForceActuation(self.world)
+        self.engine: Engine
+        if not c["simulate_dynamics"]:
+            self.engine = KinematicEngine(self.world, self.width, self.height, c["kinematic_gain"])
+        else:
+            dt = COILS_PHYSICS_DT if self.coils_mode else FORCES_PHYSICS_DT
+            self.engine = RigidEngine(self.world, self.width, self.height, dt, with_eddy=c["eddy_damping"])
+
+    def _rows(self, value: Any, name: str) -> FloatArray:
+        """An option given per active object ((n_active, 2)) or for every object ((N, 2))."""
+        arr = np.asarray(value, dtype=np.float64)
+        n = len(self.active_idx)
+        if arr.shape == (self.n_total, 2) and n != self.n_total:
+            arr = arr[self.active_idx]
+        if arr.shape != (n, 2):
+            raise ValueError(f"reset option {name!r} must have shape ({n}, 2) or ({self.n_total}, 2), "
+                             f"got {arr.shape}")
+        if not np.isfinite(arr).all():
+            raise ValueError(f"reset option {name!r} holds NaN or inf")
+        return arr
+
+    def sample_placement(self) -> tuple[FloatArray, FloatArray]:
+        """Random non-overlapping positions (m) and angles (rad, polygons only) of the active bodies.
+
+        Largest bodies first; each is drawn uniformly where it fits inside the walls and is kept when its
+        outline (shapely) touches none already placed.
+        """
+        w = self.world
+        order = np.argsort(-w.radius)
+        pos = np.zeros((w.n, 2))
+        angles = np.zeros(w.n)
+        placed: list[shapely.Geometry] = []
+        arena = shapely.box(0.0, 0.0, self.width, self.height)
+        for i in order:
+            body, r = w.bodies[i], float(w.radius[i])
+            for _ in range(10_000):
+                if isinstance(body, Ball):
+                    p = self.np_random.uniform([r, r], [self.width - r, self.height - r])
+                    shape = shapely.Point(p).buffer(r, quad_segs=8)
+                    a = 0.0
+                else:
+                    p = self.np_random.uniform([0.0, 0.0], [self.width, self.height])
+                    a = float(self.np_random.uniform(-np.pi, np.pi))
+                    c, s_ = np.cos(a), np.sin(a)
+                    shape = shapely.Polygon(body.local_vertices @ np.array([[c, s_], [-s_, c]]) + p)
+                    if not arena.contains(shape):
+                        continue
+                if not any(shape.intersects(q) for q in placed):
+                    break
+            else:
+                raise ValueError("could not place the objects without overlap: the arena is too crowded")
+            pos[i], angles[i] = p, a
+            placed.append(shape)
+        return pos, angles
+
+    def reset(self, *, seed: int | None = None, options: Mapping[str, Any] | None = None):  # type: ignore[override]
+        super().reset(seed=seed)
+        options = dict(options or {})
+        known = {"min_objects", "max_objects", "goals", "starting_positions", "starting_velocities"} | set(
+            self._task_option_names())
+        unknown = set(options) - known
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {sorted(known)}")
+        lo = int(options.get("min_objects", self.n_total))
+        hi = int(options.get("max_objects", self.n_total))
+        if not 1 <= lo <= hi <= self.n_total:
+            raise ValueError(f"need 1 <= min_objects <= max_objects <= {self.n_total}, got {lo}, {hi}")
+        if lo == hi == self.n_total:
+            idx = np.arange(self.n_total)
+        else:
+            n = int(self.np_random.integers(lo, hi + 1))
+            idx = np.sort(self.np_random.choice(self.n_total, size=n, replace=False))
+        self._build_episode(idx)  # a fresh pymunk space: no contact cache leaks between episodes
+        pos, angles = self._task_start_placement()
+        if "starting_positions" in options:
+            pos = self._rows(options["starting_positions"], "starting_positions")
+        vel = (self._rows(options["starting_velocities"], "starting_velocities")
+               if "starting_velocities" in options else np.zeros((self.world.n, 2)))
+        self.engine.reset(pos, vel, angles)
+        self._task_reset(options)
+        self._steps = 0
+        self._last_action = self._idle_action()
+        self._last_coil_forces = np.zeros((self.n_total, 2))
+        self._delay.reset(self._measure(), self._last_action.astype(np.float64))
+        obs = self._delay.stack().astype(np.float32)
+        info = self._info(self._task_outcome(self._reward_terms())[1], {})
+        if self.render_mode == "human":
+            self.render()
+        return obs, info
+
+    def _idle_action(self) -> FloatArray:
+        return np.clip(np.zeros(self.action_space.shape), self.action_space.low, self.action_space.high)
+
+    # --- step --------------------------------------------------------------------------------------
+    def validate_action(self, action: Any) -> FloatArray:
+        """The action as float64 saturated to the action space; ``ValueError`` on wrong shape or NaN/inf."""
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != self.action_space.shape:
+            if a.size == self.action_space.shape[0] and a.ndim > 1:
+                a = a.reshape(self.action_space.shape)
+            else:
+                raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        finite = np.isfinite(a)
+        if not finite.all():
+            bad = int(np.flatnonzero(~finite)[0])
+            raise ValueError(f"action element {bad} is {a[bad]} (NaN or inf is not a current or a force)")
+        return np.clip(a, self.action_space.low, self.action_space.high)
+
+    def _apply(self, action: FloatArray) -> None:
+        if self.coils_mode:
+            self.actuation.set_action(action)
+        else:
+            self.actuation.set_action(action.reshape(self.n_total, 2)[self.active_idx])
+
+    def action_per_object(self, action: FloatArray) -> FloatArray:
+        """(n_active, k) action attributed to each active object (forces: its force; coils: all currents
+        spread evenly, so sum over objects of |a_i|^2 is the sum of squared currents)."""
+        if self.coils_mode:
+            n = len(self.active_idx)
+            return np.broadcast_to(action / np.sqrt(n), (n, action.size))
+        return action.reshape(self.n_total, 2)[self.active_idx]
+
+    def step(self, action: Any):  # type: ignore[override]
+        a = self.validate_action(action)
+        self._apply(a)
+        coil_forces = self.engine.step(self.actuation, CONTROL_PERIOD)
+        self._steps += 1
+        self._last_action = a
+        forces = np.full((self.n_total, 2), np.nan)
+        forces[self.active_idx] = coil_forces
+        self._last_coil_forces = forces
+        self._delay.push(self._measure(), a)
+        obs = self._delay.stack().astype(np.float32)
+        terms = self._reward_terms(a)
+        reward = weighted_sum(terms, self.reward_weights) if self.reward_fn is not None else 0.0
+        terminated, success = self._task_outcome(terms)
+        info = self._info(success, terms)
+        if self.render_mode == "human":
+            self.render()
+        return obs, reward, bool(terminated), False, info
+
+    # --- observation -------------------------------------------------------------------------------
+    def _measure(self) -> FloatArray:
+        """One raw frame w: every object's columns, -1 for absent ones (flat, float64)."""
+        c = self.config
+        pos = noisy_positions(self.engine.positions, c["position_error_mean"], c["position_error_std"],
+                              self._upper, self.np_random)
+        cols = [pos]
+        if c["share_velocity"]:
+            cols.append(self.engine.velocities)
+        if self.task_columns:
+            cols.append(self._task_columns())
+        block = np.concatenate(cols, axis=1) if len(cols) > 1 else pos
+        if len(self.active_idx) == self.n_total:
+            return block.reshape(-1)
+        frame = np.full((self.n_total, self._per_object), MISSING)
+        frame[self.active_idx] = block
+        return frame.reshape(-1)
+
+    def _full(self, rows: FloatArray) -> FloatArray:
+        if len(self.active_idx) == self.n_total:
+            return rows.copy()
+        out = np.full((self.n_total,) + rows.shape[1:], np.nan)
+        out[self.active_idx] = rows
+        return out
+
+    def _info(self, success: bool, terms: Mapping[str, float]) -> dict[str, Any]:
+        return {
+            "true_positions": self._full(self.engine.positions),
+            "true_velocities": self._full(self.engine.velocities),
+            "true_angles": self._full(self.engine.angles),
+            "coil_forces": self._last_coil_forces.copy(),
+            "active": self.active.copy(),
+            "time": self.engine.time,
+            "is_success": bool(success),
+            "reward_terms": dict(terms),
+        }
+
+    # --- task hooks (overridden by tasks) -----------------------------------------------------------
+    def _task_option_names(self) -> tuple[str, ...]:
+        return ()
+
+    def _task_start_placement(self) -> tuple[FloatArray, FloatArray]:
+        """Start positions (n_active, 2) m and angles (n_active,) rad; the platform's is uniform."""
+        return self.sample_placement()
+
+    def _task_reset(self, options: Mapping[str, Any]) -> None:
+        """Sample the task's goals (``options["goals"]`` may fix them)."""
+
+    def _task_columns(self) -> FloatArray:
+        """(n_active, len(task_columns)) per-object observation columns."""
+        return np.zeros((len(self.active_idx), 0))
+
+    def _reward_context(self, action: FloatArray) -> dict[str, Any]:
+        """What the reward reads: the true state of the active objects and the action."""
+        return {
+            "positions": self.engine.positions,
+            "velocities": self.engine.velocities,
+            "angles": self.engine.angles,
+            "action": action,
+            "action_per_object": self.action_per_object(action),
+            "coil_forces": self._last_coil_forces[self.active_idx],
+            "width": self.width,
+            "height": self.height,
+            "time": self.engine.time,
+        }
+
+    def _reward_terms(self, action: FloatArray | None = None) -> dict[str, float]:
+        if self.reward_fn is None:
+            return {}
+        a = self._last_action if action is None else action
+        return self.reward_fn.terms(self._reward_context(a))
+
+    def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
+        """(terminated, is_success) from this step's reward terms."""
+        return False, False
+
+    # --- rendering ---------------------------------------------------------------------------------
+    def render(self) -> NDArray[np.uint8] | None:
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array'")
+            return None
+        from magman_env.render import ArenaRenderer
+
+        if self._renderer is None:
+            self._renderer = ArenaRenderer(self, int(self.config["render_size"]))
+        frame = self._renderer.draw()
+        if self.render_mode == "human":
+            self._renderer.show(frame)
+            return None
+        return frame
+
+    def render_goals(self) -> FloatArray | None:
+        """(n_active, 2) goals to draw, or None."""
+        return None
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

@@ -1,0 +1,129 @@
+"""The identified coil model of MagMan as vectorised pure functions (SPEC sections 1-3).
+
+Shapes: N balls, M coils. Positions in metres, currents in amperes, forces in newtons, fields in tesla.
+Nothing here loops in Python over balls or coils.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from magman_env.physics.constants import (
+    F_GAIN_LINEAR,
+    F_GAIN_QUADRATIC,
+    F_GAIN_SCALE,
+    FIELD_A,
+)
+
+FloatArray = NDArray[np.float64]
+
+
+def field_gain(current: NDArray[np.floating] | float) -> FloatArray:
+    """f(i) = 0.889 atan(2.51 |i| + 5.38 i^2) sgn(i), dimensionless; i in amperes (SPEC 1)."""
+    i = np.asarray(current, dtype=np.float64)
+    a = np.abs(i)
+    return F_GAIN_SCALE * np.arctan(F_GAIN_LINEAR * a + F_GAIN_QUADRATIC * a * a) * np.sign(i)
+
+
+def field_gain_inverse(gain: NDArray[np.floating] | float) -> FloatArray:
+    """The current in amperes whose field gain is ``gain`` (inverse of :func:`field_gain`).
+
+    ``|gain|`` must lie below 0.889 pi / 2, the asymptote of f.
+    """
+    g = np.asarray(gain, dtype=np.float64)
+    t = np.tan(np.abs(g) / F_GAIN_SCALE)
+    root = (-F_GAIN_LINEAR + np.sqrt(F_GAIN_LINEAR**2 + 4.0 * F_GAIN_QUADRATIC * t)) / (2.0 * F_GAIN_QUADRATIC)
+    return root * np.sign(g)
+
+
+@dataclass
+class CoilInteraction:
+    """What a set of coils does to N balls.
+
+    Attributes:
+        force: (N, 2) planar force in newtons (SPEC 2, summed over coils).
+        force_z: (N,) vertical force in newtons; negative pulls the ball onto the glass.
+        field: (N, 3) total flux density B in tesla at each ball, or None when not asked for.
+        jacobian: (N, 3, 2) dB/d(x, y) in T/m, or None.
+    """
+
+    force: FloatArray
+    force_z: FloatArray
+    field: FloatArray | None = None
+    jacobian: FloatArray | None = None
+
+
+def coil_interaction(
+    balls: FloatArray,
+    coils: FloatArray,
+    currents: FloatArray,
+    c: FloatArray,
+    d: FloatArray,
+    with_field: bool = True,
+) -> CoilInteraction:
+    """Forces (SPEC 2) and, optionally, the total monopole field and its exact Jacobian (SPEC 3).
+
+    Args:
+        balls: (N, 2) ball centres, m.
+        coils: (M, 2) coil centres, m.
+        currents: (M,) coil currents, A.
+        c: (N,) force constant of each ball, N m^5.
+        d: (N,) monopole depth of each ball, m.
+        with_field: also compute B and dB/dx (needed by eddy damping).
+    """
+    f = field_gain(currents)
+    dx = balls[:, 0:1] - coils[None, :, 0]
+    dy = balls[:, 1:2] - coils[None, :, 1]
+    s = dx * dx + dy * dy + (d * d)[:, None]
+    inv_s = 1.0 / s
+    inv_s3 = inv_s * inv_s * inv_s
+    w = (c[:, None] * (f * f)[None, :]) * inv_s3  # N/m^6 * m^... : F = w * r
+    wsum = w.sum(axis=1)
+    force = np.empty((balls.shape[0], 2))
+    force[:, 0] = wsum * balls[:, 0] - w @ coils[:, 0]
+    force[:, 1] = wsum * balls[:, 1] - w @ coils[:, 1]
+    force_z = d * wsum
+    if not with_field:
+        return CoilInteraction(force, force_z)
+    h = (FIELD_A * f)[None, :] * inv_s * np.sqrt(inv_s)  # a f / s^1.5
+    q = 3.0 * h * inv_s  # 3 a f / s^2.5
+    hsum = h.sum(axis=1)
+    field = np.empty((balls.shape[0], 3))
+    field[:, 0] = (h * dx).sum(axis=1)
+    field[:, 1] = (h * dy).sum(axis=1)
+    field[:, 2] = d * hsum
+    qdx = q * dx
+    qdy = q * dy
+    jac = np.empty((balls.shape[0], 3, 2))
+    jac[:, 0, 0] = hsum - (qdx * dx).sum(axis=1)
+    jac[:, 0, 1] = -(qdx * dy).sum(axis=1)
+    jac[:, 1, 0] = jac[:, 0, 1]
+    jac[:, 1, 1] = hsum - (qdy * dy).sum(axis=1)
+    jac[:, 2, 0] = -d * qdx.sum(axis=1)
+    jac[:, 2, 1] = -d * qdy.sum(axis=1)
+    return CoilInteraction(force, force_z, field, jac)
+
+
+def field_magnitude_gradient(field: FloatArray, jacobian: FloatArray) -> FloatArray:
+    """grad |B| = J^T B / |B| in T/m, shape (N, 2); zero where |B| = 0 (SPEC 3)."""
+    norm = np.sqrt((field * field).sum(axis=1))
+    safe = np.where(norm > 0.0, norm, 1.0)
+    grad = np.einsum("nij,ni->nj", jacobian, field) / safe[:, None]
+    grad[norm == 0.0] = 0.0
+    return grad
+
+
+def potential_energy(balls: FloatArray, coils: FloatArray, currents: FloatArray, c: FloatArray,
+                     d: FloatArray) -> FloatArray:
+    """Potential U of each ball in the coils' force field, J, such that F_xy = -grad U.
+
+    U = sum_m f_m^2 c / (4 s_m^2), s = x^2 + y^2 + d^2 (integral of SPEC 2's planar force).
+    """
+    f = field_gain(currents)
+    dx = balls[:, 0:1] - coils[None, :, 0]
+    dy = balls[:, 1:2] - coils[None, :, 1]
+    s = dx * dx + dy * dy + (d * d)[:, None]
+    return (c[:, None] * (f * f)[None, :] / (4.0 * s * s)).sum(axis=1)

@@ -1,0 +1,61 @@
+"""Measurement noise and frame delay of the camera loop (SPEC 1, 7).
+
+The camera reports positions with Gaussian error N(mean, std) per axis, clipped to the arena (a camera
+never reports a point off the glass). With a delay of k frames, the measurement w_n available at step n
+describes the state of step n - k, and the observation is the stack
+(w_{n-k}, a_{n-k}, ..., w_{n-1}, a_{n-1}, w_n): the last k + 1 measurements interleaved with the k actions
+taken since the oldest of them, so a policy (or a predictor) can roll the latest measurement forward.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+def noisy_positions(true: FloatArray, mean: float, std: float, upper: FloatArray,
+                    rng: np.random.Generator) -> FloatArray:
+    """true + N(mean, std) per coordinate, clipped to [0, upper]; metres. No draw when both are zero."""
+    if std == 0.0 and mean == 0.0:
+        return true.copy()
+    return np.clip(true + rng.normal(mean, std, size=true.shape), 0.0, upper)
+
+
+class DelayLine:
+    """Keeps the last 2k + 1 raw frames and the last k actions; ``stack()`` builds the delayed observation."""
+
+    def __init__(self, delay: int) -> None:
+        self.delay = delay
+        self.frames: deque[FloatArray] = deque(maxlen=2 * delay + 1)
+        self.actions: deque[FloatArray] = deque(maxlen=max(delay, 1))
+
+    def reset(self, frame: FloatArray, idle_action: FloatArray) -> None:
+        """Before the first step the platform has sat still: every past frame is the first one."""
+        self.frames.clear()
+        self.actions.clear()
+        for _ in range(2 * self.delay + 1):
+            self.frames.append(frame)
+        for _ in range(self.delay):
+            self.actions.append(idle_action)
+
+    def push(self, frame: FloatArray, action: FloatArray) -> None:
+        """Record the action just applied and the frame measured after it."""
+        if self.delay:
+            self.actions.append(action)
+        self.frames.append(frame)
+
+    def stack(self) -> FloatArray:
+        """(w_{n-k}, a_{n-k}, ..., a_{n-1}, w_n) with w_j the raw frame of step j - k."""
+        k = self.delay
+        if k == 0:
+            return self.frames[-1].copy()
+        parts: list[FloatArray] = []
+        for j in range(k):
+            parts.append(self.frames[j])
+            parts.append(self.actions[j])
+        parts.append(self.frames[k])
+        return np.concatenate(parts)

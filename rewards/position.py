@@ -1,0 +1,59 @@
+"""Position control (SPEC 8, seed eq. 4.1-4.2).
+
+L = (1/N) sum_i (|x_i - goal_i| + |a_i|^2); a ball is done when |x_i - goal_i| < 5 mm and |v_i| < 0.01 m/s;
++1 for each done ball each step, +10 and the episode ends when all are done. Positions in metres,
+velocities in m/s, actions in the env's action units (newtons in forces mode).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+GOAL_TOLERANCE = 0.005  # m (SPEC 8)
+SPEED_TOLERANCE = 0.01  # m/s (SPEC 8)
+BALL_DONE_BONUS = 1.0  # per done ball per step (SPEC 8)
+ALL_DONE_BONUS = 10.0  # when every ball is done (SPEC 8)
+
+
+def goal_distances(positions: NDArray[np.float64], goals: NDArray[np.float64]) -> NDArray[np.float64]:
+    """|x_i - goal_i| in metres, shape (N,)."""
+    return np.sqrt(((positions - goals) ** 2).sum(axis=1))
+
+
+def balls_done(positions: NDArray[np.float64], velocities: NDArray[np.float64], goals: NDArray[np.float64],
+               tolerance: float = GOAL_TOLERANCE, speed_tolerance: float = SPEED_TOLERANCE) -> NDArray[np.bool_]:
+    """Which balls are within ``tolerance`` m of their goal and slower than ``speed_tolerance`` m/s."""
+    speed = np.sqrt((velocities**2).sum(axis=1))
+    return (goal_distances(positions, goals) < tolerance) & (speed < speed_tolerance)
+
+
+class PositionReward:
+    """Terms: ``distance`` (mean goal distance, m), ``action`` (mean squared action per ball), ``ball_done``
+    (number of done balls), ``all_done`` (1 when all are done). Reward = -distance - action + ball_done +
+    10 all_done.
+
+    ``ctx`` keys: positions (N, 2), velocities (N, 2), goals (N, 2), action_per_object (N, k).
+    """
+
+    TERMS = ("distance", "action", "ball_done", "all_done")
+    DEFAULT_WEIGHTS: Mapping[str, float] = {"distance": -1.0, "action": -1.0, "ball_done": BALL_DONE_BONUS,
+                                            "all_done": ALL_DONE_BONUS}
+
+    def __init__(self, tolerance: float = GOAL_TOLERANCE, speed_tolerance: float = SPEED_TOLERANCE) -> None:
+        self.tolerance = tolerance
+        self.speed_tolerance = speed_tolerance
+
+    def terms(self, ctx: Mapping[str, Any]) -> dict[str, float]:
+        pos, vel, goals, act = ctx["positions"], ctx["velocities"], ctx["goals"], ctx["action_per_object"]
+        done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance)
+        n = len(pos)
+        return {
+            "distance": float(goal_distances(pos, goals).sum() / n),
+            "action": float((act * act).sum() / n),
+            "ball_done": float(done.sum()),
+            "all_done": float(done.all()),
+        }
