@@ -105,31 +105,35 @@ class ForceActuation:
         self._c = np.abs(world.c[first])
         self._d = world.d[first]
         self._weight = world.gravity_mass * GRAVITY
-        self._drive = Drive(np.zeros((world.n, 2)), np.zeros(world.n), self._weight.copy(),
-                            np.zeros((world.n, 2)))
+        self.forces = np.zeros((world.n, 2))
+        self._drive: Drive | None = None
 
     def set_action(self, forces: FloatArray) -> None:
         """Forces (n, 2) in newtons, already saturated."""
-        mag = np.sqrt((forces * forces).sum(axis=1))
-        l_, d = self.distance, self._d
-        s = l_ * l_ + d * d
-        f = np.sqrt(mag * s**3 / (self._c * l_))
-        grad_mag = 2.0 * FIELD_A * f * l_ / (s * s)
-        unit = forces / np.where(mag > 0.0, mag, 1.0)[:, None]
-        ball = self.world.is_ball
-        self._drive = Drive(
-            force=forces,
-            torque=np.zeros(self.world.n),
-            normal=self._weight + np.where(ball, (d / l_) * mag, 0.0),
-            grad_b=np.where(ball[:, None], unit * grad_mag[:, None], 0.0),
-        )
+        self.forces = forces
+        self._drive = None
 
     def magnetic_force(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
         """The requested force, N: forces mode assumes the coils deliver it."""
-        return self._drive.force
+        return self.forces
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
         """The same drive at every sub-step of the control step (the force is held constant)."""
+        if self._drive is None:
+            forces = self.forces
+            mag = np.hypot(forces[:, 0], forces[:, 1])
+            l_, d = self.distance, self._d
+            s = l_ * l_ + d * d
+            f = np.sqrt(mag * s**3 / (self._c * l_))
+            grad_mag = 2.0 * FIELD_A * f * l_ / (s * s)
+            unit = forces / np.where(mag > 0.0, mag, 1.0)[:, None]
+            ball = self.world.is_ball
+            self._drive = Drive(
+                force=forces,
+                torque=np.zeros(self.world.n),
+                normal=self._weight + np.where(ball, (d / l_) * mag, 0.0),
+                grad_b=np.where(ball[:, None], unit * grad_mag[:, None], 0.0),
+            )
         return self._drive
 
 

@@ -108,6 +108,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                     raise ValueError(f"unknown reward term {k!r}; this reward's terms: {self.reward_fn.TERMS}")
                 self.reward_weights[k] = float(w)
         self.action_space = self._make_action_space()
+        self._low = self.action_space.low.astype(np.float64)
+        self._high = self.action_space.high.astype(np.float64)
         self._upper = np.array([self.width, self.height])
         self._per_object = 2 + (2 if c["share_velocity"] else 0) + len(self.task_columns)
         self._frame_size = self.n_total * self._per_object
@@ -267,7 +269,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if not finite.all():
             bad = int(np.flatnonzero(~finite)[0])
             raise ValueError(f"action element {bad} is {a[bad]} (NaN or inf is not a current or a force)")
-        return np.clip(a, self.action_space.low, self.action_space.high)
+        return np.minimum(np.maximum(a, self._low), self._high)
 
     def _apply(self, action: FloatArray) -> None:
         if self.coils_mode:
@@ -369,10 +371,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         }
 
     def _reward_terms(self, action: FloatArray | None = None) -> dict[str, float]:
-        if self.reward_fn is None:
-            return {}
         a = self._last_action if action is None else action
-        return self.reward_fn.terms(self._reward_context(a))
+        ctx = self._reward_context(a)  # always built: tasks compute their success test here
+        return {} if self.reward_fn is None else self.reward_fn.terms(ctx)
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         """(terminated, is_success) from this step's reward terms."""

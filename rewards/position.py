@@ -21,13 +21,14 @@ ALL_DONE_BONUS = 10.0  # when every ball is done (SPEC 8)
 
 def goal_distances(positions: NDArray[np.float64], goals: NDArray[np.float64]) -> NDArray[np.float64]:
     """|x_i - goal_i| in metres, shape (N,)."""
-    return np.sqrt(((positions - goals) ** 2).sum(axis=1))
+    delta = positions - goals
+    return np.hypot(delta[:, 0], delta[:, 1])
 
 
 def balls_done(positions: NDArray[np.float64], velocities: NDArray[np.float64], goals: NDArray[np.float64],
                tolerance: float = GOAL_TOLERANCE, speed_tolerance: float = SPEED_TOLERANCE) -> NDArray[np.bool_]:
     """Which balls are within ``tolerance`` m of their goal and slower than ``speed_tolerance`` m/s."""
-    speed = np.sqrt((velocities**2).sum(axis=1))
+    speed = np.hypot(velocities[:, 0], velocities[:, 1])
     return (goal_distances(positions, goals) < tolerance) & (speed < speed_tolerance)
 
 
@@ -36,7 +37,8 @@ class PositionReward:
     (number of done balls), ``all_done`` (1 when all are done). Reward = -distance - action + ball_done +
     10 all_done.
 
-    ``ctx`` keys: positions (N, 2), velocities (N, 2), goals (N, 2), action_per_object (N, k).
+    ``ctx`` keys: positions (N, 2), velocities (N, 2), goals (N, 2), action_per_object (N, k); optional
+    balls_done (N,) bool, the task's own done test, used instead of recomputing it.
     """
 
     TERMS = ("distance", "action", "ball_done", "all_done")
@@ -49,7 +51,9 @@ class PositionReward:
 
     def terms(self, ctx: Mapping[str, Any]) -> dict[str, float]:
         pos, vel, goals, act = ctx["positions"], ctx["velocities"], ctx["goals"], ctx["action_per_object"]
-        done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance)
+        done = ctx.get("balls_done")
+        if done is None:
+            done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance)
         n = len(pos)
         return {
             "distance": float(goal_distances(pos, goals).sum() / n),

@@ -25,7 +25,7 @@ class KinematicEngine(Engine):
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         force = actuation.magnetic_force(self.positions, self.angles)
-        new = np.clip(self.positions + self.gain * force, self._low, self._high)
+        new = np.minimum(np.maximum(self.positions + self.gain * force, self._low), self._high)
         self.velocities = (new - self.positions) / duration
         self.positions = new
         self.time += duration

@@ -97,7 +97,8 @@ class RigidEngine(Engine):
         self._out = pb.Buffer()  # velocities written into pymunk
         self._stride, self._col = _columns(_STATE)
         self._mstride, self._mcol = _columns(_MOTION)
-        self._motion = np.zeros((world.n, self._mstride))
+        self._rows = self._body_rows()
+        self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
 
     # --- construction ------------------------------------------------------------------------------
     def _add_walls(self) -> None:
@@ -137,11 +138,22 @@ class RigidEngine(Engine):
             b.angular_velocity = 0.0
             self.space.reindex_shapes_for_body(b)
 
+    def _body_rows(self) -> np.ndarray:
+        """Row of each of our bodies in pymunk's batch records. The batch also holds the static body that
+        carries the walls; writing velocities must leave its row at zero, or the walls start to move."""
+        self._buf.clear()
+        pb.get_space_bodies(self.space, pb.BodyFields.BODY_ID, self._buf)
+        ids = list(memoryview(self._buf.int_buf()).cast("P"))
+        self._n_rows = len(ids)
+        row = {body_id: k for k, body_id in enumerate(ids)}
+        rows = np.array([row[b.id] for b in self._bodies], dtype=np.intp)
+        return rows
+
     def _read(self) -> None:
         self._buf.clear()
         pb.get_space_bodies(self.space, _STATE, self._buf)
-        n = self.world.n
-        rec = np.frombuffer(self._buf.float_buf(), dtype=np.float64, count=n * self._stride).reshape(n, -1)
+        rec = np.frombuffer(self._buf.float_buf(), dtype=np.float64,
+                            count=self._n_rows * self._stride).reshape(self._n_rows, -1)[self._rows]
         p, a, v, w = (self._col[f] for f in (pb.BodyFields.POSITION, pb.BodyFields.ANGLE,
                                              pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY))
         self.positions = rec[:, p:p + 2].copy()
@@ -151,8 +163,8 @@ class RigidEngine(Engine):
 
     def _write_motion(self, velocities: np.ndarray, angular: np.ndarray) -> None:
         v, w = self._mcol[pb.BodyFields.VELOCITY], self._mcol[pb.BodyFields.ANGULAR_VELOCITY]
-        self._motion[:, v:v + 2] = velocities
-        self._motion[:, w] = angular
+        self._motion[self._rows, v:v + 2] = velocities
+        self._motion[self._rows, w] = angular
         self._out.set_float_buf(self._motion.reshape(-1))
         pb.set_space_bodies(self.space, _MOTION, self._out)
 

@@ -44,6 +44,8 @@ class PositionEnv(MagManEnv):
     def _task_option_names(self) -> tuple[str, ...]:
         return ("goals",)
 
+    _done: np.ndarray
+
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         if "goals" in options:
             self.goals = self._rows(options["goals"], "goals")
@@ -58,10 +60,13 @@ class PositionEnv(MagManEnv):
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
         ctx = super()._reward_context(action)
         ctx["goals"] = self.goals
+        self._done = balls_done(self.engine.positions, self.engine.velocities, self.goals)
+        ctx["balls_done"] = self._done
         return ctx
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
-        done = bool(balls_done(self.engine.positions, self.engine.velocities, self.goals).all())
+        """Success (and termination) when every ball is within 5 mm of its goal and slower than 1 cm/s."""
+        done = bool(self._done.all())
         return done, done
 
     def render_goals(self) -> np.ndarray | None:
