@@ -39,6 +39,7 @@ from magman_env.world import World
 _STATE = pb.BodyFields.POSITION | pb.BodyFields.ANGLE | pb.BodyFields.VELOCITY | pb.BodyFields.ANGULAR_VELOCITY
 _MOTION = pb.BodyFields.VELOCITY | pb.BodyFields.ANGULAR_VELOCITY
 _WALL_THICKNESS = 0.5  # m; walls far thicker than any step can cross, so nothing tunnels out
+COLLISION_BIAS = 1e-6  # fraction of an overlap left after 1 s (pymunk default 0.9 ** 60 = 1.8e-3)
 # Decision (SPEC 5 is silent on the walls): the frame behaves like a ball in contacts.
 WALL_RESTITUTION = BALL_RESTITUTION
 WALL_FRICTION = BALL_FRICTION
@@ -87,6 +88,9 @@ class RigidEngine(Engine):
         self.space = pymunk.Space()
         self.space.collision_slop = COLLISION_SLOP
         self.space.iterations = 10
+        # Overlap left after one second of correction; pymunk's default (0.9^60) lets bodies pressed into a
+        # wall by a steady force sink millimetres deep.
+        self.space.collision_bias = COLLISION_BIAS
         self._add_walls()
         self._bodies = [self._make_body(b) for b in world.bodies]
         self._ball = world.is_ball
