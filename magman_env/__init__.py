@@ -24,6 +24,10 @@ from magman_env.core import MagManEnv
 # id -> (entry point, max_episode_steps, default kwargs)
 _REGISTRY: dict[str, tuple[str, int, dict[str, object]]] = {
     "MagMan/Position-v0": ("magman_env.envs.position:PositionEnv", 500, {}),
+    "MagMan/CoilForce-v0": ("magman_env.envs.coil_force:CoilForceEnv", 100, {}),
+    "MagMan/Shaping-v0": ("magman_env.envs.shaping:ShapingEnv", 200, {}),
+    "MagMan/Mixing-v0": ("magman_env.envs.mixing:MixingEnv", 200, {}),
+    "MagMan/Brownian-v0": ("magman_env.envs.brownian:BrownianEnv", 1000, {}),
 }
 
 for _id, (_entry, _steps, _kwargs) in _REGISTRY.items():

@@ -99,7 +99,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.n_total = len(self.objects)
         self.reward_fn: Reward | None = None
         self.reward_weights: dict[str, float] = {}
-        reward_spec = c["reward"] if c["reward"] is not None else self.default_reward
+        reward_spec = c["reward"] if c["reward"] is not None else self._default_reward()
         if reward_spec is not None:
             self.reward_fn = load_reward(reward_spec)
             self.reward_weights = dict(self.reward_fn.DEFAULT_WEIGHTS)
@@ -121,6 +121,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._last_coil_forces = np.zeros((self.n_total, 2))
         self._steps = 0
         self._renderer: Any = None
+        self.start_centre = self._upper / 2.0
+        self.start_std: float | None = None
 
     # --- spaces ------------------------------------------------------------------------------------
     def _make_action_space(self) -> gym.spaces.Box:
@@ -184,9 +186,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"reset option {name!r} holds NaN or inf")
         return arr
 
-    def sample_placement(self) -> tuple[FloatArray, FloatArray]:
+    def sample_placement(self, region: tuple[Any, Any] | None = None) -> tuple[FloatArray, FloatArray]:
         """Random non-overlapping positions (m) and angles (rad, polygons only) of the active bodies.
 
+        Balls are uniform in ``region`` ((low corner, high corner), m; default the arena), or normal about
+        ``self.start_centre`` with ``self.start_std`` m when that is set (the start curriculum).
         Largest bodies first; each is drawn uniformly where it fits inside the walls and is kept when its
         outline (shapely) touches none already placed.
         """
@@ -196,11 +200,17 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         angles = np.zeros(w.n)
         placed: list[shapely.Geometry] = []
         arena = shapely.box(0.0, 0.0, self.width, self.height)
+        lo, hi = (np.zeros(2), self._upper) if region is None else (np.asarray(region[0]), np.asarray(region[1]))
         for i in order:
             body, r = w.bodies[i], float(w.radius[i])
             for _ in range(10_000):
-                if isinstance(body, Ball):
-                    p = self.np_random.uniform([r, r], [self.width - r, self.height - r])
+                if isinstance(body, Ball) and self.start_std is not None:
+                    p = np.clip(self.np_random.normal(self.start_centre, self.start_std), [r, r],
+                                [self.width - r, self.height - r])
+                    shape = shapely.Point(p).buffer(r, quad_segs=8)
+                    a = 0.0
+                elif isinstance(body, Ball):
+                    p = self.np_random.uniform(lo + r, hi - r)
                     shape = shapely.Point(p).buffer(r, quad_segs=8)
                     a = 0.0
                 else:
@@ -342,6 +352,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         }
 
     # --- task hooks (overridden by tasks) -----------------------------------------------------------
+    def _default_reward(self) -> object | None:
+        """The reward used when the ``reward`` parameter is None (may read ``self.config``)."""
+        return self.default_reward
+
     def _task_option_names(self) -> tuple[str, ...]:
         return ()
 

@@ -9,7 +9,7 @@ from conftest import make
 from gymnasium.utils.env_checker import check_env
 
 import magman_env
-from magman_env import ActuatorArray, Polygon, grid_positions
+from magman_env import ActuatorArray, Ball10mm, Ball15mm, Ball20mm, Polygon, grid_positions
 from magman_env.physics.coil_model import CoilInteraction
 from magman_env.physics.constants import BALL_15MM
 
@@ -31,6 +31,8 @@ def test_ids_are_registered() -> None:
 
 @pytest.mark.parametrize("kwargs", VARIANTS, ids=lambda k: ",".join(f"{a}={b}" for a, b in k.items()) or "default")
 def test_gymnasium_env_checker(env_id: str, kwargs: dict) -> None:
+    if env_id == "MagMan/Mixing-v0" and "objects" in kwargs:
+        kwargs = {**kwargs, "objects": [Ball10mm(0), Ball20mm(1), Ball15mm(1)]}  # mixing takes grouped balls
     env = make(env_id, render_mode="rgb_array", **kwargs)
     check_env(env.unwrapped, skip_render_check=False)
 

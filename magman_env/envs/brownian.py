@@ -1,0 +1,53 @@
+"""Feedback-controlled Brownian motion (SPEC 8; guideline 3 of the source): every ball wanders the arena."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, ClassVar
+
+import numpy as np
+
+from magman_env.core import MagManEnv
+from rewards.coverage import CoverageReward, ErgodicCoverage
+
+
+class BrownianEnv(MagManEnv):
+    """Brownian motion: each ball travels (pseudo)randomly all over the surface, independently of the others.
+
+    Registered as ``MagMan/Brownian-v0`` (forces mode, 5 balls, 1000 steps = 20 s).
+
+    ## Observation
+    Per ball: (x, y, [vx, vy]).
+
+    ## Reward (``rewards.coverage.CoverageReward``)
+    1000 x the decrease this step of the mean ergodic metric of the balls' paths (Mathew and Mezic 2011,
+    against the uniform density) - the mean pairwise proximity of the balls - mean |a_i|^2.
+
+    ## Success
+    ``is_success`` while every ball's ergodic metric is below ``success_metric`` (default 0.01; a path of
+    1000 independent uniform samples scores about 0.002, one parked ball about 0.6). Truncated after 1000
+    steps.
+    """
+
+    default_reward: ClassVar[object] = CoverageReward
+
+    @classmethod
+    def default_config(cls) -> dict[str, Any]:
+        return {**super().default_config(), "n_objects": 5, "coverage_modes": 8, "success_metric": 0.01}
+
+    def _task_reset(self, options: Mapping[str, Any]) -> None:
+        self.coverage = ErgodicCoverage(self.width, self.height, int(self.config["coverage_modes"]))
+        self.coverage.reset(len(self.active_idx))
+        self.ergodic = self.coverage.update(self.engine.positions)
+        self._previous = self.ergodic
+
+    def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
+        ctx = super()._reward_context(action)
+        if self._steps > self.coverage.count - 1:  # a new step: add this sample once
+            self._previous = self.ergodic
+            self.ergodic = self.coverage.update(self.engine.positions)
+        ctx["ergodic"], ctx["ergodic_before"] = self.ergodic, self._previous
+        return ctx
+
+    def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
+        return False, bool(np.all(self.ergodic < self.config["success_metric"]))

@@ -1,0 +1,96 @@
+"""Mixing of two groups (SPEC 8; seed 4.5): interleave a red and a blue group evenly over the arena."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, ClassVar
+
+import numpy as np
+
+from magman_env.bodies import Ball, parse_object
+from magman_env.core import MagManEnv
+from rewards.mixing import MixingReward
+
+
+class MixingEnv(MagManEnv):
+    """Mixing: two groups of balls, red (0) and blue (1), start on opposite halves and must mix.
+
+    Registered as ``MagMan/Mixing-v0`` (forces mode, 5 red + 5 blue balls, 200 steps).
+
+    ## Observation
+    Per ball: (x, y, [vx, vy,] group) with group 0 (red) or 1 (blue).
+
+    ## Reward (``rewards.mixing.MixingReward``)
+    -(||G_r - u|| + ||G_b - u|| + ||G_r - G_b||) - mean |a_i|^2, closed form.
+
+    ## Start
+    Red balls uniform in the left half, blue in the right half, at rest.
+
+    ## Success
+    ``is_success`` while the mixing loss is at most ``success_fraction`` (default 0.5) of its value at the
+    start of the episode. No termination; truncated after 200 steps.
+
+    ## Arguments
+    Every platform parameter; ``n_red``, ``n_blue`` (default 5 each; ``objects`` may instead list balls with
+    ``group`` set), ``success_fraction``.
+    """
+
+    task_columns: ClassVar[tuple[str, ...]] = ("group",)
+    default_reward: ClassVar[object] = MixingReward
+
+    @classmethod
+    def default_config(cls) -> dict[str, Any]:
+        return {**super().default_config(), "n_red": 5, "n_blue": 5, "success_fraction": 0.5}
+
+    def __init__(self, render_mode: str | None = None, **config: Any) -> None:
+        if config.get("objects") is None:
+            n_red, n_blue = int(config.get("n_red", 5)), int(config.get("n_blue", 5))
+            if n_red < 1 or n_blue < 1:
+                raise ValueError("Mixing needs at least one red and one blue ball (n_red, n_blue >= 1)")
+            config["objects"] = [Ball(group=0)] * n_red + [Ball(group=1)] * n_blue
+        objects = [parse_object(o) for o in config["objects"]]
+        groups = {getattr(o, "group", -1) for o in objects}
+        if not all(isinstance(o, Ball) for o in objects) or not groups <= {0, 1} or len(groups) < 2:
+            raise ValueError("Mixing objects must be balls with group 0 (red) or 1 (blue), both groups present")
+        config["objects"] = objects
+        super().__init__(render_mode=render_mode, **config)
+        self.all_groups = np.array([o.group for o in self.objects])
+
+    def _task_column_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.array([-1.0]), np.array([1.0])
+
+    def _task_start_placement(self) -> tuple[np.ndarray, np.ndarray]:
+        groups = self.all_groups[self.active_idx]
+        half = self.width / 2.0
+        pos = np.zeros((len(groups), 2))
+        angles = np.zeros(len(groups))
+        for g, lo in ((0, 0.0), (1, half)):
+            idx = np.flatnonzero(groups == g)
+            sub = type(self.world).build([self.world.bodies[i] for i in idx])
+            saved, self.world = self.world, sub
+            try:
+                p, _ = self.sample_placement(((lo, 0.0), (lo + half, self.height)))
+            finally:
+                self.world = saved
+            pos[idx] = p
+        return pos, angles
+
+    def _task_reset(self, options: Mapping[str, Any]) -> None:
+        self._initial_loss: float | None = None
+        self.groups = self.all_groups[self.active_idx]
+
+    def _task_columns(self) -> np.ndarray:
+        return self.groups[:, None].astype(np.float64)
+
+    def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
+        ctx = super()._reward_context(action)
+        ctx["groups"] = self.groups
+        return ctx
+
+    def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
+        loss = terms.get("mixing")
+        if loss is None:
+            return False, False
+        if self._initial_loss is None:
+            self._initial_loss = loss
+        return False, bool(loss <= self.config["success_fraction"] * self._initial_loss)

@@ -1,0 +1,58 @@
+"""Distribution shaping (SPEC 8; seed 4.4): spread the balls into a target density."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from magman_env.core import MagManEnv
+from rewards.density import ShapingReward
+
+
+class ShapingEnv(MagManEnv):
+    """Distribution shaping: move the balls so their kernel density matches a target density.
+
+    Registered as ``MagMan/Shaping-v0`` (forces mode, 10 balls, 200 steps).
+
+    ## Observation
+    Per ball: (x, y, [vx, vy]). Swapping two balls does not change the state's value.
+
+    ## Reward (``rewards.density.ShapingReward``)
+    -int_arena (f - sum_i g_i)^2 - mean |a_i|^2, closed form; ``target`` is "uniform" (default) or a normal,
+    a mixture or a grid (see :mod:`rewards.density`).
+
+    ## Start
+    Balls concentrated in the lower-left ``start_region`` fraction of each side (default 0.5), at rest.
+
+    ## Success
+    ``is_success`` while the density loss is at most ``success_fraction`` (default 0.25) of the loss at the
+    start of the episode. No termination; truncated after 200 steps.
+
+    ## Arguments
+    Every platform parameter; ``n_objects`` (default 10), ``target``, ``start_region``, ``success_fraction``.
+    """
+
+    @classmethod
+    def default_config(cls) -> dict[str, Any]:
+        return {**super().default_config(), "n_objects": 10, "target": "uniform", "start_region": 0.5,
+                "success_fraction": 0.25}
+
+    def _default_reward(self) -> object:
+        return ShapingReward(self.config["target"])
+
+    def _task_start_placement(self) -> tuple[np.ndarray, np.ndarray]:
+        f = float(self.config["start_region"])
+        return self.sample_placement(((0.0, 0.0), (f * self.width, f * self.height)))
+
+    def _task_reset(self, options: Mapping[str, Any]) -> None:
+        self._initial_loss: float | None = None
+
+    def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
+        loss = terms.get("density")
+        if loss is None:
+            return False, False
+        if self._initial_loss is None:
+            self._initial_loss = loss
+        return False, bool(loss <= self.config["success_fraction"] * self._initial_loss)

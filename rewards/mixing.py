@@ -1,0 +1,52 @@
+"""Mixing of two groups (SPEC 8): L = ||G_r - u|| + ||G_b - u|| + ||G_r - G_b||.
+
+G_r and G_b are the kernel sums of the red and blue balls, each normalised like the shaping kernels (sigma and
+k from the group's own count); u is the uniform density; ||.|| is the L2 norm over the arena, computed in
+closed form. Positions in metres; the loss has units 1/m.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from rewards.kernels import GaussianSet, cross_integral, self_integral, uniform_integral
+
+FloatArray = NDArray[np.float64]
+
+
+def mixing_terms(red: FloatArray, blue: FloatArray, width: float, height: float) -> dict[str, float]:
+    """The three distances: ``red_uniform``, ``blue_uniform``, ``red_blue`` (1/m), and their sum ``mixing``."""
+    area = width * height
+    gr, gb = GaussianSet.balls(red, area), GaussianSet.balls(blue, area)
+    rr, bb = self_integral(gr, width, height)[0], self_integral(gb, width, height)[0]
+    ru, bu = uniform_integral(gr, width, height)[0], uniform_integral(gb, width, height)[0]
+    rb = cross_integral(gr, gb, width, height)[0]
+    uu = 1.0 / area
+    d_ru = float(np.sqrt(max(rr - 2.0 * ru + uu, 0.0)))
+    d_bu = float(np.sqrt(max(bb - 2.0 * bu + uu, 0.0)))
+    d_rb = float(np.sqrt(max(rr - 2.0 * rb + bb, 0.0)))
+    return {"red_uniform": d_ru, "blue_uniform": d_bu, "red_blue": d_rb, "mixing": d_ru + d_bu + d_rb}
+
+
+def mixing_loss(red: FloatArray, blue: FloatArray, width: float, height: float) -> float:
+    """L = ||G_r - u|| + ||G_b - u|| + ||G_r - G_b|| (1/m)."""
+    return mixing_terms(red, blue, width, height)["mixing"]
+
+
+class MixingReward:
+    """Terms: ``mixing`` (the loss), its three parts, and ``action`` (mean squared action per ball);
+    reward = -mixing - action. ``ctx``: positions, groups (N,) of 0 (red) / 1 (blue), action_per_object,
+    width, height."""
+
+    TERMS = ("mixing", "red_uniform", "blue_uniform", "red_blue", "action")
+    DEFAULT_WEIGHTS: Mapping[str, float] = {"mixing": -1.0, "action": -1.0}
+
+    def terms(self, ctx: Mapping[str, Any]) -> dict[str, float]:
+        pos, groups, act = ctx["positions"], ctx["groups"], ctx["action_per_object"]
+        out = mixing_terms(pos[groups == 0], pos[groups == 1], ctx["width"], ctx["height"])
+        out["action"] = float((act * act).sum() / len(act))
+        return out
