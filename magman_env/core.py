@@ -59,7 +59,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     The task's termination (e.g. all balls at their goals); truncation by ``TimeLimit`` at registration.
 
     ## Info
-    ``true_positions``, ``true_velocities`` ((N, 2), NaN for absent objects), ``true_angles`` (N,),
+    ``true_positions``, ``true_velocities`` ((N, 2), -1 for absent objects, as in the observation), ``true_angles`` (N,),
     ``coil_forces`` ((N, 2) N: the planar coil force from this step's action at the start of the step; in
     forces mode, the requested force), ``active`` (N,) bool, ``time`` (s), ``is_success``, ``reward_terms``.
 
@@ -301,7 +301,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         coil_forces = self.engine.step(self.actuation, CONTROL_PERIOD)
         self._steps += 1
         self._last_action = a
-        forces = np.full((self.n_total, 2), np.nan)
+        forces = np.full((self.n_total, 2), MISSING)
         forces[self.active_idx] = coil_forces
         self._last_coil_forces = forces
         self._delay.push(self._measure(), a)
@@ -335,7 +335,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _full(self, rows: FloatArray) -> FloatArray:
         if len(self.active_idx) == self.n_total:
             return rows.copy()
-        out = np.full((self.n_total,) + rows.shape[1:], np.nan)
+        out = np.full((self.n_total,) + rows.shape[1:], MISSING)
         out[self.active_idx] = rows
         return out
 

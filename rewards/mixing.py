@@ -21,10 +21,17 @@ FloatArray = NDArray[np.float64]
 def mixing_terms(red: FloatArray, blue: FloatArray, width: float, height: float) -> dict[str, float]:
     """The three distances: ``red_uniform``, ``blue_uniform``, ``red_blue`` (1/m), and their sum ``mixing``."""
     area = width * height
-    gr, gb = GaussianSet.balls(red, area), GaussianSet.balls(blue, area)
-    rr, bb = self_integral(gr, width, height)[0], self_integral(gb, width, height)[0]
-    ru, bu = uniform_integral(gr, width, height)[0], uniform_integral(gb, width, height)[0]
-    rb = cross_integral(gr, gb, width, height)[0]
+
+    def alone(pos: FloatArray) -> tuple[GaussianSet | None, float, float]:
+        """An absent group (a variable-count episode) has density 0."""
+        if len(pos) == 0:
+            return None, 0.0, 0.0
+        g = GaussianSet.balls(pos, area)
+        return g, self_integral(g, width, height)[0], uniform_integral(g, width, height)[0]
+
+    gr, rr, ru = alone(red)
+    gb, bb, bu = alone(blue)
+    rb = cross_integral(gr, gb, width, height)[0] if gr is not None and gb is not None else 0.0
     uu = 1.0 / area
     d_ru = float(np.sqrt(max(rr - 2.0 * ru + uu, 0.0)))
     d_bu = float(np.sqrt(max(bb - 2.0 * bu + uu, 0.0)))

@@ -135,7 +135,7 @@ def test_variable_number_of_objects_reads_minus_one() -> None:
         frame = obs.reshape(5, 6)
         assert np.all(frame[~info["active"]] == -1.0)
         assert np.all(frame[info["active"], :2] >= 0.0)
-        assert np.all(np.isnan(info["true_positions"][~info["active"]]))
+        assert np.all(info["true_positions"][~info["active"]] == -1.0)
         assert env.observation_space.shape == (30,)
         _, _, _, _, info = env.step(env.action_space.sample())
         assert int(info["active"].sum()) == n

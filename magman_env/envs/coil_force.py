@@ -73,7 +73,7 @@ class CoilForceEnv(MagManEnv):
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         exerted = self._last_coil_forces[self.active_idx]
-        if not np.all(np.isfinite(exerted)) or self._steps == 0:
+        if self._steps == 0:
             return False, False
         err = force_errors(exerted, self.desired)
         target = np.hypot(self.desired[:, 0], self.desired[:, 1])

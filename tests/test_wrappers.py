@@ -1,0 +1,79 @@
+"""Wrappers: their spaces match what they emit, and they do what they say."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from conftest import make
+from gymnasium.utils.env_checker import check_env
+
+from magman_env.wrappers import HistoryStack, MeasurementNoise, StartCurriculum, VariableObjects
+
+
+def stacks(env_id: str) -> list[gym.Env]:
+    many = {} if "Mixing" in env_id else {"n_objects": 4}  # mixing has 5 + 5 balls already
+    return [
+        VariableObjects(make(env_id, **many), 2),
+        HistoryStack(make(env_id, share_velocity=False), k=2),
+        MeasurementNoise(make(env_id), std=0.0007),
+        StartCurriculum(make(env_id), sigma=0.03),
+        HistoryStack(MeasurementNoise(VariableObjects(make(env_id, share_velocity=False, **many), 1, 3)), k=3),
+    ]
+
+
+def test_wrapper_stacks_pass_the_env_checker(env_id: str) -> None:
+    for env in stacks(env_id):
+        check_env(env)
+        obs, _ = env.reset(seed=0)
+        assert env.observation_space.contains(obs)
+        for _ in range(3):
+            obs, *_ = env.step(env.action_space.sample())
+            assert env.observation_space.contains(obs) and obs.dtype == np.float32
+
+
+def test_history_stack_interleaves_observations_and_actions() -> None:
+    env = HistoryStack(make(share_velocity=False, simulate_dynamics=False), k=2)
+    raw = []
+    obs, _ = env.reset(seed=0)
+    raw.append(obs[-4:].copy())
+    actions = [np.array([0.1, 0.0], np.float32), np.array([0.0, -0.1], np.float32), np.array([0.2, 0.2], np.float32)]
+    for a in actions:
+        obs, *_ = env.step(a)
+        raw.append(obs[-4:].copy())
+    np.testing.assert_allclose(obs[0:4], raw[-3])
+    np.testing.assert_allclose(obs[4:6], actions[-2])
+    np.testing.assert_allclose(obs[6:10], raw[-2])
+    np.testing.assert_allclose(obs[10:12], actions[-1])
+
+
+def test_measurement_noise_changes_only_present_positions() -> None:
+    env = MeasurementNoise(VariableObjects(make(n_objects=3, simulate_dynamics=False), 1, 2), std=0.001)
+    obs, info = env.reset(seed=1)
+    frame = obs.reshape(3, 6)
+    active = info["active"]
+    assert np.all(frame[~active] == -1.0)
+    err = frame[active, :2] - info["true_positions"][active]
+    assert np.all(np.abs(err) > 0) and np.all(np.abs(err) < 0.006)
+    np.testing.assert_allclose(frame[active, 2:4], 0.0)
+
+
+def test_curriculum_widens_on_success_and_on_request() -> None:
+    env = StartCurriculum(make(simulate_dynamics=False), sigma=0.002, growth=2.0, successes_to_widen=1)
+    starts = []
+    for seed in range(20):
+        _, info = env.reset(seed=seed)
+        starts.append(info["true_positions"][0])
+    assert np.abs(np.array(starts) - 0.1).max() < 0.012
+    env.reset(seed=0, options={"goals": [[0.1, 0.1]], "starting_positions": [[0.1, 0.1]]})
+    _, _, terminated, _, info = env.step(np.zeros(2))
+    assert terminated and info["is_success"] and env.sigma == pytest.approx(0.004)
+    env.set_sigma(0.05)
+    assert env.unwrapped.start_std == 0.05
+    env.set_sigma(10.0)
+    assert env.sigma == pytest.approx(0.1)  # capped at sigma_max
+
+
+def test_variable_objects_rejects_bad_bounds() -> None:
+    with pytest.raises(ValueError, match="min_objects"):
+        VariableObjects(make(n_objects=2), 3)
