@@ -59,9 +59,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     The task's termination (e.g. all balls at their goals); truncation by ``TimeLimit`` at registration.
 
     ## Info
-    ``true_positions``, ``true_velocities`` ((N, 2), -1 for absent objects, as in the observation), ``true_angles`` (N,),
-    ``coil_forces`` ((N, 2) N: the planar coil force from this step's action at the start of the step; in
-    forces mode, the requested force), ``active`` (N,) bool, ``time`` (s), ``is_success``, ``reward_terms``.
+    ``true_positions``, ``true_velocities`` ((N, 2), -1 for absent objects, as in the observation),
+    ``true_angles`` (N,), ``coil_forces`` ((N, 2) N: the planar coil force from this step's action at the start
+    of the step; in forces mode, the requested force), ``active`` (N,) bool, ``time`` (s),
+    ``is_success``, ``reward_terms``.
 
     ## Arguments
     See :func:`magman_env.config.platform_defaults` (``width``, ``height``, ``simulation_mode``,
