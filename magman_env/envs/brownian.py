@@ -25,7 +25,8 @@ class BrownianEnv(MagManEnv):
 
     ## Success
     ``is_success`` while every ball's ergodic metric is below ``success_metric`` (default 0.01; a path of
-    1000 independent uniform samples scores about 0.002, one parked ball about 0.6). Truncated after 1000
+    1000 independent uniform samples scores about 0.002, a ball parked anywhere 0.7 to 1.3, a random-action
+    policy about 0.6). Truncated after 1000
     steps.
     """
 
