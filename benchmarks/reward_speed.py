@@ -9,9 +9,9 @@ rule's error is shown too, since at 100 balls it is itself above 1e-6.
 from __future__ import annotations
 
 import timeit
-from pathlib import Path
 
 import numpy as np
+from table import save_table
 
 from rewards.density import density_loss, density_loss_quadrature
 
@@ -42,11 +42,7 @@ def main() -> None:
             err = abs(fn() - reference) / abs(reference)
             rows.append(f"| {n} | {name} | {t:,.1f} | {err:.1e} |")
             print(rows[-1], flush=True)
-    table = "\n".join(rows)
-    print("\n" + table)
-    out = Path(__file__).parent / "results" / "reward_speed.md"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(table + "\n")
+    save_table(rows, "reward_speed")
 
 
 if __name__ == "__main__":

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
+from table import save_table
 
 import magman_env  # noqa: F401  (registers the ids)
 
@@ -56,11 +56,7 @@ def main() -> None:
         verdict = "" if not target else (f">= {target:.0f} " + ("ok" if rate >= target else "MISSED"))
         rows.append(f"| {name} | {rate:,.0f} | {rate * 0.02:,.1f} | {verdict} |")
         print(rows[-1], flush=True)
-    table = "\n".join(rows)
-    print("\n" + table)
-    out = Path(__file__).parent / "results" / "sim_speed.md"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(table + "\n")
+    save_table(rows, "sim_speed")
 
 
 if __name__ == "__main__":

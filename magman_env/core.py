@@ -394,6 +394,18 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         """(terminated, is_success) from this step's reward terms."""
         return False, False
 
+    _initial_loss: float | None = None
+
+    def improved(self, terms: Mapping[str, float], term: str) -> bool:
+        """Whether loss term ``term`` is at most ``success_fraction`` of its value at the episode's start
+        (the first call after reset records that value; False when the reward has no such term)."""
+        loss = terms.get(term)
+        if loss is None:
+            return False
+        if self._initial_loss is None:
+            self._initial_loss = loss
+        return bool(loss <= self.config["success_fraction"] * self._initial_loss)
+
     # --- rendering ---------------------------------------------------------------------------------
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:

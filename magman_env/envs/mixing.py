@@ -76,7 +76,7 @@ class MixingEnv(MagManEnv):
         return pos, angles
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
-        self._initial_loss: float | None = None
+        self._initial_loss = None
         self.groups = self.all_groups[self.active_idx]
 
     def _task_columns(self) -> np.ndarray:
@@ -88,9 +88,4 @@ class MixingEnv(MagManEnv):
         return ctx
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
-        loss = terms.get("mixing")
-        if loss is None:
-            return False, False
-        if self._initial_loss is None:
-            self._initial_loss = loss
-        return False, bool(loss <= self.config["success_fraction"] * self._initial_loss)
+        return False, self.improved(terms, "mixing")

@@ -47,12 +47,7 @@ class ShapingEnv(MagManEnv):
         return self.sample_placement(((0.0, 0.0), (f * self.width, f * self.height)))
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
-        self._initial_loss: float | None = None
+        self._initial_loss = None
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
-        loss = terms.get("density")
-        if loss is None:
-            return False, False
-        if self._initial_loss is None:
-            self._initial_loss = loss
-        return False, bool(loss <= self.config["success_fraction"] * self._initial_loss)
+        return False, self.improved(terms, "density")
