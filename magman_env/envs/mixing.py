@@ -27,8 +27,8 @@ class MixingEnv(MagManEnv):
     Red balls uniform in the left half, blue in the right half, at rest.
 
     ## Success
-    ``is_success`` while the mixing loss is at most ``success_fraction`` (default 0.5) of its value at the
-    start of the episode. No termination; truncated after 200 steps.
+    ``is_success`` while the mixing loss is at most ``success_fraction`` (default 0.6) of its value at the
+    start of the episode (5 + 5 balls in a 5 x 2 checkerboard score 0.48 of a separated start). No termination; truncated after 200 steps.
 
     ## Arguments
     Every platform parameter; ``n_red``, ``n_blue`` (default 5 each; ``objects`` may instead list balls with
@@ -40,7 +40,7 @@ class MixingEnv(MagManEnv):
 
     @classmethod
     def default_config(cls) -> dict[str, Any]:
-        return {**super().default_config(), "n_red": 5, "n_blue": 5, "success_fraction": 0.5}
+        return {**super().default_config(), "n_red": 5, "n_blue": 5, "success_fraction": 0.6}
 
     def __init__(self, render_mode: str | None = None, **config: Any) -> None:
         if config.get("objects") is None:

@@ -27,8 +27,9 @@ class ShapingEnv(MagManEnv):
     Balls concentrated in the lower-left ``start_region`` fraction of each side (default 0.5), at rest.
 
     ## Success
-    ``is_success`` while the density loss is at most ``success_fraction`` (default 0.25) of the loss at the
-    start of the episode. No termination; truncated after 200 steps.
+    ``is_success`` while the density loss is at most ``success_fraction`` (default 0.4) of the loss at the
+    start of the episode (10 balls on a regular 5 x 2 grid score 0.3 of a corner start; the kernels' overlap
+    and the walls keep any arrangement above 0). No termination; truncated after 200 steps.
 
     ## Arguments
     Every platform parameter; ``n_objects`` (default 10), ``target``, ``start_region``, ``success_fraction``.
@@ -37,7 +38,7 @@ class ShapingEnv(MagManEnv):
     @classmethod
     def default_config(cls) -> dict[str, Any]:
         return {**super().default_config(), "n_objects": 10, "target": "uniform", "start_region": 0.5,
-                "success_fraction": 0.25}
+                "success_fraction": 0.4}
 
     def _default_reward(self) -> object:
         return ShapingReward(self.config["target"])

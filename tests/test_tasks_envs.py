@@ -1,0 +1,90 @@
+"""The task envs: starts, observation columns, reward terms and success as their docstrings say."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import make
+
+from magman_env.physics.coil_model import coil_interaction
+from rewards.density import density_loss
+from rewards.mixing import mixing_loss
+
+
+def test_coil_force_observation_reward_and_exerted_force() -> None:
+    env = make("MagMan/CoilForce-v0")
+    obs, _ = env.reset(seed=0, options={"desired_forces": [[0.05, -0.02]], "starting_positions": [[0.1, 0.1]]})
+    np.testing.assert_allclose(obs[4:6], [0.05, -0.02], rtol=1e-6)
+    currents = np.zeros(64, dtype=np.float32)
+    currents[36] = 0.3
+    _, reward, _, _, info = env.step(currents)
+    u = env.unwrapped
+    ball = u.world
+    expected = coil_interaction(np.array([[0.1, 0.1]]), u.coil_positions, currents.astype(float), ball.c, ball.d).force
+    np.testing.assert_allclose(info["coil_forces"], expected, rtol=1e-9)
+    assert reward == pytest.approx(-np.hypot(*(expected[0] - [0.05, -0.02])))
+    l2 = make("MagMan/CoilForce-v0", reward_type="L2")
+    l2.reset(seed=0, options={"desired_forces": [[0.05, -0.02]], "starting_positions": [[0.1, 0.1]]})
+    _, reward2, _, _, info2 = l2.step(currents)
+    assert reward2 == pytest.approx(info2["reward_terms"]["cos_angle"] + info2["reward_terms"]["angle_weighted_error"])
+
+
+def test_coil_force_success_when_the_force_is_met() -> None:
+    env = make("MagMan/CoilForce-v0", simulate_dynamics=False).unwrapped
+    start = np.array([[0.1, 0.1]])
+    currents = np.zeros(64)
+    currents[36] = 0.3
+    exerted = coil_interaction(start, env.coil_positions, currents, env.world.c, env.world.d).force
+    env.reset(seed=0, options={"desired_forces": exerted * 1.1, "starting_positions": start})
+    _, _, _, _, info = env.step(currents)
+    assert info["is_success"]
+    env.reset(seed=0, options={"desired_forces": -exerted, "starting_positions": start})
+    _, _, _, _, info = env.step(currents)
+    assert not info["is_success"]
+
+
+def test_shaping_starts_concentrated_and_rewards_spreading() -> None:
+    env = make("MagMan/Shaping-v0", simulate_dynamics=False)
+    obs, info = env.reset(seed=0)
+    assert np.all(info["true_positions"] <= 0.1)
+    _, reward, _, _, info = env.step(np.zeros(20, dtype=np.float32))
+    assert reward == pytest.approx(-density_loss(info["true_positions"], 0.2, 0.2))
+    assert not info["is_success"]
+    g = (np.arange(5) + 0.5) * 0.04
+    spread = np.stack(np.meshgrid(g, [0.05, 0.15]), axis=-1).reshape(-1, 2)
+    env.unwrapped.engine.positions = spread.copy()
+    _, _, _, _, info = env.step(np.zeros(20, dtype=np.float32))
+    assert info["is_success"]
+
+
+def test_mixing_starts_separated_and_tells_the_groups() -> None:
+    env = make("MagMan/Mixing-v0", simulate_dynamics=False)
+    obs, info = env.reset(seed=0)
+    frame = obs.reshape(10, 5)
+    np.testing.assert_array_equal(frame[:, 4], [0] * 5 + [1] * 5)
+    assert np.all(info["true_positions"][:5, 0] <= 0.1) and np.all(info["true_positions"][5:, 0] >= 0.1)
+    _, reward, _, _, info = env.step(np.zeros(20, dtype=np.float32))
+    pos = info["true_positions"]
+    assert reward == pytest.approx(-mixing_loss(pos[:5], pos[5:], 0.2, 0.2))
+    assert not info["is_success"]
+    g = (np.arange(5) + 0.5) * 0.04
+    cells = np.stack(np.meshgrid(g, [0.05, 0.15]), axis=-1).reshape(-1, 2)
+    checker = (np.add.outer(np.arange(2), np.arange(5)) % 2).ravel()
+    env.unwrapped.engine.positions = np.concatenate([cells[checker == 0], cells[checker == 1]])
+    _, _, _, _, info = env.step(np.zeros(20, dtype=np.float32))
+    assert info["is_success"]
+
+
+def test_brownian_rewards_covering_new_ground() -> None:
+    env = make("MagMan/Brownian-v0", simulate_dynamics=False, n_objects=1)
+    env.reset(seed=0, options={"starting_positions": [[0.05, 0.05]]})
+    gains = []
+    for k in range(60):
+        _, _, _, _, info = env.step(np.array([0.2, 0.2 if k < 30 else -0.2], dtype=np.float32))
+        gains.append(info["reward_terms"]["coverage_gain"])
+    still = make("MagMan/Brownian-v0", simulate_dynamics=False, n_objects=1)
+    still.reset(seed=0, options={"starting_positions": [[0.05, 0.05]]})
+    for _ in range(60):
+        _, _, _, _, info_still = still.step(np.zeros(2, dtype=np.float32))
+    assert info["reward_terms"]["ergodic"] < info_still["reward_terms"]["ergodic"]
+    assert sum(gains) > 0
