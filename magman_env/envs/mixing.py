@@ -28,7 +28,8 @@ class MixingEnv(MagManEnv):
 
     ## Success
     ``is_success`` while the mixing loss is at most ``success_fraction`` (default 0.6) of its value at the
-    start of the episode (5 + 5 balls in a 5 x 2 checkerboard score 0.48 of a separated start). No termination; truncated after 200 steps.
+    start of the episode (5 + 5 balls in a 5 x 2 checkerboard score 0.48 of a separated start).
+    No termination; truncated after 200 steps.
 
     ## Arguments
     Every platform parameter; ``n_red``, ``n_blue`` (default 5 each; ``objects`` may instead list balls with
