@@ -9,8 +9,11 @@ ALGO ?= sac
 SEED ?= 0
 STEPS ?=
 RESUME ?=
+CONTROLLER ?=
+EPISODES ?= 20
+COILS ?=
 
-.PHONY: install test lint bench train clean
+.PHONY: install test lint bench train baseline clean
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -31,9 +34,13 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/sim_speed.py
 	$(PY) benchmarks/reward_speed.py
+	$(PY) benchmarks/baselines.py
 
 train: $(STAMP)
 	$(PY) -m tasks.cli train --task $(TASK) --algo $(ALGO) --seed $(SEED) $(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME))
+
+baseline: $(STAMP)
+	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
 
 clean:
 	rm -rf $(VENV) logs .pytest_cache .ruff_cache

@@ -333,6 +333,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         frame[self.active_idx] = block
         return frame.reshape(-1)
 
+    def measured_positions(self) -> FloatArray:
+        """(n_active, 2) positions of the latest measurement in the observation (noisy, ``delay`` frames old), m."""
+        frame = self._delay.frames[self._delay.delay].reshape(self.n_total, self._per_object)
+        return frame[self.active_idx, :2].copy()
+
     def _full(self, rows: FloatArray) -> FloatArray:
         if len(self.active_idx) == self.n_total:
             return rows.copy()

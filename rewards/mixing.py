@@ -57,3 +57,24 @@ class MixingReward:
         out = mixing_terms(pos[groups == 0], pos[groups == 1], ctx["width"], ctx["height"])
         out["action"] = float((act * act).sum() / len(act))
         return out
+
+
+def mixing_loss_and_grad(red: FloatArray, blue: FloatArray, width: float,
+                         height: float) -> tuple[float, FloatArray, FloatArray]:
+    """The mixing loss and its gradients with respect to the red (R, 2) and blue (B, 2) positions (1/m^2)."""
+    area = width * height
+    gr, gb = GaussianSet.balls(red, area), GaussianSet.balls(blue, area)
+    rr, d_rr = self_integral(gr, width, height, True)
+    bb, d_bb = self_integral(gb, width, height, True)
+    ru, d_ru = uniform_integral(gr, width, height, True)
+    bu, d_bu = uniform_integral(gb, width, height, True)
+    rb, d_rb_blue = cross_integral(gr, gb, width, height, True)
+    _, d_rb_red = cross_integral(gb, gr, width, height, True)
+    uu = 1.0 / area
+    eps = 1e-12
+    n_ru = np.sqrt(max(rr - 2 * ru + uu, eps))
+    n_bu = np.sqrt(max(bb - 2 * bu + uu, eps))
+    n_rb = np.sqrt(max(rr - 2 * rb + bb, eps))
+    grad_red = (d_rr - 2 * d_ru) / (2 * n_ru) + (d_rr - 2 * d_rb_red) / (2 * n_rb)
+    grad_blue = (d_bb - 2 * d_bu) / (2 * n_bu) + (d_bb - 2 * d_rb_blue) / (2 * n_rb)
+    return float(n_ru + n_bu + n_rb), grad_red, grad_blue

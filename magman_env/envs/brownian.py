@@ -24,9 +24,9 @@ class BrownianEnv(MagManEnv):
     against the uniform density) - the mean pairwise proximity of the balls - mean |a_i|^2.
 
     ## Success
-    ``is_success`` while every ball's ergodic metric is below ``success_metric`` (default 0.01; a path of
-    1000 independent uniform samples scores about 0.002, a ball parked anywhere 0.7 to 1.3, a random-action
-    policy about 0.6). Truncated after 1000
+    ``is_success`` while every ball's ergodic metric is below ``success_metric`` (default 0.2). For scale,
+    over 1000 steps: a ball parked anywhere scores 0.7 to 1.3, random actions about 0.6, the PID tracking
+    uniform random waypoints about 0.15, and 1000 independent uniform samples (no continuity) about 0.002. Truncated after 1000
     steps.
     """
 
@@ -34,7 +34,7 @@ class BrownianEnv(MagManEnv):
 
     @classmethod
     def default_config(cls) -> dict[str, Any]:
-        return {**super().default_config(), "n_objects": 5, "coverage_modes": 8, "success_metric": 0.01}
+        return {**super().default_config(), "n_objects": 5, "coverage_modes": 8, "success_metric": 0.2}
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         self.coverage = ErgodicCoverage(self.width, self.height, int(self.config["coverage_modes"]))

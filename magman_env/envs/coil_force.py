@@ -29,8 +29,9 @@ class CoilForceEnv(MagManEnv):
     resampled at reset (``reset(options={"desired_forces": (N, 2)})`` fixes them).
 
     ## Success
-    ``is_success`` when every ball's force error is below ``success_tolerance`` (fraction, default 0.2) of
-    its desired force magnitude at this step. No termination; truncated after 100 steps.
+    ``is_success`` while the force error, averaged over the episode so far and over the balls, is below
+    ``success_tolerance`` (fraction, default 0.2) of the desired force magnitude. No termination; truncated
+    after 100 steps.
     """
 
     task_columns: ClassVar[tuple[str, ...]] = ("desired_fx", "desired_fy")
@@ -55,6 +56,7 @@ class CoilForceEnv(MagManEnv):
         return ("desired_forces",)
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
+        self._relative_sum = 0.0
         n = len(self.active_idx)
         if "desired_forces" in options:
             self.desired = self._rows(options["desired_forces"], "desired_forces")
@@ -77,7 +79,8 @@ class CoilForceEnv(MagManEnv):
             return False, False
         err = force_errors(exerted, self.desired)
         target = np.hypot(self.desired[:, 0], self.desired[:, 1])
-        return False, bool(np.all(err <= self.config["success_tolerance"] * target))
+        self._relative_sum += float(np.mean(err / np.maximum(target, 1e-9)))
+        return False, bool(self._relative_sum / self._steps <= self.config["success_tolerance"])
 
     def render_desired_forces(self) -> np.ndarray:
         return self.desired

@@ -1,0 +1,115 @@
+"""PID position control with position prediction for the loop delay (the real platform's scheme; seed 4.2).
+
+The controller sees only what the real platform has: the measured positions in the observation (noisy and
+``delay`` frames old) and its own past actions. Per ball it keeps an alpha-beta filter (position, velocity)
+at the measurement time, rolls it forward through the actions applied since with the double-integrator model
+of the ball (m_eff = 7/5 m), and applies F = m_eff (w^2 e - 2 zeta w v) + K_i int e to the predicted state,
+saturated to the force limit. Without dynamics the env moves a ball by ``kinematic_gain`` m/N, so the law is
+dead-beat: F = e / gain.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+from magman_env.physics.constants import CONTROL_PERIOD
+
+FloatArray = NDArray[np.float64]
+
+
+class PIDController:
+    """Drives every ball to a target: its goal (position task) or ``targets`` set by a planner.
+
+    Args:
+        bandwidth: w in rad/s of the closed loop. damping: zeta. ki: integral gain, N/(m s).
+        alpha, beta: gains of the measurement filter (position, velocity).
+    """
+
+    def __init__(self, bandwidth: float = 7.0, damping: float = 1.0, ki: float = 0.02, alpha: float = 0.6,
+                 beta: float = 0.25, integral_limit: float = 0.02) -> None:
+        self.w, self.zeta, self.ki = bandwidth, damping, ki
+        self.alpha, self.beta = alpha, beta
+        self.integral_limit = integral_limit
+        self.targets: FloatArray | None = None
+        self.predicted: FloatArray | None = None
+
+    def reset(self, env: gym.Env) -> None:
+        """Read the layout of ``env``'s observation and the balls' masses."""
+        base = env.unwrapped
+        self.base = base
+        self.n = base.n_total
+        self.per = base._per_object
+        self.k = int(base.config["delay"])
+        self.frame = self.n * self.per
+        self.goal_cols = [i for i, name in enumerate(base.task_columns) if name in ("goal_x", "goal_y")]
+        self.dynamic = bool(base.config["simulate_dynamics"])
+        self.gain = float(base.config["kinematic_gain"])
+        self.limit = float(base.config["force_limit"])
+        self.mass = np.full(self.n, base.world.mass[0] if base.world.n else 0.02)
+        self.mass[base.active_idx] = base.world.mass
+        self.x: FloatArray | None = None
+        self.v = np.zeros((self.n, 2))
+        self.integral = np.zeros((self.n, 2))
+        self.history: deque[FloatArray] = deque([np.zeros((self.n, 2))] * (self.k + 1), maxlen=self.k + 1)
+        self.targets = None
+
+    def _latest(self, obs: NDArray[np.floating]) -> tuple[FloatArray, FloatArray, FloatArray | None]:
+        """Latest measured positions (n, 2), presence mask (n,), goals (n, 2) or None."""
+        obs = np.asarray(obs, dtype=np.float64)
+        start = self.k * (self.frame + self.base.action_space.shape[0]) if self.k else 0
+        block = obs[start:start + self.frame].reshape(self.n, self.per)
+        present = block[:, 0] != -1.0
+        goals = None
+        if self.goal_cols:
+            base_col = self.per - len(self.base.task_columns)
+            goals = block[:, [base_col + c for c in self.goal_cols]]
+        return block[:, :2], present, goals
+
+    def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
+        z, present, goals = self._latest(obs)
+        dt = CONTROL_PERIOD
+        applied = self.history[0]  # the action that acted between the previous and this measurement
+        if self.x is None:
+            self.x = z.copy()
+        else:
+            acc = applied / self.mass[:, None]
+            v_prior = self.v + acc * dt
+            x_prior = self.x + v_prior * dt
+            r = z - x_prior
+            self.x = x_prior + self.alpha * r
+            self.v = v_prior + (self.beta / dt) * r
+        x, v = self.x.copy(), self.v.copy()
+        for a in list(self.history)[1:]:  # roll forward through the actions taken since the measurement
+            v = v + a / self.mass[:, None] * dt
+            x = x + v * dt
+        self.predicted = x
+        target = self.targets if self.targets is not None else goals
+        if target is None:
+            raise ValueError("PIDController needs goals in the observation or targets set by a planner")
+        e = target - x
+        if self.dynamic:
+            self.integral = np.clip(self.integral + e * dt, -self.integral_limit, self.integral_limit)
+            force = self.mass[:, None] * (self.w**2 * e - 2.0 * self.zeta * self.w * v) + self.ki * self.integral
+        else:
+            force = e / self.gain
+        force = np.clip(force, -self.limit, self.limit)
+        force[~present] = 0.0
+        self.history.append(force)
+        return force.reshape(-1).astype(np.float32)
+
+    def predicted_active(self) -> FloatArray | None:
+        """Predicted present positions of the active balls, (n_active, 2) m."""
+        if self.predicted is None:
+            return None
+        return self.predicted[self.base.active_idx]
+
+
+def wants_forces(env: gym.Env) -> bool:
+    """Whether ``env``'s action is a force per object (forces mode, or wrapped by ForceToCurrent)."""
+    shape: Any = env.action_space.shape
+    return shape == (2 * env.unwrapped.n_total,)
