@@ -33,7 +33,8 @@ def test_allocator_reproduces_reachable_forces() -> None:
 
 def test_allocator_returns_zero_for_zero_force() -> None:
     alloc = CurrentAllocator([magman_grid()])
-    currents = alloc.currents(np.array([[0.1, 0.1]]), np.zeros((1, 2)), np.array([BALL_15MM.c]), np.array([BALL_15MM.d]))
+    c, d = np.array([BALL_15MM.c]), np.array([BALL_15MM.d])
+    currents = alloc.currents(np.array([[0.1, 0.1]]), np.zeros((1, 2)), c, d)
     assert np.all(currents == 0.0)
 
 

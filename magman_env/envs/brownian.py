@@ -26,8 +26,8 @@ class BrownianEnv(MagManEnv):
     ## Success
     ``is_success`` while every ball's ergodic metric is below ``success_metric`` (default 0.2). For scale,
     over 1000 steps: a ball parked anywhere scores 0.7 to 1.3, random actions about 0.6, the PID tracking
-    uniform random waypoints about 0.15, and 1000 independent uniform samples (no continuity) about 0.002. Truncated after 1000
-    steps.
+    uniform random waypoints about 0.15, and 1000 independent uniform samples (no continuity) about 0.002.
+    Truncated after 1000 steps.
     """
 
     default_reward: ClassVar[object] = CoverageReward
