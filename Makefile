@@ -12,8 +12,16 @@ RESUME ?=
 CONTROLLER ?=
 EPISODES ?= 20
 COILS ?=
+SWEEP ?= zoo_configs/sweeps/position-arch.yml
+WORKERS ?= 1
+STORAGE ?=
+STUDY ?=
+RUNS ?=
+RUN ?=
+WEB_PORT ?= 9090
+GRPC_PORT ?= 9877
 
-.PHONY: install test lint bench train baseline clean
+.PHONY: install test lint bench train baseline sweep report view view-web clean
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -41,6 +49,21 @@ train: $(STAMP)
 
 baseline: $(STAMP)
 	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
+
+sweep: $(STAMP)
+	$(PY) -m tasks.cli sweep --spec $(SWEEP) --workers $(WORKERS) $(if $(filter command line,$(origin TASK)),--task $(TASK)) $(if $(STORAGE),--storage $(STORAGE))
+
+report: $(STAMP)
+	$(PY) -m tasks.cli report $(if $(STUDY),--study $(STUDY)) $(if $(RUNS),--runs $(RUNS)) $(if $(STORAGE),--storage $(STORAGE))
+
+view: $(STAMP)
+	@test -n "$(RUN)" || (echo "usage: make view RUN=logs/sac/MagMan-Position-v0_1" && false)
+	$(VENV)/bin/rerun $(wildcard $(RUN)/recording*.rrd)
+
+view-web: $(STAMP)
+	@test -n "$(RUN)" || (echo "usage: make view-web RUN=logs/sac/MagMan-Position-v0_1" && false)
+	@echo "web viewer: http://127.0.0.1:$(WEB_PORT)/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A$(GRPC_PORT)%2Fproxy"
+	$(VENV)/bin/rerun --serve-web --bind 127.0.0.1 --web-viewer-port $(WEB_PORT) --port $(GRPC_PORT) $(wildcard $(RUN)/recording*.rrd)
 
 clean:
 	rm -rf $(VENV) logs .pytest_cache .ruff_cache

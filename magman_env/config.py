@@ -23,7 +23,8 @@ def platform_defaults() -> dict[str, Any]:
     delay: frames of loop delay (the real loop has 2). share_velocity: velocities in the observation.
     force_limit: N per axis of the forces-mode action. kinematic_gain: m/N per step without dynamics.
     eddy_damping: apply eddy-current damping. reward / reward_weights: the reward object or dotted path and
-    per-term weights (None: the task's). render_size: pixels of the rgb_array frame.
+    per-term weights (None: the task's). render_size: pixels of the rgb_array frame. rerun_url / rerun_save:
+    with ``render_mode="rerun"``, the viewer to stream to (default the local viewer) or an .rrd file to write.
     """
     return {
         "width": ARENA_WIDTH,
@@ -43,6 +44,8 @@ def platform_defaults() -> dict[str, Any]:
         "reward": None,
         "reward_weights": None,
         "render_size": 400,
+        "rerun_url": None,
+        "rerun_save": None,
     }
 
 

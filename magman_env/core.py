@@ -73,7 +73,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     - v0: first release.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "human"], "render_fps": 50}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "human", "rerun"], "render_fps": 50}
     default_reward: ClassVar[object | None] = None
     task_columns: ClassVar[tuple[str, ...]] = ()  # per-object observation columns the task adds
 
@@ -122,6 +122,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._last_coil_forces = np.zeros((self.n_total, 2))
         self._steps = 0
         self._renderer: Any = None
+        self._recorder: Any = None
         self.start_centre = self._upper / 2.0
         self.start_std: float | None = None
 
@@ -262,6 +263,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         info = self._info(self._task_outcome(self._reward_terms())[1], {})
         if self.render_mode == "human":
             self.render()
+        elif self.render_mode == "rerun":
+            self._rerun_recorder().begin()
         return obs, info
 
     def _idle_action(self) -> FloatArray:
@@ -313,6 +316,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         info = self._info(success, terms)
         if self.render_mode == "human":
             self.render()
+        elif self.render_mode == "rerun":
+            recorder = self._rerun_recorder()
+            recorder.record(info, reward)
+            recorder.flush()  # live: every step
         return obs, reward, bool(terminated), False, info
 
     # --- observation -------------------------------------------------------------------------------
@@ -412,7 +419,18 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return bool(loss <= self.config["success_fraction"] * self._initial_loss)
 
     # --- rendering ---------------------------------------------------------------------------------
+    def _rerun_recorder(self) -> Any:
+        """``render_mode="rerun"``: stream to the viewer at ``rerun_url`` or save to ``rerun_save``."""
+        if self._recorder is None:
+            from magman_env.rerun_view import EpisodeRecorder, new_stream
+
+            stream = new_stream(self.config["rerun_save"], url=self.config["rerun_url"])
+            self._recorder = EpisodeRecorder(self, stream)
+        return self._recorder
+
     def render(self) -> NDArray[np.uint8] | None:
+        if self.render_mode == "rerun":
+            return None  # frames are streamed as the env steps
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array'")
             return None
@@ -431,6 +449,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return None
 
     def close(self) -> None:
+        if self._recorder is not None:
+            self._recorder.flush()
+            self._recorder.stream.disconnect()
+            self._recorder = None
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None

@@ -6,6 +6,7 @@ logs/<algo>/<EnvId>_<n>/
     best_model.zip                  best evaluation so far
     evaluations.npz                 SB3's EvalCallback record (timesteps, results, successes)
     0.monitor.csv                   episode rewards and lengths (SB3 Monitor)
+    recording.rrd                   Rerun: evaluation episodes and training scalars (``make view RUN=...``)
     tb/                             TensorBoard
     <EnvId>/config.yml, args.yml    the hyperparameters and the command's arguments
 """
@@ -80,9 +81,11 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
 
 def train(task: str, algo: str = "sac", seed: int = 0, steps: int | None = None, resume: str | None = None,
           log_dir: Path = LOG_DIR, eval_freq: int = 5000, eval_episodes: int = 5, progress_bar: bool = True,
-          hyper_overrides: dict[str, Any] | None = None, env_overrides: dict[str, Any] | None = None) -> Path:
-    """Train and return the run folder. Ctrl-C saves the model and replay buffer before leaving."""
-    from stable_baselines3.common.callbacks import EvalCallback
+          hyper_overrides: dict[str, Any] | None = None, env_overrides: dict[str, Any] | None = None,
+          rerun: bool = True) -> Path:
+    """Train and return the run folder. Ctrl-C saves the model and replay buffer before leaving. With
+    ``rerun``, evaluation episodes and training scalars go into ``recording.rrd`` in the run folder."""
+    from stable_baselines3.common.callbacks import CallbackList, EvalCallback
 
     spec = get_task(task)
     env_overrides = env_overrides or {}
@@ -110,8 +113,17 @@ def train(task: str, algo: str = "sac", seed: int = 0, steps: int | None = None,
             model.load_replay_buffer(run / "replay_buffer.pkl")
     else:
         model = build_model(algo, hyper, env, seed, run / "tb")
-    callback = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=max(1, min(eval_freq, total)),
-                            log_path=str(run), best_model_save_path=str(run), deterministic=True, verbose=0)
+    freq = max(1, min(eval_freq, total))
+    callbacks: list[Any] = [EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=freq, log_path=str(run),
+                                         best_model_save_path=str(run), deterministic=True, verbose=0)]
+    if rerun:
+        from tasks.callbacks import RerunCallback
+
+        recorder = RerunCallback(run, lambda: spec.make(**env_overrides), freq, n_episodes=1, seed=seed + 20_000)
+        if recorder.path.exists():  # a resumed run keeps its first recording
+            recorder.path = run / f"recording-{len(list(run.glob('recording*.rrd'))) + 1}.rrd"
+        callbacks.append(recorder)
+    callback = CallbackList(callbacks)
     start = time.perf_counter()
     try:
         model.learn(total_timesteps=total, callback=callback, progress_bar=progress_bar,
@@ -138,11 +150,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--resume", default=None, help="a run folder to continue")
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
     parser.add_argument("--eval-freq", type=int, default=5000)
+    parser.add_argument("--no-rerun", action="store_true", help="no Rerun recording of the evaluations")
     args = parser.parse_args(argv)
     try:
         get_task(args.task)
         algo_class(args.algo)
     except ValueError as exc:
         parser.error(str(exc))
-    run = train(args.task, args.algo, args.seed, args.steps, args.resume, args.log_dir, args.eval_freq)
+    run = train(args.task, args.algo, args.seed, args.steps, args.resume, args.log_dir, args.eval_freq,
+                rerun=not args.no_rerun)
     print(f"run folder: {run}")

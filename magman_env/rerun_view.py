@@ -1,0 +1,320 @@
+"""Rerun recordings of MagMan episodes: the arena (walls, coils shaded by current or requested-force arrows,
+balls at their true size in group colours, polygons with outline and rotation, goals, desired and exerted
+forces), the coil-current heat map, the density field beside its target (shaping, mixing) and every reward
+term as a time series. Time runs on a ``step`` timeline and on simulated seconds (``sim_time``).
+
+Entity layout (under an optional root such as ``eval``)::
+
+    arena/walls  arena/coils  arena/balls  arena/polygons  arena/polygon_balls  arena/goals
+    arena/forces/exerted  arena/forces/requested  arena/forces/desired
+    coil_currents (image)  density/current  density/target (images)  reward/total  reward/<term>
+
+``rerun-sdk`` is imported only here, and only when a recorder is made.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from magman_env.bodies import Ball, Polygon
+
+if TYPE_CHECKING:
+    import rerun as rr
+
+    from magman_env.core import MagManEnv
+
+STEEL = (120, 125, 135)
+GROUP_COLOURS = {0: (210, 50, 50), 1: (50, 90, 210)}
+DENSITY_PIXELS = 48
+ARROW_SCALE = 0.15  # m per N, as in the rgb_array renderer
+
+
+def blueprint(root: str = "") -> Any:
+    """Arena view, coil-current heat map, density beside target, reward-term plots."""
+    import rerun.blueprint as rrb
+
+    base = f"/{root}" if root else "/"
+    join = (lambda p: f"{base}/{p}".replace("//", "/"))  # noqa: E731
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial2DView(origin=join("arena"), name="arena"),
+            rrb.Vertical(
+                rrb.Spatial2DView(origin=join("coil_currents"), name="coil currents"),
+                rrb.Horizontal(rrb.Spatial2DView(origin=join("density/current"), name="density"),
+                               rrb.Spatial2DView(origin=join("density/target"), name="target")),
+                rrb.TimeSeriesView(origin=join("reward"), name="reward terms"),
+                rrb.TimeSeriesView(origin="/train", name="training"),
+            ),
+            column_shares=[3, 2],
+        ),
+        collapse_panels=True,
+    )
+
+
+def new_stream(path: str | Path | None = None, application_id: str = "magman", root: str = "",
+               url: str | None = None) -> rr.RecordingStream:
+    """A recording stream saving to ``path`` (an .rrd file) or streaming to a viewer at ``url``."""
+    import rerun as rr
+
+    stream = rr.RecordingStream(application_id)
+    if path is not None:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        stream.save(str(path), default_blueprint=blueprint(root))
+    else:
+        stream.connect_grpc(url or "rerun+http://127.0.0.1:9876/proxy", default_blueprint=blueprint(root))
+    return stream
+
+
+def _heat(values: np.ndarray, low: float, high: float) -> np.ndarray:
+    """Values -> RGB uint8: white (low) to red (high)."""
+    t = np.clip((values - low) / max(high - low, 1e-12), 0.0, 1.0)
+    return np.stack([np.full_like(t, 255), 255 * (1 - t), 255 * (1 - t)], axis=-1).astype(np.uint8)
+
+
+class EpisodeRecorder:
+    """Logs the steps of one env into a Rerun stream, cheaply: :meth:`record` only buffers arrays, and
+    :meth:`flush` (called at the end of an episode, or every step for a live viewer) sends each entity's whole
+    series in one columnar message. ``frame`` counts logged steps across episodes. Images (density, coil
+    heat map) are sent every ``density_every`` steps."""
+
+    def __init__(self, env: Any, stream: rr.RecordingStream, root: str = "", timeline: str = "step",
+                 density_every: int = 10) -> None:
+        self.env = env
+        self.stream = stream
+        self.root = root
+        self.timeline = timeline
+        self.density_every = density_every
+        self.frame = 0
+        self._clear()
+
+    def path(self, name: str) -> str:
+        return f"{self.root}/{name}" if self.root else name
+
+    def _clear(self) -> None:
+        self._steps: list[int] = []
+        self._times: list[float] = []
+        self._extra: dict[str, list[int]] = {}
+        self._series: dict[str, list[Any]] = {}
+
+    def _add(self, name: str, value: Any) -> None:
+        self._series.setdefault(name, []).append(value)
+
+    def begin(self) -> None:
+        """The static scene of the episode just reset: walls, coils, the target density."""
+        import rerun as rr
+
+        base: MagManEnv = self.env.unwrapped
+        w, h = base.width, base.height
+        s = self.stream
+        s.log(self.path("arena/walls"), rr.LineStrips2D([[[0, 0], [w, 0], [w, h], [0, h], [0, 0]]],
+                                                        colors=[(60, 60, 70)], radii=[0.002]), static=True)
+        s.log(self.path("arena/coils"), rr.Boxes2D(centers=base.coil_positions, half_sizes=[[0.009, 0.009]],
+                                                   colors=[(200, 200, 205)]), static=True)
+        self._coil_grid = self._grid_shape(base.coil_positions)
+        active = np.flatnonzero(base.active)
+        objects = [base.objects[i] for i in active]
+        self._is_ball = np.array([isinstance(o, Ball) for o in objects])
+        balls = [o for o in objects if isinstance(o, Ball)]
+        self._ball_radii = np.array([b.radius for b in balls])
+        self._ball_colours = np.array([GROUP_COLOURS.get(b.group, STEEL) for b in balls], dtype=np.uint8)
+        self._polygons = [o for o in objects if isinstance(o, Polygon)]
+        self._density_target = self._target_image(base)
+        if self._density_target is not None:
+            s.log(self.path("density/target"), rr.Image(self._density_target[1]), static=True)
+
+    @staticmethod
+    def _grid_shape(coils: np.ndarray) -> tuple[int, int] | None:
+        xs, ys = np.unique(coils[:, 0]), np.unique(coils[:, 1])
+        return (len(ys), len(xs)) if len(xs) * len(ys) == len(coils) else None
+
+    def record(self, info: dict[str, Any], reward: float, extra_times: dict[str, int] | None = None) -> None:
+        """Buffer one step: call right after ``env.step`` with its ``info`` and reward."""
+        base: MagManEnv = self.env.unwrapped
+        self._steps.append(self.frame)
+        self._times.append(float(info["time"]))
+        for name, value in (extra_times or {}).items():
+            self._extra.setdefault(name, []).append(int(value))
+        self.frame += 1
+        active = info["active"]
+        pos = info["true_positions"][active]
+        if self._is_ball.any():
+            self._add("arena/balls", pos[self._is_ball])
+        if self._polygons:
+            angles = info["true_angles"][active][~self._is_ball]
+            strips, carried = [], []
+            for o, p, a in zip(self._polygons, pos[~self._is_ball], angles, strict=True):
+                rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+                verts = o.local_vertices @ rot.T + p
+                strips.append(np.vstack([verts, verts[:1]]))
+                carried.append(o.local_balls @ rot.T + p)
+            self._add("arena/polygons", strips)
+            self._add("arena/polygon_balls", np.concatenate(carried))
+        self._add("arena/forces/exerted", (pos, ARROW_SCALE * info["coil_forces"][active]))
+        if base.coils_mode:
+            self._add("coils", base._last_action.copy())
+        else:
+            self._add("arena/forces/requested",
+                      (pos, ARROW_SCALE * base._last_action.reshape(base.n_total, 2)[base.active_idx]))
+        goals = base.render_goals()
+        if goals is not None:
+            self._add("arena/goals", np.asarray(goals, dtype=np.float64).copy())
+        if hasattr(base, "desired"):
+            self._add("arena/forces/desired", (pos, ARROW_SCALE * base.desired))
+        if self._density_target is not None and (self.frame - 1) % self.density_every == 0:
+            self._add("density", (self.frame - 1, float(info["time"]), pos.copy()))
+        self._add("reward/total", float(reward))
+        for name, value in info["reward_terms"].items():
+            self._add(f"reward/{name}", float(value))
+
+    def flush(self) -> None:
+        """Send everything buffered since the last flush."""
+        import rerun as rr
+
+        if not self._steps:
+            return
+        s = self.stream
+        idx = [rr.TimeColumn(self.timeline, sequence=self._steps), rr.TimeColumn("sim_time", duration=self._times)]
+        idx += [rr.TimeColumn(name, sequence=v) for name, v in self._extra.items()]
+
+        def send(name: str, columns: Any) -> None:
+            s.send_columns(self.path(name), indexes=idx, columns=columns)
+
+        for name, values in self._series.items():
+            if name.startswith("reward/"):
+                send(name, rr.Scalars.columns(scalars=values))
+            elif name in ("arena/balls", "arena/polygon_balls", "arena/goals"):
+                lengths = [len(v) for v in values]
+                flat = np.concatenate(values)
+                if name == "arena/balls":
+                    cols = rr.Points2D.columns(positions=flat, radii=np.tile(self._ball_radii, len(values)),
+                                               colors=np.tile(self._ball_colours, (len(values), 1)))
+                elif name == "arena/goals":
+                    cols = rr.Points2D.columns(positions=flat, radii=np.full(len(flat), 0.005),
+                                               colors=np.tile([[40, 170, 80, 140]], (len(flat), 1)).astype(np.uint8))
+                else:
+                    radii = np.concatenate([[b.radius for b in o.ball_specs] for o in self._polygons])
+                    cols = rr.Points2D.columns(positions=flat, radii=np.tile(radii, len(values)))
+                send(name, cols.partition(lengths))
+            elif name.startswith("arena/forces/"):
+                colour = {"exerted": (20, 120, 220), "requested": (230, 120, 20), "desired": (0, 0, 0)}[
+                    name.rsplit("/", 1)[1]]
+                origins = np.concatenate([o for o, _ in values])
+                vectors = np.concatenate([v for _, v in values])
+                cols = rr.Arrows2D.columns(vectors=vectors, origins=origins,
+                                           colors=np.tile(np.array(colour, np.uint8), (len(origins), 1)))
+                send(name, cols.partition([len(o) for o, _ in values]))
+            elif name == "arena/polygons":
+                for k in range(len(self._polygons)):
+                    send(f"arena/polygons/{k}", rr.LineStrips2D.columns(strips=[v[k] for v in values]))
+            elif name == "coils":
+                self._send_coils(values, send)
+            elif name == "density":
+                self._send_density(values)
+        s.flush()
+        self._clear()
+
+    def _send_coils(self, values: list[np.ndarray], send: Any) -> None:
+        import rerun as rr
+
+        base: MagManEnv = self.env.unwrapped
+        high = float(base.action_space.high.max())
+        currents = np.array(values)
+        colours = _heat(currents, 0.0, high).reshape(-1, 3)
+        m = currents.shape[1]
+        send("arena/coils", rr.Boxes2D.columns(colors=colours).partition([m] * len(values)))
+        if self._coil_grid is not None:
+            coils = base.coil_positions
+            order = np.lexsort((coils[:, 0], coils[:, 1]))
+            keep = [i for i, step in enumerate(self._steps) if step % self.density_every == 0]
+            if keep:  # the heat map, like the density images, every density_every steps
+                grids = currents[keep][:, order].reshape(len(keep), *self._coil_grid)[:, ::-1]  # y up
+                self._send_images("coil_currents", [self._steps[i] for i in keep], [self._times[i] for i in keep],
+                                  _heat(grids, 0.0, high))
+
+    def _target_image(self, base: MagManEnv) -> tuple[float, np.ndarray] | None:
+        target_fn = getattr(base.reward_fn, "target", None)
+        if target_fn is None and not hasattr(base, "groups"):
+            return None
+        n = DENSITY_PIXELS
+        self._x = (np.arange(n) + 0.5) * base.width / n
+        self._y = (np.arange(n) + 0.5) * base.height / n
+        if target_fn is not None:
+            target = target_fn.evaluate(self._x, self._y, base.width, base.height)
+        else:
+            target = np.full((n, n), 1.0 / (base.width * base.height))
+        top = 3.0 * float(target.max())  # the same colour scale for state and target
+        return top, _heat(target[::-1], 0.0, top)
+
+    def _send_density(self, values: list[tuple[int, float, np.ndarray]]) -> None:
+        """The kernel density of the state beside the target (shaping, mixing), same colour scale, all the
+        buffered frames evaluated at once and sent as one column."""
+        from rewards.kernels import kernel_width
+
+        base: MagManEnv = self.env.unwrapped
+        assert self._density_target is not None
+        top = self._density_target[0]
+        pos = np.array([p for _, _, p in values])  # (T, n, 2)
+        sigma, k = kernel_width(pos.shape[1], base.width * base.height)
+        gx = np.exp(-((self._x[None, None, :] - pos[:, :, 0:1]) ** 2) / sigma**2)  # (T, n, nx)
+        gy = np.exp(-((self._y[None, None, :] - pos[:, :, 1:2]) ** 2) / sigma**2)
+        current = k * np.einsum("tny,tnx->tyx", gy, gx)[:, ::-1]
+        self._send_images("density/current", [v[0] for v in values], [v[1] for v in values],
+                          _heat(current, 0.0, top))
+
+    def _send_images(self, name: str, steps: list[int], times: list[float], images: np.ndarray) -> None:
+        """(T, H, W, 3) uint8 images as one columnar message."""
+        import rerun as rr
+
+        t, h, w, _ = images.shape
+        fmt = rr.components.ImageFormat(width=w, height=h, color_model="RGB", channel_datatype="U8")
+        self.stream.send_columns(self.path(name),
+                                 indexes=[rr.TimeColumn(self.timeline, sequence=steps),
+                                          rr.TimeColumn("sim_time", duration=times)],
+                                 columns=rr.Image.columns(buffer=[im.tobytes() for im in images], format=[fmt] * t))
+
+
+def record_episode(env: Any, policy: Any, path: str | Path, seed: int = 0, root: str = "") -> list[float]:
+    """Run one episode of ``policy(obs) -> action`` (or random actions for None) and save it to ``path``.
+    Returns the rewards."""
+    stream = new_stream(path, root=root)
+    obs, _ = env.reset(seed=seed)
+    recorder = EpisodeRecorder(env, stream, root)
+    if hasattr(policy, "reset"):
+        policy.reset(env)
+    recorder.begin()
+    rewards = []
+    while True:
+        action = env.action_space.sample() if policy is None else policy(obs)
+        obs, reward, terminated, truncated, info = env.step(action)
+        recorder.record(info, reward)
+        rewards.append(reward)
+        if terminated or truncated:
+            break
+    recorder.flush()
+    stream.disconnect()
+    return rewards
+
+
+def read_recording(path: str | Path) -> dict[str, list[dict[str, Any]]]:
+    """Every row of every entity in an .rrd file: entity path -> rows (column name -> value), in step order."""
+    import pyarrow as pa
+    from rerun.chunk import RrdReader
+
+    rows: dict[str, list[dict[str, Any]]] = {}
+    for chunk in RrdReader(str(path)).store().stream():
+        batch = chunk.to_record_batch()
+        table = {}
+        for field, column in zip(batch.schema, batch.columns, strict=True):
+            if pa.types.is_timestamp(field.type) or pa.types.is_duration(field.type):
+                column = column.cast(pa.int64())  # log_time, sim_time: nanoseconds
+            table[field.name] = column.to_pylist()
+        n = chunk.num_rows
+        rows.setdefault(chunk.entity_path, []).extend({k: v[i] for k, v in table.items()} for i in range(n))
+    for items in rows.values():
+        key = next((k for k in ("step", "eval_step", "train_step") if any(k in r for r in items)), None)
+        if key is not None:
+            items.sort(key=lambda r: (r.get(key) is None, r.get(key) or 0))
+    return rows

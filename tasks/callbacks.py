@@ -1,0 +1,78 @@
+"""SB3 callbacks of the experiment suite."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+
+RECORDING_NAME = "recording.rrd"
+
+
+class RerunCallback(BaseCallback):
+    """One Rerun recording per run (``<run>/recording.rrd``): every ``eval_freq`` steps, ``n_episodes``
+    deterministic evaluation episodes logged under ``eval/`` (timeline ``eval_step``, and ``train_step``),
+    and the training scalars under ``train/`` on ``train_step``: episode reward and success of each finished
+    training episode, and SB3's losses at each rollout end. Nothing is logged per training step."""
+
+    def __init__(self, run_dir: Path, make_env: Any, eval_freq: int, n_episodes: int = 1, seed: int = 0) -> None:
+        super().__init__()
+        self.run_dir = Path(run_dir)
+        self.make_env = make_env
+        self.eval_freq = max(1, eval_freq)
+        self.n_episodes = n_episodes
+        self.seed = seed
+        self.path = self.run_dir / RECORDING_NAME
+
+    def _on_training_start(self) -> None:
+        from magman_env.rerun_view import EpisodeRecorder, new_stream
+
+        self._last_eval = self.num_timesteps
+        self.stream = new_stream(self.path, application_id="magman-training", root="eval")
+        self.env = self.make_env()
+        self.recorder = EpisodeRecorder(self.env, self.stream, root="eval", timeline="eval_step")
+        self._successes: list[float] = []
+
+    def _scalar(self, name: str, value: float) -> None:
+        import rerun as rr
+
+        self.stream.reset_time()  # drop the evaluation timelines the recorder set
+        self.stream.set_time("train_step", sequence=int(self.num_timesteps))
+        self.stream.log(f"train/{name}", rr.Scalars(float(value)))
+
+    def _on_step(self) -> bool:
+        for info in self.locals.get("infos", []):
+            if "episode" in info:
+                self._scalar("episode_reward", info["episode"]["r"])
+                self._successes.append(float(info.get("is_success", False)))
+                self._scalar("success_rate_last_10", float(np.mean(self._successes[-10:])))
+        if self.num_timesteps - self._last_eval >= self.eval_freq:
+            self._last_eval = self.num_timesteps
+            self.record_evaluation()
+        return True
+
+    def _on_rollout_end(self) -> None:
+        for key, value in self.model.logger.name_to_value.items():
+            if key.startswith("train/") and np.isscalar(value):
+                self._scalar(key.split("/", 1)[1], float(value))
+
+    def record_evaluation(self) -> None:
+        """Run and log the evaluation episodes now."""
+        for k in range(self.n_episodes):
+            obs, _ = self.env.reset(seed=self.seed + k)
+            self.recorder.begin()
+            while True:
+                action, _ = self.model.predict(obs, deterministic=True)
+                obs, reward, terminated, truncated, info = self.env.step(action)
+                self.recorder.record(info, reward, {"train_step": self.num_timesteps})
+                if terminated or truncated:
+                    break
+            self.recorder.flush()
+
+    def _on_training_end(self) -> None:
+        self.record_evaluation()
+        self.stream.flush()
+        self.stream.disconnect()
+        self.env.close()

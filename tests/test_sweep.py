@@ -1,0 +1,106 @@
+"""Sweeps: grids complete exactly once with several workers (SQLite and PostgreSQL), a killed worker's trial
+is retried, and the report renders."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import pytest
+import yaml
+
+optuna = pytest.importorskip("optuna")
+from optuna.trial import TrialState  # noqa: E402
+
+from tasks.report import render, runs_from_study  # noqa: E402
+from tasks.sweep import arch_label, launch, load_spec  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+TINY = {"learning_starts": 20, "batch_size": 8, "buffer_size": 500}
+
+
+def spec_file(tmp_path: Path, name: str, steps: int = 40, **extra: object) -> Path:
+    spec = {"study": name, "task": "shaping-nodyn", "n_timesteps": steps, "seeds": [0, 1], "eval_episodes": 1,
+            "hyperparams": TINY, "grid": {"algo": ["sac", "ddpg"], "net_arch": [[8], [8, 8]]}, **extra}
+    path = tmp_path / f"{name}.yml"
+    path.write_text(yaml.safe_dump(spec))
+    return path
+
+
+def assert_grid_done_once(study: optuna.Study) -> None:
+    done = study.get_trials(states=(TrialState.COMPLETE,))
+    points = sorted((t.params["algo"], t.params["net_arch"]) for t in done)
+    assert points == sorted([(a, n) for a in ("sac", "ddpg") for n in ("8", "8-8")])
+    for t in done:
+        assert len(t.user_attrs["runs"]) == 2 and len(t.user_attrs["scores"]) == 2
+
+
+def test_two_workers_on_sqlite_run_every_grid_point_once(tmp_path: Path) -> None:
+    path = spec_file(tmp_path, "grid-sqlite")
+    study = launch(str(path), 2, None, tmp_path)
+    assert_grid_done_once(study)
+    assert (tmp_path / "sweeps" / "grid-sqlite" / "study.db").exists()
+    table = render(runs_from_study("grid-sqlite", None, tmp_path), tmp_path / "report", "grid-sqlite")
+    text = table.read_text()
+    assert "SAC (1x8)" in text and "DDPG (2x8)" in text
+    for png in ("rewards.png", "success.png"):
+        assert (tmp_path / "report" / png).stat().st_size > 5000
+
+
+def test_two_workers_on_postgresql(tmp_path: Path) -> None:
+    url = os.environ.get("MAGMAN_POSTGRES_URL")
+    if not url:
+        pytest.skip("MAGMAN_POSTGRES_URL not set (.ci/run starts a server on loopback and sets it)")
+    name = f"grid-pg-{uuid.uuid4().hex[:8]}"
+    study = launch(str(spec_file(tmp_path, name)), 2, url, tmp_path)
+    assert_grid_done_once(study)
+
+
+def test_a_killed_worker_leaves_the_study_consistent(tmp_path: Path) -> None:
+    path = spec_file(tmp_path, "grid-kill", steps=400)
+    env = {**os.environ, "MAGMAN_SWEEP_HEARTBEAT": "1", "MAGMAN_SWEEP_GRACE": "3"}
+    spec = load_spec(path)
+    url = f"sqlite:///{tmp_path / 'kill.db'}"
+    cmd = [sys.executable, "-m", "tasks.cli", "sweep-worker", "--spec", str(path), "--storage", url,
+           "--log-dir", str(tmp_path)]
+    victim = subprocess.Popen(cmd, cwd=ROOT, env=env)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        try:
+            study = optuna.load_study(study_name=spec["study"], storage=url)
+            if study.get_trials(states=(TrialState.RUNNING,)):
+                break
+        except KeyError:
+            pass
+        time.sleep(0.3)
+    time.sleep(1.0)
+    victim.send_signal(signal.SIGKILL)
+    victim.wait()
+    done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    study = optuna.load_study(study_name=spec["study"], storage=url)
+    assert_grid_done_once(study)
+    failed = study.get_trials(states=(TrialState.FAIL,))
+    assert len(failed) == 1  # the killed trial, retried as a new one
+    assert not study.get_trials(states=(TrialState.RUNNING, TrialState.WAITING))
+
+
+def test_bad_specs_are_refused(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yml"
+    bad.write_text(yaml.safe_dump({"study": "x", "task": "position", "n_timesteps": 10, "gird": {}}))
+    with pytest.raises(ValueError, match="gird"):
+        load_spec(bad)
+    both = tmp_path / "both.yml"
+    both.write_text(yaml.safe_dump({"study": "x", "task": "position", "n_timesteps": 10}))
+    with pytest.raises(ValueError, match="exactly one"):
+        load_spec(both)
+
+
+def test_labels_follow_the_source() -> None:
+    assert arch_label("sac", [256, 256, 256]) == "SAC (3x256)"
+    assert arch_label("ddpg", [32, 64, 32]) == "DDPG (32-64-32)"
