@@ -123,6 +123,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._steps = 0
         self._renderer: Any = None
         self._recorder: Any = None
+        self._rerun_begin = False
         self.start_centre = self._upper / 2.0
         self.start_std: float | None = None
 
@@ -264,7 +265,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if self.render_mode == "human":
             self.render()
         elif self.render_mode == "rerun":
-            self._rerun_recorder().begin()
+            self._rerun_begin = True  # the stream opens at the first step, not at a reset that never steps
         return obs, info
 
     def _idle_action(self) -> FloatArray:
@@ -318,6 +319,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self.render()
         elif self.render_mode == "rerun":
             recorder = self._rerun_recorder()
+            if self._rerun_begin:
+                recorder.begin()
+                self._rerun_begin = False
             recorder.record(info, reward)
             recorder.flush()  # live: every step
         return obs, reward, bool(terminated), False, info
@@ -424,7 +428,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if self._recorder is None:
             from magman_env.rerun_view import EpisodeRecorder, new_stream
 
-            stream = new_stream(self.config["rerun_save"], url=self.config["rerun_url"])
+            stream = new_stream(self.config["rerun_save"], url=self.config["rerun_url"], env=self)
             self._recorder = EpisodeRecorder(self, stream)
         return self._recorder
 

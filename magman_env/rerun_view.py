@@ -32,39 +32,45 @@ DENSITY_PIXELS = 48
 ARROW_SCALE = 0.15  # m per N, as in the rgb_array renderer
 
 
-def blueprint(root: str = "") -> Any:
-    """Arena view, coil-current heat map, density beside target, reward-term plots."""
+def blueprint(root: str = "", env: Any = None, training: bool = False) -> Any:
+    """Arena view beside the coil-current heat map (coils mode), the density beside its target (shaping,
+    mixing), the reward-term plots and, for a training run, the training scalars."""
     import rerun.blueprint as rrb
 
     base = f"/{root}" if root else "/"
     join = (lambda p: f"{base}/{p}".replace("//", "/"))  # noqa: E731
+    unwrapped = env.unwrapped if env is not None else None
+    coils = unwrapped is None or unwrapped.coils_mode
+    density = unwrapped is None or hasattr(unwrapped.reward_fn, "target") or hasattr(unwrapped, "groups")
+    panels: list[Any] = []
+    if coils:
+        panels.append(rrb.Spatial2DView(origin=join("coil_currents"), name="coil currents"))
+    if density:
+        panels.append(rrb.Horizontal(rrb.Spatial2DView(origin=join("density/current"), name="density"),
+                                     rrb.Spatial2DView(origin=join("density/target"), name="target")))
+    panels.append(rrb.TimeSeriesView(origin=join("reward"), name="reward terms"))
+    if training:
+        panels.append(rrb.TimeSeriesView(origin="/train", name="training"))
     return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial2DView(origin=join("arena"), name="arena"),
-            rrb.Vertical(
-                rrb.Spatial2DView(origin=join("coil_currents"), name="coil currents"),
-                rrb.Horizontal(rrb.Spatial2DView(origin=join("density/current"), name="density"),
-                               rrb.Spatial2DView(origin=join("density/target"), name="target")),
-                rrb.TimeSeriesView(origin=join("reward"), name="reward terms"),
-                rrb.TimeSeriesView(origin="/train", name="training"),
-            ),
-            column_shares=[3, 2],
-        ),
+        rrb.Horizontal(rrb.Spatial2DView(origin=join("arena"), name="arena"), rrb.Vertical(*panels),
+                       column_shares=[3, 2]),
         collapse_panels=True,
     )
 
 
 def new_stream(path: str | Path | None = None, application_id: str = "magman", root: str = "",
-               url: str | None = None) -> rr.RecordingStream:
-    """A recording stream saving to ``path`` (an .rrd file) or streaming to a viewer at ``url``."""
+               url: str | None = None, env: Any = None, training: bool = False) -> rr.RecordingStream:
+    """A recording stream saving to ``path`` (an .rrd file) or streaming to a viewer at ``url``, with the
+    default blueprint for ``env``."""
     import rerun as rr
 
     stream = rr.RecordingStream(application_id)
+    layout = blueprint(root, env, training)
     if path is not None:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-        stream.save(str(path), default_blueprint=blueprint(root))
+        stream.save(str(path), default_blueprint=layout)
     else:
-        stream.connect_grpc(url or "rerun+http://127.0.0.1:9876/proxy", default_blueprint=blueprint(root))
+        stream.connect_grpc(url or "rerun+http://127.0.0.1:9876/proxy", default_blueprint=layout)
     return stream
 
 
@@ -111,8 +117,14 @@ class EpisodeRecorder:
         s = self.stream
         s.log(self.path("arena/walls"), rr.LineStrips2D([[[0, 0], [w, 0], [w, h], [0, h], [0, 0]]],
                                                         colors=[(60, 60, 70)], radii=[0.002]), static=True)
-        s.log(self.path("arena/coils"), rr.Boxes2D(centers=base.coil_positions, half_sizes=[[0.009, 0.009]],
-                                                   colors=[(200, 200, 205)]), static=True)
+        m = len(base.coil_positions)
+        # static data win over temporal ones in Rerun: in coils mode the colours are logged per step
+        idle = None if base.coils_mode else np.tile([[200, 200, 205]], (m, 1)).astype(np.uint8)
+        s.log(self.path("arena/coils"), rr.Boxes2D(centers=base.coil_positions, half_sizes=np.full((m, 2), 0.009),
+                                                   colors=idle), static=True)
+        # Rerun draws 2-D space y-down; this transform shows the arena y-up while the data stay in metres.
+        s.log(self.path("arena"), rr.Transform3D(translation=[0.0, h, 0.0],
+                                                 mat3x3=[[1, 0, 0], [0, -1, 0], [0, 0, 1]]), static=True)
         self._coil_grid = self._grid_shape(base.coil_positions)
         active = np.flatnonzero(base.active)
         objects = [base.objects[i] for i in active]
@@ -196,7 +208,8 @@ class EpisodeRecorder:
                                                colors=np.tile([[40, 170, 80, 140]], (len(flat), 1)).astype(np.uint8))
                 else:
                     radii = np.concatenate([[b.radius for b in o.ball_specs] for o in self._polygons])
-                    cols = rr.Points2D.columns(positions=flat, radii=np.tile(radii, len(values)))
+                    cols = rr.Points2D.columns(positions=flat, radii=np.tile(radii, len(values)),
+                                               colors=np.tile(np.array(STEEL, np.uint8), (len(flat), 1)))
                 send(name, cols.partition(lengths))
             elif name.startswith("arena/forces/"):
                 colour = {"exerted": (20, 120, 220), "requested": (230, 120, 20), "desired": (0, 0, 0)}[
@@ -279,7 +292,7 @@ class EpisodeRecorder:
 def record_episode(env: Any, policy: Any, path: str | Path, seed: int = 0, root: str = "") -> list[float]:
     """Run one episode of ``policy(obs) -> action`` (or random actions for None) and save it to ``path``.
     Returns the rewards."""
-    stream = new_stream(path, root=root)
+    stream = new_stream(path, root=root, env=env)
     obs, _ = env.reset(seed=seed)
     recorder = EpisodeRecorder(env, stream, root)
     if hasattr(policy, "reset"):

@@ -30,8 +30,9 @@ class RerunCallback(BaseCallback):
         from magman_env.rerun_view import EpisodeRecorder, new_stream
 
         self._last_eval = self.num_timesteps
-        self.stream = new_stream(self.path, application_id="magman-training", root="eval")
         self.env = self.make_env()
+        self.stream = new_stream(self.path, application_id="magman-training", root="eval", env=self.env,
+                                 training=True)
         self.recorder = EpisodeRecorder(self.env, self.stream, root="eval", timeline="eval_step")
         self._successes: list[float] = []
 
