@@ -12,7 +12,7 @@ if ! pg_lsclusters -h 2>/dev/null | grep -q "^$version main"; then
 fi
 # loopback only
 sed -i "s/^#\?listen_addresses.*/listen_addresses = 'localhost'/" "/etc/postgresql/$version/main/postgresql.conf"
-pg_ctlcluster "$version" main start 2>/dev/null || true
+pg_ctlcluster "$version" main start >/dev/null 2>&1 || true
 for _ in $(seq 30); do pg_isready -q -h 127.0.0.1 && break; sleep 1; done
 port=$(pg_lsclusters -h | awk -v v="$version" '$1 == v && $2 == "main" {print $3}')
 su postgres -c "psql -q -p $port -tc \"SELECT 1 FROM pg_roles WHERE rolname='magman'\" | grep -q 1 || psql -q -p $port -c \"CREATE ROLE magman LOGIN PASSWORD 'magman'\"" >/dev/null

@@ -22,15 +22,17 @@ Spec (YAML)::
     #   batch_size: {type: categorical, choices: [64, 128, 256]}
 
 Storage: a local SQLite file ``logs/sweeps/<study>/study.db`` by default, or any SQLAlchemy URL (PostgreSQL for
-many machines). Grid points are enqueued once when the study is created; a worker takes a waiting trial
-atomically, so two workers never run the same point. Workers send heartbeats: a killed worker's trial goes
-stale, is marked FAIL and re-enqueued (up to 3 times) by the next worker that looks.
+many machines). A worker runs a grid point only after claiming it in a claims table beside the study
+(:mod:`tasks.claims`), so two workers never run the same point. Workers send heartbeats: a killed worker's
+trial goes stale and is marked FAIL by the next worker that looks; its point is released and run again (up to
+3 failures a point); sampled trials are retried by Optuna's ``RetryFailedTrialCallback``.
 """
 
 from __future__ import annotations
 
 import argparse
 import itertools
+import json
 import os
 import subprocess
 import sys
@@ -47,6 +49,7 @@ from optuna.storages import RDBStorage, RetryFailedTrialCallback, fail_stale_tri
 from optuna.trial import TrialState
 
 from tasks.catalogue import get_task
+from tasks.claims import Claims
 from tasks.configs import algo_class
 from tasks.train import LOG_DIR, train
 
@@ -110,28 +113,39 @@ def arch_label(algo: str, net_arch: list[int] | None) -> str:
     return f"{algo.upper()} ({'-'.join(map(str, net_arch))})"
 
 
+def storage_url(spec: dict[str, Any], url: str | None, log_dir: Path) -> str:
+    if url is not None:
+        return url
+    folder = log_dir / "sweeps" / spec["study"]
+    folder.mkdir(parents=True, exist_ok=True)
+    return f"sqlite:///{(folder / 'study.db').resolve()}"
+
+
 def storage_for(spec: dict[str, Any], url: str | None, log_dir: Path) -> RDBStorage:
-    if url is None:
-        folder = log_dir / "sweeps" / spec["study"]
-        folder.mkdir(parents=True, exist_ok=True)
-        url = f"sqlite:///{(folder / 'study.db').resolve()}"
-    return RDBStorage(url, heartbeat_interval=HEARTBEAT_S, grace_period=GRACE_S,
-                      failed_trial_callback=RetryFailedTrialCallback(max_retry=MAX_RETRY),
+    """The study's storage with heartbeats; a stale grid trial releases its claim, a stale sampled trial is
+    re-enqueued."""
+    url = storage_url(spec, url, log_dir)
+    if "grid" in spec:
+        claims = Claims(url, spec["study"])
+
+        def release(study: optuna.Study, trial: optuna.trial.FrozenTrial) -> None:
+            claims.release_trial(trial.number)
+
+        callback: Any = release
+    else:
+        callback = RetryFailedTrialCallback(max_retry=MAX_RETRY)
+    return RDBStorage(url, heartbeat_interval=HEARTBEAT_S, grace_period=GRACE_S, failed_trial_callback=callback,
                       engine_kwargs={"pool_pre_ping": True} if url.startswith("postgresql") else None)
 
 
 def create_study(spec: dict[str, Any], storage: RDBStorage) -> optuna.Study:
-    """Create (or load) the study; enqueue the grid points the first time."""
+    """Create (or load) the study."""
     sampler: optuna.samplers.BaseSampler = (optuna.samplers.RandomSampler(seed=0) if spec.get("sampler") == "random"
                                             else optuna.samplers.TPESampler(seed=0))
     pruner: optuna.pruners.BasePruner = (optuna.pruners.MedianPruner(n_warmup_steps=0)
                                          if spec.get("pruner", "none") == "median" else optuna.pruners.NopPruner())
     study = optuna.create_study(study_name=spec["study"], storage=storage, direction="maximize", sampler=sampler,
                                 pruner=pruner, load_if_exists=True)
-    if "grid" in spec and not study.user_attrs.get("grid_enqueued"):
-        study.set_user_attr("grid_enqueued", True)
-        for point in grid_points(spec):
-            study.enqueue_trial(point, user_attrs={"grid_point": True})
     study.set_user_attr("task", spec["task"])
     return study
 
@@ -161,11 +175,16 @@ def final_score(run: Path) -> float:
     return float(np.mean(data["results"][-1]))
 
 
-def objective_for(spec: dict[str, Any], log_dir: Path):  # type: ignore[no-untyped-def]
+def point_key(point: dict[str, Any]) -> str:
+    return json.dumps(point, sort_keys=True)
+
+
+def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = None,
+                  point: dict[str, Any] | None = None):  # type: ignore[no-untyped-def]
     def objective(trial: optuna.Trial) -> float:
-        if "grid" in spec and not trial.user_attrs.get("grid_point"):
-            trial.set_user_attr("spare", True)  # a worker asked after the grid ran out
-            raise optuna.TrialPruned()
+        if claims is not None and point is not None:
+            claims.attach(point_key(point), trial.number)
+            trial.set_user_attr("grid_point", point_key(point))
         params = {k: decode(k, v) for k, v in suggest(trial, spec).items()}
         algo = params.pop("algo", spec.get("algo", "sac"))
         hyper = dict(spec["hyperparams"])
@@ -202,30 +221,59 @@ def count(study: optuna.Study, *states: TrialState) -> int:
     return len(study.get_trials(deepcopy=False, states=states))
 
 
+def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0) -> None:
+    """One grid worker: claim a free point, run it, until every point is complete (or failed 3 times)."""
+    study = create_study(spec, storage)
+    claims = Claims(storage.url, spec["study"])
+    base_sampler = study.sampler
+    points = grid_points(spec)
+    while True:
+        fail_stale_trials(study)  # a dead worker's trial: FAIL, and its claim is released
+        claims.release_orphans(GRACE_S + 30.0)
+        trials = study.get_trials(deepcopy=False)
+        complete = {point_key(t.params) for t in trials if t.state == TrialState.COMPLETE}
+        failures: dict[str, int] = {}
+        for t in trials:
+            if t.state == TrialState.FAIL:
+                failures[point_key(t.params)] = failures.get(point_key(t.params), 0) + 1
+        todo = [p for p in points if point_key(p) not in complete and failures.get(point_key(p), 0) < MAX_RETRY]
+        if not todo:
+            return
+        held = claims.held()
+        free = [p for p in todo if point_key(p) not in held]
+        if not free:
+            time.sleep(poll_s)  # others are busy; their trials may yet go stale and come back
+            continue
+        point = free[0]
+        if not claims.claim(point_key(point)):
+            continue  # another worker was faster
+        study.sampler = optuna.samplers.PartialFixedSampler(point, base_sampler)
+        study.optimize(objective_for(spec, log_dir, claims, point), n_trials=1, catch=(Exception,))
+        last = study.get_trials(deepcopy=False)[-1]
+        if last.state == TrialState.FAIL and last.user_attrs.get("grid_point") == point_key(point):
+            claims.release(point_key(point))  # an error, not a crash: free the point for another try
+
+
 def work(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0) -> None:
-    """One worker: take trials until the grid is done (or ``n_trials`` have finished), retrying stale ones."""
+    """One worker: a grid worker, or take sampled trials until ``n_trials`` have finished, retrying stale ones."""
+    if "grid" in spec:
+        work_grid(spec, storage, log_dir, poll_s)
+        return
     study = create_study(spec, storage)
     objective = objective_for(spec, log_dir)
     while True:
         fail_stale_trials(study)
-        waiting, running = count(study, TrialState.WAITING), count(study, TrialState.RUNNING)
-        if "grid" in spec:
-            if waiting == 0 and running == 0:
+        running = count(study, TrialState.RUNNING)
+        done = count(study, TrialState.COMPLETE, TrialState.PRUNED)
+        if done + running >= int(spec.get("n_trials", 10)):
+            if running == 0:
                 return
-            if waiting == 0:
-                time.sleep(poll_s)  # someone is busy; their trial may yet go stale and come back
-                continue
-        else:
-            done = count(study, TrialState.COMPLETE, TrialState.PRUNED)
-            if done + running >= int(spec.get("n_trials", 10)):
-                if running == 0:
-                    return
-                time.sleep(poll_s)
-                continue
+            time.sleep(poll_s)
+            continue
         study.optimize(objective, n_trials=1, catch=(Exception,))
 
 
-def launch(spec_path: str, workers: int, storage_url: str | None, log_dir: Path,
+def launch(spec_path: str, workers: int, url: str | None, log_dir: Path,
            task: str | None = None) -> optuna.Study:
     """Create the study, then run ``workers`` worker processes (1: in this process) until it is done.
     ``task`` overrides the spec's task (the study name then gets the task as a suffix)."""
@@ -236,12 +284,12 @@ def launch(spec_path: str, workers: int, storage_url: str | None, log_dir: Path,
         Path(spec_path).parent.mkdir(parents=True, exist_ok=True)
         spec = {**spec, "task": task, "study": f"{spec['study']}-{task}"}
         Path(spec_path).write_text(yaml.safe_dump(spec))
-    storage = storage_for(spec, storage_url, log_dir)
+    storage = storage_for(spec, url, log_dir)
     study = create_study(spec, storage)
     if workers <= 1:
         work(spec, storage, log_dir)
         return study
-    url = storage.url if storage_url is None else storage_url
+    url = storage.url
     cmd = [sys.executable, "-m", "tasks.cli", "sweep-worker", "--spec", str(spec_path), "--storage", str(url),
            "--log-dir", str(log_dir)]
     procs = [subprocess.Popen(cmd, env={**os.environ, "MAGMAN_WORKER": str(k)}) for k in range(workers)]
