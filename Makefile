@@ -43,6 +43,8 @@ bench: $(STAMP)
 	$(PY) benchmarks/sim_speed.py
 	$(PY) benchmarks/reward_speed.py
 	$(PY) benchmarks/baselines.py
+	$(PY) benchmarks/recorder_cost.py
+	$(PY) benchmarks/train_speed.py
 
 train: $(STAMP)
 	$(PY) -m tasks.cli train --task $(TASK) --algo $(ALGO) --seed $(SEED) $(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME))

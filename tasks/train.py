@@ -43,20 +43,66 @@ def new_run_dir(log_dir: Path, algo: str, env_id: str) -> Path:
     return run
 
 
-def make_vec_env(task: str, seed: int, monitor_dir: Path | None, env_overrides: dict[str, Any]):  # type: ignore[no-untyped-def]
+WRAPPER_PACKAGES = ("magman_env.", "gymnasium.", "stable_baselines3.", "sb3_contrib.")
+UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
+
+
+def zoo_wrappers(spec: Any) -> list[tuple[type, dict[str, Any]]]:
+    """The zoo's ``env_wrapper``: a dotted path, or a list of paths / {path: kwargs}; classes from
+    magman_env, gymnasium, stable_baselines3 or sb3_contrib only."""
+    import importlib
+
+    if not spec:
+        return []
+    items = spec if isinstance(spec, list) else [spec]
+    out = []
+    for item in items:
+        path, kwargs = (next(iter(item.items())) if isinstance(item, dict) else (item, {}))
+        if not str(path).startswith(WRAPPER_PACKAGES):
+            raise ValueError(f"env_wrapper {path!r}: only classes from {', '.join(WRAPPER_PACKAGES)} are allowed")
+        module, _, name = str(path).rpartition(".")
+        out.append((getattr(importlib.import_module(module), name), dict(kwargs or {})))
+    return out
+
+
+def make_vec_env(task: str, seed: int, monitor_dir: Path | None, env_overrides: dict[str, Any],
+                 hyper: dict[str, Any] | None = None, n_envs: int = 1):  # type: ignore[no-untyped-def]
+    """A DummyVecEnv of the task with the zoo's ``env_wrapper`` and ``frame_stack``, each env in a Monitor."""
+    import gymnasium as gym
     from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     spec = get_task(task)
+    hyper = hyper or {}
+    wrappers = zoo_wrappers(hyper.get("env_wrapper"))
+    stack = int(hyper.get("frame_stack") or 0)
 
-    def build():  # type: ignore[no-untyped-def]
-        env = spec.make(**env_overrides)
-        filename = str(monitor_dir / "0") if monitor_dir is not None else None
-        return Monitor(env, filename, info_keywords=("is_success",))
+    def build(rank: int):  # type: ignore[no-untyped-def]
+        def thunk():  # type: ignore[no-untyped-def]
+            env = spec.make(**env_overrides)
+            for cls, kwargs in wrappers:
+                env = cls(env, **kwargs)
+            if stack > 1:
+                env = gym.wrappers.FrameStackObservation(env, stack)
+            filename = str(monitor_dir / str(rank)) if monitor_dir is not None else None
+            return Monitor(env, filename, info_keywords=("is_success",))
 
-    venv = DummyVecEnv([build])
+        return thunk
+
+    venv = DummyVecEnv([build(k) for k in range(n_envs)])
     venv.seed(seed)
     return venv
+
+
+def normalize_kwargs(value: Any) -> dict[str, Any] | None:
+    """The zoo's ``normalize``: false, true, or a dict of VecNormalize arguments (strings parsed safely)."""
+    from tasks.configs import parse_python_literal
+
+    if isinstance(value, str):
+        value = parse_python_literal(value)
+    if not value:
+        return None
+    return {} if value is True else dict(value)
 
 
 def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path | None):  # type: ignore[no-untyped-def]
@@ -64,6 +110,9 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
     cls = algo_class(algo)
     params = {k: v for k, v in hyper.items() if k not in {"n_timesteps", "policy", "noise_type", "noise_std",
                                                            "normalize", "env_wrapper", "n_envs", "frame_stack"}}
+    unsupported = [k for k in UNSUPPORTED if k in params]
+    if unsupported:
+        raise ValueError(f"{unsupported}: not supported by make train; run rl_zoo3.train for these")
     if "policy_kwargs" in params:
         params["policy_kwargs"] = resolve_policy_kwargs(params["policy_kwargs"])
     if hyper.get("noise_type"):
@@ -104,8 +153,19 @@ def train(task: str, algo: str = "sac", seed: int = 0, steps: int | None = None,
     (meta / "args.yml").write_text(yaml.safe_dump({"task": task, "algo": algo, "seed": seed, "steps": total,
                                                    "resume": resume, "env_kwargs": {**spec.env_kwargs,
                                                                                     **env_overrides}}))
-    env = make_vec_env(task, seed, run, env_overrides)
-    eval_env = make_vec_env(task, seed + 10_000, None, env_overrides)
+    env = make_vec_env(task, seed, run, env_overrides, hyper, int(hyper.get("n_envs", 1)))
+    eval_env = make_vec_env(task, seed + 10_000, None, env_overrides, hyper)
+    norm = normalize_kwargs(hyper.get("normalize"))
+    stats = meta / "vecnormalize.pkl"  # where the zoo keeps the normalisation statistics
+    if norm is not None:
+        from stable_baselines3.common.vec_env import VecNormalize
+
+        if resume and stats.exists():
+            env = VecNormalize.load(str(stats), env)
+        else:
+            env = VecNormalize(env, **norm)
+        eval_env = VecNormalize(eval_env, training=False, norm_reward=False,
+                                **{k: v for k, v in norm.items() if k != "norm_reward"})
     cls = algo_class(algo)
     if resume:
         model = cls.load(run / f"{name}.zip", env=env, tensorboard_log=str(run / "tb"))
@@ -133,6 +193,8 @@ def train(task: str, algo: str = "sac", seed: int = 0, steps: int | None = None,
     finally:
         model.save(run / f"{name}.zip")
         model.save_replay_buffer(run / "replay_buffer.pkl")
+        if norm is not None:
+            env.save(str(stats))
         elapsed = time.perf_counter() - start
         (run / "timing.yml").write_text(yaml.safe_dump({"num_timesteps": int(model.num_timesteps),
                                                         "wall_s": round(elapsed, 3)}))

@@ -104,3 +104,17 @@ def test_bad_specs_are_refused(tmp_path: Path) -> None:
 def test_labels_follow_the_source() -> None:
     assert arch_label("sac", [256, 256, 256]) == "SAC (3x256)"
     assert arch_label("ddpg", [32, 64, 32]) == "DDPG (32-64-32)"
+
+
+def test_sampled_search_with_pruning(tmp_path: Path) -> None:
+    spec = {"study": "sampled", "task": "shaping-nodyn", "algo": "sac", "n_timesteps": 40, "seeds": [0, 1],
+            "eval_episodes": 1, "sampler": "tpe", "n_trials": 3, "pruner": "median", "hyperparams": TINY,
+            "search_space": {"learning_rate": {"type": "float", "low": 1e-4, "high": 1e-2, "log": True},
+                             "batch_size": {"type": "categorical", "choices": [8, 16]}}}
+    path = tmp_path / "sampled.yml"
+    path.write_text(yaml.safe_dump(spec))
+    study = launch(str(path), 1, None, tmp_path)
+    finished = study.get_trials(states=(TrialState.COMPLETE, TrialState.PRUNED))
+    assert len(finished) == 3
+    assert all(1e-4 <= t.params["learning_rate"] <= 1e-2 and t.params["batch_size"] in (8, 16) for t in finished)
+    assert isinstance(study.pruner, optuna.pruners.MedianPruner)

@@ -93,3 +93,40 @@ def test_cli_rejects_an_unknown_task() -> None:
     done = subprocess.run([sys.executable, "-m", "tasks.cli", "train", "--task", "nope"], cwd=ROOT,
                           capture_output=True, text=True, timeout=120)
     assert done.returncode != 0 and "valid tasks" in done.stderr
+
+
+def test_zoo_normalize_env_wrapper_and_frame_stack(tmp_path: Path) -> None:
+    hyper = {**TINY, "normalize": "dict(norm_obs=True, norm_reward=False)", "frame_stack": 2,
+             "env_wrapper": [{"magman_env.wrappers.MeasurementNoise": {"std": 0.0007}}]}
+    run = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
+                progress_bar=False, hyper_overrides=hyper, rerun=False)
+    name = env_folder_name("MagMan/Shaping-v0")
+    assert (run / name / "vecnormalize.pkl").exists()
+    from stable_baselines3 import SAC
+
+    model = SAC.load(run / f"{name}.zip")
+    assert model.observation_space.shape == (2, 40)  # 2 stacked frames of 10 balls x (x, y, vx, vy)
+    with pytest.raises(ValueError, match="only classes from"):
+        train("shaping-nodyn", "sac", steps=10, log_dir=tmp_path, progress_bar=False, rerun=False,
+              hyper_overrides={**TINY, "env_wrapper": "os.system"})
+
+
+def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
+    import signal
+    import time
+
+    cmd = [sys.executable, "-m", "tasks.cli", "train", "--task", "shaping-nodyn", "--steps", "100000",
+           "--log-dir", str(tmp_path), "--no-rerun"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 120
+    monitor = tmp_path / "sac" / "MagMan-Shaping-v0_1" / "0.monitor.csv"
+    while time.time() < deadline and not (monitor.exists() and len(monitor.read_text().splitlines()) > 3):
+        time.sleep(0.5)  # two finished episodes: 400 steps in
+    proc.send_signal(signal.SIGINT)
+    out, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 0, out[-2000:]
+    run = tmp_path / "sac" / "MagMan-Shaping-v0_1"
+    assert "interrupted after" in out
+    assert (run / "MagMan-Shaping-v0.zip").exists() and (run / "replay_buffer.pkl").exists()
+    steps = yaml.safe_load((run / "timing.yml").read_text())["num_timesteps"]
+    assert 400 <= steps < 100000
