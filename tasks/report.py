@@ -91,7 +91,8 @@ def render(groups: dict[str, list[Path]], out: Path, title: str) -> Path:
     import matplotlib.pyplot as plt
 
     out.mkdir(parents=True, exist_ok=True)
-    rows = ["| run | seeds | final score (mean) | spread (min - max) | success | steps/s | wall time [s] |",
+    rows = ["| run | seeds | final score (mean) | spread (min - max) | success | steps/s (with evaluations) | "
+            "wall time [s] |",
             "|---|---:|---:|---:|---:|---:|---:|"]
     fig_r, ax_r = plt.subplots(figsize=(7, 4.2))
     fig_s, ax_s = plt.subplots(figsize=(7, 4.2))

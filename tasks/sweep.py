@@ -134,7 +134,8 @@ def storage_for(spec: dict[str, Any], url: str | None, log_dir: Path) -> RDBStor
         callback: Any = release
     else:
         callback = RetryFailedTrialCallback(max_retry=MAX_RETRY)
-    return RDBStorage(url, heartbeat_interval=HEARTBEAT_S, grace_period=GRACE_S, failed_trial_callback=callback,
+    return RDBStorage(url, heartbeat_interval=HEARTBEAT_S, grace_period=GRACE_S,
+                      heartbeat_stale_trial_callback=callback,
                       engine_kwargs={"pool_pre_ping": True} if url.startswith("postgresql") else None)
 
 
@@ -292,7 +293,10 @@ def launch(spec_path: str, workers: int, url: str | None, log_dir: Path,
     url = storage.url
     cmd = [sys.executable, "-m", "tasks.cli", "sweep-worker", "--spec", str(spec_path), "--storage", str(url),
            "--log-dir", str(log_dir)]
-    procs = [subprocess.Popen(cmd, env={**os.environ, "MAGMAN_WORKER": str(k)}) for k in range(workers)]
+    # one machine's cores shared by its workers: torch in each uses its share, not all of them
+    threads = str(max(1, (os.cpu_count() or 1) // workers))
+    env = {**os.environ, "OMP_NUM_THREADS": threads, "MKL_NUM_THREADS": threads}
+    procs = [subprocess.Popen(cmd, env={**env, "MAGMAN_WORKER": str(k)}) for k in range(workers)]
     codes = [p.wait() for p in procs]
     if any(codes):
         raise RuntimeError(f"sweep workers exited with {codes}")

@@ -11,7 +11,6 @@ dead-beat: F = e / gain.
 from __future__ import annotations
 
 from collections import deque
-from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -108,8 +107,3 @@ class PIDController:
             return None
         return self.predicted[self.base.active_idx]
 
-
-def wants_forces(env: gym.Env) -> bool:
-    """Whether ``env``'s action is a force per object (forces mode, or wrapped by ForceToCurrent)."""
-    shape: Any = env.action_space.shape
-    return shape == (2 * env.unwrapped.n_total,)
