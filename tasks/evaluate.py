@@ -11,6 +11,7 @@ import functools
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -51,16 +52,46 @@ def make_controller(name: str) -> Any:
 
 
 class ModelPolicy:
-    """An SB3 model as a policy: deterministic actions."""
+    """An SB3 model as a policy: deterministic actions, observations normalised with a run's VecNormalize
+    statistics when it trained with them."""
 
-    def __init__(self, model: Any) -> None:
+    def __init__(self, model: Any, normalizer: Any = None) -> None:
         self.model = model
+        self.normalizer = normalizer
 
     def reset(self, env: gym.Env) -> None:
         pass
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
+        if self.normalizer is not None:
+            obs = self.normalizer.normalize_obs(obs)
         return self.model.predict(obs, deterministic=True)[0]
+
+
+def evaluate_run(run: str | Path, seeds: range = range(5)) -> dict[str, Any] | None:
+    """The harness's figures for a training run's final model (None for runs with extra observation
+    wrappers, which the harness's env would not reproduce)."""
+    import yaml
+
+    from tasks.configs import algo_class
+
+    run = Path(run)
+    args = yaml.safe_load(next(run.glob("*/args.yml")).read_text())
+    hyper = next(iter(yaml.safe_load(next(run.glob("*/config.yml")).read_text()).values()))
+    if hyper.get("env_wrapper") or hyper.get("frame_stack"):
+        return None
+    spec = get_task(args["task"])
+    name = next(run.glob("*/args.yml")).parent.name
+    model = algo_class(args["algo"]).load(run / f"{name}.zip")
+    normalizer = None
+    stats = run / name / "vecnormalize.pkl"
+    if stats.exists():
+        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+        normalizer = VecNormalize.load(str(stats), DummyVecEnv([spec.make]))
+        normalizer.training = False
+    return evaluate(args["task"], model=model, seeds=seeds, policy=ModelPolicy(model, normalizer),
+                    **args.get("env_kwargs", {}) or {})
 
 
 def build_env(spec: TaskSpec, via_allocator: bool = False, **overrides: Any) -> gym.Env:
@@ -156,12 +187,13 @@ def eval_target(key: str) -> Any:
 
 
 def evaluate(task: str, controller: str | None = None, model: Any = None, seeds: range = range(20),
-             via_allocator: bool = False, **overrides: Any) -> dict[str, Any]:
+             via_allocator: bool = False, policy: Any = None, **overrides: Any) -> dict[str, Any]:
     """Score a controller (by name) or an SB3 model on ``task`` over ``seeds``; returns the summary."""
     spec = get_task(task)
+    overrides = {k: v for k, v in overrides.items() if spec.env_kwargs.get(k, object()) != v}
     env = build_env(spec, via_allocator, **overrides)
     if model is not None:
-        policy: Any = ModelPolicy(model)
+        policy = policy or ModelPolicy(model)
         name = type(model).__name__
     else:
         name = controller or DEFAULT_CONTROLLER[spec.env_id]

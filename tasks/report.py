@@ -83,8 +83,25 @@ def runs_from_folders(folders: list[str]) -> dict[str, list[Path]]:
     return dict(groups)
 
 
-def render(groups: dict[str, list[Path]], out: Path, title: str) -> Path:
-    """Write ``rewards.png``, ``success.png`` and ``table.md`` into ``out``; returns the table path."""
+def harness_columns(runs: list[Path], episodes: int) -> str:
+    """Success rate, final loss and normalised score of the final models by the evaluation harness."""
+    if episodes <= 0:
+        return "| - | - | - |"
+    from tasks.evaluate import evaluate_run
+
+    results = [r for r in (evaluate_run(run, range(episodes)) for run in runs) if r is not None]
+    if not results:
+        return "| - | - | - |"
+    success = np.mean([r["success_rate"] for r in results])
+    loss = np.mean([r["final_loss"] for r in results])
+    scores = [r["normalised_score"] for r in results if "normalised_score" in r]
+    score = f"{np.mean(scores):.3f}" if scores else "-"
+    return f"| {success:.0%} | {loss:.4g} | {score} |"
+
+
+def render(groups: dict[str, list[Path]], out: Path, title: str, harness_episodes: int = 5) -> Path:
+    """Write ``rewards.png``, ``success.png`` and ``table.md`` into ``out``; returns the table path. The table
+    also scores each final model with the evaluation harness over ``harness_episodes`` fixed seeds."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -92,8 +109,8 @@ def render(groups: dict[str, list[Path]], out: Path, title: str) -> Path:
 
     out.mkdir(parents=True, exist_ok=True)
     rows = ["| run | seeds | final score (mean) | spread (min - max) | success | steps/s (with evaluations) | "
-            "wall time [s] |",
-            "|---|---:|---:|---:|---:|---:|---:|"]
+            "wall time [s] | harness: success | harness: final loss | normalised score |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     fig_r, ax_r = plt.subplots(figsize=(7, 4.2))
     fig_s, ax_s = plt.subplots(figsize=(7, 4.2))
     for label, runs in sorted(groups.items()):
@@ -111,7 +128,7 @@ def render(groups: dict[str, list[Path]], out: Path, title: str) -> Path:
         wall = sum(t["wall_s"] for t in timing)
         sps = sum(t["num_timesteps"] for t in timing) / wall if wall else float("nan")
         rows.append(f"| {label} | {len(runs)} | {np.mean(finals):.3f} | {min(finals):.3f} - {max(finals):.3f} | "
-                    f"{np.mean(successes):.0%} | {sps:,.0f} | {wall:,.1f} |")
+                    f"{np.mean(successes):.0%} | {sps:,.0f} | {wall:,.1f} " + harness_columns(runs, harness_episodes))
     for ax, ylabel, fig, name in ((ax_r, f"episode reward (running mean of {WINDOW})", fig_r, "rewards.png"),
                                   (ax_s, "evaluation success rate", fig_s, "success.png")):
         ax.set_xlabel("environment steps")
@@ -135,6 +152,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--runs", nargs="*", default=None)
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
     parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--episodes", type=int, default=5, help="harness episodes per final model (0: none)")
     args = parser.parse_args(argv)
     if bool(args.study) == bool(args.runs):
         parser.error("give --study NAME or --runs FOLDER [FOLDER ...]")
@@ -142,6 +160,6 @@ def main(argv: list[str] | None = None) -> None:
     if not groups:
         parser.error("nothing to report: no complete trials or runs")
     out = args.out or args.log_dir / "reports" / (args.study or "runs")
-    table = render(groups, out, args.study or "runs")
+    table = render(groups, out, args.study or "runs", args.episodes)
     print(table.read_text())
     print(f"figures: {out / 'rewards.png'}, {out / 'success.png'}")

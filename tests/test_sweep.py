@@ -48,6 +48,10 @@ def test_two_workers_on_sqlite_run_every_grid_point_once(tmp_path: Path) -> None
     table = render(runs_from_study("grid-sqlite", None, tmp_path), tmp_path / "report", "grid-sqlite")
     text = table.read_text()
     assert "SAC (1x8)" in text and "DDPG (2x8)" in text
+    assert "normalised score" in text
+    rows = [line for line in text.splitlines() if line.startswith("| SAC (1x8)")]
+    cells = [c.strip() for c in rows[0].strip("|").split("|")]
+    assert cells[-1] != "-" and 0.0 <= float(cells[-3].rstrip("%")) <= 100.0  # the harness scored the models
     for png in ("rewards.png", "success.png"):
         assert (tmp_path / "report" / png).stat().st_size > 5000
 
