@@ -189,10 +189,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"reset option {name!r} holds NaN or inf")
         return arr
 
-    def sample_placement(self, region: tuple[Any, Any] | None = None) -> tuple[FloatArray, FloatArray]:
+    def sample_placement(self, region: Any = None) -> tuple[FloatArray, FloatArray]:
         """Random non-overlapping positions (m) and angles (rad, polygons only) of the active bodies.
 
-        Balls are uniform in ``region`` ((low corner, high corner), m; default the arena), or normal about
+        Balls are uniform in ``region`` ((low corner, high corner) in m, for all bodies, or an (n_active, 2, 2)
+        array of one region per body; default the arena), or normal about
         ``self.start_centre`` with ``self.start_std`` m when that is set (the start curriculum).
         Largest bodies first; each is drawn uniformly where it fits inside the walls and is kept when its
         outline (shapely) touches none already placed.
@@ -203,8 +204,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         angles = np.zeros(w.n)
         placed: list[shapely.Geometry] = []
         arena = shapely.box(0.0, 0.0, self.width, self.height)
-        lo, hi = (np.zeros(2), self._upper) if region is None else (np.asarray(region[0]), np.asarray(region[1]))
+        bounds = np.broadcast_to(np.array([[0.0, 0.0], self._upper]) if region is None
+                                 else np.asarray(region, dtype=np.float64), (w.n, 2, 2))
         for i in order:
+            lo, hi = bounds[i]
             body, r = w.bodies[i], float(w.radius[i])
             for _ in range(10_000):
                 if isinstance(body, Ball) and self.start_std is not None:
@@ -343,6 +346,12 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         frame = np.full((self.n_total, self._per_object), MISSING)
         frame[self.active_idx] = block
         return frame.reshape(-1)
+
+    def latest_frame(self, obs: NDArray[np.floating]) -> FloatArray:
+        """The newest frame w_n of an observation as (N, columns): behind k (frame, action) pairs."""
+        start = self._delay.delay * (self._frame_size + self.action_space.shape[0])
+        flat = np.asarray(obs, dtype=np.float64)[start:start + self._frame_size]
+        return flat.reshape(self.n_total, self._per_object)
 
     def measured_positions(self) -> FloatArray:
         """(n_active, 2) positions of the latest measurement in the observation (noisy, ``delay`` frames old), m."""

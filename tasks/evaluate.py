@@ -8,6 +8,7 @@ success (first step with ``is_success``, s), and for shaping and mixing the norm
 from __future__ import annotations
 
 import functools
+import json
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -161,7 +162,7 @@ def optimal_loss(env_id: str, n_red: int, n_blue: int, target_key: str, width: f
             value, gr, gb = mixing_loss_and_grad(p[:n_red], p[n_red:], width, height)
             return value, np.concatenate([gr, gb])
     else:
-        target = eval_target(target_key)
+        target = json.loads(target_key)
 
         def loss(p: np.ndarray) -> tuple[float, np.ndarray]:
             return density_loss_and_grad(p, width, height, target)
@@ -178,12 +179,6 @@ def optimal_loss(env_id: str, n_red: int, n_blue: int, target_key: str, width: f
                        options={"ftol": 1e-12, "gtol": 1e-10, "maxiter": 2000})
         best = min(best, float(res.fun))
     return best
-
-
-def eval_target(key: str) -> Any:
-    import json
-
-    return json.loads(key)
 
 
 def evaluate(task: str, controller: str | None = None, model: Any = None, seeds: range = range(20),
@@ -209,13 +204,10 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
     summary["time_to_success_s"] = float(np.mean(times)) if times else None
     base = env.unwrapped
     if spec.env_id in ("MagMan/Shaping-v0", "MagMan/Mixing-v0"):
-        import json
-
-        groups = getattr(base, "all_groups", np.zeros(base.n_total, dtype=int))
+        groups = getattr(base, "all_groups", np.zeros(base.n_total, dtype=int))  # shaping: all "red"
         target = base.config.get("target", "uniform")
-        l_opt = optimal_loss(spec.env_id, int((groups == 0).sum()) if spec.env_id == "MagMan/Mixing-v0"
-                             else base.n_total, int((groups == 1).sum()) if spec.env_id == "MagMan/Mixing-v0" else 0,
-                             json.dumps(target), base.width, base.height, float(base.world.radius.max()))
+        l_opt = optimal_loss(spec.env_id, int((groups == 0).sum()), int((groups == 1).sum()), json.dumps(target),
+                             base.width, base.height, float(base.world.radius.max()))
         scores = [(r.initial_loss - r.final_loss) / (r.initial_loss - l_opt) for r in results]
         summary["l_opt"] = l_opt
         summary["normalised_score"] = float(np.mean(scores))

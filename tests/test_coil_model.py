@@ -95,6 +95,13 @@ def test_monopole_field_formula() -> None:
     np.testing.assert_allclose(inter.field[0], expected, rtol=1e-12)
 
 
+def central_difference(fn, balls: np.ndarray, k: int, h: float = 1e-7) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """d fn(balls) / d balls[:, k] by central differences, every ball moved at once (fn is per ball)."""
+    step = np.zeros(2)
+    step[k] = h
+    return (fn(balls + step) - fn(balls - step)) / (2 * h)
+
+
 def test_gradient_of_field_magnitude_matches_finite_differences() -> None:
     rng = np.random.default_rng(2)
     coils = rng.uniform(0, 0.2, (9, 2))
@@ -103,13 +110,10 @@ def test_gradient_of_field_magnitude_matches_finite_differences() -> None:
     c, d = np.full(6, BALL_15MM.c), np.full(6, BALL_15MM.d)
     inter = coil_interaction(balls, coils, currents, c, d)
     grad = field_magnitude_gradient(inter.field, inter.jacobian)
-    h = 1e-7
     for k in range(2):
-        step = np.zeros(2)
-        step[k] = h
-        plus = np.linalg.norm(coil_interaction(balls + step, coils, currents, c, d).field, axis=1)
-        minus = np.linalg.norm(coil_interaction(balls - step, coils, currents, c, d).field, axis=1)
-        np.testing.assert_allclose(grad[:, k], (plus - minus) / (2 * h), rtol=1e-5, atol=1e-9)
+        numeric = central_difference(lambda p: np.linalg.norm(coil_interaction(p, coils, currents, c, d).field,
+                                                               axis=1), balls, k)
+        np.testing.assert_allclose(grad[:, k], numeric, rtol=1e-5, atol=1e-9)
 
 
 def test_force_is_minus_gradient_of_potential() -> None:
@@ -119,12 +123,8 @@ def test_force_is_minus_gradient_of_potential() -> None:
     balls = rng.uniform(0, 0.2, (4, 2))
     c, d = np.full(4, BALL_15MM.c), np.full(4, BALL_15MM.d)
     force = coil_interaction(balls, coils, currents, c, d, with_field=False).force
-    h = 1e-7
     for k in range(2):
-        step = np.zeros(2)
-        step[k] = h
-        du = (potential_energy(balls + step, coils, currents, c, d) - potential_energy(balls - step, coils, currents,
-                                                                                        c, d)) / (2 * h)
+        du = central_difference(lambda p: potential_energy(p, coils, currents, c, d), balls, k)
         np.testing.assert_allclose(force[:, k], -du, rtol=1e-6, atol=1e-12)
 
 

@@ -112,9 +112,6 @@ class CoilForceAllocator:
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
         base = self.base
-        k = int(base.config["delay"])
-        start = k * (base.n_total * base._per_object + base.action_space.shape[0])
-        block = np.asarray(obs, dtype=np.float64)[start:start + base.n_total * base._per_object]
-        block = block.reshape(base.n_total, base._per_object)[base.active_idx]
+        block = base.latest_frame(obs)[base.active_idx]
         w = base.world
         return self.allocator.currents(block[:, :2], block[:, -2:], w.c, w.d).astype(np.float32)

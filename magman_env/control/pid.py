@@ -44,7 +44,6 @@ class PIDController:
         self.n = base.n_total
         self.per = base._per_object
         self.k = int(base.config["delay"])
-        self.frame = self.n * self.per
         self.goal_cols = [i for i, name in enumerate(base.task_columns) if name in ("goal_x", "goal_y")]
         self.dynamic = bool(base.config["simulate_dynamics"])
         self.gain = float(base.config["kinematic_gain"])
@@ -59,9 +58,7 @@ class PIDController:
 
     def _latest(self, obs: NDArray[np.floating]) -> tuple[FloatArray, FloatArray, FloatArray | None]:
         """Latest measured positions (n, 2), presence mask (n,), goals (n, 2) or None."""
-        obs = np.asarray(obs, dtype=np.float64)
-        start = self.k * (self.frame + self.base.action_space.shape[0]) if self.k else 0
-        block = obs[start:start + self.frame].reshape(self.n, self.per)
+        block = self.base.latest_frame(obs)
         present = block[:, 0] != -1.0
         goals = None
         if self.goal_cols:

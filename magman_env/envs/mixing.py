@@ -61,20 +61,10 @@ class MixingEnv(MagManEnv):
         return np.array([-1.0]), np.array([1.0])
 
     def _task_start_placement(self) -> tuple[np.ndarray, np.ndarray]:
-        groups = self.all_groups[self.active_idx]
+        """Red in the left half, blue in the right half."""
         half = self.width / 2.0
-        pos = np.zeros((len(groups), 2))
-        angles = np.zeros(len(groups))
-        for g, lo in ((0, 0.0), (1, half)):
-            idx = np.flatnonzero(groups == g)
-            sub = type(self.world).build([self.world.bodies[i] for i in idx])
-            saved, self.world = self.world, sub
-            try:
-                p, _ = self.sample_placement(((lo, 0.0), (lo + half, self.height)))
-            finally:
-                self.world = saved
-            pos[idx] = p
-        return pos, angles
+        halves = np.array([[[0.0, 0.0], [half, self.height]], [[half, 0.0], [self.width, self.height]]])
+        return self.sample_placement(halves[self.all_groups[self.active_idx]])
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         self._initial_loss = None
