@@ -8,9 +8,15 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
+import numpy as np
+
 from magman_env.physics.constants import ARENA_HEIGHT, ARENA_WIDTH, FORCE_ACTION_LIMIT, KINEMATIC_GAIN
 
 SIMULATION_MODES = ("coils", "forces")
+#: Displacement rules without dynamics (``simulate_dynamics=False``): "model" moves a ball by
+#: ``kinematic_gain`` x the force it would feel (SPEC 2 and 6); "seed" is the source's eq. 3.28,
+#: Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3 (attraction towards each powered coil).
+KINEMATIC_LAWS = ("model", "seed")
 
 
 def platform_defaults() -> dict[str, Any]:
@@ -22,6 +28,9 @@ def platform_defaults() -> dict[str, Any]:
     "triangle", ...); None means ``n_objects`` 15 mm balls. position_error_mean / _std: camera error, m.
     delay: frames of loop delay (the real loop has 2). share_velocity: velocities in the observation.
     force_limit: N per axis of the forces-mode action. kinematic_gain: m/N per step without dynamics.
+    kinematic_law: the displacement rule without dynamics, "model" (default: ``kinematic_gain`` x the force
+    of SPEC 2 in coils mode, of the action in forces mode) or "seed" (coils mode: the source's eq. 3.28,
+    Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3; see :data:`KINEMATIC_LAWS`).
     eddy_damping: apply eddy-current damping. reward / reward_weights: the reward object or dotted path and
     per-term weights (None: the task's). render_size: pixels of the rgb_array frame. rerun_url / rerun_save:
     with ``render_mode="rerun"``, the viewer to stream to (default the local viewer) or an .rrd file to write.
@@ -40,6 +49,7 @@ def platform_defaults() -> dict[str, Any]:
         "share_velocity": True,
         "force_limit": FORCE_ACTION_LIMIT,
         "kinematic_gain": KINEMATIC_GAIN,
+        "kinematic_law": "model",
         "eddy_damping": True,
         "reward": None,
         "reward_weights": None,
@@ -65,6 +75,16 @@ def _count(v: Any) -> bool:
     return isinstance(v, int) and not isinstance(v, bool) and v >= 0
 
 
+def _weights(v: Any) -> bool:
+    """None, or a mapping of term names to finite real weights (NaN or inf would poison every reward)."""
+    return v is None or (isinstance(v, Mapping) and all(_finite(w) or _finite_numpy(w) for w in v.values()))
+
+
+def _finite_numpy(v: Any) -> bool:
+    """A finite real numpy scalar (np.float32(0.5) from a sweep)."""
+    return isinstance(v, np.integer | np.floating) and bool(np.isfinite(v))
+
+
 CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "width": (_positive, "a positive number of metres"),
     "height": (_positive, "a positive number of metres"),
@@ -77,9 +97,19 @@ CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "share_velocity": (lambda v: isinstance(v, bool), "True or False"),
     "force_limit": (_positive, "a positive number of newtons"),
     "kinematic_gain": (_positive, "a positive number of metres per newton"),
+    "kinematic_law": (lambda v: v in KINEMATIC_LAWS, f"one of {KINEMATIC_LAWS}"),
     "eddy_damping": (lambda v: isinstance(v, bool), "True or False"),
     "render_size": (lambda v: _count(v) and v >= 32, "an integer >= 32"),
-    "reward_weights": (lambda v: v is None or isinstance(v, Mapping), "None or a mapping term -> weight"),
+    "reward_weights": (_weights, "None or a mapping term -> finite number (no NaN or inf)"),
+    # task parameters (checked where a task declares them)
+    "goal_margin": (_non_negative, "a non-negative number of metres"),
+    "desired_force_max": (_positive, "a positive number of newtons"),
+    "start_std": (lambda v: v is None or _positive(v), "None or a positive number of metres"),
+    "start_region": (lambda v: _positive(v) and v <= 1.0, "a fraction in (0, 1]"),
+    "success_fraction": (_positive, "a positive fraction"),
+    "success_tolerance": (_positive, "a positive fraction"),
+    "success_metric": (_positive, "a positive number"),
+    "coverage_modes": (lambda v: _count(v) and v >= 1, "an integer >= 1"),
 }
 
 

@@ -21,13 +21,27 @@ from magman_env.actuators import ActuatorArray, parse_actuators
 from magman_env.bodies import Ball, Body, parse_objects
 from magman_env.config import merge_config, platform_defaults
 from magman_env.engines import Engine, KinematicEngine, RigidEngine
-from magman_env.physics.constants import COILS_PHYSICS_DT, CONTROL_PERIOD, FORCES_PHYSICS_DT
+from magman_env.physics.constants import (
+    COILS_PHYSICS_DT,
+    CONTROL_PERIOD,
+    FORCES_PHYSICS_DT,
+    MAX_STARTING_SPEED,
+)
 from magman_env.sensing import DelayLine, noisy_positions
 from magman_env.world import World
 from rewards import Reward, load_reward, weighted_sum
 
 FloatArray = NDArray[np.float64]
 MISSING = -1.0  # observation value of an absent object (positions are never negative, SPEC 7)
+# Decision: user-given positions may touch a wall or each other to within float rounding of values typed
+# in millimetres (0.2 - 0.0075 is not 0.1925 in binary); 1 nm is far below any physical scale here.
+PLACEMENT_TOLERANCE = 1e-9  # m
+ACTION_KINDS = "biuf"  # numpy dtype kinds accepted as an action: bool, integers, floats (not complex)
+
+
+def xy(v: NDArray[np.floating]) -> str:
+    """A 2-vector for an error message, "(x, y)" with 6 significant digits (what the user typed)."""
+    return f"({float(v[0]):.6g}, {float(v[1]):.6g})"
 
 
 class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -38,13 +52,17 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
       amperes (MagMan: 0 .. 0.44 A, M = 64), arrays concatenated in order.
     - ``simulation_mode="forces"``: ``Box(-force_limit, force_limit, (2N,))``, the desired planar force on every
       object in newtons, ordered (Fx_1, Fy_1, Fx_2, ...). Entries of absent objects are ignored.
-    Out-of-range values saturate like the hardware; NaN, inf or a wrong shape raise ``ValueError``.
+    Out-of-range values saturate like the hardware; NaN, inf, a wrong shape (also one of the right size,
+    e.g. (2, 2) for 4 entries) or a complex or non-numeric dtype raise ``ValueError``.
 
     ## Observation space
     ``Box`` of float32. Per object, in a fixed order: x, y (m, measured with noise) [, vx, vy (m/s, true)]
     followed by the task's columns (e.g. the goal). An absent object reads -1 in all its columns. With
     ``delay=k`` the observation is (w_{n-k}, a_{n-k}, ..., a_{n-1}, w_n), w_j measuring the state of step
-    j - k (see :mod:`magman_env.sensing`).
+    j - k (see :mod:`magman_env.sensing`). Every reachable observation is inside the space: measured
+    positions are clipped to [0, width] x [0, height] (a camera never reports a point off the glass, so
+    noise near a wall cannot leave the bounds; the space is not widened), the -1 marker is the low bound
+    of every column, the stacked actions are the saturated ones, and velocities are unbounded.
 
     ## Reward
     The task's reward object (``reward``) gives named terms; the reward is their weighted sum
@@ -52,8 +70,14 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ## Starting state
     Bodies are placed uniformly at random in the arena without overlap, at rest, unless ``reset(options=...)``
-    gives ``starting_positions`` / ``starting_velocities`` ((n_active, 2) or (N, 2) arrays, m and m/s).
+    gives ``starting_positions`` / ``starting_velocities`` ((n_active, 2) or (N, 2) arrays, m and m/s) or
+    ``starting_angles`` ((n_active,) or (N,), rad; polygons only, default the sampled ones).
     ``min_objects`` / ``max_objects`` choose a random subset of the objects; ``goals`` fixes a task's goals.
+    Impossible user-given states raise ``ValueError`` naming the value: a ball of radius r must have
+    r <= x <= width - r and r <= y <= height - r; a polygon's actual outline (shapely) at its starting
+    angle must lie inside the arena; no two bodies may overlap (balls: centres closer than the sum of
+    the radii; polygons: their outlines, shapely); no body may start faster than
+    :data:`~magman_env.physics.constants.MAX_STARTING_SPEED` (1 m/s, above anything the actuators produce).
 
     ## Episode end
     The task's termination (e.g. all balls at their goals); truncation by ``TimeLimit`` at registration.
@@ -96,8 +120,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if not c["simulate_dynamics"] and not all(isinstance(o, Ball) for o in self.objects):
             raise ValueError("simulate_dynamics=False supports balls only (seed 3.2.5); remove the polygons")
         self.arrays: list[ActuatorArray] = parse_actuators(c["actuators"])
+        self._check_actuators()
         self.coil_positions = np.concatenate([a.positions for a in self.arrays])
         self.n_total = len(self.objects)
+        self._check_bodies_fit()
         self.reward_fn: Reward | None = None
         self.reward_weights: dict[str, float] = {}
         reward_spec = c["reward"] if c["reward"] is not None else self._default_reward()
@@ -126,6 +152,127 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._rerun_begin = False
         self.start_centre = self._upper / 2.0
         self.start_std: float | None = None
+
+    # --- validation of parameters and user-given states ------------------------------------------
+    def _check_actuators(self) -> None:
+        """Every coil position and current bound finite (NaN/inf would poison every force)."""
+        owner = type(self).__name__
+        for j, arr in enumerate(self.arrays):
+            bad = np.flatnonzero(~np.isfinite(arr.positions).all(axis=1))
+            if bad.size:
+                k = int(bad[0])
+                raise ValueError(f"{owner}: parameter 'actuators': coil {k} of array {j} is at "
+                                 f"{xy(arr.positions[k])}; coil positions must be finite metres")
+            for name in ("current_min", "current_max"):
+                value = getattr(arr, name)
+                if not np.isfinite(value):
+                    raise ValueError(f"{owner}: parameter 'actuators': array {j} has {name}={value}; "
+                                     "current bounds must be finite amperes")
+
+    def _check_bodies_fit(self) -> None:
+        """Every body fits between the walls: twice its :meth:`wall_margin` at most min(width, height) (a
+        ball's diameter; for a polygon a necessary condition, its narrowest width is at least that)."""
+        for k, body in enumerate(self.objects):
+            m = self.wall_margin(body)
+            if 2.0 * m > min(self.width, self.height) + PLACEMENT_TOLERANCE:
+                raise ValueError(f"{type(self).__name__}: object {k} ({type(body).__name__}, wall margin {m} m) "
+                                 f"does not fit in the {self.width} m x {self.height} m arena; allowed: "
+                                 f"2 x margin <= min(width, height)")
+
+    @staticmethod
+    def wall_margin(body: Body) -> float:
+        """The closest its centre (of mass) can come to a wall, m: a ball's radius; a convex polygon's
+        smallest distance from its centre of mass to an edge line (its best orientation against one wall)."""
+        if isinstance(body, Ball):
+            return float(body.radius)
+        v = body.local_vertices
+        edges = np.roll(v, -1, axis=0) - v
+        normals = np.stack([edges[:, 1], -edges[:, 0]], axis=1) / np.hypot(edges[:, 0], edges[:, 1])[:, None]
+        return float(np.abs((v * normals).sum(axis=1)).min())
+
+    def check_inside(self, points: FloatArray, name: str, margins: FloatArray | None = None,
+                     margin_name: str = "wall margin") -> None:
+        """``ValueError`` unless each active body's point (m) is at least its margin from every wall:
+        ``margins[k] <= x <= width - margins[k]`` (same for y); default margins :meth:`wall_margin`."""
+        if margins is None:
+            margins = np.array([self.wall_margin(self.objects[i]) for i in self.active_idx])
+        lo = margins[:, None] - PLACEMENT_TOLERANCE
+        hi = self._upper[None, :] - margins[:, None] + PLACEMENT_TOLERANCE
+        bad = np.flatnonzero(((points < lo) | (points > hi)).any(axis=1))
+        if bad.size:
+            k = int(bad[0])
+            m = float(margins[k])
+            raise ValueError(
+                f"reset option {name!r}: object {int(self.active_idx[k])} at {xy(points[k])} m is "
+                f"outside the arena or within its {margin_name} {m:.6g} m of a wall; allowed: {m:.6g} <= x <= "
+                f"{self.width - m:.6g} and {m:.6g} <= y <= {self.height - m:.6g} m")
+
+    def _outline(self, k: int, position: FloatArray, angle: float) -> shapely.Geometry:
+        """Active body k's outline at ``position`` (m) and ``angle`` (rad): a disc or the rotated polygon."""
+        body = self.world.bodies[k]
+        if isinstance(body, Ball):
+            return shapely.Point(position).buffer(body.radius, quad_segs=16)
+        c, s_ = np.cos(angle), np.sin(angle)
+        return shapely.Polygon(body.local_vertices @ np.array([[c, s_], [-s_, c]]) + position)
+
+    def _check_placement(self, pos: FloatArray, angles: FloatArray, name: str) -> None:
+        """User-given starting positions: inside the walls (balls by radius, polygons by their outline at
+        their starting angle) and without overlap; ``ValueError`` naming the first offending object."""
+        w = self.world
+        if w.all_balls:
+            self.check_inside(pos, name, w.radius, "radius")
+        else:
+            arena = shapely.box(0.0, 0.0, self.width, self.height).buffer(PLACEMENT_TOLERANCE, join_style="mitre")
+            for k in range(w.n):
+                inside = (self._ball_inside(pos[k], float(w.radius[k])) if w.is_ball[k]
+                          else arena.contains(self._outline(k, pos[k], float(angles[k]))))
+                if not inside:
+                    r = float(w.radius[k])
+                    where = f"object {int(self.active_idx[k])} at {xy(pos[k])} m"
+                    if w.is_ball[k]:
+                        raise ValueError(
+                            f"reset option {name!r}: {where} is outside the arena or within its radius {r:.6g} m "
+                            f"of a wall; allowed: {r:.6g} <= x <= {self.width - r:.6g} and {r:.6g} <= y <= "
+                            f"{self.height - r:.6g} m")
+                    raise ValueError(
+                        f"reset option {name!r}: {where} (polygon at angle {float(angles[k]):.4g} rad) crosses a "
+                        f"wall; allowed: its whole outline inside [0, {self.width}] x [0, {self.height}] m "
+                        "(give 'starting_angles' to fix the angle)")
+        # overlaps: two balls by their centres' distance (all pairs at once), anything with a polygon by the
+        # outlines (shapely, shrunk by the tolerance so that touching is allowed)
+        dist = np.hypot(*(pos[:, None, :] - pos[None, :, :]).transpose(2, 0, 1))
+        reach = w.radius[:, None] + w.radius[None, :]
+        both_balls = w.is_ball[:, None] & w.is_ball[None, :]
+        clash = np.triu(both_balls & (dist < reach - PLACEMENT_TOLERANCE), k=1)
+        found: tuple[int, int, str] | None = None
+        if clash.any():
+            a, b = (int(i) for i in np.argwhere(clash)[0])
+            found = (a, b, f"centres {dist[a, b]:.6g} m apart, radii sum {reach[a, b]:.6g} m")
+        elif not w.all_balls:
+            shapes = [self._outline(k, pos[k], float(angles[k])).buffer(-PLACEMENT_TOLERANCE) for k in range(w.n)]
+            pairs = ((a, b) for a in range(w.n) for b in range(a + 1, w.n) if not both_balls[a, b])
+            found = next(((a, b, "their outlines intersect") for a, b in pairs
+                          if shapes[a].intersects(shapes[b])), None)
+        if found is not None:
+            a, b, what = found
+            ia, ib = int(self.active_idx[a]), int(self.active_idx[b])
+            raise ValueError(f"reset option {name!r}: objects {ia} at {xy(pos[a])} and {ib} at {xy(pos[b])} m "
+                             f"overlap ({what}); allowed: bodies that at most touch")
+
+    def _ball_inside(self, p: FloatArray, r: float) -> bool:
+        lo, hi = r - PLACEMENT_TOLERANCE, self._upper - r + PLACEMENT_TOLERANCE
+        return bool(np.all(p >= lo) and np.all(p <= hi))
+
+    def _check_speeds(self, vel: FloatArray, name: str) -> None:
+        """No body faster than :data:`MAX_STARTING_SPEED` m/s."""
+        speed = np.hypot(vel[:, 0], vel[:, 1])
+        bad = np.flatnonzero(speed > MAX_STARTING_SPEED)
+        if bad.size:
+            k = int(bad[0])
+            raise ValueError(
+                f"reset option {name!r}: object {int(self.active_idx[k])} starts at {xy(vel[k])} m/s "
+                f"(speed {float(speed[k]):.4g} m/s); allowed: speeds up to MAX_STARTING_SPEED = "
+                f"{MAX_STARTING_SPEED} m/s (the actuators never drive a body faster)")
 
     # --- spaces ------------------------------------------------------------------------------------
     def _make_action_space(self) -> gym.spaces.Box:
@@ -186,7 +333,22 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"reset option {name!r} must have shape ({n}, 2) or ({self.n_total}, 2), "
                              f"got {arr.shape}")
         if not np.isfinite(arr).all():
-            raise ValueError(f"reset option {name!r} holds NaN or inf")
+            k = int(np.flatnonzero(~np.isfinite(arr).all(axis=1))[0])
+            raise ValueError(f"reset option {name!r}: row {k} is {xy(arr[k])}; allowed: finite numbers")
+        return arr
+
+    def _angles_option(self, value: Any) -> FloatArray:
+        """``starting_angles`` given per active object ((n_active,)) or for every object ((N,)), rad."""
+        arr = np.asarray(value, dtype=np.float64)
+        n = len(self.active_idx)
+        if arr.shape == (self.n_total,) and n != self.n_total:
+            arr = arr[self.active_idx]
+        if arr.shape != (n,):
+            raise ValueError(f"reset option 'starting_angles' must have shape ({n},) or ({self.n_total},), "
+                             f"got {arr.shape}")
+        if not np.isfinite(arr).all():
+            k = int(np.flatnonzero(~np.isfinite(arr))[0])
+            raise ValueError(f"reset option 'starting_angles': entry {k} is {arr[k]}; allowed: finite radians")
         return arr
 
     def sample_placement(self, region: Any = None) -> tuple[FloatArray, FloatArray]:
@@ -237,8 +399,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def reset(self, *, seed: int | None = None, options: Mapping[str, Any] | None = None):  # type: ignore[override]
         super().reset(seed=seed)
         options = dict(options or {})
-        known = {"min_objects", "max_objects", "goals", "starting_positions", "starting_velocities"} | set(
-            self._task_option_names())
+        known = {"min_objects", "max_objects", "goals", "starting_positions", "starting_velocities",
+                 "starting_angles"} | set(self._task_option_names())
         unknown = set(options) - known
         if unknown:
             raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {sorted(known)}")
@@ -253,10 +415,17 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             idx = np.sort(self.np_random.choice(self.n_total, size=n, replace=False))
         self._build_episode(idx)  # a fresh pymunk space: no contact cache leaks between episodes
         pos, angles = self._task_start_placement()
+        if "starting_angles" in options:
+            angles = np.where(self.world.is_ball, 0.0, self._angles_option(options["starting_angles"]))
         if "starting_positions" in options:
             pos = self._rows(options["starting_positions"], "starting_positions")
-        vel = (self._rows(options["starting_velocities"], "starting_velocities")
-               if "starting_velocities" in options else np.zeros((self.world.n, 2)))
+        if "starting_positions" in options or "starting_angles" in options:
+            self._check_placement(pos, angles, "starting_positions" if "starting_positions" in options
+                                  else "starting_angles")
+        vel = np.zeros((self.world.n, 2))
+        if "starting_velocities" in options:
+            vel = self._rows(options["starting_velocities"], "starting_velocities")
+            self._check_speeds(vel, "starting_velocities")
         self.engine.reset(pos, vel, angles)
         self._task_reset(options)
         self._steps = 0
@@ -276,13 +445,18 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     # --- step --------------------------------------------------------------------------------------
     def validate_action(self, action: Any) -> FloatArray:
-        """The action as float64 saturated to the action space; ``ValueError`` on wrong shape or NaN/inf."""
-        a = np.asarray(action, dtype=np.float64)
-        if a.shape != self.action_space.shape:
-            if a.size == self.action_space.shape[0] and a.ndim > 1:
-                a = a.reshape(self.action_space.shape)
-            else:
-                raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        """The action as float64 saturated to the action space; ``ValueError`` on a wrong shape (also one of
+        the right size, e.g. (2, 2) for 4: which entry is which coil would be a guess), a complex or
+        non-numeric dtype, or NaN/inf."""
+        raw = np.asarray(action)
+        if raw.dtype.kind not in ACTION_KINDS:
+            raise ValueError(f"action must be real numbers (bool, int or float), got dtype {raw.dtype}"
+                             + (" (a complex current or force has no meaning)" if raw.dtype.kind == "c" else ""))
+        if raw.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {raw.shape}"
+                             + (" (same size: flatten it yourself if the order is right)"
+                                if raw.size == self.action_space.shape[0] else ""))
+        a = raw.astype(np.float64, copy=False)
         finite = np.isfinite(a)
         if not finite.all():
             bad = int(np.flatnonzero(~finite)[0])

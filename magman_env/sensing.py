@@ -1,7 +1,11 @@
 """Measurement noise and frame delay of the camera loop (SPEC 1, 7).
 
 The camera reports positions with Gaussian error N(mean, std) per axis, clipped to the arena (a camera
-never reports a point off the glass). With a delay of k frames, the measurement w_n available at step n
+never reports a point off the glass). Decision (issue 9): clip rather than widen the observation space, so
+``observation_space.contains`` holds for any noise, and clip even without noise (a body pressed into a
+wall by pymunk's soft contacts can never report a centre off the glass either).
+
+With a delay of k frames, the measurement w_n available at step n
 describes the state of step n - k, and the observation is the stack
 (w_{n-k}, a_{n-k}, ..., w_{n-1}, a_{n-1}, w_n): the last k + 1 measurements interleaved with the k actions
 taken since the oldest of them, so a policy (or a predictor) can roll the latest measurement forward.
@@ -21,7 +25,7 @@ def noisy_positions(true: FloatArray, mean: float, std: float, upper: FloatArray
                     rng: np.random.Generator) -> FloatArray:
     """true + N(mean, std) per coordinate, clipped to [0, upper]; metres. No draw when both are zero."""
     if std == 0.0 and mean == 0.0:
-        return true.copy()
+        return np.clip(true, 0.0, upper)
     return np.clip(true + rng.normal(mean, std, size=true.shape), 0.0, upper)
 
 

@@ -7,8 +7,13 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from magman_env.core import MagManEnv
+from magman_env.core import MagManEnv, xy
 from rewards.coil_force import CoilForceReward, force_errors
+
+# Decision: the desired-force columns of the observation are bounded by +-max(desired_force_max,
+# DESIRED_FORCE_BOUND) N per axis, so a user-given desired force up to 1 N (four times the 0.24 N peak of one
+# coil on a 15 mm ball, SPEC 2) fits the space; a larger one is refused at reset.
+DESIRED_FORCE_BOUND = 1.0  # N per axis
 
 
 class CoilForceEnv(MagManEnv):
@@ -26,7 +31,8 @@ class CoilForceEnv(MagManEnv):
     ## Start
     Uniform in the arena, or normal about the centre with ``start_std`` m (the source's curriculum; the
     ``StartCurriculum`` wrapper widens it). Desired forces uniform in a disc of ``desired_force_max`` N,
-    resampled at reset (``reset(options={"desired_forces": (N, 2)})`` fixes them).
+    resampled at reset (``reset(options={"desired_forces": (N, 2)})`` fixes them; a component beyond
+    +-max(desired_force_max, 1 N), the observation's bound, raises ``ValueError``).
 
     ## Success
     ``is_success`` while the force error, averaged over the episode so far and over the balls, is below
@@ -49,8 +55,12 @@ class CoilForceEnv(MagManEnv):
         return CoilForceReward(self.config["reward_type"])
 
     def _task_column_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        m = float(self.config["desired_force_max"])
-        return np.full(2, -max(m, 1.0)), np.full(2, max(m, 1.0))
+        b = self._desired_bound()
+        return np.full(2, -b), np.full(2, b)
+
+    def _desired_bound(self) -> float:
+        """N per axis: the observation bound of a desired force."""
+        return max(float(self.config["desired_force_max"]), DESIRED_FORCE_BOUND)
 
     def _task_option_names(self) -> tuple[str, ...]:
         return ("desired_forces",)
@@ -60,6 +70,14 @@ class CoilForceEnv(MagManEnv):
         n = len(self.active_idx)
         if "desired_forces" in options:
             self.desired = self._rows(options["desired_forces"], "desired_forces")
+            b = self._desired_bound()
+            bad = np.flatnonzero((np.abs(self.desired) > b).any(axis=1))
+            if bad.size:
+                k = int(bad[0])
+                raise ValueError(
+                    f"reset option 'desired_forces': object {int(self.active_idx[k])} asks for "
+                    f"{xy(self.desired[k])} N; allowed: each component within +-{b} N "
+                    "(max(desired_force_max, 1 N), the observation's bound)")
         else:
             r = float(self.config["desired_force_max"]) * np.sqrt(self.np_random.uniform(size=n))
             t = self.np_random.uniform(-np.pi, np.pi, size=n)

@@ -25,7 +25,10 @@ class PositionEnv(MagManEnv):
 
     ## Start and goals
     Balls placed at random without overlap, at rest; goals uniform in the arena at least ``goal_margin`` m
-    from the walls. ``reset(options={"goals": (N, 2)})`` fixes them.
+    from the walls, and never closer to a wall than the body's centre can come (a ball's radius, see
+    :meth:`MagManEnv.wall_margin`). ``reset(options={"goals": (N, 2)})`` fixes them; a goal the body cannot
+    reach (outside the arena, or within that margin of a wall) raises ``ValueError``. A ``goal_margin`` of
+    half the arena's smaller side or more leaves no room for goals and raises ``ValueError``.
 
     ## Episode end
     Terminated with success when every ball is done; truncated after 500 steps.
@@ -41,6 +44,17 @@ class PositionEnv(MagManEnv):
     def default_config(cls) -> dict[str, Any]:
         return {**super().default_config(), "goal_margin": 0.02}
 
+    def __init__(self, render_mode: str | None = None, **config: Any) -> None:
+        super().__init__(render_mode=render_mode, **config)
+        m = float(self.config["goal_margin"])
+        if not 2.0 * m < min(self.width, self.height):
+            raise ValueError(
+                f"{type(self).__name__}: parameter 'goal_margin' = {m} m leaves no room for goals in the "
+                f"{self.width} m x {self.height} m arena; allowed: 0 <= goal_margin < "
+                f"{min(self.width, self.height) / 2.0} m (half the smaller side)")
+        # per object: the larger of goal_margin and the closest its centre can come to a wall
+        self._goal_margins = np.array([max(m, self.wall_margin(o)) for o in self.objects])
+
     def _task_option_names(self) -> tuple[str, ...]:
         return ("goals",)
 
@@ -49,10 +63,10 @@ class PositionEnv(MagManEnv):
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         if "goals" in options:
             self.goals = self._rows(options["goals"], "goals")
+            self.check_inside(self.goals, "goals")
         else:
-            m = float(self.config["goal_margin"])
-            self.goals = self.np_random.uniform([m, m], [self.width - m, self.height - m],
-                                                size=(len(self.active_idx), 2))
+            m = self._goal_margins[self.active_idx][:, None]
+            self.goals = self.np_random.uniform(m, self._upper - m, size=(len(self.active_idx), 2))
 
     def _task_columns(self) -> np.ndarray:
         return self.goals

@@ -92,3 +92,10 @@ BALL_15MM = BallSpec(diameter=0.015, mass=13.76e-3, c=-5.407e-10, d=0.0143)
 BALL_20MM = BallSpec(diameter=0.020, mass=32.64e-3, c=-16.60e-10, d=0.0166)
 BALL_30MM = BallSpec(diameter=0.030, mass=110e-3, c=-18.5e-10, d=0.0216)
 BALL_SPECS: dict[int, BallSpec] = {10: BALL_10MM, 15: BALL_15MM, 20: BALL_20MM, 30: BALL_30MM}
+
+# --- Validation of user-given states -------------------------------------------------------------------
+# Decision (issue 9): a starting speed above MAX_STARTING_SPEED m/s is refused. The actuators never drive a
+# body that fast: the fastest measured is 0.52 m/s (30 mm ball, 0.2 N on both axes for 0.8 s, forces mode),
+# 0.25 m/s (10 mm ball, coils bang-bang at 0.44 A) and 0.25 m/s without dynamics (5 mm per step). A round
+# 1 m/s leaves room for a collision's rebound and still crosses the 0.2 m arena in no less than 0.2 s.
+MAX_STARTING_SPEED = 1.0  # m/s, per body, |v|
