@@ -9,6 +9,8 @@ ALGO ?= sac
 SEED ?= 0
 STEPS ?=
 RESUME ?=
+CHECKPOINT ?=
+THREADS ?=
 CONTROLLER ?=
 EPISODES ?= 20
 COILS ?=
@@ -46,26 +48,32 @@ bench: $(STAMP)
 	$(PY) benchmarks/recorder_cost.py
 	$(PY) benchmarks/train_speed.py
 
+# STEPS is the run's total of env steps (a resume trains until the run has STEPS); a resume takes TASK and ALGO
+# from the run, so they are passed only when given on the command line.
+given = $(filter command line environment,$(origin $(1)))
 train: $(STAMP)
-	$(PY) -m tasks.cli train --task $(TASK) --algo $(ALGO) --seed $(SEED) $(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME))
+	$(PY) -m tasks.cli train $(if $(or $(call given,TASK),$(if $(RESUME),,new)),--task $(TASK)) \
+		$(if $(or $(call given,ALGO),$(if $(RESUME),,new)),--algo $(ALGO)) --seed $(SEED) \
+		$(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME)) \
+		$(if $(CHECKPOINT),--checkpoint $(CHECKPOINT)) $(if $(THREADS),--threads $(THREADS))
 
 baseline: $(STAMP)
 	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
 
 sweep: $(STAMP)
-	$(PY) -m tasks.cli sweep --spec $(SWEEP) --workers $(WORKERS) $(if $(filter command line,$(origin TASK)),--task $(TASK)) $(if $(STORAGE),--storage $(STORAGE))
+	$(PY) -m tasks.cli sweep --spec $(SWEEP) --workers $(WORKERS) $(if $(filter command line,$(origin TASK)),--task $(TASK)) \
+		$(if $(STORAGE),--storage $(STORAGE)) $(if $(THREADS),--threads $(THREADS))
 
 report: $(STAMP)
 	$(PY) -m tasks.cli report $(if $(STUDY),--study $(STUDY)) $(if $(RUNS),--runs $(RUNS)) $(if $(STORAGE),--storage $(STORAGE))
 
 view: $(STAMP)
-	@test -n "$(RUN)" || (echo "usage: make view RUN=logs/sac/MagMan-Position-v0_1" && false)
-	$(VENV)/bin/rerun $(wildcard $(RUN)/recording*.rrd)
+	@test -n "$(RUN)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1" >&2 && exit 2)
+	$(PY) -m tasks.cli view --run $(RUN)
 
 view-web: $(STAMP)
-	@test -n "$(RUN)" || (echo "usage: make view-web RUN=logs/sac/MagMan-Position-v0_1" && false)
-	@echo "web viewer: http://127.0.0.1:$(WEB_PORT)/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A$(GRPC_PORT)%2Fproxy"
-	$(VENV)/bin/rerun --serve-web --bind 127.0.0.1 --web-viewer-port $(WEB_PORT) --port $(GRPC_PORT) $(wildcard $(RUN)/recording*.rrd)
+	@test -n "$(RUN)" || (echo "usage: make view-web RUN=logs/sac/MagManTask-position-v0_1" >&2 && exit 2)
+	$(PY) -m tasks.cli view --web --run $(RUN) --web-port $(WEB_PORT) --grpc-port $(GRPC_PORT)
 
 clean:
 	rm -rf $(VENV) logs .pytest_cache .ruff_cache

@@ -15,16 +15,21 @@ class RerunCallback(BaseCallback):
     """One Rerun recording per run (``<run>/recording.rrd``): every ``eval_freq`` steps, ``n_episodes``
     deterministic evaluation episodes logged under ``eval/`` (timeline ``eval_step``, and ``train_step``),
     and the training scalars under ``train/`` on ``train_step``: episode reward and success of each finished
-    training episode, and SB3's losses at each rollout end. Nothing is logged per training step."""
+    training episode, and SB3's losses at each rollout end. Nothing is logged per training step.
 
-    def __init__(self, run_dir: Path, make_env: Any, eval_freq: int, n_episodes: int = 1, seed: int = 0) -> None:
+    ``make_env`` builds the env the policy trained on (:meth:`tasks.envs.EnvFactory.make`: same wrappers and
+    frame stacking); observations are normalised with the training env's live VecNormalize statistics before
+    they reach the policy. ``path``: the recording (default ``<run_dir>/recording.rrd``)."""
+
+    def __init__(self, run_dir: Path, make_env: Any, eval_freq: int, n_episodes: int = 1, seed: int = 0,
+                 path: Path | None = None) -> None:
         super().__init__()
         self.run_dir = Path(run_dir)
         self.make_env = make_env
         self.eval_freq = max(1, eval_freq)
         self.n_episodes = n_episodes
         self.seed = seed
-        self.path = self.run_dir / RECORDING_NAME
+        self.path = Path(path) if path is not None else self.run_dir / RECORDING_NAME
 
     def _on_training_start(self) -> None:
         from magman_env.rerun_view import EpisodeRecorder, new_stream
@@ -61,16 +66,27 @@ class RerunCallback(BaseCallback):
 
     def record_evaluation(self) -> None:
         """Run and log the evaluation episodes now."""
+        from tasks.envs import ModelPolicy
+
+        policy = ModelPolicy(self.model)
         for k in range(self.n_episodes):
             obs, _ = self.env.reset(seed=self.seed + k)
             self.recorder.begin()
             while True:
-                action, _ = self.model.predict(obs, deterministic=True)
+                action = policy(obs)
                 obs, reward, terminated, truncated, info = self.env.step(action)
                 self.recorder.record(info, reward, {"train_step": self.num_timesteps})
                 if terminated or truncated:
                     break
             self.recorder.flush()
+
+    def close(self) -> None:
+        """Flush and close the recording without a last evaluation (training stopped by a signal)."""
+        if getattr(self, "stream", None) is not None:
+            self.stream.flush()
+            self.stream.disconnect()
+            self.env.close()
+            self.stream = None
 
     def _on_training_end(self) -> None:
         self.record_evaluation()

@@ -1,8 +1,15 @@
-"""The task catalogue: what ``make train TASK=<name>`` names (env id, env parameters, wrappers, metric)."""
+"""The task catalogue: what ``make train TASK=<name>`` names (env id, env parameters, wrappers, metric).
+
+Every task is also a registered Gymnasium id of its own, ``MagManTask/<name>-v0`` (the base env with the
+task's parameters and wrappers), so that the zoo files can carry one hyperparameter entry per task and run
+folders are named after the task (``logs/sac/MagManTask-position-delay-v0_1``);
+``python -m rl_zoo3.train --env MagManTask/position-delay-v0 --gym-packages tasks.catalogue`` trains it.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import functools
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import gymnasium as gym
@@ -27,13 +34,22 @@ class TaskSpec:
     wrappers: tuple[tuple[str, dict[str, Any]], ...] = ()
     metric: str = "is_success"
     description: str = ""
+    name: str = ""
+
+    @property
+    def gym_id(self) -> str:
+        """The task's own registered id, ``MagManTask/<name>-v0`` (keys its zoo entries and run folders)."""
+        return f"{TASK_NAMESPACE}/{self.name}-v0"
 
     def make(self, **overrides: Any) -> gym.Env:
+        """The base env with the task's parameters (``overrides`` on top) and the task's wrappers."""
         env = gym.make(self.env_id, **{**self.env_kwargs, **overrides})
         for name, kwargs in self.wrappers:
             env = WRAPPERS[name](env, **kwargs)
         return env
 
+
+TASK_NAMESPACE = "MagManTask"
 
 TASKS: dict[str, TaskSpec] = {
     "position": TaskSpec("MagMan/Position-v0", {}, metric="distance", description="1 ball, velocities, no delay"),
@@ -62,6 +78,24 @@ TASKS: dict[str, TaskSpec] = {
                                 metric="mixing", description="10 + 10 balls, no dynamics"),
     "brownian": TaskSpec("MagMan/Brownian-v0", {}, metric="ergodic", description="5 balls"),
 }
+
+
+TASKS = {name: replace(spec, name=name) for name, spec in TASKS.items()}
+
+
+def _make_task_env(task: str, **overrides: Any) -> gym.Env:
+    return TASKS[task].make(**overrides)
+
+
+for _spec in TASKS.values():
+    if _spec.gym_id not in gym.registry:
+        gym.register(id=_spec.gym_id, entry_point=functools.partial(_make_task_env, _spec.name),
+                     disable_env_checker=True, order_enforce=False)
+
+
+def task_of_gym_id(gym_id: str) -> TaskSpec | None:
+    """The task whose ``gym_id`` is ``gym_id`` (None for the base ids)."""
+    return next((spec for spec in TASKS.values() if spec.gym_id == gym_id), None)
 
 
 def get_task(name: str) -> TaskSpec:

@@ -1,20 +1,74 @@
-"""``python -m tasks.cli train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN]`` and
-``python -m tasks.cli baseline --task position [--controller pid] [--episodes 20] [--coils]``."""
+"""The command line: ``python -m tasks.cli {train,baseline,sweep,sweep-worker,report,view} ... [--debug]``.
+
+``train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] [--checkpoint 10000] [--threads 1]``,
+``baseline --task position [--controller pid] [--episodes 20] [--coils]``, ``sweep --spec SPEC``,
+``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]``.
+
+Every error is one line on stderr naming the problem (and the valid values) with exit status 2, and leaves no
+run folder behind; ``--debug`` shows the traceback instead.
+"""
 
 from __future__ import annotations
 
+import os
 import sys
+from collections.abc import Callable
 
-from tasks import evaluate, report, sweep, train
+COMMANDS = ("train", "baseline", "sweep", "sweep-worker", "report", "view")
+
+
+def _early_threads(argv: list[str]) -> None:
+    """Give OpenMP its thread count before anything imports torch (``--threads N``, default 1)."""
+    from tasks.threads import DEFAULT_THREADS, thread_env
+
+    threads = DEFAULT_THREADS
+    for k, arg in enumerate(argv):
+        value = arg.split("=", 1)[1] if arg.startswith("--threads=") else (
+            argv[k + 1] if arg == "--threads" and k + 1 < len(argv) else None)
+        if value is not None:
+            try:
+                threads = int(value)
+            except ValueError:
+                return  # the command's parser reports it
+    os.environ.update(thread_env(threads))
+
+
+def _command(name: str) -> Callable[[list[str]], None]:
+    if name == "train":
+        from tasks.train import main
+    elif name == "baseline":
+        from tasks.evaluate import main
+    elif name == "sweep":
+        from tasks.sweep import main
+    elif name == "sweep-worker":
+        from tasks.sweep import worker_main as main
+    elif name == "report":
+        from tasks.report import main
+    else:
+        from tasks.view import main
+    return main
 
 
 def main(argv: list[str] | None = None) -> None:
     argv = list(sys.argv[1:] if argv is None else argv)
-    commands = {"train": train.main, "baseline": evaluate.main, "sweep": sweep.main,
-                "sweep-worker": sweep.worker_main, "report": report.main}
-    if not argv or argv[0] not in commands:
-        raise SystemExit(f"usage: python -m tasks.cli {{{','.join(commands)}}} ...")
-    commands[argv[0]](argv[1:])
+    debug = "--debug" in argv
+    argv = [a for a in argv if a != "--debug"]
+    if not argv or argv[0] not in COMMANDS:
+        print(f"usage: python -m tasks.cli {{{','.join(COMMANDS)}}} ... [--debug]"
+              + (f"; unknown command {argv[0]!r}" if argv else ""), file=sys.stderr)
+        raise SystemExit(2)
+    _early_threads(argv[1:])
+    try:
+        _command(argv[0])(argv[1:])
+    except (SystemExit, KeyboardInterrupt):
+        raise
+    except Exception as exc:
+        if debug:
+            raise
+        from tasks.errors import one_line
+
+        print(f"{argv[0]}: error: {one_line(exc)}", file=sys.stderr)
+        raise SystemExit(2) from None
 
 
 if __name__ == "__main__":

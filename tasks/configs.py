@@ -50,22 +50,91 @@ def algo_class(algo: str) -> type:
     return getattr(stable_baselines3, algo.upper())
 
 
-def load_hyperparams(algo: str, env_id: str, path: Path | None = None) -> dict[str, Any]:
-    """The zoo entry for ``env_id`` in ``zoo_configs/<algo>.yml``, validated against the algorithm."""
+def allowed_hyperparams(algo: str) -> set[str]:
+    """Every key a zoo entry for ``algo`` may hold: the algorithm's arguments and the zoo's own keys."""
     cls = algo_class(algo)
-    path = path or CONFIG_DIR / f"{algo}.yml"
-    with open(path) as fh:
-        data = yaml.safe_load(fh)
-    if env_id not in data:
-        raise ValueError(f"{path} has no entry for {env_id!r}; it has {sorted(data)}")
-    params = dict(data[env_id])
-    allowed = set(inspect.signature(cls.__init__).parameters) - {"self", "env"} | ZOO_KEYS
+    return set(inspect.signature(cls.__init__).parameters) - {"self", "env"} | ZOO_KEYS
+
+
+def policy_kwargs_allowed(algo: str, policy: str = "MlpPolicy") -> set[str]:
+    """The keyword arguments ``policy_kwargs`` may carry for ``algo``'s ``policy``."""
+    cls = algo_class(algo)
+    policy_cls = cls.policy_aliases.get(policy) if isinstance(policy, str) else policy
+    if policy_cls is None:
+        raise ValueError(f"unknown policy {policy!r} for {algo}; valid: {', '.join(sorted(cls.policy_aliases))}")
+    skip = {"self", "observation_space", "action_space", "lr_schedule"}
+    return set(inspect.signature(policy_cls.__init__).parameters) - skip
+
+
+def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperparameters") -> dict[str, Any]:
+    """Check ``params`` (a zoo entry, possibly with overrides) against ``algo``: known names, a known policy,
+    known ``policy_kwargs`` keys and activations; returns it with ``policy_kwargs`` parsed. Every error is one
+    ``ValueError`` line naming the bad key and the valid ones."""
+    allowed = allowed_hyperparams(algo)
     unknown = sorted(set(params) - allowed)
     if unknown:
-        raise ValueError(f"unknown hyperparameter(s) {unknown} for {algo} in {path}; valid: {sorted(allowed)}")
-    if isinstance(params.get("policy_kwargs"), str):
-        params["policy_kwargs"] = parse_python_literal(params["policy_kwargs"])
+        raise ValueError(f"unknown hyperparameter(s) {unknown} for {algo} in {where}; valid: {sorted(allowed)}")
+    params = dict(params)
+    kwargs = params.get("policy_kwargs")
+    if isinstance(kwargs, str):
+        kwargs = params["policy_kwargs"] = parse_python_literal(kwargs)
+    if kwargs is not None:
+        if not isinstance(kwargs, dict):
+            raise ValueError(f"policy_kwargs in {where} must be a dict, got {kwargs!r}")
+        valid = policy_kwargs_allowed(algo, params.get("policy", "MlpPolicy"))
+        bad = sorted(set(kwargs) - valid)
+        if bad:
+            raise ValueError(f"unknown policy_kwargs key(s) {bad} for {algo} in {where}; valid: {sorted(valid)}")
+        act = kwargs.get("activation_fn")
+        if act is not None and isinstance(act, str) and act not in ACTIVATIONS and f"nn.{act}" not in ACTIVATIONS:
+            raise ValueError(f"policy_kwargs activation_fn {act!r} in {where}; valid: {sorted(ACTIVATIONS)}")
+        arch = kwargs.get("net_arch")
+        if arch is not None and not (isinstance(arch, list | dict) and all(
+                isinstance(v, int) and v > 0 for v in (arch if isinstance(arch, list) else
+                                                       [x for vs in arch.values() for x in vs]))):
+            raise ValueError(f"policy_kwargs net_arch in {where} must be a list of positive layer sizes, "
+                             f"got {arch!r}")
+    for key in ("learning_starts", "batch_size", "buffer_size", "n_timesteps"):
+        if key in params and not (isinstance(params[key], int | float) and params[key] >= (0 if key ==
+                                                                                             "learning_starts" else 1)):
+            raise ValueError(f"{key} in {where} must be a positive number, got {params[key]!r}")
     return params
+
+
+def read_zoo_file(path: Path) -> dict[str, Any]:
+    """A zoo YAML file (safe loader; anchors and ``<<`` merges as rl_zoo3 reads them)."""
+    try:
+        with open(path) as fh:
+            data = yaml.safe_load(fh)
+    except FileNotFoundError:
+        raise ValueError(f"no hyperparameter file {path}") from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{path} is not valid YAML: {' '.join(str(exc).split())}") from None
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: a zoo file is a mapping of env ids to hyperparameters")
+    return data
+
+
+def load_hyperparams(algo: str, env_id: str | tuple[str, ...], path: Path | None = None) -> dict[str, Any]:
+    """The zoo entry for ``env_id`` in ``zoo_configs/<algo>.yml``, validated against the algorithm. A tuple
+    of ids is tried in order (a task's own id, then its base env's)."""
+    algo_class(algo)
+    path = Path(path) if path is not None else CONFIG_DIR / f"{algo}.yml"
+    data = read_zoo_file(path)
+    keys = (env_id,) if isinstance(env_id, str) else tuple(env_id)
+    key = next((k for k in keys if k in data), None)
+    if key is None:
+        raise ValueError(f"{path} has no entry for {keys[0]!r}; it has {sorted(data)}")
+    return validate_hyperparams(algo, dict(data[key]), f"{path} [{key}]")
+
+
+def task_hyperparams(algo: str, task: str, path: Path | None = None) -> dict[str, Any]:
+    """The hyperparameters of catalogue ``task``: its own entry (``MagManTask/<task>-v0``), else its base
+    env's."""
+    from tasks.catalogue import get_task
+
+    spec = get_task(task)
+    return load_hyperparams(algo, (spec.gym_id, spec.env_id), path)
 
 
 def resolve_policy_kwargs(kwargs: dict[str, Any]) -> dict[str, Any]:

@@ -24,6 +24,7 @@ from magman_env.control.allocation import CoilForceAllocator
 from rewards.density import density_loss_and_grad
 from rewards.mixing import mixing_loss_and_grad
 from tasks.catalogue import TaskSpec, get_task
+from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
 
 CONTROLLERS: dict[str, Callable[[], Any]] = {
     "pid": PIDController,
@@ -52,47 +53,19 @@ def make_controller(name: str) -> Any:
     return CONTROLLERS[name]()
 
 
-class ModelPolicy:
-    """An SB3 model as a policy: deterministic actions, observations normalised with a run's VecNormalize
-    statistics when it trained with them."""
-
-    def __init__(self, model: Any, normalizer: Any = None) -> None:
-        self.model = model
-        self.normalizer = normalizer
-
-    def reset(self, env: gym.Env) -> None:
-        pass
-
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        if self.normalizer is not None:
-            obs = self.normalizer.normalize_obs(obs)
-        return self.model.predict(obs, deterministic=True)[0]
-
-
-def evaluate_run(run: str | Path, seeds: range = range(5)) -> dict[str, Any] | None:
-    """The harness's figures for a training run's final model (None for runs with extra observation
-    wrappers, which the harness's env would not reproduce)."""
-    import yaml
-
+def evaluate_run(run: str | Path, seeds: range = range(5)) -> dict[str, Any]:
+    """The harness's figures for a training run's final model, on the env the run trained on (the same
+    factory: wrappers, frame stacking) with its VecNormalize statistics."""
     from tasks.configs import algo_class
+    from tasks.run_folder import RunFolder
 
-    run = Path(run)
-    args = yaml.safe_load(next(run.glob("*/args.yml")).read_text())
-    hyper = next(iter(yaml.safe_load(next(run.glob("*/config.yml")).read_text()).values()))
-    if hyper.get("env_wrapper") or hyper.get("frame_stack"):
-        return None
-    spec = get_task(args["task"])
-    name = next(run.glob("*/args.yml")).parent.name
-    model = algo_class(args["algo"]).load(run / f"{name}.zip")
-    normalizer = None
-    stats = run / name / "vecnormalize.pkl"
-    if stats.exists():
-        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
-        normalizer = VecNormalize.load(str(stats), DummyVecEnv([spec.make]))
-        normalizer.training = False
+    folder = run if isinstance(run, RunFolder) else RunFolder.open(run)
+    args = folder.read_args()
+    factory = EnvFactory.from_run(folder)
+    model = algo_class(args["algo"]).load(folder.model)
+    normalizer = load_normalizer(folder.vecnormalize) if folder.vecnormalize.exists() else None
     return evaluate(args["task"], model=model, seeds=seeds, policy=ModelPolicy(model, normalizer),
-                    **args.get("env_kwargs", {}) or {})
+                    make_env=factory.make)
 
 
 def build_env(spec: TaskSpec, via_allocator: bool = False, **overrides: Any) -> gym.Env:
@@ -182,11 +155,15 @@ def optimal_loss(env_id: str, n_red: int, n_blue: int, target_key: str, width: f
 
 
 def evaluate(task: str, controller: str | None = None, model: Any = None, seeds: range = range(20),
-             via_allocator: bool = False, policy: Any = None, **overrides: Any) -> dict[str, Any]:
-    """Score a controller (by name) or an SB3 model on ``task`` over ``seeds``; returns the summary."""
+             via_allocator: bool = False, policy: Any = None, make_env: Callable[[], gym.Env] | None = None,
+             **overrides: Any) -> dict[str, Any]:
+    """Score a controller (by name) or an SB3 model on ``task`` over ``seeds``; returns the summary.
+    ``make_env``: the env to score on (a run's :meth:`tasks.envs.EnvFactory.make`); default the task's."""
     spec = get_task(task)
+    if not len(seeds):
+        raise ValueError("episodes must be at least 1")
     overrides = {k: v for k, v in overrides.items() if spec.env_kwargs.get(k, object()) != v}
-    env = build_env(spec, via_allocator, **overrides)
+    env = make_env() if make_env is not None else build_env(spec, via_allocator, **overrides)
     if model is not None:
         policy = policy or ModelPolicy(model)
         name = type(model).__name__
@@ -219,16 +196,17 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
 
 def main(argv: list[str] | None = None) -> None:
     """``python -m tasks.cli baseline --task shaping-nodyn [--controller gradient] [--episodes 20]``."""
-    import argparse
-
     from tasks.catalogue import TASKS
+    from tasks.errors import Parser
 
-    parser = argparse.ArgumentParser(description="Score a classical controller on a MagMan task.")
+    parser = Parser(prog="baseline", description="Score a classical controller on a MagMan task.")
     parser.add_argument("--task", required=True)
     parser.add_argument("--controller", default=None, help=f"one of {', '.join(CONTROLLERS)}")
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--coils", action="store_true", help="coils mode through the force-to-current allocator")
     args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes (EPISODES=) must be an integer >= 1 (got {args.episodes})")
     if args.task not in TASKS:
         parser.error(f"unknown task {args.task!r}; valid tasks: {', '.join(sorted(TASKS))}")
     if args.controller is not None and args.controller not in CONTROLLERS:

@@ -6,14 +6,14 @@ wall time. ``make report STUDY=<name>`` (an Optuna study) or ``--runs`` over run
 
 from __future__ import annotations
 
-import argparse
 from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 import yaml
 
-from tasks.train import LOG_DIR
+from tasks.errors import Parser, UsageError
+from tasks.run_folder import LOG_DIR, RunFolder
 
 WINDOW = 10  # episodes in the running mean (seed chapter 4)
 
@@ -53,11 +53,13 @@ def band(curves: list[tuple[np.ndarray, np.ndarray]], points: int = 100) -> tupl
 
 
 def runs_from_study(study_name: str, storage: str | None, log_dir: Path) -> dict[str, list[Path]]:
-    import optuna
+    """The run folders of a study's complete trials, grouped by label; :class:`UsageError` naming the
+    studies there are when ``study_name`` is not one of them."""
     from optuna.trial import TrialState
 
-    url = storage or f"sqlite:///{(log_dir / 'sweeps' / study_name / 'study.db').resolve()}"
-    study = optuna.load_study(study_name=study_name, storage=url)
+    from tasks.sweep import load_study_checked
+
+    study = load_study_checked(study_name, storage, log_dir)
     groups: dict[str, list[Path]] = defaultdict(list)
     for t in study.get_trials(states=(TrialState.COMPLETE,)):
         label = t.user_attrs.get("label", f"trial {t.number}")
@@ -69,17 +71,18 @@ def runs_from_study(study_name: str, storage: str | None, log_dir: Path) -> dict
 
 
 def runs_from_folders(folders: list[str]) -> dict[str, list[Path]]:
+    """Run folders grouped by algorithm and architecture (and by task when they are of several tasks, so
+    runs of different tasks never share a curve)."""
     from tasks.sweep import arch_label
 
+    runs = [RunFolder.open(f) for f in folders]
+    tasks = {run.read_args()["task"] for run in runs}
     groups: dict[str, list[Path]] = defaultdict(list)
-    for f in folders:
-        run = Path(f)
-        meta = next(run.glob("*/args.yml"))
-        args = yaml.safe_load(meta.read_text())
-        config = yaml.safe_load(next(run.glob("*/config.yml")).read_text())
-        hyper = next(iter(config.values()))
-        net = (hyper.get("policy_kwargs") or {}).get("net_arch")
-        groups[arch_label(args["algo"], net)].append(run)
+    for run in runs:
+        args = run.read_args()
+        net = (run.read_hyper().get("policy_kwargs") or {}).get("net_arch")
+        label = arch_label(args["algo"], net)
+        groups[f"{args['task']}: {label}" if len(tasks) > 1 else label].append(run.path)
     return dict(groups)
 
 
@@ -146,7 +149,7 @@ def render(groups: dict[str, list[Path]], out: Path, title: str, harness_episode
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description="Render learning curves and a table for a study or runs.")
+    parser = Parser(prog="report", description="Render learning curves and a table for a study or runs.")
     parser.add_argument("--study", default=None)
     parser.add_argument("--storage", default=None)
     parser.add_argument("--runs", nargs="*", default=None)
@@ -154,11 +157,17 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, default=None)
     parser.add_argument("--episodes", type=int, default=5, help="harness episodes per final model (0: none)")
     args = parser.parse_args(argv)
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
     if bool(args.study) == bool(args.runs):
-        parser.error("give --study NAME or --runs FOLDER [FOLDER ...]")
+        parser.error("give --study NAME (STUDY=) or --runs FOLDER [FOLDER ...] (RUNS=), not both")
+    if args.episodes < 0:
+        parser.error(f"--episodes must be >= 0 (got {args.episodes})")
     groups = runs_from_study(args.study, args.storage, args.log_dir) if args.study else runs_from_folders(args.runs)
-    if not groups:
-        parser.error("nothing to report: no complete trials or runs")
+    if not groups or not any(groups.values()):
+        raise UsageError(f"nothing to report: {'study ' + args.study if args.study else 'the runs'} has no "
+                         "complete trials")
     out = args.out or args.log_dir / "reports" / (args.study or "runs")
     table = render(groups, out, args.study or "runs", args.episodes)
     print(table.read_text())

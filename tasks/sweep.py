@@ -26,14 +26,20 @@ many machines). A worker runs a grid point only after claiming it in a claims ta
 (:mod:`tasks.claims`), so two workers never run the same point. Workers send heartbeats: a killed worker's
 trial goes stale and is marked FAIL by the next worker that looks; its point is released and run again (up to
 3 failures a point); sampled trials are retried by Optuna's ``RetryFailedTrialCallback``.
+
+The spec is checked before the first trial (types and ranges of the search space, hyperparameter names against
+the algorithm, step counts, seeds, a study name that is a plain name). A failed trial counts toward
+``n_trials``, and a study stops after ``max_failures`` (default 3) failed trials in a row, showing the first
+trial's error. Each worker process uses ``threads`` torch threads (default 1).
 """
 
 from __future__ import annotations
 
-import argparse
 import itertools
 import json
 import os
+import re
+import signal
 import subprocess
 import sys
 import time
@@ -50,38 +56,157 @@ from optuna.trial import TrialState
 
 from tasks.catalogue import get_task
 from tasks.claims import Claims
-from tasks.configs import algo_class
+from tasks.configs import algo_class, allowed_hyperparams, validate_hyperparams
+from tasks.errors import Parser, UsageError, one_line
+from tasks.threads import DEFAULT_THREADS, set_threads, thread_env
 from tasks.train import LOG_DIR, train
 
 warnings.filterwarnings("ignore", category=ExperimentalWarning)  # heartbeats and stale-trial retries
 SPEC_KEYS = {"study", "task", "n_timesteps", "seeds", "eval_episodes", "hyperparams", "grid", "algo", "sampler",
-             "n_trials", "pruner", "search_space", "eval_freq"}
+             "n_trials", "pruner", "search_space", "eval_freq", "max_failures"}
+SAMPLERS = ("tpe", "random")
+PRUNERS = ("median", "none")
+DIST_KEYS = {"float": {"type", "low", "high", "log", "step"}, "int": {"type", "low", "high", "log", "step"},
+             "categorical": {"type", "choices"}}
+STUDY_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,127}")
+MAX_FAILURES = 3
 HEARTBEAT_S = int(os.environ.get("MAGMAN_SWEEP_HEARTBEAT", "5"))  # s between a worker's heartbeats
 GRACE_S = int(os.environ.get("MAGMAN_SWEEP_GRACE", "15"))  # s without a heartbeat before a trial is stale
 MAX_RETRY = 3
 
 
-def load_spec(path: str | Path) -> dict[str, Any]:
-    """Read and validate a sweep spec (safe YAML)."""
-    with open(path) as fh:
-        spec = yaml.safe_load(fh)
+def _number(where: str, value: Any, kind: str) -> float:
+    ok = isinstance(value, int | float) and not isinstance(value, bool) and np.isfinite(value)
+    if not ok or (kind == "int" and int(value) != value):
+        raise UsageError(f"{where} must be {'an integer' if kind == 'int' else 'a number'} (got {value!r})")
+    return float(value)
+
+
+def check_search_space(space: Any, algo: str, where: str) -> None:
+    """Each entry ``{type: float|int|categorical, ...}`` with its keys, numbers, ``low < high`` (``low > 0``
+    with ``log``) and non-empty ``choices``; names are the algorithm's hyperparameters (or ``net_arch``)."""
+    if not isinstance(space, dict) or not space:
+        raise UsageError(f"{where}search_space must be a non-empty mapping of hyperparameter names to "
+                         "{type: float|int|categorical, ...}")
+    names = allowed_hyperparams(algo) | {"net_arch"}
+    for name, dist in space.items():
+        at = f"{where}search_space.{name}"
+        if name not in names:
+            raise UsageError(f"{at}: unknown hyperparameter for {algo}; valid: {sorted(names)}")
+        if not isinstance(dist, dict) or dist.get("type") not in DIST_KEYS:
+            raise UsageError(f"{at}: type must be one of {', '.join(DIST_KEYS)} (got "
+                             f"{dist.get('type') if isinstance(dist, dict) else dist!r})")
+        kind = dist["type"]
+        bad = sorted(set(dist) - DIST_KEYS[kind])
+        if bad:
+            raise UsageError(f"{at}: unknown key(s) {bad} for type {kind}; valid: {sorted(DIST_KEYS[kind])}")
+        if kind == "categorical":
+            if not isinstance(dist.get("choices"), list) or not dist["choices"]:
+                raise UsageError(f"{at}: choices must be a non-empty list")
+            continue
+        for key in ("low", "high"):
+            if key not in dist:
+                raise UsageError(f"{at}: missing {key!r} (a {kind} range needs low and high)")
+        low, high = _number(f"{at}.low", dist["low"], kind), _number(f"{at}.high", dist["high"], kind)
+        if not low < high:
+            raise UsageError(f"{at}: low ({dist['low']}) must be below high ({dist['high']})")
+        if dist.get("log") and low <= 0:
+            raise UsageError(f"{at}: a log range needs low > 0 (got {dist['low']})")
+        if not isinstance(dist.get("log", False), bool):
+            raise UsageError(f"{at}: log must be true or false")
+
+
+def check_study_name(name: Any, where: str = "") -> str:
+    """A plain name (letters, digits, ``_.-``; no path separators or ``..``): it names a folder."""
+    if not isinstance(name, str) or not STUDY_NAME.fullmatch(name) or ".." in name:
+        raise UsageError(f"{where}study {name!r}: a study name is letters, digits, '_', '.' and '-' "
+                         "(no '/', no '..'), at most 128 characters")
+    return name
+
+
+def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
+    """Check a whole spec before any trial runs (see the module docstring); returns it with defaults."""
     if not isinstance(spec, dict):
-        raise ValueError(f"{path}: a sweep spec is a mapping")
+        raise UsageError(f"{where}a sweep spec is a mapping")
     unknown = sorted(set(spec) - SPEC_KEYS)
     if unknown:
-        raise ValueError(f"{path}: unknown key(s) {unknown}; valid: {sorted(SPEC_KEYS)}")
+        raise UsageError(f"{where}unknown key(s) {unknown}; valid: {sorted(SPEC_KEYS)}")
     for key in ("study", "task", "n_timesteps"):
         if key not in spec:
-            raise ValueError(f"{path}: missing {key!r}")
+            raise UsageError(f"{where}missing {key!r}")
+    check_study_name(spec["study"], where)
     get_task(spec["task"])
     if ("grid" in spec) == ("search_space" in spec):
-        raise ValueError(f"{path}: give exactly one of 'grid' or 'search_space'")
-    spec.setdefault("seeds", [0])
-    spec.setdefault("eval_episodes", 5)
-    spec.setdefault("hyperparams", {})
-    for algo in spec.get("grid", {}).get("algo", [spec.get("algo", "sac")]):
+        raise UsageError(f"{where}give exactly one of 'grid' or 'search_space'")
+    spec = {"seeds": [0], "eval_episodes": 5, "hyperparams": {}, "max_failures": MAX_FAILURES, **spec}
+    for key, minimum in (("n_timesteps", 1), ("eval_episodes", 1), ("eval_freq", 1), ("n_trials", 1),
+                         ("max_failures", 1)):
+        if key in spec:
+            value = spec[key]
+            if isinstance(value, bool) or not isinstance(value, int | float) or int(value) != value \
+                    or value < minimum:
+                raise UsageError(f"{where}{key} must be an integer >= {minimum} (got {value!r})")
+    seeds = spec["seeds"]
+    if not isinstance(seeds, list) or not seeds or not all(
+            isinstance(x, int) and not isinstance(x, bool) and 0 <= x < 2**32 - 10_000 for x in seeds) \
+            or len(set(seeds)) != len(seeds):
+        raise UsageError(f"{where}seeds must be a non-empty list of distinct integers >= 0 (got {seeds!r})")
+    if not isinstance(spec["hyperparams"], dict):
+        raise UsageError(f"{where}hyperparams must be a mapping of hyperparameter names to values")
+    if spec.get("sampler", "tpe") not in SAMPLERS:
+        raise UsageError(f"{where}sampler {spec['sampler']!r}; valid: {', '.join(SAMPLERS)}")
+    if spec.get("pruner", "none") not in PRUNERS:
+        raise UsageError(f"{where}pruner {spec['pruner']!r}; valid: {', '.join(PRUNERS)}")
+    if "grid" in spec:
+        grid = spec["grid"]
+        if not isinstance(grid, dict) or not grid or not all(isinstance(v, list) and v for v in grid.values()):
+            raise UsageError(f"{where}grid must map names to non-empty lists of values")
+        if "sampler" in spec or "n_trials" in spec or "pruner" in spec:
+            raise UsageError(f"{where}sampler, n_trials and pruner belong to a search_space spec, not a grid")
+        algos = grid.get("algo", [spec.get("algo", "sac")])
+        for algo in algos:
+            algo_class(algo)
+            names = allowed_hyperparams(algo) | {"net_arch", "algo"}
+            bad = sorted(set(grid) - names)
+            if bad:
+                raise UsageError(f"{where}grid: unknown hyperparameter(s) {bad} for {algo}; valid: {sorted(names)}")
+        points = grid_points(spec)
+    else:
+        algo = spec.get("algo", "sac")
         algo_class(algo)
+        check_search_space(spec["search_space"], algo, where)
+        points = [{name: (dist["choices"][0] if dist["type"] == "categorical" else dist["low"])
+                   for name, dist in spec["search_space"].items()}]
+    for point in points:  # every trial's hyperparameters are valid for its algorithm
+        params = {k: decode(k, v) for k, v in point.items()}
+        algo = params.pop("algo", spec.get("algo", "sac"))
+        from tasks.configs import task_hyperparams
+
+        hyper = {**task_hyperparams(algo, spec["task"]), **trial_hyper(spec, params)}
+        validate_hyperparams(algo, hyper, f"{where}the trial {point}")
     return spec
+
+
+def load_spec(path: str | Path) -> dict[str, Any]:
+    """Read (safe YAML) and validate a sweep spec; :class:`UsageError` naming the problem."""
+    try:
+        with open(path) as fh:
+            spec = yaml.safe_load(fh)
+    except FileNotFoundError:
+        raise UsageError(f"no sweep spec {str(path)!r}") from None
+    except yaml.YAMLError as exc:
+        raise UsageError(f"{path} is not valid YAML ({' '.join(str(exc).split())})") from None
+    return validate_spec(spec, f"{path}: ")
+
+
+def trial_hyper(spec: dict[str, Any], params: dict[str, Any]) -> dict[str, Any]:
+    """The spec's fixed ``hyperparams`` with a trial's parameters (``net_arch`` into ``policy_kwargs``)."""
+    params = dict(params)
+    hyper = dict(spec["hyperparams"])
+    if "net_arch" in params:
+        hyper["policy_kwargs"] = {**hyper.get("policy_kwargs", {}), "net_arch": params.pop("net_arch")}
+    hyper.update(params)
+    return hyper
 
 
 def encode(value: Any) -> Any:
@@ -116,27 +241,66 @@ def arch_label(algo: str, net_arch: list[int] | None) -> str:
 def storage_url(spec: dict[str, Any], url: str | None, log_dir: Path) -> str:
     if url is not None:
         return url
-    folder = log_dir / "sweeps" / spec["study"]
+    folder = log_dir / "sweeps" / check_study_name(spec["study"])
     folder.mkdir(parents=True, exist_ok=True)
     return f"sqlite:///{(folder / 'study.db').resolve()}"
 
 
+def masked(url: str) -> str:
+    """``url`` without its password."""
+    return re.sub(r"(://[^:/@]*):[^@]*@", r"\1:***@", url)
+
+
+def _storage_error(url: str, exc: Exception) -> UsageError:
+    cause = getattr(exc, "orig", None) or exc
+    first = next((line for line in str(cause).splitlines() if line.strip()), type(cause).__name__)
+    return UsageError(f"cannot open the storage {masked(url)}: {first.strip()} (check the URL, and that the "
+                      "database server is running and reachable)")
+
+
 def storage_for(spec: dict[str, Any], url: str | None, log_dir: Path) -> RDBStorage:
     """The study's storage with heartbeats; a stale grid trial releases its claim, a stale sampled trial is
-    re-enqueued."""
+    re-enqueued. An unreachable or bad URL is one :class:`UsageError` line."""
     url = storage_url(spec, url, log_dir)
-    if "grid" in spec:
-        claims = Claims(url, spec["study"])
+    try:
+        if "grid" in spec:
+            claims = Claims(url, spec["study"])
 
-        def release(study: optuna.Study, trial: optuna.trial.FrozenTrial) -> None:
-            claims.release_trial(trial.number)
+            def release(study: optuna.Study, trial: optuna.trial.FrozenTrial) -> None:
+                claims.release_trial(trial.number)
 
-        callback: Any = release
-    else:
-        callback = RetryFailedTrialCallback(max_retry=MAX_RETRY)
-    return RDBStorage(url, heartbeat_interval=HEARTBEAT_S, grace_period=GRACE_S,
-                      heartbeat_stale_trial_callback=callback,
-                      engine_kwargs={"pool_pre_ping": True} if url.startswith("postgresql") else None)
+            callback: Any = release
+        else:
+            callback = RetryFailedTrialCallback(max_retry=MAX_RETRY)
+        engine_kwargs: dict[str, Any] | None = None
+        if url.startswith("postgresql"):
+            engine_kwargs = {"pool_pre_ping": True, "connect_args": {"connect_timeout": 10}}
+        return RDBStorage(url, heartbeat_interval=HEARTBEAT_S, grace_period=GRACE_S,
+                          heartbeat_stale_trial_callback=callback, engine_kwargs=engine_kwargs)
+    except UsageError:
+        raise
+    except Exception as exc:  # sqlalchemy's OperationalError, ArgumentError, a missing driver
+        raise _storage_error(url, exc) from None
+
+
+def load_study_checked(name: str, storage: str | None, log_dir: Path) -> optuna.Study:
+    """The study ``name`` (default storage: ``logs/sweeps/<name>/study.db``); :class:`UsageError` listing
+    the studies there are when it does not exist. Creates nothing."""
+    check_study_name(name)
+    if storage is None:
+        db = log_dir / "sweeps" / name / "study.db"
+        if not db.exists():
+            have = sorted(p.parent.name for p in (log_dir / "sweeps").glob("*/study.db"))
+            raise UsageError(f"no study {name!r} under {log_dir / 'sweeps'}; studies there: "
+                             f"{', '.join(have) if have else 'none (run make sweep first)'}")
+        storage = f"sqlite:///{db.resolve()}"
+    try:
+        names = optuna.get_all_study_names(storage)
+    except Exception as exc:
+        raise _storage_error(storage, exc) from None
+    if name not in names:
+        raise UsageError(f"no study {name!r} in {masked(storage)}; studies there: {', '.join(sorted(names)) or 'none'}")
+    return optuna.load_study(study_name=name, storage=storage)
 
 
 def create_study(spec: dict[str, Any], storage: RDBStorage) -> optuna.Study:
@@ -181,17 +345,23 @@ def point_key(point: dict[str, Any]) -> str:
 
 
 def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = None,
-                  point: dict[str, Any] | None = None):  # type: ignore[no-untyped-def]
+                  point: dict[str, Any] | None = None, threads: int = DEFAULT_THREADS):  # type: ignore[no-untyped-def]
     def objective(trial: optuna.Trial) -> float:
+        try:
+            return run_trial(trial)
+        except optuna.TrialPruned:
+            raise
+        except Exception as exc:
+            trial.set_user_attr("error", one_line(exc))  # shown when the study stops on failures
+            raise
+
+    def run_trial(trial: optuna.Trial) -> float:
         if claims is not None and point is not None:
             claims.attach(point_key(point), trial.number)
             trial.set_user_attr("grid_point", point_key(point))
         params = {k: decode(k, v) for k, v in suggest(trial, spec).items()}
         algo = params.pop("algo", spec.get("algo", "sac"))
-        hyper = dict(spec["hyperparams"])
-        if "net_arch" in params:
-            hyper["policy_kwargs"] = {**hyper.get("policy_kwargs", {}), "net_arch": params.pop("net_arch")}
-        hyper.update(params)
+        hyper = trial_hyper(spec, params)
         label = arch_label(algo, hyper.get("policy_kwargs", {}).get("net_arch"))
         trial.set_user_attr("label", label)
         trial.set_user_attr("algo", algo)
@@ -200,7 +370,8 @@ def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = N
         for k, seed in enumerate(spec["seeds"]):
             run = train(spec["task"], algo, int(seed), int(spec["n_timesteps"]), log_dir=folder,
                         eval_freq=int(spec.get("eval_freq", max(1, int(spec["n_timesteps"]) // 4))),
-                        eval_episodes=int(spec["eval_episodes"]), progress_bar=False, hyper_overrides=hyper)
+                        eval_episodes=int(spec["eval_episodes"]), progress_bar=False, hyper_overrides=hyper,
+                        threads=threads)
             timing = yaml.safe_load((run / "timing.yml").read_text())
             steps += timing["num_timesteps"]
             wall += timing["wall_s"]
@@ -222,13 +393,43 @@ def count(study: optuna.Study, *states: TrialState) -> int:
     return len(study.get_trials(deepcopy=False, states=states))
 
 
-def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0) -> None:
+def failed_with_error(study: optuna.Study) -> list[optuna.trial.FrozenTrial]:
+    """Trials that failed with an error (not those whose worker died, which are retried)."""
+    return [t for t in study.get_trials(deepcopy=False, states=(TrialState.FAIL,)) if "error" in t.user_attrs]
+
+
+def failure_streak(study: optuna.Study, limit: int) -> str | None:
+    """The stop message when the last ``limit`` finished trials all failed with an error, else None."""
+    finished = sorted(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED,
+                                                               TrialState.FAIL)), key=lambda t: t.number)
+    streak: list[optuna.trial.FrozenTrial] = []
+    for t in reversed(finished):
+        if t.state != TrialState.FAIL:
+            break
+        if "error" in t.user_attrs:
+            streak.insert(0, t)
+    if len(streak) < limit:
+        return None
+    first = streak[0]
+    return (f"study {study.study_name} stopped: {len(streak)} trials in a row failed; the first (trial "
+            f"{first.number}, {first.params}): {first.user_attrs['error']}")
+
+
+def _check_failures(study: optuna.Study, spec: dict[str, Any]) -> None:
+    message = failure_streak(study, int(spec.get("max_failures", MAX_FAILURES)))
+    if message:
+        raise UsageError(message)
+
+
+def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0,
+              threads: int = DEFAULT_THREADS) -> None:
     """One grid worker: claim a free point, run it, until every point is complete (or failed 3 times)."""
     study = create_study(spec, storage)
     claims = Claims(storage.url, spec["study"])
     base_sampler = study.sampler
     points = grid_points(spec)
     while True:
+        _check_failures(study, spec)
         fail_stale_trials(study)  # a dead worker's trial: FAIL, and its claim is released
         claims.release_orphans(GRACE_S + 30.0)
         trials = study.get_trials(deepcopy=False)
@@ -239,6 +440,12 @@ def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: 
                 failures[point_key(t.params)] = failures.get(point_key(t.params), 0) + 1
         todo = [p for p in points if point_key(p) not in complete and failures.get(point_key(p), 0) < MAX_RETRY]
         if not todo:
+            given_up = [p for p in points if point_key(p) not in complete]
+            if given_up:
+                errors = failed_with_error(study)
+                first = f"; the first error: {errors[0].user_attrs['error']}" if errors else ""
+                raise UsageError(f"study {spec['study']}: {len(given_up)} grid point(s) failed {MAX_RETRY} times "
+                                 f"({given_up[0]}, ...){first}")
             return
         held = claims.held()
         free = [p for p in todo if point_key(p) not in held]
@@ -249,23 +456,26 @@ def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: 
         if not claims.claim(point_key(point)):
             continue  # another worker was faster
         study.sampler = optuna.samplers.PartialFixedSampler(point, base_sampler)
-        study.optimize(objective_for(spec, log_dir, claims, point), n_trials=1, catch=(Exception,))
+        study.optimize(objective_for(spec, log_dir, claims, point, threads), n_trials=1, catch=(Exception,))
         last = study.get_trials(deepcopy=False)[-1]
         if last.state == TrialState.FAIL and last.user_attrs.get("grid_point") == point_key(point):
             claims.release(point_key(point))  # an error, not a crash: free the point for another try
 
 
-def work(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0) -> None:
-    """One worker: a grid worker, or take sampled trials until ``n_trials`` have finished, retrying stale ones."""
+def work(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0,
+         threads: int = DEFAULT_THREADS) -> None:
+    """One worker: a grid worker, or take sampled trials until ``n_trials`` have finished (failed ones
+    included), retrying stale ones; stops after ``max_failures`` failed trials in a row."""
     if "grid" in spec:
-        work_grid(spec, storage, log_dir, poll_s)
+        work_grid(spec, storage, log_dir, poll_s, threads)
         return
     study = create_study(spec, storage)
-    objective = objective_for(spec, log_dir)
+    objective = objective_for(spec, log_dir, threads=threads)
     while True:
+        _check_failures(study, spec)
         fail_stale_trials(study)
         running = count(study, TrialState.RUNNING)
-        done = count(study, TrialState.COMPLETE, TrialState.PRUNED)
+        done = count(study, TrialState.COMPLETE, TrialState.PRUNED) + len(failed_with_error(study))
         if done + running >= int(spec.get("n_trials", 10)):
             if running == 0:
                 return
@@ -274,47 +484,65 @@ def work(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float
         study.optimize(objective, n_trials=1, catch=(Exception,))
 
 
-def launch(spec_path: str, workers: int, url: str | None, log_dir: Path,
-           task: str | None = None) -> optuna.Study:
-    """Create the study, then run ``workers`` worker processes (1: in this process) until it is done.
-    ``task`` overrides the spec's task (the study name then gets the task as a suffix)."""
+def _exit_reason(code: int) -> str:
+    if code < 0:
+        try:
+            return f"was killed by {signal.Signals(-code).name}"
+        except ValueError:
+            return f"was killed by signal {-code}"
+    return f"exited with status {code}"
+
+
+def launch(spec_path: str, workers: int, url: str | None, log_dir: Path, task: str | None = None,
+           threads: int = DEFAULT_THREADS) -> optuna.Study:
+    """Check the spec, create the study, then run ``workers`` worker processes (1: in this process) until it
+    is done, each with ``threads`` torch threads. ``task`` overrides the spec's task (the study name then gets
+    the task as a suffix). Errors are :class:`UsageError` lines."""
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise UsageError(f"workers must be an integer >= 1 (got {workers!r})")
     spec = load_spec(spec_path)
     if task and task != spec["task"]:
         get_task(task)
-        spec_path = str(Path(log_dir) / "sweeps" / f"{spec['study']}-{task}.yml")
+        spec = validate_spec({**spec, "task": task, "study": f"{spec['study']}-{task}"}, f"{spec_path}: ")
+        spec_path = str(Path(log_dir) / "sweeps" / f"{spec['study']}.yml")
         Path(spec_path).parent.mkdir(parents=True, exist_ok=True)
-        spec = {**spec, "task": task, "study": f"{spec['study']}-{task}"}
         Path(spec_path).write_text(yaml.safe_dump(spec))
     storage = storage_for(spec, url, log_dir)
     study = create_study(spec, storage)
     if workers <= 1:
-        work(spec, storage, log_dir)
+        work(spec, storage, log_dir, threads=threads)
         return study
     url = storage.url
     cmd = [sys.executable, "-m", "tasks.cli", "sweep-worker", "--spec", str(spec_path), "--storage", str(url),
-           "--log-dir", str(log_dir)]
-    # one machine's cores shared by its workers: torch in each uses its share, not all of them
-    threads = str(max(1, (os.cpu_count() or 1) // workers))
-    env = {**os.environ, "OMP_NUM_THREADS": threads, "MKL_NUM_THREADS": threads}
+           "--log-dir", str(log_dir), "--threads", str(threads)]
+    # each worker gets its threads before torch is imported in it (no OpenMP spinning against each other)
+    env = {**{k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}, **thread_env(threads)}
     procs = [subprocess.Popen(cmd, env={**env, "MAGMAN_WORKER": str(k)}) for k in range(workers)]
     codes = [p.wait() for p in procs]
     if any(codes):
-        raise RuntimeError(f"sweep workers exited with {codes}")
+        message = failure_streak(study, int(spec.get("max_failures", MAX_FAILURES)))
+        if message:
+            raise UsageError(message)
+        bad = ", ".join(f"worker {k} {_exit_reason(c)}" for k, c in enumerate(codes) if c)
+        raise UsageError(f"study {spec['study']}: {bad}; its finished trials are kept and a killed worker's "
+                         "trial is run again: run the same command to continue")
     return study
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description="Run a hyperparameter sweep (Optuna).")
+    """``python -m tasks.cli sweep --spec SPEC [--workers N] [--task T] [--storage URL] [--threads 1]``."""
+    parser = Parser(prog="sweep", description="Run a hyperparameter sweep (Optuna).")
     parser.add_argument("--spec", required=True)
     parser.add_argument("--task", default=None, help="run the spec on this task instead of its own")
     parser.add_argument("--workers", type=int, default=1)
     parser.add_argument("--storage", default=None, help="SQLAlchemy URL; default SQLite under logs/sweeps/")
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
+    parser.add_argument("--threads", type=int, default=DEFAULT_THREADS, help="torch threads per worker")
     args = parser.parse_args(argv)
-    try:
-        study = launch(args.spec, args.workers, args.storage, args.log_dir, args.task)
-    except ValueError as exc:
-        parser.error(str(exc))
+    if args.workers < 1:
+        parser.error(f"--workers (WORKERS=) must be an integer >= 1 (got {args.workers})")
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study = launch(args.spec, args.workers, args.storage, args.log_dir, args.task, args.threads)
     done = study.get_trials(states=(TrialState.COMPLETE,))
     print(f"study {study.study_name}: {len(done)} complete trials")
     for t in sorted(done, key=lambda t: -(t.value or 0)):
@@ -322,11 +550,14 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def worker_main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description="One sweep worker.")
+    """One sweep worker (started by :func:`launch`, or by hand on another machine)."""
+    parser = Parser(prog="sweep-worker", description="One sweep worker.")
     parser.add_argument("--spec", required=True)
     parser.add_argument("--storage", required=True)
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
+    parser.add_argument("--threads", type=int, default=DEFAULT_THREADS)
     args = parser.parse_args(argv)
+    set_threads(args.threads)
     spec = load_spec(args.spec)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    work(spec, storage_for(spec, args.storage, args.log_dir), args.log_dir)
+    work(spec, storage_for(spec, args.storage, args.log_dir), args.log_dir, threads=args.threads)

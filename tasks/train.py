@@ -1,115 +1,51 @@
-"""Train an SB3 agent on a catalogue task, in a run folder laid out like the RL Baselines3 Zoo's.
+"""Train an SB3 agent on a catalogue task, in a run folder laid out like the RL Baselines3 Zoo's
+(:mod:`tasks.run_folder`), with periodic atomic checkpoints, a save on SIGTERM and Ctrl-C, and resume.
 
-logs/<algo>/<EnvId>_<n>/
-    <EnvId>.zip                     final (or interrupted) model
-    replay_buffer.pkl               so a resumed run loses nothing
-    best_model.zip                  best evaluation so far
-    evaluations.npz                 SB3's EvalCallback record (timesteps, results, successes)
-    0.monitor.csv                   episode rewards and lengths (SB3 Monitor)
-    recording.rrd                   Rerun: evaluation episodes and training scalars (``make view RUN=...``)
-    tb/                             TensorBoard
-    <EnvId>/config.yml, args.yml    the hyperparameters and the command's arguments
+``steps`` is the run's TOTAL number of env steps: a new run trains ``steps`` (default the zoo's
+``n_timesteps``); a resumed run continues from its newest complete checkpoint until it has ``steps`` in all
+(default: the total it was started with).
 """
 
 from __future__ import annotations
 
-import argparse
-import re
+import contextlib
+import pickle
+import signal
+import threading
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from tasks.catalogue import get_task
-from tasks.configs import algo_class, load_hyperparams, resolve_policy_kwargs
+from tasks.configs import (
+    algo_class,
+    parse_python_literal,
+    resolve_policy_kwargs,
+    task_hyperparams,
+    validate_hyperparams,
+)
+from tasks.envs import EnvFactory, normalize_kwargs, zoo_wrappers
+from tasks.errors import Parser, UsageError, positive_int
+from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, env_folder_name
+from tasks.threads import DEFAULT_THREADS, set_threads
 
-LOG_DIR = Path("logs")
+__all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_folder_name", "main",
+           "normalize_kwargs", "train", "zoo_wrappers"]
 
-
-def env_folder_name(env_id: str) -> str:
-    """``MagMan/Position-v0`` -> ``MagMan-Position-v0`` (a path-safe id)."""
-    return re.sub(r"[^A-Za-z0-9_.-]", "-", env_id)
-
-
-def new_run_dir(log_dir: Path, algo: str, env_id: str) -> Path:
-    base = log_dir / algo
-    base.mkdir(parents=True, exist_ok=True)
-    name = env_folder_name(env_id)
-    ids = [int(m.group(1)) for p in base.iterdir() if (m := re.fullmatch(re.escape(name) + r"_(\d+)", p.name))]
-    run = base / f"{name}_{max(ids, default=0) + 1}"
-    run.mkdir()
-    return run
-
-
-WRAPPER_PACKAGES = ("magman_env.", "gymnasium.", "stable_baselines3.", "sb3_contrib.")
+#: env steps between checkpoints (``CHECKPOINT=`` / ``--checkpoint``; 0: only at the end and on a signal)
+DEFAULT_CHECKPOINT = 10_000
 UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
-
-
-def zoo_wrappers(spec: Any) -> list[tuple[type, dict[str, Any]]]:
-    """The zoo's ``env_wrapper``: a dotted path, or a list of paths / {path: kwargs}; classes from
-    magman_env, gymnasium, stable_baselines3 or sb3_contrib only."""
-    import importlib
-
-    if not spec:
-        return []
-    items = spec if isinstance(spec, list) else [spec]
-    out = []
-    for item in items:
-        path, kwargs = (next(iter(item.items())) if isinstance(item, dict) else (item, {}))
-        if not str(path).startswith(WRAPPER_PACKAGES):
-            raise ValueError(f"env_wrapper {path!r}: only classes from {', '.join(WRAPPER_PACKAGES)} are allowed")
-        module, _, name = str(path).rpartition(".")
-        out.append((getattr(importlib.import_module(module), name), dict(kwargs or {})))
-    return out
-
-
-def make_vec_env(task: str, seed: int, monitor_dir: Path | None, env_overrides: dict[str, Any],
-                 hyper: dict[str, Any] | None = None, n_envs: int = 1):  # type: ignore[no-untyped-def]
-    """A DummyVecEnv of the task with the zoo's ``env_wrapper`` and ``frame_stack``, each env in a Monitor."""
-    import gymnasium as gym
-    from stable_baselines3.common.monitor import Monitor
-    from stable_baselines3.common.vec_env import DummyVecEnv
-
-    spec = get_task(task)
-    hyper = hyper or {}
-    wrappers = zoo_wrappers(hyper.get("env_wrapper"))
-    stack = int(hyper.get("frame_stack") or 0)
-
-    def build(rank: int):  # type: ignore[no-untyped-def]
-        def thunk():  # type: ignore[no-untyped-def]
-            env = spec.make(**env_overrides)
-            for cls, kwargs in wrappers:
-                env = cls(env, **kwargs)
-            if stack > 1:
-                env = gym.wrappers.FrameStackObservation(env, stack)
-            filename = str(monitor_dir / str(rank)) if monitor_dir is not None else None
-            return Monitor(env, filename, info_keywords=("is_success",))
-
-        return thunk
-
-    venv = DummyVecEnv([build(k) for k in range(n_envs)])
-    venv.seed(seed)
-    return venv
-
-
-def normalize_kwargs(value: Any) -> dict[str, Any] | None:
-    """The zoo's ``normalize``: false, true, or a dict of VecNormalize arguments (strings parsed safely)."""
-    from tasks.configs import parse_python_literal
-
-    if isinstance(value, str):
-        value = parse_python_literal(value)
-    if not value:
-        return None
-    return {} if value is True else dict(value)
+ZOO_ONLY = {"n_timesteps", "policy", "noise_type", "noise_std", "normalize", "env_wrapper", "n_envs", "frame_stack"}
+NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
+MAX_SEED = 2**31 - 1
 
 
 def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path | None):  # type: ignore[no-untyped-def]
     """The SB3 model from zoo hyperparameters (action noise for DDPG from ``noise_type`` / ``noise_std``)."""
     cls = algo_class(algo)
-    params = {k: v for k, v in hyper.items() if k not in {"n_timesteps", "policy", "noise_type", "noise_std",
-                                                           "normalize", "env_wrapper", "n_envs", "frame_stack"}}
+    params = {k: v for k, v in hyper.items() if k not in ZOO_ONLY}
     unsupported = [k for k in UNSUPPORTED if k in params]
     if unsupported:
         raise ValueError(f"{unsupported}: not supported by make train; run rl_zoo3.train for these")
@@ -118,6 +54,8 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
     if hyper.get("noise_type"):
         from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
 
+        if hyper["noise_type"] not in NOISE_TYPES:
+            raise ValueError(f"noise_type {hyper['noise_type']!r}; valid: {', '.join(NOISE_TYPES)}")
         n = env.action_space.shape[0]
         span = (env.action_space.high - env.action_space.low) / 2.0
         sigma = float(hyper.get("noise_std", 0.1)) * span
@@ -128,97 +66,285 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
                tensorboard_log=str(tb_dir) if tb_dir is not None else None, **params)
 
 
-def train(task: str, algo: str = "sac", seed: int = 0, steps: int | None = None, resume: str | None = None,
-          log_dir: Path = LOG_DIR, eval_freq: int = 5000, eval_episodes: int = 5, progress_bar: bool = True,
-          hyper_overrides: dict[str, Any] | None = None, env_overrides: dict[str, Any] | None = None,
-          rerun: bool = True) -> Path:
-    """Train and return the run folder. Ctrl-C saves the model and replay buffer before leaving. With
-    ``rerun``, evaluation episodes and training scalars go into ``recording.rrd`` in the run folder."""
+class _Stop:
+    """SIGTERM asks training to stop at the next step (then it saves); restored on exit."""
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous: Any = None
+
+    def __enter__(self) -> _Stop:
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGTERM, self._handle)
+        return self
+
+    def _handle(self, signum: int, frame: Any) -> None:
+        self.requested = True
+
+    def __exit__(self, *exc: object) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGTERM, self._previous)
+
+
+class Terminated(Exception):
+    """Raised between rollouts after a SIGTERM, so training stops with every stored step consistent."""
+
+
+def _checkpoint_callback(run: RunFolder, freq: int, stop: _Stop, state: Any):  # type: ignore[no-untyped-def]
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class CheckpointCallback(BaseCallback):
+        """A checkpoint every ``freq`` env steps (at multiples of ``freq`` with ``train_freq: 1``), written at
+        the end of a rollout, when the step's transition is in the replay buffer; a SIGTERM ends training at
+        the next rollout end."""
+
+        def _on_training_start(self) -> None:
+            self._next = (self.num_timesteps // freq + 1) * freq if freq else None
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            if self._next is not None and self.num_timesteps >= self._next:
+                state()
+                self._next = (self.num_timesteps // freq + 1) * freq
+            if stop.requested:
+                raise Terminated
+
+    return CheckpointCallback()
+
+
+def _eval_history(run: RunFolder, callback: Any, upto: int) -> None:
+    """Continue an EvalCallback's record (and best score) from the run's ``evaluations.npz``."""
+    if not run.evaluations.exists():
+        return
+    data = np.load(run.evaluations)
+    keep = data["timesteps"] <= upto
+    callback.evaluations_timesteps = list(data["timesteps"][keep])
+    callback.evaluations_results = [list(r) for r in data["results"][keep]]
+    callback.evaluations_length = [list(r) for r in data["ep_lengths"][keep]]
+    if "successes" in data and len(data["successes"]):
+        callback.evaluations_successes = [list(r) for r in data["successes"][keep]]
+    if callback.evaluations_results:
+        callback.best_mean_reward = float(max(np.mean(r) for r in callback.evaluations_results))
+
+
+def _check_inputs(seed: int, steps: int | None, eval_freq: int, eval_episodes: int, checkpoint_freq: int) -> None:
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        raise UsageError(f"seed must be an integer from 0 to {MAX_SEED} (got {seed!r})")
+    if steps is not None:
+        positive_int("steps (the run's total env steps)", steps)
+    positive_int("eval_freq", eval_freq)
+    positive_int("eval_episodes", eval_episodes)
+    positive_int("checkpoint (env steps between checkpoints; 0: only at the end)", checkpoint_freq, minimum=0)
+
+
+def _load_checkpoint(run: RunFolder, algo: str, ckpt: Checkpoint) -> tuple[Any, Any]:
+    """The model with its replay buffer, and the VecNormalize statistics, of ``ckpt``, all in memory; a
+    :class:`UsageError` naming the file that does not load. Nothing in the folder is touched."""
+    cls = algo_class(algo)
+    try:
+        model = cls.load(ckpt.model, device="auto")
+    except Exception as exc:  # a zip that is not a model of this algorithm, or truncated
+        raise UsageError(f"{ckpt.model} does not load as a {algo.upper()} model ({' '.join(str(exc).split())})"
+                         ) from None
+    if ckpt.replay_buffer.exists():
+        try:
+            model.load_replay_buffer(ckpt.replay_buffer)
+        except Exception as exc:
+            raise UsageError(f"{ckpt.replay_buffer} is truncated or corrupt ({type(exc).__name__}: "
+                             f"{' '.join(str(exc).split())})") from None
+    elif not ckpt.state.get("legacy"):
+        raise UsageError(f"{ckpt.replay_buffer} is missing")
+    stats = None
+    if ckpt.vecnormalize is not None:
+        try:
+            with open(ckpt.vecnormalize, "rb") as fh:
+                stats = pickle.load(fh)
+        except Exception as exc:
+            raise UsageError(f"{ckpt.vecnormalize} is truncated or corrupt ({type(exc).__name__})") from None
+    return model, stats
+
+
+def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int | None = None,
+          resume: str | Path | None = None, log_dir: Path = LOG_DIR, eval_freq: int = 5000, eval_episodes: int = 5,
+          progress_bar: bool = True, hyper_overrides: dict[str, Any] | None = None,
+          env_overrides: dict[str, Any] | None = None, rerun: bool = True,
+          checkpoint_freq: int = DEFAULT_CHECKPOINT, threads: int | None = DEFAULT_THREADS,
+          conf_file: Path | None = None) -> Path:
+    """Train and return the run folder's path.
+
+    ``steps`` is the run's total of env steps (see the module docstring). A checkpoint (model, replay buffer,
+    VecNormalize statistics) is written atomically every ``checkpoint_freq`` env steps, at the end, on Ctrl-C
+    and on SIGTERM. ``resume`` (a run folder) continues from its newest complete checkpoint: task and algorithm
+    come from the run (giving others is an error), the monitor file, evaluations and timing are appended to,
+    and nothing in the folder changes before the checkpoint has loaded. With ``rerun``, evaluation episodes
+    and training scalars go into the run's recording. ``threads``: torch threads (0 or None: torch's
+    default). Bad inputs raise :class:`UsageError` / ``ValueError`` and leave no run folder behind.
+    """
     from stable_baselines3.common.callbacks import CallbackList, EvalCallback
 
+    _check_inputs(seed, steps, eval_freq, eval_episodes, checkpoint_freq)
+    set_threads(threads)
+    model: Any = None
+    stats: Any = None
+    done = 0
+    if resume:
+        run = RunFolder.open(resume)
+        args = run.read_args()
+        for key, given in (("task", task), ("algo", algo)):
+            if given is not None and given != args[key]:
+                raise UsageError(f"{run.path} was trained with {key} {args[key]!r}, not {given!r} "
+                                 f"(leave {key.upper()} out to resume it)")
+        if hyper_overrides or env_overrides:
+            raise UsageError("a resumed run keeps its hyperparameters and env parameters; give none")
+        task, algo, seed = args["task"], args["algo"], int(args.get("seed", seed))
+        hyper = run.read_hyper()
+        env_overrides = dict(args.get("env_overrides") or {})
+        eval_episodes = int(args.get("eval_episodes", eval_episodes))
+        ckpt = run.latest_checkpoint()
+        model, stats = _load_checkpoint(run, algo, ckpt)
+        done = int(model.num_timesteps)
+        total = int(steps if steps is not None else args.get("steps", 0))
+        if total <= done:
+            raise UsageError(f"{run.path} already has {done} env steps and STEPS is the run's total: give "
+                             f"STEPS above {done} to train on")
+        timing = ckpt.state if "segments" in ckpt.state else run.read_timing()
+        segments = [s for s in timing.get("segments", []) if s.get("end_step", 0) <= done]
+        wall_before = float(timing.get("wall_s", sum(s["wall_s"] for s in segments)))
+    else:
+        if task is None:
+            raise UsageError("give a task (or a run to resume)")
+        algo = algo or "sac"
+        spec = get_task(task)
+        algo_class(algo)
+        hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
+        hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
+        env_overrides = dict(env_overrides or {})
+        factory = EnvFactory(task, hyper, env_overrides)
+        factory.make().close()  # a bad env parameter or wrapper fails here, before any folder exists
+        total = int(steps if steps is not None else hyper["n_timesteps"])
+        positive_int("n_timesteps", total)
+        run = RunFolder.create(log_dir, algo, task)
+        segments, wall_before = [], 0.0
+        args = {"task": task, "algo": algo, "seed": seed, "steps": total, "eval_episodes": eval_episodes,
+                "env_overrides": env_overrides, "env_kwargs": {**spec.env_kwargs, **env_overrides},
+                "resumes": []}
     spec = get_task(task)
-    env_overrides = env_overrides or {}
-    hyper = {**load_hyperparams(algo, spec.env_id), **(hyper_overrides or {})}
-    total = int(steps if steps is not None else hyper["n_timesteps"])
-    name = env_folder_name(spec.env_id)
-    if resume:
-        run = Path(resume)
-        if not (run / f"{name}.zip").exists():
-            raise ValueError(f"nothing to resume in {run}: no {name}.zip")
-    else:
-        run = new_run_dir(log_dir, algo, spec.env_id)
-    meta = run / name
-    meta.mkdir(exist_ok=True)
-    (meta / "config.yml").write_text(yaml.safe_dump({spec.env_id: {k: v for k, v in hyper.items()}}))
-    (meta / "args.yml").write_text(yaml.safe_dump({"task": task, "algo": algo, "seed": seed, "steps": total,
-                                                   "resume": resume, "env_kwargs": {**spec.env_kwargs,
-                                                                                    **env_overrides}}))
-    env = make_vec_env(task, seed, run, env_overrides, hyper, int(hyper.get("n_envs", 1)))
-    eval_env = make_vec_env(task, seed + 10_000, None, env_overrides, hyper)
-    norm = normalize_kwargs(hyper.get("normalize"))
-    stats = meta / "vecnormalize.pkl"  # where the zoo keeps the normalisation statistics
-    if norm is not None:
-        from stable_baselines3.common.vec_env import VecNormalize
-
-        if resume and stats.exists():
-            env = VecNormalize.load(str(stats), env)
+    factory = EnvFactory(task, hyper, env_overrides)
+    env: Any = None
+    eval_env: Any = None
+    try:
+        env = factory.normalized(factory.make_vec(seed + done, run.path, append=bool(resume)), stats=stats)
+        eval_env = factory.normalized(factory.make_vec(seed + 10_000 + done, None, n_envs=1), training=False)
+        if model is not None:
+            model.set_env(env)
+            model.tensorboard_log = str(run.tb)
         else:
-            env = VecNormalize(env, **norm)
-        eval_env = VecNormalize(eval_env, training=False, norm_reward=False,
-                                **{k: v for k, v in norm.items() if k != "norm_reward"})
-    cls = algo_class(algo)
+            model = build_model(algo, hyper, env, seed, run.tb)
+    except BaseException:
+        for e in (env, eval_env):
+            if e is not None:
+                with contextlib.suppress(Exception):
+                    e.close()
+        if not resume:
+            run.remove()
+        raise
+    # the model is loaded: only now is the folder written to
     if resume:
-        model = cls.load(run / f"{name}.zip", env=env, tensorboard_log=str(run / "tb"))
-        if (run / "replay_buffer.pkl").exists():
-            model.load_replay_buffer(run / "replay_buffer.pkl")
-    else:
-        model = build_model(algo, hyper, env, seed, run / "tb")
+        args["resumes"] = [*args.get("resumes", []), {"from_step": done, "steps": total, "at": time.time()}]
+        args["steps"] = total
+    run.write_meta(spec.gym_id, hyper, args)
     freq = max(1, min(eval_freq, total))
-    callbacks: list[Any] = [EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=freq, log_path=str(run),
-                                         best_model_save_path=str(run), deterministic=True, verbose=0)]
+    eval_cb = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=freq, log_path=str(run.path),
+                           best_model_save_path=str(run.path), deterministic=True, verbose=0)
+    if resume:
+        _eval_history(run, eval_cb, done)
+    start = time.perf_counter()
+    stop = _Stop()
+
+    def save() -> None:
+        wall = round(wall_before + time.perf_counter() - start, 3)
+        segment = {"start_step": done, "end_step": int(model.num_timesteps),
+                   "wall_s": round(time.perf_counter() - start, 3)}
+        timing = {"num_timesteps": int(model.num_timesteps), "wall_s": wall, "segments": [*segments, segment]}
+        run.save_checkpoint(model, model.get_vec_normalize_env(), {**timing, "task": task, "algo": algo})
+        run.write_timing(timing)
+
+    callbacks: list[Any] = [eval_cb, _checkpoint_callback(run, checkpoint_freq, stop, save)]
+    recorder = None
     if rerun:
         from tasks.callbacks import RerunCallback
 
-        recorder = RerunCallback(run, lambda: spec.make(**env_overrides), freq, n_episodes=1, seed=seed + 20_000)
-        if recorder.path.exists():  # a resumed run keeps its first recording
-            recorder.path = run / f"recording-{len(list(run.glob('recording*.rrd'))) + 1}.rrd"
+        recorder = RerunCallback(run.path, factory.make, freq, n_episodes=1, seed=seed + 20_000,
+                                 path=run.next_recording())
         callbacks.append(recorder)
-    callback = CallbackList(callbacks)
-    start = time.perf_counter()
+    interrupted = None
     try:
-        model.learn(total_timesteps=total, callback=callback, progress_bar=progress_bar,
-                    reset_num_timesteps=not resume, tb_log_name="run")
+        with stop:
+            model.learn(total_timesteps=total - done, callback=CallbackList(callbacks), progress_bar=progress_bar,
+                        reset_num_timesteps=not resume, tb_log_name="run")
+    except Terminated:
+        interrupted = "terminated (SIGTERM)"
     except KeyboardInterrupt:
-        print(f"\ninterrupted after {model.num_timesteps} steps; saving to {run}")
+        interrupted = "interrupted"
     finally:
-        model.save(run / f"{name}.zip")
-        model.save_replay_buffer(run / "replay_buffer.pkl")
-        if norm is not None:
-            env.save(str(stats))
-        elapsed = time.perf_counter() - start
-        (run / "timing.yml").write_text(yaml.safe_dump({"num_timesteps": int(model.num_timesteps),
-                                                        "wall_s": round(elapsed, 3)}))
+        save()
+        if recorder is not None and interrupted:
+            recorder.close()
         env.close()
         eval_env.close()
-    return run
+    if interrupted:
+        print(f"\n{interrupted} after {model.num_timesteps} steps; checkpoint saved in {run.path} "
+              f"(RESUME={run.path} continues it)")
+    return run.path
+
+
+def parse_hyperparams(items: list[str] | None) -> dict[str, Any]:
+    """``KEY=VALUE`` pairs (values as YAML / zoo literals), like rl_zoo3's ``--hyperparams``."""
+    import yaml
+
+    out: dict[str, Any] = {}
+    for item in items or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise UsageError(f"--hyperparams takes KEY=VALUE pairs (got {item!r})")
+        try:
+            out[key] = parse_python_literal(value) if "(" in value else yaml.safe_load(value)
+        except (ValueError, SyntaxError, yaml.YAMLError):
+            raise UsageError(f"--hyperparams {key}: cannot read {value!r}") from None
+    return out
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description="Train an SB3 agent on a MagMan task.")
-    parser.add_argument("--task", required=True)
-    parser.add_argument("--algo", default="sac")
+    """``python -m tasks.cli train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] ...``."""
+    from tasks.catalogue import TASKS
+    from tasks.configs import ALGOS
+
+    parser = Parser(prog="train", description="Train an SB3 agent on a MagMan task.")
+    parser.add_argument("--task", default=None, help=f"one of {', '.join(TASKS)}")
+    parser.add_argument("--algo", default=None, help=f"one of {', '.join(ALGOS)} (default sac)")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--steps", type=int, default=None)
-    parser.add_argument("--resume", default=None, help="a run folder to continue")
+    parser.add_argument("--steps", type=int, default=None, help="the run's total env steps (also on a resume)")
+    parser.add_argument("--resume", default=None, help="a run folder to continue from its newest checkpoint")
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
     parser.add_argument("--eval-freq", type=int, default=5000)
+    parser.add_argument("--checkpoint", type=int, default=DEFAULT_CHECKPOINT,
+                        help="env steps between checkpoints (0: only at the end)")
+    parser.add_argument("--threads", type=int, default=DEFAULT_THREADS, help="torch threads (0: torch's default)")
+    parser.add_argument("--conf-file", type=Path, default=None, help="a zoo YAML file instead of zoo_configs/")
+    parser.add_argument("--hyperparams", nargs="*", default=None, metavar="KEY=VALUE")
     parser.add_argument("--no-rerun", action="store_true", help="no Rerun recording of the evaluations")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
-    try:
+    if args.resume is None and args.task is None:
+        parser.error(f"give --task (one of {', '.join(TASKS)}) or --resume RUN")
+    if args.task is not None:
         get_task(args.task)
+    if args.algo is not None:
         algo_class(args.algo)
-    except ValueError as exc:
-        parser.error(str(exc))
     run = train(args.task, args.algo, args.seed, args.steps, args.resume, args.log_dir, args.eval_freq,
-                rerun=not args.no_rerun)
+                rerun=not args.no_rerun, checkpoint_freq=args.checkpoint, threads=args.threads,
+                conf_file=args.conf_file, hyper_overrides=parse_hyperparams(args.hyperparams) or None,
+                progress_bar=not args.no_progress)
     print(f"run folder: {run}")

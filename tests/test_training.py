@@ -1,4 +1,6 @@
-"""Training smoke tests: tiny budgets, every task with SAC and DDPG, save, reload, evaluate, resume."""
+"""Training smoke tests: tiny budgets, every task with SAC and DDPG, save, reload, evaluate, resume; per-task
+hyperparameters and run folders; the zoo's normalize / frame_stack / env_wrapper with the recorder and the
+harness."""
 
 from __future__ import annotations
 
@@ -13,8 +15,9 @@ import yaml
 pytest.importorskip("stable_baselines3")
 
 from tasks.catalogue import TASKS, get_task  # noqa: E402
-from tasks.configs import load_hyperparams, parse_python_literal  # noqa: E402
-from tasks.train import env_folder_name, train  # noqa: E402
+from tasks.configs import load_hyperparams, parse_python_literal, task_hyperparams  # noqa: E402
+from tasks.run_folder import RunFolder  # noqa: E402
+from tasks.train import train  # noqa: E402
 
 TINY = {"learning_starts": 40, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}}
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,8 +32,8 @@ def test_every_task_trains_saves_reloads_evaluates_and_resumes(task: str, algo: 
 
     run = train(task, algo, seed=1, steps=100, log_dir=tmp_path, eval_freq=80, eval_episodes=1,
                 progress_bar=False, hyper_overrides=TINY)
-    env_id = get_task(task).env_id
-    name = env_folder_name(env_id)
+    name = RunFolder.name_for(task)
+    assert run.name == f"{name}_1" and name == f"MagManTask-{task}-v0"
     for f in (f"{name}.zip", "replay_buffer.pkl", "evaluations.npz", "0.monitor.csv", f"{name}/config.yml",
               f"{name}/args.yml"):
         assert (run / f).exists(), f
@@ -45,14 +48,28 @@ def test_every_task_trains_saves_reloads_evaluates_and_resumes(task: str, algo: 
     model.load_replay_buffer(run / "replay_buffer.pkl")
     size = model.replay_buffer.size()
     assert size == 100
-    run2 = train(task, algo, seed=1, steps=30, resume=str(run), log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
-                 progress_bar=False)
-    assert run2 == run
+    run2 = train(None, steps=130, resume=str(run), log_dir=tmp_path, eval_freq=1000, progress_bar=False)
+    assert run2 == run  # STEPS is the run's total: 30 more
     resumed = algo_class(algo).load(run / f"{name}.zip")
     assert resumed.num_timesteps == 130
     resumed.load_replay_buffer(run / "replay_buffer.pkl")
     assert resumed.replay_buffer.size() == size + 30  # nothing of the first run's experience was lost
+    timing = yaml.safe_load((run / "timing.yml").read_text())
+    assert timing["num_timesteps"] == 130 and len(timing["segments"]) == 2
 
+
+def test_tasks_on_one_env_have_their_own_runs_and_hyperparameters(tmp_path: Path) -> None:
+    a = train("position", "sac", steps=20, log_dir=tmp_path, progress_bar=False, hyper_overrides=TINY, rerun=False)
+    b = train("position-delay", "sac", steps=20, log_dir=tmp_path, progress_bar=False, hyper_overrides=TINY,
+              rerun=False)
+    assert (a.name, b.name) == ("MagManTask-position-v0_1", "MagManTask-position-delay-v0_1")
+    assert [r.path for r in RunFolder.find(tmp_path, task="position-delay")] == [b]
+    assert task_hyperparams("sac", "position-5")["learning_starts"] != task_hyperparams("sac", "position")[
+        "learning_starts"]  # an entry of its own
+    from tasks.report import runs_from_folders
+
+    groups = runs_from_folders([str(a), str(b)])
+    assert sorted(groups) == ["position-delay: SAC (2x16)", "position: SAC (2x16)"]  # never one curve
 
 def test_unknown_task_algo_and_hyperparameter_are_clear_errors(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="valid tasks: .*position"):
@@ -74,9 +91,12 @@ def test_policy_kwargs_strings_are_parsed_without_eval() -> None:
 
 def test_zoo_configs_cover_every_task_and_load() -> None:
     for algo in ("sac", "ddpg"):
-        for spec in TASKS.values():
-            params = load_hyperparams(algo, spec.env_id)
+        data = yaml.safe_load((ROOT / "zoo_configs" / f"{algo}.yml").read_text())
+        for name, spec in TASKS.items():
+            assert spec.gym_id in data and spec.env_id in data  # rl_zoo3 finds both
+            params = task_hyperparams(algo, name)
             assert isinstance(params["policy_kwargs"], dict) and params["n_timesteps"] > 0
+            assert load_hyperparams(algo, spec.env_id)["policy"] == "MlpPolicy"
 
 
 def test_rl_zoo_command_runs_unmodified(tmp_path: Path) -> None:
@@ -87,25 +107,56 @@ def test_rl_zoo_command_runs_unmodified(tmp_path: Path) -> None:
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     assert list(tmp_path.glob("sac/MagMan-Position-v0_1/MagMan-Position-v0.zip"))
+    # a catalogue task by its own id, from the same file: wrappers and parameters of the task
+    cmd[cmd.index("--env") + 1] = "MagManTask/position-novel-v0"
+    cmd[cmd.index("--gym-packages") + 1] = "tasks.catalogue"
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    from stable_baselines3 import SAC
+
+    model = SAC.load(tmp_path / "sac" / "MagManTask-position-novel-v0_1" / "MagManTask-position-novel-v0.zip")
+    assert model.observation_space.shape == get_task("position-novel").make().observation_space.shape
 
 
 def test_cli_rejects_an_unknown_task() -> None:
     done = subprocess.run([sys.executable, "-m", "tasks.cli", "train", "--task", "nope"], cwd=ROOT,
                           capture_output=True, text=True, timeout=120)
-    assert done.returncode != 0 and "valid tasks" in done.stderr
+    assert done.returncode == 2 and "valid tasks" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
 
 
 def test_zoo_normalize_env_wrapper_and_frame_stack(tmp_path: Path) -> None:
+    """With frame_stack and normalize the recorder (on, evaluating mid-run) and the harness see the env the
+    policy trained on, and feed it normalised observations."""
+    from magman_env.rerun_view import read_recording
+    from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
+    from tasks.evaluate import evaluate_run
+
     hyper = {**TINY, "normalize": "dict(norm_obs=True, norm_reward=False)", "frame_stack": 2,
              "env_wrapper": [{"magman_env.wrappers.MeasurementNoise": {"std": 0.0007}}]}
-    run = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
-                progress_bar=False, hyper_overrides=hyper, rerun=False)
-    name = env_folder_name("MagMan/Shaping-v0")
-    assert (run / name / "vecnormalize.pkl").exists()
+    run = train("shaping-nodyn", "sac", seed=0, steps=250, log_dir=tmp_path, eval_freq=200, eval_episodes=1,
+                progress_bar=False, hyper_overrides=hyper, rerun=True)
+    folder = RunFolder.open(run)
+    assert folder.vecnormalize.exists()
     from stable_baselines3 import SAC
 
-    model = SAC.load(run / f"{name}.zip")
+    model = SAC.load(folder.model)
     assert model.observation_space.shape == (2, 40)  # 2 stacked frames of 10 balls x (x, y, vx, vy)
+    rows = read_recording(run / "recording.rrd")
+    evals = [r for r in rows["/eval/arena/balls"] if "Points2D:positions" in r]
+    assert sorted({r["train_step"] for r in evals}) == [200, 250]  # mid-run and final evaluations
+    # the policy sees normalised observations: what ModelPolicy feeds is the statistics' transform
+    factory = EnvFactory.from_run(folder)
+    env = factory.make()
+    obs, _ = env.reset(seed=0)
+    normalizer = load_normalizer(folder.vecnormalize)
+    seen = []
+    model.predict = lambda o, deterministic=True: (seen.append(o) or env.action_space.sample(), None)
+    ModelPolicy(model, normalizer)(obs)
+    np.testing.assert_allclose(seen[0], normalizer.normalize_obs(obs))
+    assert not np.allclose(seen[0], obs)
+    summary = evaluate_run(run, range(1))
+    assert summary is not None and summary["episodes"] == 1 and np.isfinite(summary["final_loss"])
     with pytest.raises(ValueError, match="only classes from"):
         train("shaping-nodyn", "sac", steps=10, log_dir=tmp_path, progress_bar=False, rerun=False,
               hyper_overrides={**TINY, "env_wrapper": "os.system"})
@@ -119,14 +170,14 @@ def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
            "--log-dir", str(tmp_path), "--no-rerun"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     deadline = time.time() + 120
-    monitor = tmp_path / "sac" / "MagMan-Shaping-v0_1" / "0.monitor.csv"
+    monitor = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1" / "0.monitor.csv"
     while time.time() < deadline and not (monitor.exists() and len(monitor.read_text().splitlines()) > 3):
         time.sleep(0.5)  # two finished episodes: 400 steps in
     proc.send_signal(signal.SIGINT)
     out, _ = proc.communicate(timeout=120)
     assert proc.returncode == 0, out[-2000:]
-    run = tmp_path / "sac" / "MagMan-Shaping-v0_1"
+    run = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1"
     assert "interrupted after" in out
-    assert (run / "MagMan-Shaping-v0.zip").exists() and (run / "replay_buffer.pkl").exists()
+    assert (run / "MagManTask-shaping-nodyn-v0.zip").exists() and (run / "replay_buffer.pkl").exists()
     steps = yaml.safe_load((run / "timing.yml").read_text())["num_timesteps"]
     assert 400 <= steps < 100000

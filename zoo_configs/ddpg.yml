@@ -1,5 +1,9 @@
 # RL Baselines3 Zoo format (keyed by env id); used by `make train` and by rl_zoo3.train.
-MagMan/Position-v0:
+# One entry per base env (anchored), then one per catalogue task (MagManTask/<task>-v0, see
+# tasks/catalogue.py): `make train TASK=<task>` reads the task's entry (falling back to its base env's),
+# and `python -m rl_zoo3.train --env MagManTask/<task>-v0 --gym-packages tasks.catalogue` reads the same.
+# A task overrides what differs after the `<<:` merge.
+MagMan/Position-v0: &ddpg-position
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 1e-3
@@ -14,7 +18,7 @@ MagMan/Position-v0:
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[400, 300])"
 
-MagMan/CoilForce-v0:
+MagMan/CoilForce-v0: &ddpg-coil
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 1e-3
@@ -29,7 +33,7 @@ MagMan/CoilForce-v0:
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[400, 300])"
 
-MagMan/Shaping-v0:
+MagMan/Shaping-v0: &ddpg-shaping
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 1e-3
@@ -44,7 +48,7 @@ MagMan/Shaping-v0:
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[400, 300])"
 
-MagMan/Mixing-v0:
+MagMan/Mixing-v0: &ddpg-mixing
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 1e-3
@@ -59,7 +63,7 @@ MagMan/Mixing-v0:
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[400, 300])"
 
-MagMan/Brownian-v0:
+MagMan/Brownian-v0: &ddpg-brownian
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 1e-3
@@ -73,3 +77,37 @@ MagMan/Brownian-v0:
   noise_type: "normal"
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[400, 300])"
+
+# The catalogue's tasks.
+MagManTask/position-v0:
+  <<: *ddpg-position
+MagManTask/position-delay-v0:
+  <<: *ddpg-position
+MagManTask/position-novel-v0:
+  <<: *ddpg-position
+MagManTask/position-2-v0:
+  <<: *ddpg-position
+MagManTask/position-5-v0:
+  <<: *ddpg-position
+  learning_starts: 2000
+MagManTask/coil-v0:
+  <<: *ddpg-coil
+MagManTask/shaping-v0:
+  <<: *ddpg-shaping
+MagManTask/shaping-nodyn-v0:
+  <<: *ddpg-shaping
+MagManTask/shaping-20-nodyn-v0:
+  <<: *ddpg-shaping
+  learning_starts: 2000
+MagManTask/shaping-variable-v0:
+  <<: *ddpg-shaping
+  learning_starts: 2000
+MagManTask/mixing-v0:
+  <<: *ddpg-mixing
+MagManTask/mixing-nodyn-v0:
+  <<: *ddpg-mixing
+MagManTask/mixing-20-nodyn-v0:
+  <<: *ddpg-mixing
+  learning_starts: 2000
+MagManTask/brownian-v0:
+  <<: *ddpg-brownian

@@ -1,5 +1,9 @@
 # RL Baselines3 Zoo format (keyed by env id); used by `make train` and by rl_zoo3.train.
-MagMan/Position-v0:
+# One entry per base env (anchored), then one per catalogue task (MagManTask/<task>-v0, see
+# tasks/catalogue.py): `make train TASK=<task>` reads the task's entry (falling back to its base env's),
+# and `python -m rl_zoo3.train --env MagManTask/<task>-v0 --gym-packages tasks.catalogue` reads the same.
+# A task overrides what differs after the `<<:` merge.
+MagMan/Position-v0: &sac-position
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 3e-4
@@ -12,7 +16,7 @@ MagMan/Position-v0:
   gradient_steps: 1
   policy_kwargs: "dict(net_arch=[256, 256])"
 
-MagMan/CoilForce-v0:
+MagMan/CoilForce-v0: &sac-coil
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 3e-4
@@ -25,7 +29,7 @@ MagMan/CoilForce-v0:
   gradient_steps: 1
   policy_kwargs: "dict(net_arch=[256, 256])"
 
-MagMan/Shaping-v0:
+MagMan/Shaping-v0: &sac-shaping
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 3e-4
@@ -38,7 +42,7 @@ MagMan/Shaping-v0:
   gradient_steps: 1
   policy_kwargs: "dict(net_arch=[256, 256])"
 
-MagMan/Mixing-v0:
+MagMan/Mixing-v0: &sac-mixing
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 3e-4
@@ -51,7 +55,7 @@ MagMan/Mixing-v0:
   gradient_steps: 1
   policy_kwargs: "dict(net_arch=[256, 256])"
 
-MagMan/Brownian-v0:
+MagMan/Brownian-v0: &sac-brownian
   n_timesteps: !!float 1e5
   policy: "MlpPolicy"
   learning_rate: !!float 3e-4
@@ -63,3 +67,37 @@ MagMan/Brownian-v0:
   train_freq: 1
   gradient_steps: 1
   policy_kwargs: "dict(net_arch=[256, 256])"
+
+# The catalogue's tasks.
+MagManTask/position-v0:
+  <<: *sac-position
+MagManTask/position-delay-v0:
+  <<: *sac-position
+MagManTask/position-novel-v0:
+  <<: *sac-position
+MagManTask/position-2-v0:
+  <<: *sac-position
+MagManTask/position-5-v0:
+  <<: *sac-position
+  learning_starts: 2000
+MagManTask/coil-v0:
+  <<: *sac-coil
+MagManTask/shaping-v0:
+  <<: *sac-shaping
+MagManTask/shaping-nodyn-v0:
+  <<: *sac-shaping
+MagManTask/shaping-20-nodyn-v0:
+  <<: *sac-shaping
+  learning_starts: 2000
+MagManTask/shaping-variable-v0:
+  <<: *sac-shaping
+  learning_starts: 2000
+MagManTask/mixing-v0:
+  <<: *sac-mixing
+MagManTask/mixing-nodyn-v0:
+  <<: *sac-mixing
+MagManTask/mixing-20-nodyn-v0:
+  <<: *sac-mixing
+  learning_starts: 2000
+MagManTask/brownian-v0:
+  <<: *sac-brownian
