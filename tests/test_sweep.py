@@ -105,6 +105,74 @@ def test_bad_specs_are_refused(tmp_path: Path) -> None:
         load_spec(both)
 
 
+SAMPLED = {"study": "s", "task": "shaping-nodyn", "algo": "sac", "n_timesteps": 40, "seeds": [0], "n_trials": 50,
+           "eval_episodes": 1, "hyperparams": TINY,
+           "search_space": {"learning_rate": {"type": "float", "low": 1e-4, "high": 1e-2, "log": True}}}
+GRID = {"study": "g", "task": "shaping-nodyn", "n_timesteps": 40, "seeds": [0], "hyperparams": TINY,
+        "grid": {"algo": ["sac"], "net_arch": [[8]]}}
+
+
+@pytest.mark.parametrize("change, match", [
+    ({"search_space": {"learnin_rate": {"type": "float", "low": 1e-4, "high": 1e-2}}}, "learnin_rate.*valid"),
+    ({"search_space": {"learning_rate": {"type": "float", "low": 1e-2, "high": 1e-4}}}, "low .* below high"),
+    ({"search_space": {"learning_rate": {"type": "floot", "low": 1e-4, "high": 1e-2}}}, "float, int, categorical"),
+    ({"search_space": {"learning_rate": {"type": "float", "low": 0, "high": 1e-2, "log": True}}}, "low > 0"),
+    ({"search_space": {"batch_size": {"type": "categorical", "choices": []}}}, "non-empty"),
+    ({"search_space": {"learning_rate": {"type": "float", "lo": 1e-4, "high": 1e-2}}}, "unknown key"),
+    ({"sampler": "grid"}, "valid: tpe, random"),
+    ({"hyperparams": {"policy_kwargs": {"net_arc": [8]}}}, "net_arc"),
+    ({"n_timesteps": -300}, "n_timesteps must be"),
+    ({"seeds": []}, "seeds must be"),
+    ({"seeds": [0, 0]}, "distinct"),
+    ({"n_trials": 0}, "n_trials must be"),
+    ({"study": "../outside"}, "no '/'"),
+    ({"study": "a/b"}, "no '/'"),
+])
+def test_each_bad_sampled_spec_is_refused_before_any_trial(tmp_path: Path, change: dict, match: str) -> None:
+    path = tmp_path / "bad.yml"
+    path.write_text(yaml.safe_dump({**SAMPLED, **change}))
+    with pytest.raises(ValueError, match=match):
+        launch(str(path), 1, None, tmp_path)
+    assert not (tmp_path / "sweeps").exists()  # nothing was created
+
+
+@pytest.mark.parametrize("change, match", [
+    ({"grid": {"algo": ["sac"], "net_arhc": [[8]]}}, "net_arhc"),
+    ({"grid": {"algo": ["sac", "ppo"]}}, "valid: sac, ddpg"),
+    ({"grid": {"algo": []}}, "non-empty lists"),
+    ({"n_timesteps": -300}, "n_timesteps must be"),
+    ({"seeds": []}, "seeds must be"),
+])
+def test_each_bad_grid_spec_is_refused(tmp_path: Path, change: dict, match: str) -> None:
+    path = tmp_path / "bad.yml"
+    path.write_text(yaml.safe_dump({**GRID, **change}))
+    with pytest.raises(ValueError, match=match):
+        launch(str(path), 1, None, tmp_path)
+    assert not (tmp_path / "sweeps").exists()
+
+
+def test_a_sampled_sweep_whose_trials_fail_stops_by_itself(tmp_path: Path) -> None:
+    """Valid names and ranges, but every trial fails (a learning rate SB3 cannot use): the study stops after
+    three failed trials in a row, with the first trial's error, and the failures count toward n_trials."""
+    spec = {**SAMPLED, "search_space": {"learning_rate": {"type": "categorical", "choices": ["fast"]}}}
+    path = tmp_path / "failing.yml"
+    path.write_text(yaml.safe_dump(spec))
+    with pytest.raises(ValueError, match="3 trials in a row failed.*trial 0"):
+        launch(str(path), 1, None, tmp_path)
+    study = optuna.load_study(study_name="s", storage=f"sqlite:///{tmp_path / 'sweeps' / 's' / 'study.db'}")
+    assert len(study.get_trials(states=(TrialState.FAIL,))) == 3
+    assert not list((tmp_path / "sweeps" / "s").rglob("args.yml"))  # no run folders of failed set-ups
+    from tasks.sweep import failed_with_error, work
+
+    spec = load_spec(path)
+    spec["max_failures"] = 100
+    spec["n_trials"] = 4
+    from tasks.sweep import storage_for
+
+    work(spec, storage_for(spec, None, tmp_path), tmp_path)  # the budget: failed trials count
+    assert len(failed_with_error(study)) == 4
+
+
 def test_labels_follow_the_source() -> None:
     assert arch_label("sac", [256, 256, 256]) == "SAC (3x256)"
     assert arch_label("ddpg", [32, 64, 32]) == "DDPG (32-64-32)"
