@@ -10,13 +10,10 @@ from typing import Any
 
 import numpy as np
 
+from magman_env.engines.kinematic import KINEMATIC_LAWS  # the engine names its laws
 from magman_env.physics.constants import ARENA_HEIGHT, ARENA_WIDTH, FORCE_ACTION_LIMIT, KINEMATIC_GAIN
 
 SIMULATION_MODES = ("coils", "forces")
-#: Displacement rules without dynamics (``simulate_dynamics=False``): "model" moves a ball by
-#: ``kinematic_gain`` x the force it would feel (SPEC 2 and 6); "seed" is the source's eq. 3.28,
-#: Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3 (attraction towards each powered coil).
-KINEMATIC_LAWS = ("model", "seed")
 
 
 def platform_defaults() -> dict[str, Any]:

@@ -318,7 +318,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self.actuation = ForceActuation(self.world)
         self.engine: Engine
         if not c["simulate_dynamics"]:
-            self.engine = KinematicEngine(self.world, self.width, self.height, c["kinematic_gain"])
+            self.engine = KinematicEngine(self.world, self.width, self.height, c["kinematic_gain"],
+                                          law=c["kinematic_law"])
         else:
             dt = COILS_PHYSICS_DT if self.coils_mode else FORCES_PHYSICS_DT
             self.engine = RigidEngine(self.world, self.width, self.height, dt, with_eddy=c["eddy_damping"])

@@ -206,6 +206,12 @@ def test_kinematic_law_must_be_known() -> None:
         make(simulate_dynamics=False, kinematic_law="exact")
 
 
+@pytest.mark.parametrize("law", ["model", "seed"])
+def test_kinematic_law_reaches_the_engine(law: str) -> None:
+    env = make(simulate_dynamics=False, simulation_mode="coils", kinematic_law=law).unwrapped
+    assert env.config["kinematic_law"] == law
+    assert env.engine.law == law
+
 
 # --- actions ----------------------------------------------------------------------------------------------
 def test_action_of_the_right_size_but_wrong_shape_is_refused() -> None:
