@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from magman_env.actuators import ActuatorArray
-from magman_env.physics.coil_model import field_magnitude_gradient
+from magman_env.physics.coil_model import coil_drive, coil_interaction, field_gain, field_magnitude_gradient
 from magman_env.physics.constants import FIELD_A, GRAVITY, VIRTUAL_COIL_DISTANCE
 from magman_env.world import World
 
@@ -47,23 +47,60 @@ class CoilActuation:
         self.split = np.cumsum([len(a) for a in arrays])[:-1]
         self.currents: list[FloatArray] = [np.zeros(len(a)) for a in arrays]
         self._weight = world.gravity_mass * GRAVITY
+        # The identified law on every array: one fused pass over all coils (coil_drive), gains cached per step.
+        self._fused = all(a.force_function is coil_interaction for a in arrays)
+        self._coils = np.concatenate([a.positions for a in arrays])
+        self._gain = np.zeros(len(self._coils))
 
     def set_action(self, currents: FloatArray) -> None:
         """Currents (M,) in amperes, already saturated to each coil's range."""
         self.currents = np.split(currents, self.split)
+        self._gain = field_gain(currents)
+
+    @property
+    def coils(self) -> FloatArray:
+        """(M, 2) centres of every coil of every array, m, in action order."""
+        return self._coils
+
+    @property
+    def current_vector(self) -> FloatArray:
+        """(M,) current of every coil, A, in action order."""
+        return np.concatenate(self.currents)
+
+    @property
+    def gain(self) -> FloatArray:
+        """Field gains f(i) of every coil for the current action (M,), dimensionless."""
+        return self._gain
 
     def magnetic_force(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
         """(n, 2) planar coil force on each body, N (no resistances)."""
         w = self.world
         mag = w.magnetic_positions(positions, angles)
+        if self._fused:
+            return w.gather(coil_drive(mag, self._coils, self._gain, w.c, w.d, False)[0])
         force = sum(a.force_function(mag, a.positions, i, w.c, w.d, False).force
                     for a, i in zip(self.arrays, self.currents, strict=True))
         return w.gather(force)
+
+    def stiffness(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
+        """(n,) stiffness scale of the coil force on each body, N/m: sum over coils of f^2 |c| / s^3 (the
+        exact stiffness over the centre of a lone coil, SPEC 2; it bounds the step the integrator may take).
+        Computed as |F_z| / d. Zero for custom force laws (no adaptive refinement)."""
+        w = self.world
+        if not self._fused:
+            return np.zeros(w.n)
+        mag = w.magnetic_positions(positions, angles)
+        fz = coil_drive(mag, self._coils, self._gain, w.c, w.d, False)[1]
+        return w.gather(np.abs(fz) / w.d)
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
         """Forces of all coils on all bodies at this configuration."""
         w = self.world
         mag = w.magnetic_positions(positions, angles)
+        if self._fused:
+            force, fz, grad_or_none = coil_drive(mag, self._coils, self._gain, w.c, w.d, self.with_eddy)
+            grad = grad_or_none if grad_or_none is not None else np.zeros_like(mag)
+            return self._assemble(angles, force, fz, grad)
         force = np.zeros_like(mag)
         fz = np.zeros(len(mag))
         field = np.zeros((len(mag), 3))
@@ -78,6 +115,11 @@ class CoilActuation:
                 jac += inter.jacobian
                 have_field = True
         grad = field_magnitude_gradient(field, jac) if have_field else np.zeros_like(mag)
+        return self._assemble(angles, force, fz, grad)
+
+    def _assemble(self, angles: FloatArray, force: FloatArray, fz: FloatArray, grad: FloatArray) -> Drive:
+        """Per-magnetic-ball force, vertical force and grad|B| gathered onto the bodies."""
+        w = self.world
         if w.all_balls:
             torque = np.zeros(w.n)
             return Drive(force, torque, self._weight + np.abs(fz), grad)

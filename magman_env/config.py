@@ -11,7 +11,14 @@ from typing import Any
 import numpy as np
 
 from magman_env.engines.kinematic import KINEMATIC_LAWS  # the engine names its laws
-from magman_env.physics.constants import ARENA_HEIGHT, ARENA_WIDTH, FORCE_ACTION_LIMIT, KINEMATIC_GAIN
+from magman_env.physics.constants import (
+    ARENA_HEIGHT,
+    ARENA_WIDTH,
+    COILS_SUBSTEPS,
+    FORCE_ACTION_LIMIT,
+    KINEMATIC_GAIN,
+    MAX_SUBSTEPS,
+)
 
 SIMULATION_MODES = ("coils", "forces")
 
@@ -28,6 +35,10 @@ def platform_defaults() -> dict[str, Any]:
     kinematic_law: the displacement rule without dynamics, "model" (default: ``kinematic_gain`` x the force
     of SPEC 2 in coils mode, of the action in forces mode) or "seed" (coils mode: the source's eq. 3.28,
     Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3; see :data:`KINEMATIC_LAWS`).
+    physics_substeps: physics sub-steps per 20 ms control step in coils mode (4: SPEC 6's 1/200 s).
+    substep_tolerance: None, or a position error in m that each sub-step may make in coils mode: more
+    sub-steps are taken where a ball moves fast through a stiff field (see :mod:`magman_env.engines.rigid`
+    and benchmarks/results/fidelity.md for the cost).
     eddy_damping: apply eddy-current damping. reward / reward_weights: the reward object or dotted path and
     per-term weights (None: the task's). render_size: pixels of the rgb_array frame. rerun_url / rerun_save:
     with ``render_mode="rerun"``, the viewer to stream to (default the local viewer) or an .rrd file to write.
@@ -47,6 +58,8 @@ def platform_defaults() -> dict[str, Any]:
         "force_limit": FORCE_ACTION_LIMIT,
         "kinematic_gain": KINEMATIC_GAIN,
         "kinematic_law": "model",
+        "physics_substeps": COILS_SUBSTEPS,
+        "substep_tolerance": None,
         "eddy_damping": True,
         "reward": None,
         "reward_weights": None,
@@ -95,6 +108,8 @@ CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "force_limit": (_positive, "a positive number of newtons"),
     "kinematic_gain": (_positive, "a positive number of metres per newton"),
     "kinematic_law": (lambda v: v in KINEMATIC_LAWS, f"one of {KINEMATIC_LAWS}"),
+    "physics_substeps": (lambda v: _count(v) and 1 <= v <= MAX_SUBSTEPS, f"an integer 1 .. {MAX_SUBSTEPS}"),
+    "substep_tolerance": (lambda v: v is None or _positive(v), "None or a positive number of metres"),
     "eddy_damping": (lambda v: isinstance(v, bool), "True or False"),
     "render_size": (lambda v: _count(v) and v >= 32, "an integer >= 32"),
     "reward_weights": (_weights, "None or a mapping term -> finite number (no NaN or inf)"),

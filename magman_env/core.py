@@ -22,7 +22,6 @@ from magman_env.bodies import Ball, Body, parse_objects
 from magman_env.config import merge_config, platform_defaults
 from magman_env.engines import Engine, KinematicEngine, RigidEngine
 from magman_env.physics.constants import (
-    COILS_PHYSICS_DT,
     CONTROL_PERIOD,
     FORCES_PHYSICS_DT,
     MAX_STARTING_SPEED,
@@ -321,8 +320,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self.engine = KinematicEngine(self.world, self.width, self.height, c["kinematic_gain"],
                                           law=c["kinematic_law"])
         else:
-            dt = COILS_PHYSICS_DT if self.coils_mode else FORCES_PHYSICS_DT
-            self.engine = RigidEngine(self.world, self.width, self.height, dt, with_eddy=c["eddy_damping"])
+            dt = CONTROL_PERIOD / c["physics_substeps"] if self.coils_mode else FORCES_PHYSICS_DT
+            self.engine = RigidEngine(self.world, self.width, self.height, dt, with_eddy=c["eddy_damping"],
+                                      tolerance=c["substep_tolerance"])
 
     def _rows(self, value: Any, name: str) -> FloatArray:
         """An option given per active object ((n_active, 2)) or for every object ((N, 2))."""

@@ -6,8 +6,19 @@ import numpy as np
 import pytest
 from conftest import make, rollout
 
+from magman_env.bodies import Polygon
 from magman_env.physics.coil_model import potential_energy
-from magman_env.physics.constants import BALL_15MM, C_RR_15MM, GRAVITY, KINEMATIC_GAIN, ROLLING_MASS_FACTOR
+from magman_env.physics.constants import (
+    BALL_15MM,
+    BALL_RESTITUTION,
+    C_RR_15MM,
+    GRAVITY,
+    KINEMATIC_GAIN,
+    KINEMATIC_MAX_STEP,
+    POLYGON_RESTITUTION,
+    ROLLING_MASS_FACTOR,
+    SEED_KINEMATIC_GAIN,
+)
 
 CENTRE_COIL = 27  # (87.5 mm, 87.5 mm)
 
@@ -103,11 +114,13 @@ def test_no_body_leaves_the_arena_under_maximal_random_actuation(mode: str) -> N
         env.step(action)
         w = env.world
         fastest = max(fastest, float(np.abs(env.engine.velocities).max()))
-        # every ball of every body stays inside the walls; pymunk resolves contacts softly, so a body pressed
-        # into a wall at full force may sink up to ~1.6 mm (measured) for a step before it is pushed back
+        # every ball of every body stays inside the walls; pymunk resolves contacts after it has moved the
+        # bodies, so a body may sink into a wall by at most one sub-step's travel (the engine's max_travel,
+        # half the smallest radius: 2.5 mm here) before it is pushed back
+        sink = env.engine.max_travel
         mag = w.magnetic_positions(env.engine.positions, env.engine.angles)
         r = np.array([s.radius for b in w.bodies for s in ([b.spec] if hasattr(b, "spec") else b.ball_specs)])
-        assert np.all(mag - r[:, None] > -2e-3) and np.all(mag + r[:, None] < 0.2 + 2e-3)
+        assert np.all(mag - r[:, None] > -sink) and np.all(mag + r[:, None] < 0.2 + sink)
         assert np.all(np.isfinite(env.engine.velocities))
     assert fastest > 0.1  # the test did drive the bodies hard
 
@@ -168,3 +181,67 @@ def test_polygon_casing_friction_decays_exponentially() -> None:
     # far from coils' influence? no: all coils are off, so only casing friction acts
     env.step(np.zeros(64))
     assert env.engine.velocities[0, 0] == pytest.approx(0.05 * np.exp(-0.58 * 0.02), rel=1e-9)
+
+
+@pytest.mark.parametrize("diameter", [10, 15, 20, 30])
+def test_kinematic_coils_mode_settles_every_ball_size_over_a_powered_coil(diameter: int) -> None:
+    env = make(simulate_dynamics=False, simulation_mode="coils", objects=[f"ball{diameter}"]).unwrapped
+    coil = env.coil_positions[CENTRE_COIL]
+    env.reset(seed=0, options={"starting_positions": [coil + [0.012, 0.005]]})
+    currents = np.zeros(64)
+    currents[CENTRE_COIL] = 0.44
+    path = []
+    for _ in range(60):
+        env.step(currents)
+        path.append(env.engine.positions[0].copy())
+    path = np.array(path)
+    assert np.hypot(*(path[-1] - coil)) < 1e-6
+    assert np.abs(np.diff(path[-10:], axis=0)).max() < 1e-9  # at rest, no hopping
+    # the distance to the coil never grows: no overshoot at any size
+    distance = np.hypot(*(path - coil).T)
+    assert np.all(np.diff(distance) <= 1e-12)
+
+
+def test_kinematic_seed_law_is_eq_3_28() -> None:
+    env = make(simulate_dynamics=False, simulation_mode="coils", kinematic_law="seed").unwrapped
+    coil = env.coil_positions[CENTRE_COIL]
+    start = coil + np.array([0.03, 0.04])  # 50 mm away
+    env.reset(seed=0, options={"starting_positions": [start]})
+    currents = np.zeros(64)
+    currents[CENTRE_COIL] = 0.3
+    env.step(currents)
+    r = start - coil
+    expected = start - SEED_KINEMATIC_GAIN * 0.3 * r / np.hypot(*r) ** 3
+    np.testing.assert_allclose(env.engine.positions[0], expected, rtol=0, atol=1e-12)
+    # next to the coil the singular rule is clipped to KINEMATIC_MAX_STEP
+    env.reset(seed=0, options={"starting_positions": [coil + [0.001, 0.0]]})
+    currents[CENTRE_COIL] = 0.44
+    before = env.engine.positions[0].copy()
+    env.step(currents)
+    assert np.hypot(*(env.engine.positions[0] - before)) == pytest.approx(KINEMATIC_MAX_STEP)
+
+
+def _bounce_ratio(body: object) -> float:
+    """-v_after / v_before of a body coasting flat into the right wall at 0.3 m/s (forces mode, no force)."""
+    env = make(objects=[body], eddy_damping=False).unwrapped
+    env.reset(seed=0, options={"starting_positions": [[0.15, 0.1]], "starting_velocities": [[0.3, 0.0]],
+                               "starting_angles": [0.0]})
+    speeds = []
+    for _ in range(30):
+        env.step(np.zeros(2))
+        speeds.append(env.engine.velocities[0, 0])
+    k = int(np.argmax(np.array(speeds) < 0.0))
+    assert k > 0  # it bounced
+    # flat: the spin the contact gives moves a corner (<= 30 mm from the centre) by under 1 % of the speed
+    assert abs(env.engine.angular_velocities[0]) * 0.03 < 0.01 * abs(speeds[k])
+    return -speeds[k] / speeds[k - 1]
+
+
+def test_polygon_bounces_off_a_wall_with_its_own_restitution() -> None:
+    half = 0.02
+    square = Polygon(np.array([[-half, -half], [half, -half], [half, half], [-half, half]]),
+                     (((0.0, 0.0), BALL_15MM),))
+    # within 10 %: pymunk's contact bias and the step the impact falls in blur the ratio (measured 0.106);
+    # walls with the balls' material, the first build's choice, gave 0.7
+    assert _bounce_ratio(square) == pytest.approx(POLYGON_RESTITUTION, rel=0.1)
+    assert _bounce_ratio("ball15") == pytest.approx(BALL_RESTITUTION, rel=0.01)

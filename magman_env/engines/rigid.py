@@ -1,16 +1,27 @@
 """Rigid-body dynamics on pymunk (SPEC 3-5): masses, rolling resistance, eddy damping, polygon casing
 friction, restitution, friction and walls.
 
-One physics sub-step of length dt:
+One control step is n sub-steps of an exponential midpoint scheme (second order; see
+benchmarks/results/fidelity.md for its error against an independent RK4 of the model):
 
-1. the actuation gives the drive at the current configuration (coils mode: at the balls' positions);
-2. velocities take the driving impulse: v += dt F / m, omega += dt tau / I;
-3. dissipation, applied exactly so it can only remove energy:
-   free balls: eddy damping is linear in v (F = -C_eddy |v_hat . grad|B|| v), integrated as
-   v *= exp(-beta dt); rolling resistance then removes C_rr F_N dt / m_eff of speed, never reversing it,
-   so a ball at rest stays at rest while the net force is below C_rr F_N (static friction, SPEC 3);
-   polygons: v, omega *= exp(-k dt) (SPEC 4);
-4. pymunk resolves contacts and walls and integrates positions.
+1. the actuation gives the drive (force, torque, normal force, grad|B|) at the sub-step's predicted
+   midpoint x + v dt/2 (forces mode: the requested force, which does not depend on the pose);
+2. with the drive held, every body's velocity equation is linear, m dv/dt = F - R u - m beta v (u the
+   direction of motion taken at the half step, R = C_rr F_N the rolling resistance of free balls, beta their
+   eddy rate C_eddy |u . grad|B|| / m, SPEC 3, or a polygon's casing rate k, SPEC 4), and is solved exactly
+   for the end velocity and the mean velocity over the sub-step. So a constant requested force gives the
+   closed-form response at any step length (forces mode is exact and continuous in the starting speed), and
+   the resistances only dissipate. Where rolling resistance would turn a ball back within the sub-step the
+   sub-step is split at the stop; a ball at rest stays at rest while |F| <= R (static friction, SPEC 3).
+   Where a ball passes the field maximum, |u . grad|B|| has a kink; its mean over the sub-step is taken from
+   the linear variation between two midpoints instead of the midpoint value;
+3. pymunk moves the bodies by dt times the mean velocity, resolves contacts and walls; the contact impulse is
+   carried over to the end velocity.
+
+n is the nominal dt's count (4 per control step in coils mode, 1 in forces mode), raised so no body travels
+more than half the smallest radius in a sub-step (SPEC 6: bodies cannot pass through each other) and, with
+``tolerance``, so the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24 with omega^2 the
+coil stiffness over the mass, stays below it.
 
 State moves in and out of pymunk through ``pymunk.batch``; nothing loops in Python over bodies.
 """
@@ -23,7 +34,7 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
-from magman_env.actuation import Actuation
+from magman_env.actuation import Actuation, CoilActuation, Drive
 from magman_env.bodies import Ball
 from magman_env.engines.base import Engine
 from magman_env.physics.constants import (
@@ -31,6 +42,7 @@ from magman_env.physics.constants import (
     BALL_RESTITUTION,
     C_EDDY,
     COLLISION_SLOP,
+    MAX_SUBSTEPS,
     POLYGON_FRICTION,
     POLYGON_RESTITUTION,
 )
@@ -40,7 +52,8 @@ _STATE = pb.BodyFields.POSITION | pb.BodyFields.ANGLE | pb.BodyFields.VELOCITY |
 _MOTION = pb.BodyFields.VELOCITY | pb.BodyFields.ANGULAR_VELOCITY
 _WALL_THICKNESS = 0.5  # m; walls far thicker than any step can cross, so nothing tunnels out
 COLLISION_BIAS = 1e-6  # fraction of an overlap left after 1 s (pymunk default 0.9 ** 60 = 1.8e-3)
-# Decision (SPEC 5 is silent on the walls): the frame behaves like a ball in contacts.
+# Decision (SPEC 5 is silent on the walls): the frame has the balls' friction and restitution, and a contact
+# with it takes the body's own restitution (balls 0.7, polygons 0.1; see _polygon_against_wall).
 WALL_RESTITUTION = BALL_RESTITUTION
 WALL_FRICTION = BALL_FRICTION
 BALL_TYPE, POLYGON_TYPE, WALL_TYPE = 1, 2, 3
@@ -58,6 +71,12 @@ def _higher_restitution(arbiter: pymunk.Arbiter, space: pymunk.Space, data: obje
     """Mixed-material contacts use the higher restitution of the two (SPEC 5)."""
     a, b = arbiter.shapes
     arbiter.restitution = max(a.elasticity, b.elasticity) ** 2
+
+
+def _polygon_against_wall(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+    """A wall is not a body of SPEC 5's pairs: a polygon bounces off it with its own restitution (0.1,
+    seed 3.1.1), as a ball does with its own 0.7 (equal to the walls' stored value)."""
+    arbiter.restitution = POLYGON_RESTITUTION
 
 
 def _columns(fields: pb.BodyFields) -> tuple[int, dict[pb.BodyFields, int]]:
@@ -79,7 +98,7 @@ class RigidEngine(Engine):
     """
 
     def __init__(self, world: World, width: float, height: float, dt: float, max_travel: float = 0.5,
-                 with_eddy: bool = True, max_substeps: int = 64) -> None:
+                 with_eddy: bool = True, max_substeps: int = MAX_SUBSTEPS, tolerance: float | None = None) -> None:
         super().__init__(world, width, height)
         self.dt = dt
         self.with_eddy = with_eddy
@@ -97,6 +116,15 @@ class RigidEngine(Engine):
         self._poly = ~world.is_ball
         self._inv_mass = 1.0 / world.mass
         self._inv_moment = np.where(np.isinf(world.moment), 0.0, 1.0 / world.moment)
+        self._inv_mass_col = self._inv_mass[:, None]
+        self.tolerance = tolerance
+        self._g_prev: np.ndarray | None = None
+        self._gain_prev: np.ndarray | None = None
+        self._dt_prev = 0.0
+        self._all_balls = world.all_balls
+        self._rolling = world.rolling  # C_rr of free balls, 0 for polygons
+        self._casing = np.where(world.is_ball, 0.0, world.damping)  # 1/s, polygons' k (SPEC 4)
+        self._eddy_rate = np.where(world.is_ball, C_EDDY * self._inv_mass, 0.0)  # 1/(T/m s)... see _advance
         self._buf = pb.Buffer()  # state read back from pymunk
         self._out = pb.Buffer()  # velocities written into pymunk
         self._stride, self._col = _columns(_STATE)
@@ -113,8 +141,8 @@ class RigidEngine(Engine):
             wall = pymunk.Poly(static, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
             _material(wall, WALL_RESTITUTION, WALL_FRICTION, WALL_TYPE)
             self.space.add(wall)
-        for pair in ((BALL_TYPE, POLYGON_TYPE), (POLYGON_TYPE, WALL_TYPE)):
-            self.space.on_collision(*pair, pre_solve=_higher_restitution)
+        self.space.on_collision(BALL_TYPE, POLYGON_TYPE, pre_solve=_higher_restitution)
+        self.space.on_collision(POLYGON_TYPE, WALL_TYPE, pre_solve=_polygon_against_wall)
 
     def _make_body(self, body: object) -> pymunk.Body:
         if isinstance(body, Ball):
@@ -135,6 +163,7 @@ class RigidEngine(Engine):
     # --- state -------------------------------------------------------------------------------------
     def reset(self, positions, velocities, angles=None) -> None:  # type: ignore[no-untyped-def]
         super().reset(positions, velocities, angles)
+        self._g_prev = self._gain_prev = None
         for b, p, v, a in zip(self._bodies, self.positions, self.velocities, self.angles, strict=True):
             b.position = (float(p[0]), float(p[1]))
             b.velocity = (float(v[0]), float(v[1]))
@@ -181,36 +210,176 @@ class RigidEngine(Engine):
         extra = math.ceil(travel / self.max_travel) if travel > self.max_travel else 1
         return base * min(extra, max(1, self.max_substeps // base))
 
+    def _substeps_for_stiffness(self, actuation: CoilActuation, duration: float, force: np.ndarray) -> int:
+        """Sub-steps that keep the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24,
+        below ``tolerance`` (m) for every body; omega^2 = k / m with k the coil stiffness at the body and |v|
+        bounded by its speed plus what its force can add over the control step."""
+        k = actuation.stiffness(self.positions, self.angles)
+        speed = np.sqrt(np.einsum("ij,ij->i", self.velocities, self.velocities)) \
+            + np.sqrt(np.einsum("ij,ij->i", force, force)) * self._inv_mass * duration
+        worst = float((speed * k * self._inv_mass).max())  # |v| omega^2, m/s^3
+        if worst <= 0.0:
+            return 1
+        dt = (24.0 * self.tolerance / worst) ** (1.0 / 3.0)
+        return min(self.max_substeps, math.ceil(duration / dt))
+
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
-        drive = actuation.drive(self.positions, self.angles)
-        start_force = drive.force
-        n = self.substeps_for(duration, drive.force)
+        """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
+        start_force = actuation.magnetic_force(self.positions, self.angles)
+        n = self.substeps_for(duration, start_force)
+        if self.tolerance is not None and isinstance(actuation, CoilActuation):
+            n = max(n, self._substeps_for_stiffness(actuation, duration, start_force))
         dt = duration / n
-        for k in range(n):
-            if k > 0:
-                drive = actuation.drive(self.positions, self.angles)
-            v = self.velocities + (dt * drive.force) * self._inv_mass[:, None]
-            w = self.angular_velocities + dt * drive.torque * self._inv_moment
-            v = self._dissipate(v, drive.normal, drive.grad_b, dt)
-            if self._poly.any():
-                decay = np.exp(-self.world.damping * dt)
-                v = np.where(self._poly[:, None], v * decay[:, None], v)
-                w = w * decay
-            self._write_motion(v, w)
+        v, w = self.velocities, self.angular_velocities
+        moves = isinstance(actuation, CoilActuation)  # forces mode: the drive does not depend on the pose
+        # grad|B| at the previous sub-step's midpoint, while the currents (so the field) are unchanged
+        same_field = moves and self._gain_prev is not None and np.array_equal(self._gain_prev, actuation.gain)
+        g_prev = self._g_prev if same_field and self._dt_prev == dt else None
+        for _ in range(n):
+            drive = actuation.drive(self.positions + (0.5 * dt) * v, self.angles + (0.5 * dt) * w) if moves \
+                else actuation.drive(self.positions, self.angles)
+            v_end, w_end, v_avg, w_avg = self._advance(v, w, drive, dt, g_prev)
+            g_prev = drive.grad_b if moves else None
+            self._write_motion(v_avg, w_avg)
             self.space.step(dt)
             self._read()
+            # pymunk moved the bodies by dt * v_avg and then resolved contacts; carry their impulse over to
+            # the end-of-step velocity.
+            v = v_end + (self.velocities - v_avg)
+            w = w_end + (self.angular_velocities - w_avg)
+        self.velocities, self.angular_velocities = v, w
+        if moves:
+            self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, dt
         self.time += duration
         return start_force
 
-    def _dissipate(self, v: np.ndarray, normal: np.ndarray, grad_b: np.ndarray, dt: float) -> np.ndarray:
-        """Eddy damping and rolling resistance of free balls (SPEC 3); polygons pass through unchanged."""
-        speed = np.sqrt((v * v).sum(axis=1))
+    def _advance(self, v: np.ndarray, w: np.ndarray, drive: Drive, dt: float, g_prev: np.ndarray | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Velocities at the end of a sub-step and the mean velocities over it, for a drive held constant.
+
+        Every body obeys dv/dt = (F - R u) / m - beta v (and d(omega)/dt = tau / I - beta omega), with
+        u = v/|v| (the direction of F from rest), R the rolling resistance C_rr F_N of free balls and beta
+        their eddy rate C_eddy |u . grad|B|| / m (SPEC 3) or a polygon's casing rate k (SPEC 4). With the
+        drive, u and beta constant this is linear and solved exactly:
+        v(dt) = v e^{-beta dt} + a dt phi1, mean velocity v phi1 + a dt phi2,
+        phi1 = (1 - e^{-z}) / z, phi2 = (z - 1 + e^{-z}) / z^2, z = beta dt.
+        A ball at rest stays at rest while |F| <= R (static friction); a ball that rolling resistance stops
+        within the sub-step stays stopped (its mean velocity is half its starting one, the linear stop).
+        """
+        force = drive.force
+        speed = np.sqrt(np.einsum("ij,ij->i", v, v))
+        fmag = np.sqrt(np.einsum("ij,ij->i", force, force))
         moving = speed > 0.0
-        unit = v / np.where(moving, speed, 1.0)[:, None]
-        new_speed = speed
+        if moving.all():
+            unit = v / speed[:, None]
+        else:
+            unit = np.where(moving[:, None], v / np.where(moving, speed, 1.0)[:, None],
+                            force / np.where(fmag > 0.0, fmag, 1.0)[:, None])
+        resist = self._rolling * drive.normal  # N, zero for polygons
         if self.with_eddy:
-            beta = C_EDDY * np.abs((unit * grad_b).sum(axis=1)) * self._inv_mass
-            new_speed = new_speed * np.exp(-beta * dt)
-        new_speed = np.maximum(new_speed - self.world.rolling * normal * self._inv_mass * dt, 0.0)
-        new_speed = np.where(self._ball, new_speed, speed)
-        return unit * new_speed[:, None]
+            beta = self._casing + self._eddy_rate * np.abs(np.einsum("ij,ij->i", unit, drive.grad_b))
+        else:
+            beta = self._casing
+        acc = (force - resist[:, None] * unit) * self._inv_mass_col
+        if True:
+            # u and beta at the half step (second order when the path curves): predict v(dt/2) with the
+            # starting direction, keep that direction where the ball would already have turned back.
+            h1, _, h_decay = _phi(beta * (0.5 * dt))
+            v_mid = v * h_decay[:, None] + acc * (0.5 * dt * h1)[:, None]
+            mid_speed = np.sqrt(np.einsum("ij,ij->i", v_mid, v_mid))
+            ahead = (np.einsum("ij,ij->i", v_mid, unit) > 0.0) & (mid_speed > 0.0)
+            unit = np.where(ahead[:, None], v_mid / np.where(ahead, mid_speed, 1.0)[:, None], unit)
+            if self.with_eddy:
+                sigma = np.einsum("ij,ij->i", unit, drive.grad_b)
+                if g_prev is None:
+                    mean_abs = np.abs(sigma)
+                else:
+                    mean_abs = _mean_abs_linear(sigma, np.einsum("ij,ij->i", unit, g_prev))
+                beta = self._casing + self._eddy_rate * mean_abs
+            acc = (force - resist[:, None] * unit) * self._inv_mass_col
+        phi1, phi2, decay = _phi(beta * dt)
+        v_end = v * decay[:, None] + acc * (dt * phi1)[:, None]
+        v_avg = v * phi1[:, None] + acc * (dt * phi2)[:, None]
+        weak = fmag <= resist
+        held = ~moving & weak
+        if held.any():
+            v_end = np.where(held[:, None], 0.0, v_end)
+            v_avg = np.where(held[:, None], 0.0, v_avg)
+        reversed_ = moving & (np.einsum("ij,ij->i", v_end, unit) < 0.0)
+        if reversed_.any():
+            v_end, v_avg = self._reverse(reversed_, v, v_end, v_avg, unit, speed, beta, acc, weak, drive, dt)
+        if self._all_balls:
+            return v_end, w, v_avg, w
+        alpha = drive.torque * self._inv_moment
+        w_end = w * decay + alpha * dt * phi1
+        w_avg = w * phi1 + alpha * dt * phi2
+        return v_end, w_end, v_avg, w_avg
+
+
+    def _reverse(self, idx: np.ndarray, v: np.ndarray, v_end: np.ndarray, v_avg: np.ndarray, unit: np.ndarray,
+                 speed: np.ndarray, beta: np.ndarray, acc: np.ndarray, weak: np.ndarray, drive: Drive,
+                 dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Sub-step of balls whose velocity along u reverses: rolling resistance turns with the motion.
+
+        Phase 1 runs to the time t_s where v . u = 0 (t_s = ln(1 + beta s / |a_u|) / beta, s the speed,
+        a_u = a . u < 0); phase 2 runs the rest of the sub-step with u the direction the ball then takes.
+        A ball whose drive is below the rolling threshold stays stopped after t_s (static friction).
+        """
+        s, b, a = speed[idx], beta[idx], acc[idx]
+        decel = np.maximum(-np.einsum("ij,ij->i", a, unit[idx]), 1e-300)
+        x = b * s / decel
+        t_s = np.minimum(np.where(x < 1e-8, s / decel, np.log1p(x) / np.where(b > 0.0, b, 1.0)), dt)
+        p1, p2, dec = _phi(b * t_s)
+        v0 = v[idx]
+        v_s = v0 * dec[:, None] + a * (t_s * p1)[:, None]
+        disp = (v0 * p1[:, None] + a * (t_s * p2)[:, None]) * t_s[:, None]
+        rest = dt - t_s
+        turn = v_end[idx]
+        norm = np.sqrt(np.einsum("ij,ij->i", turn, turn))
+        u2 = turn / np.where(norm > 0.0, norm, 1.0)[:, None]
+        b2 = self._casing[idx]
+        if self.with_eddy:
+            b2 = b2 + self._eddy_rate[idx] * np.abs(np.einsum("ij,ij->i", u2, drive.grad_b[idx]))
+        a2 = (drive.force[idx] - (self._rolling[idx] * drive.normal[idx])[:, None] * u2) * self._inv_mass_col[idx]
+        q1, q2, dec2 = _phi(b2 * rest)
+        end2 = v_s * dec2[:, None] + a2 * (rest * q1)[:, None]
+        disp2 = (v_s * q1[:, None] + a2 * (rest * q2)[:, None]) * rest[:, None]
+        stop = weak[idx][:, None]
+        v_end, v_avg = v_end.copy(), v_avg.copy()
+        v_end[idx] = np.where(stop, 0.0, end2)
+        v_avg[idx] = (disp + np.where(stop, 0.0, disp2)) / dt
+        return v_end, v_avg
+
+def _mean_abs_linear(mid: np.ndarray, prev: np.ndarray) -> np.ndarray:
+    """Mean of |sigma| over a sub-step where sigma varies linearly through ``mid`` at its centre, with the
+    slope from ``prev`` one sub-step earlier. Where sigma crosses zero (a ball passing the field maximum,
+    where grad|B| turns round) the mean is (s0^2 + s1^2) / (2 |s1 - s0|) instead of the midpoint's |mid|,
+    which would miss the kink of |u . grad|B||; elsewhere it is |mid| (exact for linear sigma)."""
+    delta = mid - prev
+    s0 = mid - 0.5 * delta
+    s1 = mid + 0.5 * delta
+    cross = s0 * s1 < 0.0
+    if not cross.any():
+        return np.abs(mid)
+    return np.where(cross, (s0 * s0 + s1 * s1) / (2.0 * np.where(cross, np.abs(delta), 1.0)), np.abs(mid))
+
+
+def _phi(z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """phi1(z) = (1 - e^{-z}) / z, phi2(z) = (z - 1 + e^{-z}) / z^2 and e^{-z}, accurate down to z = 0.
+
+    Below z = 1e-3 the series to z^3 is used (its truncation error, z^4 / 120, is below 1e-14)."""
+    if z.max() < 1e-3:
+        z2 = z * z
+        return 1.0 - z / 2.0 + z2 / 6.0 - z2 * z / 24.0, 0.5 - z / 6.0 + z2 / 24.0 - z2 * z / 120.0, np.exp(-z)
+    small = z < 1e-3
+    zs = np.where(small, 1.0, z)
+    decay = np.exp(-zs)
+    em1 = 1.0 - decay
+    phi1 = em1 / zs
+    phi2 = (zs - em1) / (zs * zs)
+    if small.any():
+        z2 = z * z
+        phi1 = np.where(small, 1.0 - z / 2.0 + z2 / 6.0 - z2 * z / 24.0, phi1)
+        phi2 = np.where(small, 0.5 - z / 6.0 + z2 / 24.0 - z2 * z / 120.0, phi2)
+        decay = np.where(small, np.exp(-z), decay)
+    return phi1, phi2, decay

@@ -127,3 +127,45 @@ def potential_energy(balls: FloatArray, coils: FloatArray, currents: FloatArray,
     dy = balls[:, 1:2] - coils[None, :, 1]
     s = dx * dx + dy * dy + (d * d)[:, None]
     return (c[:, None] * (f * f)[None, :] / (4.0 * s * s)).sum(axis=1)
+
+
+def coil_drive(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatArray, d: FloatArray,
+               with_field: bool = True) -> tuple[FloatArray, FloatArray, FloatArray | None]:
+    """Planar force (N, 2) N, vertical force (N,) N and grad |B| (N, 2) T/m in one pass (SPEC 2-3).
+
+    The same quantities as :func:`coil_interaction` followed by :func:`field_magnitude_gradient`, with the
+    field gains ``gain = f(i)`` (M,) given (they are fixed over a control step) and without forming the
+    Jacobian: with h_m = a f_m / s_m^1.5, B = sum_m h_m (dx_m, dy_m, d) and
+    J^T B = hsum (Bx, By) - sum_m 3 h_m / s_m (dx_m, dy_m) (dx_m Bx + dy_m By + d Bz).
+    Sums over coils of k_m dx_m are written as x hsum_k - k @ coil_x (matrix products, no (N, M) product).
+    ``grad`` is None when ``with_field`` is False.
+    """
+    x, y = balls[:, 0:1], balls[:, 1:2]
+    cx, cy = coils[:, 0], coils[:, 1]
+    dx = x - cx
+    dy = y - cy
+    d2 = (d * d)[:, None]
+    s = dx * dx + dy * dy + d2
+    inv_s = 1.0 / s
+    inv_s3 = inv_s * inv_s * inv_s
+    w = inv_s3 * (gain * gain) * c[:, None]  # F_xy = w r
+    wsum = w.sum(axis=1)
+    force = np.empty((balls.shape[0], 2))
+    force[:, 0] = wsum * balls[:, 0] - w @ cx
+    force[:, 1] = wsum * balls[:, 1] - w @ cy
+    force_z = d * wsum
+    if not with_field:
+        return force, force_z, None
+    h = (inv_s * np.sqrt(inv_s)) * (FIELD_A * gain)
+    hsum = h.sum(axis=1)
+    bx = hsum * balls[:, 0] - h @ cx
+    by = hsum * balls[:, 1] - h @ cy
+    bz = d * hsum
+    qp = (3.0 * h * inv_s) * (dx * bx[:, None] + dy * by[:, None] + (d * bz)[:, None])
+    qsum = qp.sum(axis=1)
+    jtb = np.empty((balls.shape[0], 2))
+    jtb[:, 0] = hsum * bx - (qsum * balls[:, 0] - qp @ cx)
+    jtb[:, 1] = hsum * by - (qsum * balls[:, 1] - qp @ cy)
+    norm = np.sqrt(bx * bx + by * by + bz * bz)
+    grad = jtb / np.where(norm > 0.0, norm, np.inf)[:, None]
+    return force, force_z, grad

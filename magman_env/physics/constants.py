@@ -52,6 +52,9 @@ COLLISION_SLOP = 1e-4  # m; pymunk's default 0.1 would be 100 mm in metre units 
 # --- Simulation modes (SPEC 6) -----------------------------------------------------------------------
 COILS_PHYSICS_DT = 1.0 / 200.0  # s, 4 sub-steps per control step in coils mode (SPEC 6)
 FORCES_PHYSICS_DT = 1.0 / 50.0  # s, the source's step in forces mode (SPEC 6)
+COILS_SUBSTEPS = round(CONTROL_PERIOD / COILS_PHYSICS_DT)  # 4 physics sub-steps per control step (SPEC 6)
+# Decision: at most 64 sub-steps per control step (0.3 ms), however fast or stiff the motion.
+MAX_SUBSTEPS = 64
 FORCE_ACTION_LIMIT = 0.2  # N per axis, position-control bound of the requested force (SPEC 6, seed 4.2.2)
 VIRTUAL_COIL_DISTANCE = COIL_PITCH / 2.0  # m, l in the forces-mode resistance model (SPEC 6, seed 3.1.2)
 # Decision (SPEC 6 says only "proportional"): without dynamics a ball moves KINEMATIC_GAIN metres per
@@ -99,3 +102,12 @@ BALL_SPECS: dict[int, BallSpec] = {10: BALL_10MM, 15: BALL_15MM, 20: BALL_20MM, 
 # 0.25 m/s (10 mm ball, coils bang-bang at 0.44 A) and 0.25 m/s without dynamics (5 mm per step). A round
 # 1 m/s leaves room for a collision's rebound and still crosses the 0.2 m arena in no less than 0.2 s.
 MAX_STARTING_SPEED = 1.0  # m/s, per body, |v|
+
+# --- No dynamics, the source's rule (seed eq. 3.28) -----------------------------------------------------
+# Decision (the seed gives no constant): K in Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3, m^3/A, chosen
+# so that a 15 mm ball one pitch (25 mm) from a coil at 0.44 A moves as far as under the model law
+# (KINEMATIC_GAIN * 0.0241 N = 0.60 mm per step): K = 6.03e-4 m * (0.025 m)^2 / 0.44 A.
+SEED_KINEMATIC_GAIN = 8.56e-7  # m^3/A per control step
+# Longest displacement of one step under the seed's rule, m: what the largest requested force
+# (FORCE_ACTION_LIMIT) gives along one axis without dynamics, 0.2 N * 0.025 m/N.
+KINEMATIC_MAX_STEP = FORCE_ACTION_LIMIT * KINEMATIC_GAIN
