@@ -51,11 +51,14 @@ class CoilActuation:
         self._fused = all(a.force_function is coil_interaction for a in arrays)
         self._coils = np.concatenate([a.positions for a in arrays])
         self._gain = np.zeros(len(self._coils))
+        self._cg2: FloatArray | None = None
+        self._no_torque = np.zeros(world.n)
 
     def set_action(self, currents: FloatArray) -> None:
         """Currents (M,) in amperes, already saturated to each coil's range."""
         self.currents = np.split(currents, self.split)
         self._gain = field_gain(currents)
+        self._cg2 = self.world.c[:, None] * (self._gain * self._gain)[None, :] if self._fused else None
 
     @property
     def coils(self) -> FloatArray:
@@ -77,10 +80,19 @@ class CoilActuation:
         w = self.world
         mag = w.magnetic_positions(positions, angles)
         if self._fused:
-            return w.gather(coil_drive(mag, self._coils, self._gain, w.c, w.d, False)[0])
+            return w.gather(coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)[0])
         force = sum(a.force_function(mag, a.positions, i, w.c, w.d, False).force
                     for a, i in zip(self.arrays, self.currents, strict=True))
         return w.gather(force)
+
+    def force_and_stiffness(self, positions: FloatArray, angles: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """:meth:`magnetic_force` and :meth:`stiffness` from one pass over the coils."""
+        w = self.world
+        if not self._fused:
+            return self.magnetic_force(positions, angles), np.zeros(w.n)
+        mag = w.magnetic_positions(positions, angles)
+        force, fz, _ = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)
+        return w.gather(force), w.gather(np.abs(fz) / w.d)
 
     def stiffness(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
         """(n,) stiffness scale of the coil force on each body, N/m: sum over coils of f^2 |c| / s^3 (the
@@ -90,7 +102,7 @@ class CoilActuation:
         if not self._fused:
             return np.zeros(w.n)
         mag = w.magnetic_positions(positions, angles)
-        fz = coil_drive(mag, self._coils, self._gain, w.c, w.d, False)[1]
+        fz = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)[1]
         return w.gather(np.abs(fz) / w.d)
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
@@ -98,7 +110,8 @@ class CoilActuation:
         w = self.world
         mag = w.magnetic_positions(positions, angles)
         if self._fused:
-            force, fz, grad_or_none = coil_drive(mag, self._coils, self._gain, w.c, w.d, self.with_eddy)
+            force, fz, grad_or_none = coil_drive(mag, self._coils, self._gain, w.c, w.d, self.with_eddy,
+                                                 self._cg2)
             grad = grad_or_none if grad_or_none is not None else np.zeros_like(mag)
             return self._assemble(angles, force, fz, grad)
         force = np.zeros_like(mag)
@@ -121,8 +134,7 @@ class CoilActuation:
         """Per-magnetic-ball force, vertical force and grad|B| gathered onto the bodies."""
         w = self.world
         if w.all_balls:
-            torque = np.zeros(w.n)
-            return Drive(force, torque, self._weight + np.abs(fz), grad)
+            return Drive(force, self._no_torque, self._weight + np.abs(fz), grad)
         arm = w.rotated_offsets(angles)
         torque = w.gather(arm[:, 0] * force[:, 1] - arm[:, 1] * force[:, 0])
         # Resistances of carried balls are folded into the polygon's casing damping (SPEC 4).

@@ -12,6 +12,7 @@ from magman_env.physics.constants import (
     BALL_15MM,
     BALL_RESTITUTION,
     C_RR_15MM,
+    COLLISION_SLOP,
     GRAVITY,
     KINEMATIC_GAIN,
     KINEMATIC_MAX_STEP,
@@ -116,8 +117,8 @@ def test_no_body_leaves_the_arena_under_maximal_random_actuation(mode: str) -> N
         fastest = max(fastest, float(np.abs(env.engine.velocities).max()))
         # every ball of every body stays inside the walls; pymunk resolves contacts after it has moved the
         # bodies, so a body may sink into a wall by at most one sub-step's travel (the engine's max_travel,
-        # half the smallest radius: 2.5 mm here) before it is pushed back
-        sink = env.engine.max_travel
+        # half the smallest radius: 2.5 mm here) plus pymunk's allowed overlap before it is pushed back
+        sink = env.engine.max_travel + COLLISION_SLOP
         mag = w.magnetic_positions(env.engine.positions, env.engine.angles)
         r = np.array([s.radius for b in w.bodies for s in ([b.spec] if hasattr(b, "spec") else b.ball_specs)])
         assert np.all(mag - r[:, None] > -sink) and np.all(mag + r[:, None] < 0.2 + sink)

@@ -46,18 +46,20 @@ class KinematicEngine(Engine):
 
     def displacement(self, actuation: Actuation) -> tuple[np.ndarray, np.ndarray]:
         """(n, 2) displacement of this step, m, and the force it answers, N."""
-        force = actuation.magnetic_force(self.positions, self.angles)
         if not isinstance(actuation, CoilActuation):
+            force = actuation.magnetic_force(self.positions, self.angles)
             return self.gain * force, force
-        if self.law == "seed":
-            rel = self.positions[:, None, :] - actuation.coils[None, :, :]
-            dist = np.maximum(np.sqrt((rel * rel).sum(axis=2)), 1e-9)
-            step = -SEED_KINEMATIC_GAIN * np.einsum("m,nmk->nk", actuation.current_vector, rel / dist[..., None] ** 3)
-            length = np.sqrt((step * step).sum(axis=1))
-            scale = np.minimum(1.0, KINEMATIC_MAX_STEP / np.where(length > 0.0, length, 1.0))
-            return step * scale[:, None], force
-        stiffness = actuation.stiffness(self.positions, self.angles)
-        return (self.gain / np.maximum(1.0, self.gain * stiffness))[:, None] * force, force
+        if self.law == "model":
+            force, stiffness = actuation.force_and_stiffness(self.positions, self.angles)
+            return (self.gain / np.maximum(1.0, self.gain * stiffness))[:, None] * force, force
+        # the seed's eq. 3.28
+        force = actuation.magnetic_force(self.positions, self.angles)
+        rel = self.positions[:, None, :] - actuation.coils[None, :, :]
+        dist = np.maximum(np.sqrt((rel * rel).sum(axis=2)), 1e-9)
+        step = -SEED_KINEMATIC_GAIN * np.einsum("m,nmk->nk", actuation.current_vector, rel / dist[..., None] ** 3)
+        length = np.sqrt((step * step).sum(axis=1))
+        scale = np.minimum(1.0, KINEMATIC_MAX_STEP / np.where(length > 0.0, length, 1.0))
+        return step * scale[:, None], force
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         step, force = self.displacement(actuation)

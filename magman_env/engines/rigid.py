@@ -130,6 +130,8 @@ class RigidEngine(Engine):
         self._stride, self._col = _columns(_STATE)
         self._mstride, self._mcol = _columns(_MOTION)
         self._rows = self._body_rows()
+        self._state_cols = tuple(self._col[f] for f in (pb.BodyFields.POSITION, pb.BodyFields.ANGLE,
+                                                        pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY))
         self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
 
     # --- construction ------------------------------------------------------------------------------
@@ -187,12 +189,11 @@ class RigidEngine(Engine):
         pb.get_space_bodies(self.space, _STATE, self._buf)
         rec = np.frombuffer(self._buf.float_buf(), dtype=np.float64,
                             count=self._n_rows * self._stride).reshape(self._n_rows, -1)[self._rows]
-        p, a, v, w = (self._col[f] for f in (pb.BodyFields.POSITION, pb.BodyFields.ANGLE,
-                                             pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY))
-        self.positions = rec[:, p:p + 2].copy()
-        self.angles = rec[:, a].copy()
-        self.velocities = rec[:, v:v + 2].copy()
-        self.angular_velocities = rec[:, w].copy()
+        p, a, v, w = self._state_cols
+        self.positions = rec[:, p:p + 2]
+        self.angles = rec[:, a]
+        self.velocities = rec[:, v:v + 2]
+        self.angular_velocities = rec[:, w]
 
     def _write_motion(self, velocities: np.ndarray, angular: np.ndarray) -> None:
         v, w = self._mcol[pb.BodyFields.VELOCITY], self._mcol[pb.BodyFields.ANGULAR_VELOCITY]
@@ -235,9 +236,14 @@ class RigidEngine(Engine):
         # grad|B| at the previous sub-step's midpoint, while the currents (so the field) are unchanged
         same_field = moves and self._gain_prev is not None and np.array_equal(self._gain_prev, actuation.gain)
         g_prev = self._g_prev if same_field and self._dt_prev == dt else None
+        balls = self._all_balls  # no angles or spins to carry
         for _ in range(n):
-            drive = actuation.drive(self.positions + (0.5 * dt) * v, self.angles + (0.5 * dt) * w) if moves \
-                else actuation.drive(self.positions, self.angles)
+            if not moves:
+                drive = actuation.drive(self.positions, self.angles)
+            elif balls:
+                drive = actuation.drive(self.positions + (0.5 * dt) * v, self.angles)
+            else:
+                drive = actuation.drive(self.positions + (0.5 * dt) * v, self.angles + (0.5 * dt) * w)
             v_end, w_end, v_avg, w_avg = self._advance(v, w, drive, dt, g_prev)
             g_prev = drive.grad_b if moves else None
             self._write_motion(v_avg, w_avg)
@@ -245,8 +251,10 @@ class RigidEngine(Engine):
             self._read()
             # pymunk moved the bodies by dt * v_avg and then resolved contacts; carry their impulse over to
             # the end-of-step velocity.
-            v = v_end + (self.velocities - v_avg)
-            w = w_end + (self.angular_velocities - w_avg)
+            v = self.velocities - v_avg
+            v += v_end
+            if not balls:
+                w = w_end + (self.angular_velocities - w_avg)
         self.velocities, self.angular_velocities = v, w
         if moves:
             self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, dt
@@ -258,97 +266,85 @@ class RigidEngine(Engine):
         """Velocities at the end of a sub-step and the mean velocities over it, for a drive held constant.
 
         Every body obeys dv/dt = (F - R u) / m - beta v (and d(omega)/dt = tau / I - beta omega), with
-        u = v/|v| (the direction of F from rest), R the rolling resistance C_rr F_N of free balls and beta
+        u the direction of motion (of F from rest), R the rolling resistance C_rr F_N of free balls and beta
         their eddy rate C_eddy |u . grad|B|| / m (SPEC 3) or a polygon's casing rate k (SPEC 4). With the
         drive, u and beta constant this is linear and solved exactly:
         v(dt) = v e^{-beta dt} + a dt phi1, mean velocity v phi1 + a dt phi2,
         phi1 = (1 - e^{-z}) / z, phi2 = (z - 1 + e^{-z}) / z^2, z = beta dt.
-        A ball at rest stays at rest while |F| <= R (static friction); a ball that rolling resistance stops
-        within the sub-step stays stopped (its mean velocity is half its starting one, the linear stop).
+        u and beta are taken at the half step (predicted by an explicit half step; the direction needs only
+        first order for the scheme to be second order), keeping the starting direction where the ball would
+        already have turned back. A ball at rest stays at rest while |F| <= R (static friction); balls that
+        turn back within the sub-step go to :meth:`_reverse`. Written per component: these are (n,) arrays
+        and numpy's per-call overhead, not arithmetic, is the cost.
         """
-        force = drive.force
-        speed = np.sqrt(np.einsum("ij,ij->i", v, v))
-        fmag = np.sqrt(np.einsum("ij,ij->i", force, force))
+        vt, gt = v.T, drive.grad_b.T  # (2, n) views: one numpy call does both components
+        im = self._inv_mass
+        af = drive.force.T * im  # m/s^2
+        speed = np.hypot(vt[0], vt[1])
         moving = speed > 0.0
-        if moving.all():
-            unit = v / speed[:, None]
+        # direction at the half step: eddy damping and rolling resistance act along v and cannot turn it,
+        # so v + (F / m) dt / 2 predicts it to first order, which is all a second-order scheme needs
+        ht = vt + af * (0.5 * dt)
+        hs = np.hypot(ht[0], ht[1])
+        ahead = ((ht * vt).sum(axis=0) > 0.0) | ~moving
+        if ahead.all() and (hs > 0.0).all():
+            ut = ht / hs
         else:
-            unit = np.where(moving[:, None], v / np.where(moving, speed, 1.0)[:, None],
-                            force / np.where(fmag > 0.0, fmag, 1.0)[:, None])
-        resist = self._rolling * drive.normal  # N, zero for polygons
+            # a ball that turns back within the first half keeps its starting direction (see _reverse)
+            use_h = ahead & (hs > 0.0)
+            ut = np.where(use_h, ht / np.where(use_h, hs, 1.0), vt / np.where(moving, speed, 1.0))
+        resist = self._rolling * drive.normal * im  # m/s^2, zero for polygons
         if self.with_eddy:
-            beta = self._casing + self._eddy_rate * np.abs(np.einsum("ij,ij->i", unit, drive.grad_b))
+            sigma = (ut * gt).sum(axis=0)
+            mean_abs = np.abs(sigma) if g_prev is None else _mean_abs_linear(sigma, (ut * g_prev.T).sum(axis=0))
+            beta = self._casing + self._eddy_rate * mean_abs
         else:
             beta = self._casing
-        acc = (force - resist[:, None] * unit) * self._inv_mass_col
-        if True:
-            # u and beta at the half step (second order when the path curves): predict v(dt/2) with the
-            # starting direction, keep that direction where the ball would already have turned back.
-            h1, _, h_decay = _phi(beta * (0.5 * dt))
-            v_mid = v * h_decay[:, None] + acc * (0.5 * dt * h1)[:, None]
-            mid_speed = np.sqrt(np.einsum("ij,ij->i", v_mid, v_mid))
-            ahead = (np.einsum("ij,ij->i", v_mid, unit) > 0.0) & (mid_speed > 0.0)
-            unit = np.where(ahead[:, None], v_mid / np.where(ahead, mid_speed, 1.0)[:, None], unit)
-            if self.with_eddy:
-                sigma = np.einsum("ij,ij->i", unit, drive.grad_b)
-                if g_prev is None:
-                    mean_abs = np.abs(sigma)
-                else:
-                    mean_abs = _mean_abs_linear(sigma, np.einsum("ij,ij->i", unit, g_prev))
-                beta = self._casing + self._eddy_rate * mean_abs
-            acc = (force - resist[:, None] * unit) * self._inv_mass_col
+        at = af - resist * ut
         phi1, phi2, decay = _phi(beta * dt)
-        v_end = v * decay[:, None] + acc * (dt * phi1)[:, None]
-        v_avg = v * phi1[:, None] + acc * (dt * phi2)[:, None]
-        weak = fmag <= resist
+        et = vt * decay + at * (dt * phi1)
+        mt = vt * phi1 + at * (dt * phi2)
+        weak = np.hypot(af[0], af[1]) <= resist
         held = ~moving & weak
         if held.any():
-            v_end = np.where(held[:, None], 0.0, v_end)
-            v_avg = np.where(held[:, None], 0.0, v_avg)
-        reversed_ = moving & (np.einsum("ij,ij->i", v_end, unit) < 0.0)
-        if reversed_.any():
-            v_end, v_avg = self._reverse(reversed_, v, v_end, v_avg, unit, speed, beta, acc, weak, drive, dt)
+            et = np.where(held, 0.0, et)
+            mt = np.where(held, 0.0, mt)
+        turned = moving & ((et * ut).sum(axis=0) < 0.0)
+        if turned.any():
+            et, mt = self._reverse(turned, vt, et, mt, ut, at, speed, beta, resist, weak, dt)
         if self._all_balls:
-            return v_end, w, v_avg, w
+            return et.T, w, mt.T, w
         alpha = drive.torque * self._inv_moment
-        w_end = w * decay + alpha * dt * phi1
-        w_avg = w * phi1 + alpha * dt * phi2
-        return v_end, w_end, v_avg, w_avg
+        return et.T, w * decay + alpha * (dt * phi1), mt.T, w * phi1 + alpha * (dt * phi2)
 
-
-    def _reverse(self, idx: np.ndarray, v: np.ndarray, v_end: np.ndarray, v_avg: np.ndarray, unit: np.ndarray,
-                 speed: np.ndarray, beta: np.ndarray, acc: np.ndarray, weak: np.ndarray, drive: Drive,
+    @staticmethod
+    def _reverse(turned: np.ndarray, vt: np.ndarray, et: np.ndarray, mt: np.ndarray, ut: np.ndarray,
+                 at: np.ndarray, speed: np.ndarray, beta: np.ndarray, resist: np.ndarray, weak: np.ndarray,
                  dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """Sub-step of balls whose velocity along u reverses: rolling resistance turns with the motion.
+        """End and mean velocities ((2, n)) of bodies whose motion along u turns back within the sub-step.
 
-        Phase 1 runs to the time t_s where v . u = 0 (t_s = ln(1 + beta s / |a_u|) / beta, s the speed,
-        a_u = a . u < 0); phase 2 runs the rest of the sub-step with u the direction the ball then takes.
-        A ball whose drive is below the rolling threshold stays stopped after t_s (static friction).
+        The motion along u stops at t_s = ln(1 + beta s / |a_u|) / beta (s the speed, a_u = a . u < 0);
+        from there rolling resistance R pushes along +u instead of -u, so the rest of the sub-step gains
+        2 R / m u over the one-law solution (exact for motion along a line; eddy damping, even in v, is
+        unchanged). A ball whose drive is below the rolling threshold stays stopped after t_s (static
+        friction): its end velocity is zero and its mean velocity covers the path up to t_s.
         """
-        s, b, a = speed[idx], beta[idx], acc[idx]
-        decel = np.maximum(-np.einsum("ij,ij->i", a, unit[idx]), 1e-300)
-        x = b * s / decel
-        t_s = np.minimum(np.where(x < 1e-8, s / decel, np.log1p(x) / np.where(b > 0.0, b, 1.0)), dt)
-        p1, p2, dec = _phi(b * t_s)
-        v0 = v[idx]
-        v_s = v0 * dec[:, None] + a * (t_s * p1)[:, None]
-        disp = (v0 * p1[:, None] + a * (t_s * p2)[:, None]) * t_s[:, None]
-        rest = dt - t_s
-        turn = v_end[idx]
-        norm = np.sqrt(np.einsum("ij,ij->i", turn, turn))
-        u2 = turn / np.where(norm > 0.0, norm, 1.0)[:, None]
-        b2 = self._casing[idx]
-        if self.with_eddy:
-            b2 = b2 + self._eddy_rate[idx] * np.abs(np.einsum("ij,ij->i", u2, drive.grad_b[idx]))
-        a2 = (drive.force[idx] - (self._rolling[idx] * drive.normal[idx])[:, None] * u2) * self._inv_mass_col[idx]
-        q1, q2, dec2 = _phi(b2 * rest)
-        end2 = v_s * dec2[:, None] + a2 * (rest * q1)[:, None]
-        disp2 = (v_s * q1[:, None] + a2 * (rest * q2)[:, None]) * rest[:, None]
-        stop = weak[idx][:, None]
-        v_end, v_avg = v_end.copy(), v_avg.copy()
-        v_end[idx] = np.where(stop, 0.0, end2)
-        v_avg[idx] = (disp + np.where(stop, 0.0, disp2)) / dt
-        return v_end, v_avg
+        decel = np.maximum(-(at * ut).sum(axis=0), 1e-300)
+        x = beta * speed / decel
+        t_s = np.minimum(np.where(x < 1e-8, speed / decel, np.log1p(x) / np.where(beta > 0.0, beta, 1.0)), dt)
+        rest = np.where(turned, dt - t_s, 0.0)
+        q1, q2, _ = _phi(beta * rest)
+        kick = (2.0 * resist * rest) * ut
+        et = et + kick * q1
+        mt = mt + kick * (rest * q2 / dt)
+        stop = turned & weak
+        if stop.any():
+            ts = np.where(stop, t_s, 0.0)
+            p1, p2, _ = _phi(beta * ts)
+            et = np.where(stop, 0.0, et)
+            mt = np.where(stop, (vt * p1 + at * (ts * p2)) * (ts / dt), mt)
+        return et, mt
+
 
 def _mean_abs_linear(mid: np.ndarray, prev: np.ndarray) -> np.ndarray:
     """Mean of |sigma| over a sub-step where sigma varies linearly through ``mid`` at its centre, with the
@@ -367,19 +363,19 @@ def _mean_abs_linear(mid: np.ndarray, prev: np.ndarray) -> np.ndarray:
 def _phi(z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """phi1(z) = (1 - e^{-z}) / z, phi2(z) = (z - 1 + e^{-z}) / z^2 and e^{-z}, accurate down to z = 0.
 
-    Below z = 1e-3 the series to z^3 is used (its truncation error, z^4 / 120, is below 1e-14)."""
+    Below z = 1e-3 the series to z^3 is used (its truncation error, z^4 / 120, is below 1e-14); above it
+    1 - e^{-z} loses at most 1e-13 of its value."""
+    decay = np.exp(-z)
+    if z.min() >= 1e-3:
+        em1 = 1.0 - decay
+        phi1 = em1 / z
+        return phi1, (1.0 - phi1) / z, decay
+    z2 = z * z
+    series1 = 1.0 - z / 2.0 + z2 / 6.0 - z2 * z / 24.0
+    series2 = 0.5 - z / 6.0 + z2 / 24.0 - z2 * z / 120.0
     if z.max() < 1e-3:
-        z2 = z * z
-        return 1.0 - z / 2.0 + z2 / 6.0 - z2 * z / 24.0, 0.5 - z / 6.0 + z2 / 24.0 - z2 * z / 120.0, np.exp(-z)
+        return series1, series2, decay
     small = z < 1e-3
     zs = np.where(small, 1.0, z)
-    decay = np.exp(-zs)
-    em1 = 1.0 - decay
-    phi1 = em1 / zs
-    phi2 = (zs - em1) / (zs * zs)
-    if small.any():
-        z2 = z * z
-        phi1 = np.where(small, 1.0 - z / 2.0 + z2 / 6.0 - z2 * z / 24.0, phi1)
-        phi2 = np.where(small, 0.5 - z / 6.0 + z2 / 24.0 - z2 * z / 120.0, phi2)
-        decay = np.where(small, np.exp(-z), decay)
-    return phi1, phi2, decay
+    phi1 = (1.0 - decay) / zs
+    return np.where(small, series1, phi1), np.where(small, series2, (1.0 - phi1) / zs), decay

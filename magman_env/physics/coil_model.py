@@ -130,7 +130,8 @@ def potential_energy(balls: FloatArray, coils: FloatArray, currents: FloatArray,
 
 
 def coil_drive(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatArray, d: FloatArray,
-               with_field: bool = True) -> tuple[FloatArray, FloatArray, FloatArray | None]:
+               with_field: bool = True, cg2: FloatArray | None = None
+               ) -> tuple[FloatArray, FloatArray, FloatArray | None]:
     """Planar force (N, 2) N, vertical force (N,) N and grad |B| (N, 2) T/m in one pass (SPEC 2-3).
 
     The same quantities as :func:`coil_interaction` followed by :func:`field_magnitude_gradient`, with the
@@ -138,34 +139,47 @@ def coil_drive(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatA
     Jacobian: with h_m = a f_m / s_m^1.5, B = sum_m h_m (dx_m, dy_m, d) and
     J^T B = hsum (Bx, By) - sum_m 3 h_m / s_m (dx_m, dy_m) (dx_m Bx + dy_m By + d Bz).
     Sums over coils of k_m dx_m are written as x hsum_k - k @ coil_x (matrix products, no (N, M) product).
+    ``cg2`` optionally gives the (N, M) products c_n f_m^2 (fixed over a control step).
     ``grad`` is None when ``with_field`` is False.
     """
-    x, y = balls[:, 0:1], balls[:, 1:2]
-    cx, cy = coils[:, 0], coils[:, 1]
-    dx = x - cx
-    dy = y - cy
-    d2 = (d * d)[:, None]
-    s = dx * dx + dy * dy + d2
-    inv_s = 1.0 / s
-    inv_s3 = inv_s * inv_s * inv_s
-    w = inv_s3 * (gain * gain) * c[:, None]  # F_xy = w r
-    wsum = w.sum(axis=1)
+    # Every (N, M) quantity comes from matrix products with the coils' (x, y, 1) (numpy's per-call overhead
+    # is the cost at these sizes): s = |p|^2 + d^2 + |c|^2 - 2 p . c; sums of k_m (1, x_m, y_m) as k @ C1.
+    c1 = np.empty((coils.shape[0], 3))
+    c1[:, 0:2] = coils
+    c1[:, 2] = 1.0
+    x, y = balls[:, 0], balls[:, 1]
+    s = balls @ (-2.0 * coils.T)
+    s += (x * x + y * y + d * d)[:, None]
+    s += (coils * coils).sum(axis=1)
+    inv_s = np.reciprocal(s, out=s)
+    h = np.sqrt(inv_s)
+    h *= inv_s  # s^-1.5
+    w = h * h  # s^-3
+    w *= cg2 if cg2 is not None else (gain * gain) * c[:, None]  # F_xy = w r
+    wc = w @ c1  # (sum w x_m, sum w y_m, sum w)
+    wsum = wc[:, 2]
     force = np.empty((balls.shape[0], 2))
-    force[:, 0] = wsum * balls[:, 0] - w @ cx
-    force[:, 1] = wsum * balls[:, 1] - w @ cy
+    force[:, 0] = wsum * x - wc[:, 0]
+    force[:, 1] = wsum * y - wc[:, 1]
     force_z = d * wsum
     if not with_field:
         return force, force_z, None
-    h = (inv_s * np.sqrt(inv_s)) * (FIELD_A * gain)
-    hsum = h.sum(axis=1)
-    bx = hsum * balls[:, 0] - h @ cx
-    by = hsum * balls[:, 1] - h @ cy
+    h *= FIELD_A * gain
+    hc = h @ c1
+    hsum = hc[:, 2]
+    bx = hsum * x - hc[:, 0]
+    by = hsum * y - hc[:, 1]
     bz = d * hsum
-    qp = (3.0 * h * inv_s) * (dx * bx[:, None] + dy * by[:, None] + (d * bz)[:, None])
-    qsum = qp.sum(axis=1)
+    # (dx bx + dy by + d bz) = (x bx + y by + d bz) - (bx x_m + by y_m)
+    qp = np.column_stack((bx, by)) @ (-coils.T)
+    qp += (x * bx + y * by + d * bz)[:, None]
+    qp *= h
+    qp *= inv_s
+    qc = qp @ c1
+    qsum = 3.0 * qc[:, 2]
     jtb = np.empty((balls.shape[0], 2))
-    jtb[:, 0] = hsum * bx - (qsum * balls[:, 0] - qp @ cx)
-    jtb[:, 1] = hsum * by - (qsum * balls[:, 1] - qp @ cy)
+    jtb[:, 0] = hsum * bx - (qsum * x - 3.0 * qc[:, 0])
+    jtb[:, 1] = hsum * by - (qsum * y - 3.0 * qc[:, 1])
     norm = np.sqrt(bx * bx + by * by + bz * bz)
     grad = jtb / np.where(norm > 0.0, norm, np.inf)[:, None]
     return force, force_z, grad
