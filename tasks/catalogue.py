@@ -15,6 +15,7 @@ from typing import Any
 import gymnasium as gym
 
 import magman_env  # noqa: F401  (registers the ids)
+from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL
 from magman_env.wrappers import HistoryStack, StartCurriculum, VariableObjects
 
 WRAPPERS = {"HistoryStack": HistoryStack, "StartCurriculum": StartCurriculum, "VariableObjects": VariableObjects}
@@ -51,18 +52,47 @@ class TaskSpec:
 
 TASK_NAMESPACE = "MagManTask"
 
+#: Decision: the position tasks weight the distance term by -10 (the env's default, the source's reward, is -1).
+#: The distance is in metres: with weight -1 a ball 10 mm from its goal costs 0.01 per step against the +1 /
+#: +10 of the done bonuses, too little for a critic to tell 6 mm from 4 mm, and trained agents stopped ~4.7 mm
+#: from the goal, at the 5 mm tolerance (issue 14). With -10 the term is -1 per step at 10 cm and -0.05 at the
+#: tolerance: still below the bonus, so finishing stays the best return. ``reward_weights=`` overrides it.
+POSITION_REWARD_WEIGHTS = {"distance": -10.0}
+
+
+def _pos() -> dict[str, Any]:
+    return {"reward_weights": dict(POSITION_REWARD_WEIGHTS)}
+
+
 TASKS: dict[str, TaskSpec] = {
-    "position": TaskSpec("MagMan/Position-v0", {}, metric="distance", description="1 ball, velocities, no delay"),
-    "position-delay": TaskSpec("MagMan/Position-v0", {"delay": 2}, metric="distance",
-                               description="1 ball, 40 ms delay"),
-    "position-novel": TaskSpec("MagMan/Position-v0", {"share_velocity": False}, (("HistoryStack", {"k": 2}),),
-                               metric="distance", description="no velocities, past 3 observations and actions"),
-    "position-2": TaskSpec("MagMan/Position-v0", {"n_objects": 2}, metric="distance", description="2 balls"),
-    "position-5": TaskSpec("MagMan/Position-v0", {"n_objects": 5}, metric="distance", description="5 balls"),
+    "position": TaskSpec("MagMan/Position-v0", {**_pos()}, metric="distance",
+                         description="1 ball, velocities, no delay; distance weight -10"),
+    "position-delay": TaskSpec("MagMan/Position-v0", {**_pos(), "delay": LOOP_DELAY_FRAMES_REAL}, metric="distance",
+                               description="1 ball, 40 ms delay; distance weight -10"),
+    "position-novel": TaskSpec("MagMan/Position-v0", {**_pos(), "share_velocity": False},
+                               (("HistoryStack", {"k": 2}),), metric="distance",
+                               description="no velocities, past 3 observations and actions; distance weight -10"),
+    "position-real": TaskSpec("MagMan/Position-v0", {**_pos(), "share_velocity": False,
+                                                     "delay": LOOP_DELAY_FRAMES_REAL,
+                                                     "position_error_std": POSITION_NOISE_STD_REAL},
+                              (("HistoryStack", {"k": 2}),), metric="distance",
+                              description="as the real platform senses it: no velocities, 40 ms delay, 0.7 mm "
+                                          "camera noise; past 3 observations and actions; distance weight -10"),
+    "position-2": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 2}, metric="distance",
+                           description="2 balls; distance weight -10"),
+    "position-5": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5}, metric="distance",
+                           description="5 balls; distance weight -10"),
     "coil": TaskSpec("MagMan/CoilForce-v0", {"actuators": [[0.05 + 0.025 * (k % 4), 0.05 + 0.025 * (k // 4)]
                                                            for k in range(16)]},
                      (("StartCurriculum", {"sigma": 0.005}),), metric="force_error",
-                     description="4 x 4 coils, 1 ball, start curriculum"),
+                     description="the seed's variant: 4 x 4 coils in the centre, 1 ball rolling under the force "
+                                 "it asked for, start curriculum (unsolvable as posed: the allocator reaches 0 %)"),
+    "coil-arena": TaskSpec("MagMan/CoilForce-v0", {"resample_every_step": True, "success_tolerance": 0.1,
+                                                   "reward_weights": {"force_error": -10.0}},
+                           metric="median_relative_force_error",
+                           description="the allocator's question over the whole 8 x 8 arena: every step a fresh "
+                                       "ball position (uniform) and a reachable desired force; metric the "
+                                       "median relative force error; force error weight -10 (per 0.1 N)"),
     "shaping": TaskSpec("MagMan/Shaping-v0", {}, metric="density", description="10 balls, dynamics"),
     "shaping-nodyn": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
                               description="10 balls, no dynamics"),

@@ -81,24 +81,40 @@ MagMan/Brownian-v0: &ddpg-brownian
 # The catalogue's tasks.
 MagManTask/position-v0:
   <<: *ddpg-position
+  n_timesteps: !!float 1.5e5
 MagManTask/position-delay-v0:
   <<: *ddpg-position
+  n_timesteps: !!float 1.5e5
 MagManTask/position-novel-v0:
   <<: *ddpg-position
+  n_timesteps: !!float 1.5e5
+# The real platform's sensing: no velocities, 40 ms delay, 0.7 mm camera noise (issue 14).
+MagManTask/position-real-v0:
+  <<: *ddpg-position
+  n_timesteps: !!float 3e5
 MagManTask/position-2-v0:
   <<: *ddpg-position
 MagManTask/position-5-v0:
   <<: *ddpg-position
   learning_starts: 2000
+  n_timesteps: !!float 3e5
 MagManTask/coil-v0:
   <<: *ddpg-coil
+# Every step is a fresh question (position, desired force) independent of the action: a contextual bandit,
+# so gamma 0 (the critic learns the reward itself); observations normalised (metres and newtons are tiny).
+MagManTask/coil-arena-v0:
+  <<: *ddpg-coil
+  gamma: 0.0
+  normalize: "dict(norm_obs=True, norm_reward=False)"
 MagManTask/shaping-v0:
   <<: *ddpg-shaping
 MagManTask/shaping-nodyn-v0:
   <<: *ddpg-shaping
+  n_timesteps: !!float 3e5
 MagManTask/shaping-20-nodyn-v0:
   <<: *ddpg-shaping
   learning_starts: 2000
+  n_timesteps: !!float 3e5
 MagManTask/shaping-variable-v0:
   <<: *ddpg-shaping
   learning_starts: 2000
@@ -106,6 +122,7 @@ MagManTask/mixing-v0:
   <<: *ddpg-mixing
 MagManTask/mixing-nodyn-v0:
   <<: *ddpg-mixing
+  n_timesteps: !!float 3e5
 MagManTask/mixing-20-nodyn-v0:
   <<: *ddpg-mixing
   learning_starts: 2000

@@ -71,24 +71,40 @@ MagMan/Brownian-v0: &sac-brownian
 # The catalogue's tasks.
 MagManTask/position-v0:
   <<: *sac-position
+  n_timesteps: !!float 1.5e5
 MagManTask/position-delay-v0:
   <<: *sac-position
+  n_timesteps: !!float 1.5e5
 MagManTask/position-novel-v0:
   <<: *sac-position
+  n_timesteps: !!float 1.5e5
+# The real platform's sensing: no velocities, 40 ms delay, 0.7 mm camera noise (issue 14).
+MagManTask/position-real-v0:
+  <<: *sac-position
+  n_timesteps: !!float 3e5
 MagManTask/position-2-v0:
   <<: *sac-position
 MagManTask/position-5-v0:
   <<: *sac-position
   learning_starts: 2000
+  n_timesteps: !!float 3e5
 MagManTask/coil-v0:
   <<: *sac-coil
+# Every step is a fresh question (position, desired force) independent of the action: a contextual bandit,
+# so gamma 0 (the critic learns the reward itself); observations normalised (metres and newtons are tiny).
+MagManTask/coil-arena-v0:
+  <<: *sac-coil
+  gamma: 0.0
+  normalize: "dict(norm_obs=True, norm_reward=False)"
 MagManTask/shaping-v0:
   <<: *sac-shaping
 MagManTask/shaping-nodyn-v0:
   <<: *sac-shaping
+  n_timesteps: !!float 3e5
 MagManTask/shaping-20-nodyn-v0:
   <<: *sac-shaping
   learning_starts: 2000
+  n_timesteps: !!float 3e5
 MagManTask/shaping-variable-v0:
   <<: *sac-shaping
   learning_starts: 2000
@@ -96,6 +112,7 @@ MagManTask/mixing-v0:
   <<: *sac-mixing
 MagManTask/mixing-nodyn-v0:
   <<: *sac-mixing
+  n_timesteps: !!float 3e5
 MagManTask/mixing-20-nodyn-v0:
   <<: *sac-mixing
   learning_starts: 2000
