@@ -39,6 +39,10 @@ def platform_defaults() -> dict[str, Any]:
     substep_tolerance: None, or a position error in m that each sub-step may make in coils mode: more
     sub-steps are taken where a ball moves fast through a stiff field (see :mod:`magman_env.engines.rigid`
     and benchmarks/results/fidelity.md for the cost).
+    start_std / start_centre: the start distribution: None (default) for the task's placement, else balls
+    start normal about ``start_centre`` ((x, y) m, None: the arena's centre) with ``start_std`` m per axis
+    (the source's coil-control curriculum; ``MagManEnv.set_start_distribution`` changes it between episodes,
+    as :class:`~magman_env.wrappers.StartCurriculum` does).
     eddy_damping: apply eddy-current damping. reward / reward_weights: the reward object or dotted path and
     per-term weights (None: the task's). render_size: pixels of the rgb_array frame. rerun_url / rerun_save:
     with ``render_mode="rerun"``, the viewer to stream to (default the local viewer) or an .rrd file to write.
@@ -61,6 +65,8 @@ def platform_defaults() -> dict[str, Any]:
         "physics_substeps": COILS_SUBSTEPS,
         "substep_tolerance": None,
         "eddy_damping": True,
+        "start_std": None,
+        "start_centre": None,
         "reward": None,
         "reward_weights": None,
         "render_size": 400,
@@ -79,6 +85,15 @@ def _non_negative(v: Any) -> bool:
 
 def _finite(v: Any) -> bool:
     return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _pair(v: Any) -> bool:
+    """Two finite real numbers."""
+    try:
+        a = np.asarray(v, dtype=np.float64)
+    except (TypeError, ValueError):
+        return False
+    return a.shape == (2,) and bool(np.isfinite(a).all())
 
 
 def _count(v: Any) -> bool:
@@ -117,6 +132,7 @@ CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "goal_margin": (_non_negative, "a non-negative number of metres"),
     "desired_force_max": (_positive, "a positive number of newtons"),
     "start_std": (lambda v: v is None or _positive(v), "None or a positive number of metres"),
+    "start_centre": (lambda v: v is None or _pair(v), "None or a pair (x, y) of finite metres"),
     "start_region": (lambda v: _positive(v) and v <= 1.0, "a fraction in (0, 1]"),
     "success_fraction": (_positive, "a positive fraction"),
     "success_tolerance": (_positive, "a positive fraction"),

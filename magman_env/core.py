@@ -1,9 +1,34 @@
 """MagManEnv: the simulator's Gymnasium face (SPEC 1-7).
 
 One control step, as data: the action is validated and saturated -> the actuation turns it into forces on the
-bodies -> the engine integrates its sub-steps -> the true state is measured (noise, delay) -> the task builds
-the observation and its reward from the true state -> ``info`` carries the true state, the coil forces, the
-reward terms and ``is_success``. Tasks subclass :class:`MagManEnv` and fill in the ``_task_*`` hooks.
+bodies -> the engine integrates its sub-steps -> the task updates its state from the true state -> the true
+state is measured (noise, delay) -> the task's reward terms and outcome are computed from it -> ``info``
+carries the true state, the coil forces, the reward terms and ``is_success``; ``scene`` the step's
+:class:`~magman_env.scene.Scene` for viewers. Tasks subclass :class:`MagManEnv` and fill in the hooks below.
+
+Task hooks, and when each runs (each has one job; only the two marked *state* may change the task's state):
+
+- ``_default_reward()``: once, in ``__init__``: the reward object when the ``reward`` parameter is None.
+- ``_task_column_bounds()``: once, in ``__init__``: the bounds of the task's observation columns.
+- ``_task_option_names()``: the reset options the task takes besides the platform's.
+- ``_task_start_placement()``: once per reset: start positions and angles (reads the start distribution,
+  see :meth:`MagManEnv.set_start_distribution`).
+- ``_task_reset(options)`` (*state*): once per reset, after the bodies are placed: the episode's task
+  state (goals, groups, accumulators).
+- ``_task_update()`` (*state*): once per reset right after ``_task_reset`` and once per step right after
+  the physics: everything the task derives from the new true state (done flags, coverage, errors).
+- ``_task_columns()``: reads only: the task's per-object observation columns (called by each measurement).
+- ``_reward_context(action)``: reads only: what the reward object reads (the platform's entries; tasks add
+  theirs and call ``super()``).
+- ``_task_outcome(terms)``: reads only: (terminated, is_success) from this step's terms; per-episode
+  baselines are in :attr:`MagManEnv.initial_terms` (the terms at reset, see :meth:`MagManEnv.improved`).
+- ``_task_scene()``: reads only: the task's part of the :class:`~magman_env.scene.Scene` (goals, desired
+  forces, groups, density target), once per reset and step.
+
+Order in ``reset``: placement -> ``_task_reset`` -> ``_task_update`` -> measurement (``_task_columns``) ->
+terms (``_reward_context``) -> ``_task_outcome`` -> ``_task_scene``. In ``step``: action -> physics ->
+``_task_update`` -> measurement -> terms -> ``_task_outcome`` -> ``_task_scene``. Reset's ``info`` carries
+the initial reward terms (computed with the idle action).
 """
 
 from __future__ import annotations
@@ -21,21 +46,28 @@ from magman_env.actuators import ActuatorArray, parse_actuators
 from magman_env.bodies import Ball, Body, parse_objects
 from magman_env.config import merge_config, platform_defaults
 from magman_env.engines import Engine, KinematicEngine, RigidEngine
+from magman_env.layout import ABSENT, POSITION_COLUMNS, VELOCITY_COLUMNS, ObservationLayout
+from magman_env.palette import rotate
 from magman_env.physics.constants import (
     CONTROL_PERIOD,
     FORCES_PHYSICS_DT,
     MAX_STARTING_SPEED,
 )
+from magman_env.scene import Scene
 from magman_env.sensing import DelayLine, noisy_positions
 from magman_env.world import World
 from rewards import Reward, load_reward, weighted_sum
 
 FloatArray = NDArray[np.float64]
-MISSING = -1.0  # observation value of an absent object (positions are never negative, SPEC 7)
 # Decision: user-given positions may touch a wall or each other to within float rounding of values typed
 # in millimetres (0.2 - 0.0075 is not 0.1925 in binary); 1 nm is far below any physical scale here.
 PLACEMENT_TOLERANCE = 1e-9  # m
 ACTION_KINDS = "biuf"  # numpy dtype kinds accepted as an action: bool, integers, floats (not complex)
+
+
+def _copy(value: Any) -> Any:
+    """An array copied (the scene is a snapshot); anything else as it is."""
+    return np.array(value, copy=True) if isinstance(value, np.ndarray) else value
 
 
 def xy(v: NDArray[np.floating]) -> str:
@@ -137,8 +169,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._low = self.action_space.low.astype(np.float64)
         self._high = self.action_space.high.astype(np.float64)
         self._upper = np.array([self.width, self.height])
-        self._per_object = 2 + (2 if c["share_velocity"] else 0) + len(self.task_columns)
-        self._frame_size = self.n_total * self._per_object
+        columns = POSITION_COLUMNS + (VELOCITY_COLUMNS if c["share_velocity"] else ()) + tuple(self.task_columns)
+        frame = ObservationLayout.frame(self.n_total, columns)
+        self.observation_layout: ObservationLayout = frame.stacked(int(c["delay"]), self.action_space.shape[0])
         self.observation_space = self._make_observation_space()
         self._delay = DelayLine(int(c["delay"]))
         self.active = np.ones(self.n_total, dtype=bool)
@@ -149,8 +182,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._renderer: Any = None
         self._recorder: Any = None
         self._rerun_begin = False
+        self.initial_terms: dict[str, float] = {}
+        self.scene: Scene | None = None
         self.start_centre = self._upper / 2.0
         self.start_std: float | None = None
+        self.set_start_distribution(c["start_centre"], c["start_std"])
 
     # --- validation of parameters and user-given states ------------------------------------------
     def _check_actuators(self) -> None:
@@ -211,8 +247,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         body = self.world.bodies[k]
         if isinstance(body, Ball):
             return shapely.Point(position).buffer(body.radius, quad_segs=16)
-        c, s_ = np.cos(angle), np.sin(angle)
-        return shapely.Polygon(body.local_vertices @ np.array([[c, s_], [-s_, c]]) + position)
+        return shapely.Polygon(rotate(body.local_vertices, angle, position))
 
     def _check_placement(self, pos: FloatArray, angles: FloatArray, name: str) -> None:
         """User-given starting positions: inside the walls (balls by radius, polygons by their outline at
@@ -285,10 +320,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _task_column_bounds(self) -> tuple[FloatArray, FloatArray]:
         """Low and high of the task's per-object columns; goals are positions by default."""
         k = len(self.task_columns)
-        return np.full(k, MISSING), np.tile([self.width, self.height], (k + 1) // 2)[:k]
+        return np.full(k, ABSENT), np.tile([self.width, self.height], (k + 1) // 2)[:k]
 
     def _make_observation_space(self) -> gym.spaces.Box:
-        low = [MISSING, MISSING]
+        low = [ABSENT, ABSENT]
         high = [self.width, self.height]
         if self.config["share_velocity"]:
             low += [-np.inf, -np.inf]
@@ -297,11 +332,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         frame_low = np.tile(np.concatenate([low, tl]), self.n_total)
         frame_high = np.tile(np.concatenate([high, th]), self.n_total)
         k = int(self.config["delay"])
-        if k:
-            a_low, a_high = self.action_space.low.astype(np.float64), self.action_space.high.astype(np.float64)
-            frame_low = np.concatenate([np.concatenate([frame_low, a_low])] * k + [frame_low])
-            frame_high = np.concatenate([np.concatenate([frame_high, a_high])] * k + [frame_high])
-        return gym.spaces.Box(frame_low.astype(np.float32), frame_high.astype(np.float32), dtype=np.float32)
+        a_low, a_high = self.action_space.low.astype(np.float64), self.action_space.high.astype(np.float64)
+        stack_low = ObservationLayout.interleave([frame_low] * (k + 1), [a_low] * k)
+        stack_high = ObservationLayout.interleave([frame_high] * (k + 1), [a_high] * k)
+        return gym.spaces.Box(stack_low.astype(np.float32), stack_high.astype(np.float32), dtype=np.float32)
 
     # --- episode construction ----------------------------------------------------------------------
     def _build_episode(self, active_idx: NDArray[np.intp]) -> None:
@@ -385,8 +419,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 else:
                     p = self.np_random.uniform([0.0, 0.0], [self.width, self.height])
                     a = float(self.np_random.uniform(-np.pi, np.pi))
-                    c, s_ = np.cos(a), np.sin(a)
-                    shape = shapely.Polygon(body.local_vertices @ np.array([[c, s_], [-s_, c]]) + p)
+                    shape = shapely.Polygon(rotate(body.local_vertices, a, p))
                     if not arena.contains(shape):
                         continue
                 if not any(shape.intersects(q) for q in placed):
@@ -428,13 +461,17 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             vel = self._rows(options["starting_velocities"], "starting_velocities")
             self._check_speeds(vel, "starting_velocities")
         self.engine.reset(pos, vel, angles)
-        self._task_reset(options)
         self._steps = 0
         self._last_action = self._idle_action()
         self._last_coil_forces = np.zeros((self.n_total, 2))
+        self._task_reset(options)
+        self._task_update()
         self._delay.reset(self._measure(), self._last_action.astype(np.float64))
         obs = self._delay.stack().astype(np.float32)
-        info = self._info(self._task_outcome(self._reward_terms())[1], {})
+        terms = self._reward_terms(self._last_action)
+        self.initial_terms = dict(terms)
+        info = self._info(self._task_outcome(terms)[1], terms)
+        self.scene = self._make_scene()
         if self.render_mode == "human":
             self.render()
         elif self.render_mode == "rerun":
@@ -484,15 +521,17 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         coil_forces = self.engine.step(self.actuation, CONTROL_PERIOD)
         self._steps += 1
         self._last_action = a
-        forces = np.full((self.n_total, 2), MISSING)
+        forces = np.full((self.n_total, 2), ABSENT)
         forces[self.active_idx] = coil_forces
         self._last_coil_forces = forces
+        self._task_update()
         self._delay.push(self._measure(), a)
         obs = self._delay.stack().astype(np.float32)
         terms = self._reward_terms(a)
         reward = weighted_sum(terms, self.reward_weights) if self.reward_fn is not None else 0.0
         terminated, success = self._task_outcome(terms)
         info = self._info(success, terms)
+        self.scene = self._make_scene()
         if self.render_mode == "human":
             self.render()
         elif self.render_mode == "rerun":
@@ -518,25 +557,19 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         block = np.concatenate(cols, axis=1) if len(cols) > 1 else pos
         if len(self.active_idx) == self.n_total:
             return block.reshape(-1)
-        frame = np.full((self.n_total, self._per_object), MISSING)
+        frame = np.full((self.n_total, self.observation_layout.per_object), ABSENT)
         frame[self.active_idx] = block
         return frame.reshape(-1)
 
-    def latest_frame(self, obs: NDArray[np.floating]) -> FloatArray:
-        """The newest frame w_n of an observation as (N, columns): behind k (frame, action) pairs."""
-        start = self._delay.delay * (self._frame_size + self.action_space.shape[0])
-        flat = np.asarray(obs, dtype=np.float64)[start:start + self._frame_size]
-        return flat.reshape(self.n_total, self._per_object)
-
     def measured_positions(self) -> FloatArray:
         """(n_active, 2) positions of the latest measurement in the observation (noisy, ``delay`` frames old), m."""
-        frame = self._delay.frames[self._delay.delay].reshape(self.n_total, self._per_object)
+        frame = self.observation_layout.objects(self._delay.latest())
         return frame[self.active_idx, :2].copy()
 
     def _full(self, rows: FloatArray) -> FloatArray:
         if len(self.active_idx) == self.n_total:
             return rows.copy()
-        out = np.full((self.n_total,) + rows.shape[1:], MISSING)
+        out = np.full((self.n_total,) + rows.shape[1:], ABSENT)
         out[self.active_idx] = rows
         return out
 
@@ -565,14 +598,20 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return self.sample_placement()
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
-        """Sample the task's goals (``options["goals"]`` may fix them)."""
+        """*State*, once per reset: the episode's task state, e.g. its goals (``options["goals"]`` may fix
+        them); the bodies are placed, the measurement is not taken yet."""
+
+    def _task_update(self) -> None:
+        """*State*, once per reset (after ``_task_reset``) and once per step (after the physics): what the task
+        derives from the new true state. The only hook that may change task state during an episode."""
 
     def _task_columns(self) -> FloatArray:
-        """(n_active, len(task_columns)) per-object observation columns."""
+        """Reads only: (n_active, len(task_columns)) per-object observation columns."""
         return np.zeros((len(self.active_idx), 0))
 
     def _reward_context(self, action: FloatArray) -> dict[str, Any]:
-        """What the reward reads: the true state of the active objects and the action."""
+        """Reads only: what the reward reads, the true state of the active objects and the action (tasks add
+        their entries to ``super()``'s)."""
         return {
             "positions": self.engine.positions,
             "velocities": self.engine.velocities,
@@ -586,25 +625,54 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         }
 
     def _reward_terms(self, action: FloatArray | None = None) -> dict[str, float]:
+        """The reward object's named terms for ``action`` (default the last) in the present state; computes
+        only (``info["reward_terms"]`` has them, at reset too)."""
         a = self._last_action if action is None else action
-        ctx = self._reward_context(a)  # always built: tasks compute their success test here
-        return {} if self.reward_fn is None else self.reward_fn.terms(ctx)
+        return {} if self.reward_fn is None else self.reward_fn.terms(self._reward_context(a))
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
-        """(terminated, is_success) from this step's reward terms."""
+        """Reads only: (terminated, is_success) from this step's reward terms."""
         return False, False
 
-    _initial_loss: float | None = None
+    def _task_scene(self) -> dict[str, Any]:
+        """Reads only: the task's fields of the :class:`~magman_env.scene.Scene`: any of ``goals`` (n_active, 2)
+        m, ``desired_forces`` (n_active, 2) N, ``groups`` (n_active,), ``density_target`` (a
+        :class:`rewards.density.Target`)."""
+        return {}
 
     def improved(self, terms: Mapping[str, float], term: str) -> bool:
         """Whether loss term ``term`` is at most ``success_fraction`` of its value at the episode's start
-        (the first call after reset records that value; False when the reward has no such term)."""
-        loss = terms.get(term)
-        if loss is None:
+        (:attr:`initial_terms`, the terms at reset; False when the reward has no such term)."""
+        loss, initial = terms.get(term), self.initial_terms.get(term)
+        if loss is None or initial is None:
             return False
-        if self._initial_loss is None:
-            self._initial_loss = loss
-        return bool(loss <= self.config["success_fraction"] * self._initial_loss)
+        return bool(loss <= self.config["success_fraction"] * initial)
+
+    # --- start distribution ------------------------------------------------------------------------
+    def set_start_distribution(self, centre: Any = None, std: float | None = None) -> None:
+        """Where balls start (the ``start_centre`` and ``start_std`` parameters; a start curriculum such as
+        :class:`~magman_env.wrappers.StartCurriculum` calls this between episodes): ``std`` None for the
+        task's own placement (uniform), else normal about ``centre`` ((x, y) m, None: the arena's centre) with
+        ``std`` m per axis, clipped to where a ball fits. Takes effect at the next reset."""
+        if std is not None and not (np.isfinite(std) and std > 0):
+            raise ValueError(f"start_std must be None or a positive number of metres, got {std}")
+        self.start_centre = self._upper / 2.0 if centre is None else np.asarray(centre, dtype=np.float64)
+        self.start_std = None if std is None else float(std)
+
+    # --- scene -------------------------------------------------------------------------------------
+    def _make_scene(self) -> Scene:
+        """This step's :class:`~magman_env.scene.Scene`: the platform's part and the task's (``_task_scene``)."""
+        idx = self.active_idx
+        requested = None if self.coils_mode else self._last_action.reshape(self.n_total, 2)[idx].copy()
+        return Scene(
+            width=self.width, height=self.height, time=float(self.engine.time), step=self._steps,
+            coil_positions=self.coil_positions, coil_currents=self._last_action.copy() if self.coils_mode else None,
+            current_low=self._low if self.coils_mode else np.zeros(len(self.coil_positions)),
+            current_high=self._high if self.coils_mode else np.zeros(len(self.coil_positions)),
+            bodies=tuple(self.world.bodies), active_idx=idx.copy(), n_total=self.n_total,
+            positions=self.engine.positions.copy(), angles=self.engine.angles.copy(),
+            velocities=self.engine.velocities.copy(), exerted_forces=self._last_coil_forces[idx].copy(),
+            requested_forces=requested, **{k: _copy(v) for k, v in self._task_scene().items()})
 
     # --- rendering ---------------------------------------------------------------------------------
     def _rerun_recorder(self) -> Any:
@@ -631,10 +699,6 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self._renderer.show(frame)
             return None
         return frame
-
-    def render_goals(self) -> FloatArray | None:
-        """(n_active, 2) goals to draw, or None."""
-        return None
 
     def close(self) -> None:
         if self._recorder is not None:

@@ -1,5 +1,6 @@
 """``rgb_array`` frames of the arena (seed 3.2.6): coils shaded by current, balls at their true size,
-polygons with their outline and rotation, force arrows and goals. Drawn with Pillow, y up."""
+polygons with their outline and rotation, force arrows and goals. Drawn with Pillow from the env's
+:class:`~magman_env.scene.Scene`, y up (the model's coordinates), in the colours of :mod:`magman_env.palette`."""
 
 from __future__ import annotations
 
@@ -10,24 +11,31 @@ from numpy.typing import NDArray
 from PIL import Image, ImageDraw
 
 from magman_env.bodies import Ball, Polygon
+from magman_env.palette import (
+    ARROW_SCALE,
+    COIL_HALF_SIZE,
+    COIL_OUTLINE,
+    FORCE_COLOURS,
+    GLASS,
+    GOAL,
+    GOAL_RADIUS,
+    PLASTIC,
+    PLASTIC_OUTLINE,
+    STEEL,
+    WALL,
+    body_colour,
+    coil_colour,
+    rotate,
+)
+from magman_env.scene import Scene
 
 if TYPE_CHECKING:
     from magman_env.core import MagManEnv
 
-GLASS = (235, 238, 242)
-WALL = (60, 60, 70)
-COIL_IDLE = (200, 200, 205)
-STEEL = (110, 115, 125)
-GROUP_COLOURS = {0: (210, 50, 50), 1: (50, 90, 210)}
-PLASTIC = (240, 200, 90)
-FORCE = (20, 120, 220)
-DESIRED = (0, 0, 0)
-GOAL = (40, 170, 80)
-ARROW_SCALE = 0.15  # m of arrow per newton (0.2 N -> 30 mm)
-
 
 class ArenaRenderer:
-    """Draws one env; ``draw()`` returns an (H, W, 3) uint8 frame."""
+    """Draws the env's :class:`~magman_env.scene.Scene`; ``draw()`` returns an (H, W, 3) uint8 frame, y up:
+    row 0 is the top of the arena (y = height), the last rows its bottom (y = 0)."""
 
     def __init__(self, env: MagManEnv, size: int) -> None:
         self.env = env
@@ -39,64 +47,48 @@ class ArenaRenderer:
         self._figure: Any = None
 
     def px(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Metres -> pixel coordinates (x right, y up)."""
+        """Metres (x right, y up) -> pixel coordinates (column right, row down): y = 0 is the bottom row."""
         xy = np.asarray(xy, dtype=np.float64)
         out = np.empty_like(xy)
         out[..., 0] = self.margin + xy[..., 0] * self.scale
         out[..., 1] = self.h - (self.margin + xy[..., 1] * self.scale)
         return out
 
-    def draw(self) -> NDArray[np.uint8]:
-        env = self.env
+    def draw(self, scene: Scene | None = None) -> NDArray[np.uint8]:
+        """The frame of ``scene`` (default the env's latest)."""
+        sc = scene if scene is not None else self.env.scene
+        if sc is None:
+            raise RuntimeError("reset the env before rendering")
         img = Image.new("RGB", (self.w, self.h), WALL)
         d = ImageDraw.Draw(img, "RGBA")
-        (x0, y1), (x1, y0) = self.px(np.array([0.0, 0.0])), self.px(np.array([env.width, env.height]))
+        (x0, y1), (x1, y0) = self.px(np.array([0.0, 0.0])), self.px(np.array([sc.width, sc.height]))
         d.rectangle([x0, y0, x1, y1], fill=GLASS)
-        self._coils(d)
-        goals = env.render_goals()
-        if goals is not None:
-            r = 0.005 * self.scale
-            for g in self.px(goals):
+        self._coils(d, sc)
+        if sc.goals is not None:
+            r = GOAL_RADIUS * self.scale
+            for g in self.px(sc.goals):
                 d.ellipse([g[0] - r, g[1] - r, g[0] + r, g[1] + r], fill=GOAL + (110,), outline=GOAL)
-        self._bodies(d)
-        forces = env._last_coil_forces[env.active_idx]
-        self._arrows(d, env.engine.positions, forces, FORCE)
-        extra = env.render_desired_forces() if hasattr(env, "render_desired_forces") else None
-        if extra is not None:
-            self._arrows(d, env.engine.positions, extra, DESIRED)
+        self._bodies(d, sc)
+        self._arrows(d, sc.positions, sc.exerted_forces, FORCE_COLOURS["exerted"])
+        if sc.desired_forces is not None:
+            self._arrows(d, sc.positions, sc.desired_forces, FORCE_COLOURS["desired"])
         return np.asarray(img, dtype=np.uint8)
 
-    def _coils(self, d: ImageDraw.ImageDraw) -> None:
-        env = self.env
-        half = 0.009 * self.scale
-        if env.coils_mode:
-            low, high = env.action_space.low.astype(np.float64), env.action_space.high.astype(np.float64)
-            peak = np.maximum(np.abs(low), np.abs(high))
-            level = np.clip(env._last_action / np.where(peak > 0, peak, 1.0), -1.0, 1.0)
-        else:
-            level = np.zeros(len(env.coil_positions))
-        for (cx, cy), v in zip(self.px(env.coil_positions), level, strict=True):
-            if v > 0:
-                colour = (int(200 + 55 * v), int(200 * (1 - v)), int(205 * (1 - v)))
-            elif v < 0:
-                colour = (int(200 * (1 + v)), int(200 * (1 + v)), int(205 + 50 * -v))
-            else:
-                colour = COIL_IDLE
-            d.rectangle([cx - half, cy - half, cx + half, cy + half], fill=colour, outline=(150, 150, 155))
+    def _coils(self, d: ImageDraw.ImageDraw, sc: Scene) -> None:
+        half = COIL_HALF_SIZE * self.scale
+        for (cx, cy), v in zip(self.px(sc.coil_positions), sc.current_levels(), strict=True):
+            d.rectangle([cx - half, cy - half, cx + half, cy + half], fill=coil_colour(float(v)),
+                        outline=COIL_OUTLINE)
 
-    def _bodies(self, d: ImageDraw.ImageDraw) -> None:
-        env = self.env
-        eng = env.engine
-        for body, pos, angle in zip(env.world.bodies, eng.positions, eng.angles, strict=True):
+    def _bodies(self, d: ImageDraw.ImageDraw, sc: Scene) -> None:
+        for body, pos, angle in zip(sc.bodies, sc.positions, sc.angles, strict=True):
             if isinstance(body, Polygon):
-                c, s = np.cos(angle), np.sin(angle)
-                rot = np.array([[c, -s], [s, c]])
-                verts = self.px(body.local_vertices @ rot.T + pos)
-                d.polygon([tuple(v) for v in verts], fill=PLASTIC + (200,), outline=(120, 90, 20))
-                for off, spec in zip(body.local_balls, body.ball_specs, strict=True):
-                    self._ball(d, rot @ off + pos, spec.radius, STEEL)
+                verts = self.px(rotate(body.local_vertices, float(angle), pos))
+                d.polygon([tuple(v) for v in verts], fill=PLASTIC + (200,), outline=PLASTIC_OUTLINE)
+                for centre, spec in zip(rotate(body.local_balls, float(angle), pos), body.ball_specs, strict=True):
+                    self._ball(d, centre, spec.radius, STEEL)
             elif isinstance(body, Ball):
-                self._ball(d, pos, body.radius, GROUP_COLOURS.get(body.group, STEEL))
+                self._ball(d, pos, body.radius, body_colour(body))
 
     def _ball(self, d: ImageDraw.ImageDraw, pos: NDArray[np.float64], radius: float,
               colour: tuple[int, int, int]) -> None:

@@ -9,6 +9,11 @@ Entity layout (under an optional root such as ``eval``)::
     arena/forces/exerted  arena/forces/requested  arena/forces/desired
     coil_currents (image)  density/current  density/target (images)  reward/total  reward/<term>
 
+Everything is read from the env's :class:`~magman_env.scene.Scene` (``env.unwrapped.scene``), drawn in the
+colours of :mod:`magman_env.palette`, and y up like the model: the arena entity carries a y-flip transform that
+the arena view (whose origin is the arena's parent, so the transform applies) draws with, and the images are
+stored top row first (y = height).
+
 ``rerun-sdk`` is imported only here, and only when a recorder is made.
 """
 
@@ -20,16 +25,26 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from magman_env.bodies import Ball, Polygon
+from magman_env.palette import (
+    ARROW_SCALE,
+    COIL_HALF_SIZE,
+    COIL_IDLE,
+    DENSITY_PIXELS,
+    FORCE_COLOURS,
+    GOAL,
+    GOAL_RADIUS,
+    STEEL,
+    WALL,
+    WALL_WIDTH,
+    body_colour,
+    heat,
+)
+from rewards.kernels import GaussianSet
 
 if TYPE_CHECKING:
     import rerun as rr
 
-    from magman_env.core import MagManEnv
-
-STEEL = (120, 125, 135)
-GROUP_COLOURS = {0: (210, 50, 50), 1: (50, 90, 210)}
-DENSITY_PIXELS = 48
-ARROW_SCALE = 0.15  # m per N, as in the rgb_array renderer
+    from magman_env.scene import Scene
 
 
 def blueprint(root: str = "", env: Any = None, training: bool = False) -> Any:
@@ -40,8 +55,9 @@ def blueprint(root: str = "", env: Any = None, training: bool = False) -> Any:
     base = f"/{root}" if root else "/"
     join = (lambda p: f"{base}/{p}".replace("//", "/"))  # noqa: E731
     unwrapped = env.unwrapped if env is not None else None
+    scene: Scene | None = unwrapped.scene if unwrapped is not None else None
     coils = unwrapped is None or unwrapped.coils_mode
-    density = unwrapped is None or hasattr(unwrapped.reward_fn, "target") or hasattr(unwrapped, "groups")
+    density = scene is None or scene.density_target is not None  # before a reset the env cannot tell
     panels: list[Any] = []
     if coils:
         panels.append(rrb.Spatial2DView(origin=join("coil_currents"), name="coil currents"))
@@ -52,7 +68,8 @@ def blueprint(root: str = "", env: Any = None, training: bool = False) -> Any:
     if training:
         panels.append(rrb.TimeSeriesView(origin="/train", name="training"))
     return rrb.Blueprint(
-        rrb.Horizontal(rrb.Spatial2DView(origin=join("arena"), name="arena"), rrb.Vertical(*panels),
+        # the view's origin is the arena's parent, so the arena's own (y-up) transform applies
+        rrb.Horizontal(rrb.Spatial2DView(origin=base, contents=join("arena/**"), name="arena"), rrb.Vertical(*panels),
                        column_shares=[3, 2]),
         collapse_panels=True,
     )
@@ -72,12 +89,6 @@ def new_stream(path: str | Path | None = None, application_id: str = "magman", r
     else:
         stream.connect_grpc(url or "rerun+http://127.0.0.1:9876/proxy", default_blueprint=layout)
     return stream
-
-
-def _heat(values: np.ndarray, low: float, high: float) -> np.ndarray:
-    """Values -> RGB uint8: white (low) to red (high)."""
-    t = np.clip((values - low) / max(high - low, 1e-12), 0.0, 1.0)
-    return np.stack([np.full_like(t, 255), 255 * (1 - t), 255 * (1 - t)], axis=-1).astype(np.uint8)
 
 
 class EpisodeRecorder:
@@ -108,32 +119,37 @@ class EpisodeRecorder:
     def _add(self, name: str, value: Any) -> None:
         self._series.setdefault(name, []).append(value)
 
+    def _scene(self) -> Scene:
+        scene = self.env.unwrapped.scene
+        if scene is None:
+            raise RuntimeError("reset the env before recording it")
+        return scene
+
     def begin(self) -> None:
         """The static scene of the episode just reset: walls, coils, the target density."""
         import rerun as rr
 
-        base: MagManEnv = self.env.unwrapped
-        w, h = base.width, base.height
+        sc = self._scene()
+        w, h = sc.width, sc.height
         s = self.stream
         s.log(self.path("arena/walls"), rr.LineStrips2D([[[0, 0], [w, 0], [w, h], [0, h], [0, 0]]],
-                                                        colors=[(60, 60, 70)], radii=[0.002]), static=True)
-        m = len(base.coil_positions)
+                                                        colors=[WALL], radii=[WALL_WIDTH]), static=True)
+        m = len(sc.coil_positions)
         # static data win over temporal ones in Rerun: in coils mode the colours are logged per step
-        idle = None if base.coils_mode else np.tile([[200, 200, 205]], (m, 1)).astype(np.uint8)
-        s.log(self.path("arena/coils"), rr.Boxes2D(centers=base.coil_positions, half_sizes=np.full((m, 2), 0.009),
-                                                   colors=idle), static=True)
-        # Rerun draws 2-D space y-down; this transform shows the arena y-up while the data stay in metres.
-        s.log(self.path("arena"), rr.Transform3D(translation=[0.0, h, 0.0],
-                                                 mat3x3=[[1, 0, 0], [0, -1, 0], [0, 0, 1]]), static=True)
-        self._coil_grid = self._grid_shape(base.coil_positions)
-        active = np.flatnonzero(base.active)
-        objects = [base.objects[i] for i in active]
-        self._is_ball = np.array([isinstance(o, Ball) for o in objects])
-        balls = [o for o in objects if isinstance(o, Ball)]
+        idle = None if sc.coils_mode else np.tile([COIL_IDLE], (m, 1)).astype(np.uint8)
+        s.log(self.path("arena/coils"), rr.Boxes2D(centers=sc.coil_positions,
+                                                   half_sizes=np.full((m, 2), COIL_HALF_SIZE), colors=idle),
+              static=True)
+        # Rerun draws 2-D space y-down; this transform (y -> h - y) shows the arena y-up while the data stay in
+        # metres. It applies because the arena view's origin is this entity's parent (see :func:`blueprint`).
+        s.log(self.path("arena"), rr.Transform3D(translation=[0.0, h, 0.0], scale=[1.0, -1.0, 1.0]), static=True)
+        self._coil_grid = self._grid_shape(sc.coil_positions)
+        self._is_ball = sc.is_ball
+        balls = [o for o in sc.bodies if isinstance(o, Ball)]
         self._ball_radii = np.array([b.radius for b in balls])
-        self._ball_colours = np.array([GROUP_COLOURS.get(b.group, STEEL) for b in balls], dtype=np.uint8)
-        self._polygons = [o for o in objects if isinstance(o, Polygon)]
-        self._density_target = self._target_image(base)
+        self._ball_colours = np.array([body_colour(b) for b in balls], dtype=np.uint8)
+        self._polygons = [o for o in sc.bodies if isinstance(o, Polygon)]
+        self._density_target = self._target_image(sc)
         if self._density_target is not None:
             s.log(self.path("density/target"), rr.Image(self._density_target[1]), static=True)
 
@@ -143,38 +159,29 @@ class EpisodeRecorder:
         return (len(ys), len(xs)) if len(xs) * len(ys) == len(coils) else None
 
     def record(self, info: dict[str, Any], reward: float, extra_times: dict[str, int] | None = None) -> None:
-        """Buffer one step: call right after ``env.step`` with its ``info`` and reward."""
-        base: MagManEnv = self.env.unwrapped
+        """Buffer one step: call right after ``env.step`` with its ``info`` and reward (the bodies, forces,
+        goals and currents come from the step's scene, the reward terms from ``info``)."""
+        sc = self._scene()
         self._steps.append(self.frame)
-        self._times.append(float(info["time"]))
+        self._times.append(float(sc.time))
         for name, value in (extra_times or {}).items():
             self._extra.setdefault(name, []).append(int(value))
         self.frame += 1
-        active = info["active"]
-        pos = info["true_positions"][active]
+        pos = sc.positions
         if self._is_ball.any():
             self._add("arena/balls", pos[self._is_ball])
         if self._polygons:
-            angles = info["true_angles"][active][~self._is_ball]
-            strips, carried = [], []
-            for o, p, a in zip(self._polygons, pos[~self._is_ball], angles, strict=True):
-                rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
-                verts = o.local_vertices @ rot.T + p
-                strips.append(np.vstack([verts, verts[:1]]))
-                carried.append(o.local_balls @ rot.T + p)
-            self._add("arena/polygons", strips)
-            self._add("arena/polygon_balls", np.concatenate(carried))
-        self._add("arena/forces/exerted", (pos, ARROW_SCALE * info["coil_forces"][active]))
-        if base.coils_mode:
-            self._add("coils", base._last_action.copy())
-        else:
-            self._add("arena/forces/requested",
-                      (pos, ARROW_SCALE * base._last_action.reshape(base.n_total, 2)[base.active_idx]))
-        goals = base.render_goals()
-        if goals is not None:
-            self._add("arena/goals", np.asarray(goals, dtype=np.float64).copy())
-        if hasattr(base, "desired"):
-            self._add("arena/forces/desired", (pos, ARROW_SCALE * base.desired))
+            self._add("arena/polygons", [np.vstack([v, v[:1]]) for v in sc.outlines()])
+            self._add("arena/polygon_balls", np.concatenate(sc.carried_balls()))
+        self._add("arena/forces/exerted", (pos, ARROW_SCALE * sc.exerted_forces))
+        if sc.coil_currents is not None:
+            self._add("coils", sc.coil_currents)
+        if sc.requested_forces is not None:
+            self._add("arena/forces/requested", (pos, ARROW_SCALE * sc.requested_forces))
+        if sc.goals is not None:
+            self._add("arena/goals", sc.goals)
+        if sc.desired_forces is not None:
+            self._add("arena/forces/desired", (pos, ARROW_SCALE * sc.desired_forces))
         if self._density_target is not None and (self.frame - 1) % self.density_every == 0:
             self._add("density", (self.frame - 1, float(info["time"]), pos.copy()))
         self._add("reward/total", float(reward))
@@ -204,16 +211,15 @@ class EpisodeRecorder:
                     cols = rr.Points2D.columns(positions=flat, radii=np.tile(self._ball_radii, len(values)),
                                                colors=np.tile(self._ball_colours, (len(values), 1)))
                 elif name == "arena/goals":
-                    cols = rr.Points2D.columns(positions=flat, radii=np.full(len(flat), 0.005),
-                                               colors=np.tile([[40, 170, 80, 140]], (len(flat), 1)).astype(np.uint8))
+                    cols = rr.Points2D.columns(positions=flat, radii=np.full(len(flat), GOAL_RADIUS),
+                                               colors=np.tile([[*GOAL, 140]], (len(flat), 1)).astype(np.uint8))
                 else:
                     radii = np.concatenate([[b.radius for b in o.ball_specs] for o in self._polygons])
                     cols = rr.Points2D.columns(positions=flat, radii=np.tile(radii, len(values)),
                                                colors=np.tile(np.array(STEEL, np.uint8), (len(flat), 1)))
                 send(name, cols.partition(lengths))
             elif name.startswith("arena/forces/"):
-                colour = {"exerted": (20, 120, 220), "requested": (230, 120, 20), "desired": (0, 0, 0)}[
-                    name.rsplit("/", 1)[1]]
+                colour = FORCE_COLOURS[name.rsplit("/", 1)[1]]
                 origins = np.concatenate([o for o, _ in values])
                 vectors = np.concatenate([v for _, v in values])
                 cols = rr.Arrows2D.columns(vectors=vectors, origins=origins,
@@ -232,50 +238,46 @@ class EpisodeRecorder:
     def _send_coils(self, values: list[np.ndarray], send: Any) -> None:
         import rerun as rr
 
-        base: MagManEnv = self.env.unwrapped
-        high = float(base.action_space.high.max())
+        sc = self._scene()
+        high = float(sc.current_high.max())
         currents = np.array(values)
-        colours = _heat(currents, 0.0, high).reshape(-1, 3)
+        colours = heat(currents, 0.0, high).reshape(-1, 3)
         m = currents.shape[1]
         send("arena/coils", rr.Boxes2D.columns(colors=colours).partition([m] * len(values)))
         if self._coil_grid is not None:
-            coils = base.coil_positions
+            coils = sc.coil_positions
             order = np.lexsort((coils[:, 0], coils[:, 1]))
             keep = [i for i, step in enumerate(self._steps) if step % self.density_every == 0]
             if keep:  # the heat map, like the density images, every density_every steps
                 grids = currents[keep][:, order].reshape(len(keep), *self._coil_grid)[:, ::-1]  # y up
                 self._send_images("coil_currents", [self._steps[i] for i in keep], [self._times[i] for i in keep],
-                                  _heat(grids, 0.0, high))
+                                  heat(grids, 0.0, high))
 
-    def _target_image(self, base: MagManEnv) -> tuple[float, np.ndarray] | None:
-        target_fn = getattr(base.reward_fn, "target", None)
-        if target_fn is None and not hasattr(base, "groups"):
+    def _target_image(self, sc: Scene) -> tuple[float, np.ndarray] | None:
+        """(colour-scale top, image) of the scene's density target, or None; rows from y = height down."""
+        if sc.density_target is None:
             return None
         n = DENSITY_PIXELS
-        self._x = (np.arange(n) + 0.5) * base.width / n
-        self._y = (np.arange(n) + 0.5) * base.height / n
-        if target_fn is not None:
-            target = target_fn.evaluate(self._x, self._y, base.width, base.height)
-        else:
-            target = np.full((n, n), 1.0 / (base.width * base.height))
+        self._x = (np.arange(n) + 0.5) * sc.width / n
+        self._y = (np.arange(n) + 0.5) * sc.height / n
+        self._area = sc.width * sc.height
+        target = sc.density_target.evaluate(self._x, self._y, sc.width, sc.height)
         top = 3.0 * float(target.max())  # the same colour scale for state and target
-        return top, _heat(target[::-1], 0.0, top)
+        return top, heat(target[::-1], 0.0, top)
+
+    def density_image(self, positions: np.ndarray) -> np.ndarray:
+        """(ny, nx) kernel density (1/m^2) of balls at ``positions`` (n, 2) m, the shaping reward's kernels
+        (:meth:`rewards.kernels.GaussianSet.balls`), on the image grid; row 0 is the top (y = height)."""
+        return GaussianSet.balls(positions, self._area).evaluate(self._x, self._y)[::-1]
 
     def _send_density(self, values: list[tuple[int, float, np.ndarray]]) -> None:
-        """The kernel density of the state beside the target (shaping, mixing), same colour scale, all the
-        buffered frames evaluated at once and sent as one column."""
-        from rewards.kernels import kernel_width
-
-        base: MagManEnv = self.env.unwrapped
+        """The kernel density of the state beside the target (shaping, mixing), same colour scale, the
+        buffered frames sent as one column."""
         assert self._density_target is not None
         top = self._density_target[0]
-        pos = np.array([p for _, _, p in values])  # (T, n, 2)
-        sigma, k = kernel_width(pos.shape[1], base.width * base.height)
-        gx = np.exp(-((self._x[None, None, :] - pos[:, :, 0:1]) ** 2) / sigma**2)  # (T, n, nx)
-        gy = np.exp(-((self._y[None, None, :] - pos[:, :, 1:2]) ** 2) / sigma**2)
-        current = k * np.einsum("tny,tnx->tyx", gy, gx)[:, ::-1]
+        current = np.stack([self.density_image(p) for _, _, p in values])
         self._send_images("density/current", [v[0] for v in values], [v[1] for v in values],
-                          _heat(current, 0.0, top))
+                          heat(current, 0.0, top))
 
     def _send_images(self, name: str, steps: list[int], times: list[float], images: np.ndarray) -> None:
         """(T, H, W, 3) uint8 images as one columnar message."""
@@ -289,11 +291,12 @@ class EpisodeRecorder:
                                  columns=rr.Image.columns(buffer=[im.tobytes() for im in images], format=[fmt] * t))
 
 
-def record_episode(env: Any, policy: Any, path: str | Path, seed: int = 0, root: str = "") -> list[float]:
-    """Run one episode of ``policy(obs) -> action`` (or random actions for None) and save it to ``path``.
-    Returns the rewards."""
-    stream = new_stream(path, root=root, env=env)
-    obs, _ = env.reset(seed=seed)
+def record_episode(env: Any, policy: Any, path: str | Path, seed: int = 0, root: str = "",
+                   options: dict[str, Any] | None = None) -> list[float]:
+    """Run one episode of ``policy(obs) -> action`` (or random actions for None) from ``reset(seed=seed,
+    options=options)`` and save it to ``path``. Returns the rewards."""
+    obs, _ = env.reset(seed=seed, options=options)
+    stream = new_stream(path, root=root, env=env)  # after the reset: the blueprint reads the scene
     recorder = EpisodeRecorder(env, stream, root)
     if hasattr(policy, "reset"):
         policy.reset(env)

@@ -9,6 +9,8 @@ With a delay of k frames, the measurement w_n available at step n
 describes the state of step n - k, and the observation is the stack
 (w_{n-k}, a_{n-k}, ..., w_{n-1}, a_{n-1}, w_n): the last k + 1 measurements interleaved with the k actions
 taken since the oldest of them, so a policy (or a predictor) can roll the latest measurement forward.
+:class:`~magman_env.layout.ObservationLayout` (``env.observation_layout``) says where each frame, action and
+object's column is in that stack.
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from collections import deque
 
 import numpy as np
 from numpy.typing import NDArray
+
+from magman_env.layout import ObservationLayout
 
 FloatArray = NDArray[np.float64]
 
@@ -52,14 +56,13 @@ class DelayLine:
             self.actions.append(action)
         self.frames.append(frame)
 
+    def latest(self) -> FloatArray:
+        """w_n, the newest frame in the observation (the raw frame of step n - k)."""
+        return self.frames[self.delay]
+
     def stack(self) -> FloatArray:
-        """(w_{n-k}, a_{n-k}, ..., a_{n-1}, w_n) with w_j the raw frame of step j - k."""
+        """(w_{n-k}, a_{n-k}, ..., a_{n-1}, w_n) with w_j the raw frame of step j - k, laid out as
+        ``ObservationLayout.stacked(k, action_size)``."""
         k = self.delay
-        if k == 0:
-            return self.frames[-1].copy()
-        parts: list[FloatArray] = []
-        for j in range(k):
-            parts.append(self.frames[j])
-            parts.append(self.actions[j])
-        parts.append(self.frames[k])
-        return np.concatenate(parts)
+        return ObservationLayout.interleave([self.frames[j] for j in range(k + 1)],
+                                            [self.actions[j] for j in range(k)])

@@ -1,5 +1,8 @@
 """Wrappers the source's experiments used (seed 4.1-4.3). Gymnasium's own (TimeLimit, RescaleAction,
-FrameStackObservation, RecordVideo, ...) are used as they are; these add what they do not cover."""
+FrameStackObservation, RecordVideo, ...) are used as they are; these add what they do not cover.
+
+A wrapper that changes the observation's layout publishes the new one as ``observation_layout``
+(:func:`magman_env.layout.observation_layout` finds the outermost one on any stack)."""
 
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.utils import RecordConstructorArgs
 
-MISSING = -1.0
+from magman_env.layout import ABSENT, ObservationLayout, observation_layout
 
 
 class VariableObjects(gym.Wrapper, RecordConstructorArgs):
@@ -45,19 +48,16 @@ class HistoryStack(gym.Wrapper, RecordConstructorArgs):
         self.k = k
         obs_space, act_space = env.observation_space, env.action_space
         assert isinstance(obs_space, gym.spaces.Box) and isinstance(act_space, gym.spaces.Box)
-        low = np.concatenate([np.concatenate([obs_space.low, act_space.low])] * k + [obs_space.low])
-        high = np.concatenate([np.concatenate([obs_space.high, act_space.high])] * k + [obs_space.high])
+        low = ObservationLayout.interleave([obs_space.low] * (k + 1), [act_space.low] * k)
+        high = ObservationLayout.interleave([obs_space.high] * (k + 1), [act_space.high] * k)
         self.observation_space = gym.spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        self.observation_layout: ObservationLayout = observation_layout(env).stacked(k, act_space.shape[0])
         self._obs: deque[np.ndarray] = deque(maxlen=k + 1)
         self._act: deque[np.ndarray] = deque(maxlen=k)
         self._idle = np.clip(np.zeros(act_space.shape), act_space.low, act_space.high).astype(np.float32)
 
     def _stack(self) -> np.ndarray:
-        parts: list[np.ndarray] = []
-        for j in range(self.k):
-            parts += [self._obs[j], self._act[j]]
-        parts.append(self._obs[self.k])
-        return np.concatenate(parts).astype(np.float32)
+        return ObservationLayout.interleave(list(self._obs), list(self._act)).astype(np.float32)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
         obs, info = self.env.reset(seed=seed, options=options)
@@ -86,49 +86,49 @@ class MeasurementNoise(gym.ObservationWrapper, RecordConstructorArgs):
         RecordConstructorArgs.__init__(self, std=std, mean=mean)
         gym.ObservationWrapper.__init__(self, env)
         base = env.unwrapped
-        if base.config["delay"]:
+        layout = observation_layout(env)
+        if layout.n_frames > 1:  # each frame would get new noise in every observation it appears in
             raise ValueError("MeasurementNoise expects an env without delay; use position_error_std there")
-        mask = np.zeros((base.n_total, base._per_object), dtype=bool)
-        mask[:, :2] = True
-        self._mask = mask.reshape(-1)
-        self._upper = np.tile([base.width, base.height], base.n_total)
+        self._mask = layout.position_mask()
+        self._upper = np.tile([base.width, base.height], layout.n_objects)
         self.std, self.mean = float(std), float(mean)
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
         obs = np.asarray(observation, dtype=np.float64).copy()
         pos = obs[self._mask]
-        present = pos != MISSING
+        present = pos != ABSENT
         noisy = np.clip(pos + self.unwrapped.np_random.normal(self.mean, self.std, pos.shape), 0.0, self._upper)
         obs[self._mask] = np.where(present, noisy, pos)
         return obs.astype(np.float32)
 
 
 class StartCurriculum(gym.Wrapper, RecordConstructorArgs):
-    """Start distribution normal about ``centre`` (m) with a standard deviation ``sigma`` (m) that widens:
-    by ``growth`` each time ``successes_to_widen`` successful episodes have ended (``on_success``), or when a
-    training callback calls :meth:`set_sigma` (the source's coil-control curriculum, seed 4.3.2)."""
+    """Start distribution normal about ``centre`` (m, default the env's ``start_centre``) with a standard
+    deviation ``sigma`` (m) that widens: by ``growth`` each time ``successes_to_widen`` successful episodes
+    have ended, or when a training callback calls :meth:`set_sigma` (the source's coil-control curriculum,
+    seed 4.3.2). Sets the env's start distribution through ``MagManEnv.set_start_distribution``."""
 
     def __init__(self, env: gym.Env, sigma: float = 0.005, sigma_max: float = 0.1, growth: float = 1.25,
                  successes_to_widen: int = 5, centre: tuple[float, float] | None = None) -> None:
         RecordConstructorArgs.__init__(self, sigma=sigma, sigma_max=sigma_max, growth=growth,
                                        successes_to_widen=successes_to_widen, centre=centre)
         gym.Wrapper.__init__(self, env)
-        base = env.unwrapped
-        if centre is not None:
-            base.start_centre = np.asarray(centre, dtype=np.float64)
+        self.centre = np.asarray(centre if centre is not None else env.unwrapped.start_centre, dtype=np.float64)
         self.sigma_max, self.growth, self.successes_to_widen = sigma_max, growth, successes_to_widen
         self._successes = 0
         self.set_sigma(sigma)
 
     @property
     def sigma(self) -> float:
-        return float(self.env.unwrapped.start_std)
+        """The start standard deviation now, m."""
+        return self._sigma
 
     def set_sigma(self, sigma: float) -> None:
-        """Set the start standard deviation (m), capped at ``sigma_max``."""
+        """Set the start standard deviation (m), capped at ``sigma_max``; from the next reset on."""
         if not sigma > 0:
             raise ValueError("sigma must be positive")
-        self.env.unwrapped.start_std = float(min(sigma, self.sigma_max))
+        self._sigma = float(min(sigma, self.sigma_max))
+        self.env.unwrapped.set_start_distribution(self.centre, self._sigma)
 
     def step(self, action: Any):  # type: ignore[override]
         obs, reward, terminated, truncated, info = self.env.step(action)

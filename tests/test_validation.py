@@ -8,6 +8,7 @@ import pytest
 from conftest import make
 
 from magman_env import ActuatorArray, Ball10mm, Ball20mm, Triangle, grid_positions
+from magman_env.layout import ABSENT
 from magman_env.physics.constants import BALL_15MM, MAX_STARTING_SPEED
 from magman_env.wrappers import VariableObjects
 
@@ -283,12 +284,12 @@ def test_observation_holds_for_a_ball_on_the_wall_with_large_noise() -> None:
 
 def test_missing_marker_is_inside_the_space(env_id: str) -> None:
     env = make(env_id, delay=1).unwrapped
-    frame_low = env.observation_space.low.reshape(-1)[-env._frame_size:]  # the newest frame w_n
-    assert np.all(frame_low <= -1.0)
+    frame_low = env.observation_layout.latest_frame(env.observation_space.low)  # the newest frame w_n
+    assert np.all(frame_low <= ABSENT)
     n = env.n_total
     if n > 1:
         obs, _ = env.reset(seed=0, options={"min_objects": 1, "max_objects": 1})
-        assert np.any(obs == -1.0) and env.observation_space.contains(obs)
+        assert np.any(obs == ABSENT) and env.observation_space.contains(obs)
 
 
 def test_every_registered_id_passes_the_checker_with_noise_and_delay(env_id: str) -> None:

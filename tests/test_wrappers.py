@@ -69,7 +69,7 @@ def test_curriculum_widens_on_success_and_on_request() -> None:
     _, _, terminated, _, info = env.step(np.zeros(2))
     assert terminated and info["is_success"] and env.sigma == pytest.approx(0.004)
     env.set_sigma(0.05)
-    assert env.unwrapped.start_std == 0.05
+    assert env.unwrapped.start_std == 0.05 and env.unwrapped.config["start_std"] is None  # set by method
     env.set_sigma(10.0)
     assert env.sigma == pytest.approx(0.1)  # capped at sigma_max
 

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 from scipy.optimize import nnls
 
 from magman_env.actuators import ActuatorArray
+from magman_env.layout import observation_layout
 from magman_env.physics.coil_model import field_gain, field_gain_inverse
 
 FloatArray = NDArray[np.float64]
@@ -108,10 +109,13 @@ class CoilForceAllocator:
 
     def reset(self, env: gym.Env) -> None:
         self.base = env.unwrapped
+        self.layout = observation_layout(env)
+        self.columns = [self.layout.column(c) for c in ("x", "y", "desired_fx", "desired_fy")]
         self.allocator = CurrentAllocator(self.base.arrays)
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
         base = self.base
-        block = base.latest_frame(obs)[base.active_idx]
+        block = self.layout.latest_frame(obs)[base.active_idx]
         w = base.world
-        return self.allocator.currents(block[:, :2], block[:, -2:], w.c, w.d).astype(np.float32)
+        x, y, fx, fy = self.columns
+        return self.allocator.currents(block[:, [x, y]], block[:, [fx, fy]], w.c, w.d).astype(np.float32)

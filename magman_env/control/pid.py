@@ -16,6 +16,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
+from magman_env.layout import observation_layout, present
 from magman_env.physics.constants import CONTROL_PERIOD
 
 FloatArray = NDArray[np.float64]
@@ -38,13 +39,14 @@ class PIDController:
         self.predicted: FloatArray | None = None
 
     def reset(self, env: gym.Env) -> None:
-        """Read the layout of ``env``'s observation and the balls' masses."""
+        """Read the layout of ``env``'s observation (whatever wraps it) and the balls' masses."""
         base = env.unwrapped
         self.base = base
-        self.n = base.n_total
-        self.per = base._per_object
+        self.layout = observation_layout(env)
+        self.n = self.layout.n_objects
         self.k = int(base.config["delay"])
-        self.goal_cols = [i for i, name in enumerate(base.task_columns) if name in ("goal_x", "goal_y")]
+        self.goal_cols = ([self.layout.column("goal_x"), self.layout.column("goal_y")]
+                          if self.layout.has("goal_x", "goal_y") else None)
         self.dynamic = bool(base.config["simulate_dynamics"])
         self.gain = float(base.config["kinematic_gain"])
         self.limit = float(base.config["force_limit"])
@@ -58,13 +60,9 @@ class PIDController:
 
     def _latest(self, obs: NDArray[np.floating]) -> tuple[FloatArray, FloatArray, FloatArray | None]:
         """Latest measured positions (n, 2), presence mask (n,), goals (n, 2) or None."""
-        block = self.base.latest_frame(obs)
-        present = block[:, 0] != -1.0
-        goals = None
-        if self.goal_cols:
-            base_col = self.per - len(self.base.task_columns)
-            goals = block[:, [base_col + c for c in self.goal_cols]]
-        return block[:, :2], present, goals
+        block = self.layout.latest_frame(obs)
+        goals = block[:, self.goal_cols] if self.goal_cols is not None else None
+        return block[:, :2], present(block), goals
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
         z, present, goals = self._latest(obs)

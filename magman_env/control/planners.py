@@ -22,7 +22,8 @@ class GradientFlowController:
     """Moves the balls down the gradient of the task's loss. A plan starts at the first estimated positions
     and flows each step by -eta grad L(plan) (eta fixed at the first step so the largest move is ``max_step``
     m, every move clipped to ``max_step``); the PID tracks the plan. Planning on the plan rather than on the
-    measured positions keeps tracking errors and noise out of the descent. Uses the PID's estimates only."""
+    measured positions keeps tracking errors and noise out of the descent. Uses the PID's estimates only; the
+    loss is read from the env's :class:`~magman_env.scene.Scene` (groups: mixing, else the density target)."""
 
     def __init__(self, max_step: float = 0.01, pid: PIDController | None = None) -> None:
         self.max_step = max_step
@@ -35,14 +36,16 @@ class GradientFlowController:
         self.eta: float | None = None
         self.plan: FloatArray | None = None
         w, h = base.width, base.height
-        if hasattr(base, "groups"):
+        scene = base.scene  # the episode just reset: its groups (mixing) or density target (shaping)
+        if scene.groups is not None:
+            g = scene.groups
+
             def grad(p: FloatArray) -> FloatArray:
-                g = base.groups
                 out = np.zeros_like(p)
                 _, out[g == 0], out[g == 1] = mixing_loss_and_grad(p[g == 0], p[g == 1], w, h)
                 return out
         else:
-            target = base.reward_fn.target if hasattr(base.reward_fn, "target") else "uniform"
+            target = scene.density_target if scene.density_target is not None else "uniform"
 
             def grad(p: FloatArray) -> FloatArray:
                 return density_loss_and_grad(p, w, h, target)[1]

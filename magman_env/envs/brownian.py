@@ -39,16 +39,15 @@ class BrownianEnv(MagManEnv):
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         self.coverage = ErgodicCoverage(self.width, self.height, int(self.config["coverage_modes"]))
         self.coverage.reset(len(self.active_idx))
-        self.ergodic = self.coverage.update(self.engine.positions)
-        self._previous = self.ergodic
+
+    def _task_update(self) -> None:
+        """Add this state to the paths: the ergodic metric now and before it (equal at reset)."""
+        ergodic = self.coverage.update(self.engine.positions)
+        self.ergodic_before = self.ergodic if self.coverage.count > 1 else ergodic
+        self.ergodic = ergodic
 
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
-        ctx = super()._reward_context(action)
-        if self._steps > self.coverage.count - 1:  # a new step: add this sample once
-            self._previous = self.ergodic
-            self.ergodic = self.coverage.update(self.engine.positions)
-        ctx["ergodic"], ctx["ergodic_before"] = self.ergodic, self._previous
-        return ctx
+        return {**super()._reward_context(action), "ergodic": self.ergodic, "ergodic_before": self.ergodic_before}
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         return False, bool(np.all(self.ergodic < self.config["success_metric"]))

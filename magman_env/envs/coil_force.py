@@ -61,12 +61,7 @@ class CoilForceEnv(MagManEnv):
     @classmethod
     def default_config(cls) -> dict[str, Any]:
         return {**super().default_config(), "simulation_mode": "coils", "reward_type": "L1",
-                "desired_force_max": 0.1, "start_std": None, "success_tolerance": 0.2,
-                "resample_every_step": False}
-
-    def __init__(self, render_mode: str | None = None, **config: Any) -> None:
-        super().__init__(render_mode=render_mode, **config)
-        self.start_std = self.config["start_std"]
+                "desired_force_max": 0.1, "success_tolerance": 0.2, "resample_every_step": False}
 
     def _default_reward(self) -> object:
         return CoilForceReward(self.config["reward_type"])
@@ -147,15 +142,14 @@ class CoilForceEnv(MagManEnv):
         return float(np.mean(err / np.maximum(target, 1e-9)))
 
     def _task_update(self) -> None:
-        """After the physics: this step's relative error joins the episode's record (once per step)."""
-        if self._steps and getattr(self, "_counted_step", -1) != self._steps:
+        """After the physics: this step's relative error joins the episode's record (not at reset)."""
+        if self._steps:
             rel = self._relative_error()
             self._relative_sum += rel
             self._relative_errors.append(rel)
-            self._counted_step = self._steps
 
     def _reward_terms(self, action: np.ndarray | None = None) -> dict[str, float]:
-        self._task_update()  # idempotent: a platform that calls the hook itself has already counted the step
+        """The reward's terms and, unweighted, this step's and the episode's median relative error."""
         terms = super()._reward_terms(action)
         if self._steps:
             terms["relative_force_error"] = self._relative_errors[-1]
@@ -179,5 +173,5 @@ class CoilForceEnv(MagManEnv):
             return False, bool(np.median(self._relative_errors) <= self.config["success_tolerance"])
         return False, bool(self._relative_sum / self._steps <= self.config["success_tolerance"])
 
-    def render_desired_forces(self) -> np.ndarray:
-        return self.desired
+    def _task_scene(self) -> dict[str, Any]:
+        return {"desired_forces": self.desired}

@@ -9,6 +9,7 @@ import numpy as np
 
 from magman_env.bodies import Ball, parse_object
 from magman_env.core import MagManEnv
+from rewards.density import UniformTarget
 from rewards.mixing import MixingReward
 
 
@@ -67,16 +68,17 @@ class MixingEnv(MagManEnv):
         return self.sample_placement(halves[self.all_groups[self.active_idx]])
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
-        self._initial_loss = None
         self.groups = self.all_groups[self.active_idx]
 
     def _task_columns(self) -> np.ndarray:
         return self.groups[:, None].astype(np.float64)
 
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
-        ctx = super()._reward_context(action)
-        ctx["groups"] = self.groups
-        return ctx
+        return {**super()._reward_context(action), "groups": self.groups}
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         return False, self.improved(terms, "mixing")
+
+    def _task_scene(self) -> dict[str, Any]:
+        """Both groups' density against the uniform one (what each group's mixing term compares to)."""
+        return {"groups": self.groups, "density_target": UniformTarget()}

@@ -58,8 +58,6 @@ class PositionEnv(MagManEnv):
     def _task_option_names(self) -> tuple[str, ...]:
         return ("goals",)
 
-    _done: np.ndarray
-
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         if "goals" in options:
             self.goals = self._rows(options["goals"], "goals")
@@ -68,20 +66,20 @@ class PositionEnv(MagManEnv):
             m = self._goal_margins[self.active_idx][:, None]
             self.goals = self.np_random.uniform(m, self._upper - m, size=(len(self.active_idx), 2))
 
+    def _task_update(self) -> None:
+        """Which balls are done: within 5 mm of their goal and slower than 1 cm/s."""
+        self.done = balls_done(self.engine.positions, self.engine.velocities, self.goals)
+
     def _task_columns(self) -> np.ndarray:
         return self.goals
 
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
-        ctx = super()._reward_context(action)
-        ctx["goals"] = self.goals
-        self._done = balls_done(self.engine.positions, self.engine.velocities, self.goals)
-        ctx["balls_done"] = self._done
-        return ctx
+        return {**super()._reward_context(action), "goals": self.goals, "balls_done": self.done}
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
-        """Success (and termination) when every ball is within 5 mm of its goal and slower than 1 cm/s."""
-        done = bool(self._done.all())
+        """Success (and termination) when every ball is done."""
+        done = bool(self.done.all())
         return done, done
 
-    def render_goals(self) -> np.ndarray | None:
-        return self.goals
+    def _task_scene(self) -> dict[str, Any]:
+        return {"goals": self.goals}

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from magman_env.core import MagManEnv
-from rewards.density import ShapingReward
+from rewards.density import ShapingReward, make_target
 
 
 class ShapingEnv(MagManEnv):
@@ -43,12 +43,16 @@ class ShapingEnv(MagManEnv):
     def _default_reward(self) -> object:
         return ShapingReward(self.config["target"])
 
+    def __init__(self, render_mode: str | None = None, **config: Any) -> None:
+        super().__init__(render_mode=render_mode, **config)
+        self.target = make_target(self.config["target"])
+
     def _task_start_placement(self) -> tuple[np.ndarray, np.ndarray]:
         f = float(self.config["start_region"])
         return self.sample_placement(((0.0, 0.0), (f * self.width, f * self.height)))
 
-    def _task_reset(self, options: Mapping[str, Any]) -> None:
-        self._initial_loss = None
-
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         return False, self.improved(terms, "density")
+
+    def _task_scene(self) -> dict[str, Any]:
+        return {"density_target": self.target}
