@@ -40,6 +40,21 @@ UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buf
 ZOO_ONLY = {"n_timesteps", "policy", "noise_type", "noise_std", "normalize", "env_wrapper", "n_envs", "frame_stack"}
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
+#: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
+#: no training env, periodic evaluation or recorder is ever reset with one of them (see :func:`env_seed`).
+HELD_OUT_SEEDS = range(1000, 2000)
+#: offsets of the env seed streams from the run's seed: training env, periodic evaluation (EvalCallback),
+#: the Rerun recorder's episodes
+SEED_OFFSETS = {"train": 0, "eval": 10_000, "recorder": 20_000}
+
+
+def env_seed(seed: int, stream: str, done: int = 0) -> int:
+    """The env seed of a run's ``stream`` (``SEED_OFFSETS``) after ``done`` env steps: ``seed + offset +
+    done`` (a resume reseeds with the steps already trained), moved up by 10**6 when it would fall among
+    :data:`HELD_OUT_SEEDS`. The training env is reset with it once (the Monitor's later resets continue its
+    generator); the evaluation env likewise, so its episodes are the continuation of one generator too."""
+    value = seed + SEED_OFFSETS[stream] + done
+    return value + 1_000_000 if value in HELD_OUT_SEEDS else value
 
 
 def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path | None):  # type: ignore[no-untyped-def]
@@ -235,8 +250,10 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
     env: Any = None
     eval_env: Any = None
     try:
-        env = factory.normalized(factory.make_vec(seed + done, run.path, append=bool(resume)), stats=stats)
-        eval_env = factory.normalized(factory.make_vec(seed + 10_000 + done, None, n_envs=1), training=False)
+        env = factory.normalized(factory.make_vec(env_seed(seed, "train", done), run.path, append=bool(resume)),
+                                 stats=stats)
+        eval_env = factory.normalized(factory.make_vec(env_seed(seed, "eval", done), None, n_envs=1),
+                                      training=False)
         if model is not None:
             model.set_env(env)
             model.tensorboard_log = str(run.tb)
@@ -276,7 +293,7 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
     if rerun:
         from tasks.callbacks import RerunCallback
 
-        recorder = RerunCallback(run.path, factory.make, freq, n_episodes=1, seed=seed + 20_000,
+        recorder = RerunCallback(run.path, factory.make, freq, n_episodes=1, seed=env_seed(seed, "recorder"),
                                  path=run.next_recording())
         callbacks.append(recorder)
     interrupted = None
