@@ -20,10 +20,16 @@ STORAGE ?=
 STUDY ?=
 RUNS ?=
 RUN ?=
+AGENT ?=
+FIRST_SEED ?= 1000
+PARAMS ?=
+TASKS ?=
+ALGOS ?= sac ddpg
+SEEDS ?= 3
 WEB_PORT ?= 9090
 GRPC_PORT ?= 9877
 
-.PHONY: install test lint bench train baseline sweep report view view-web clean
+.PHONY: install test lint bench train baseline evaluate learn sweep report view view-web clean
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -60,6 +66,18 @@ train: $(STAMP)
 baseline: $(STAMP)
 	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
 
+# AGENT: an agent folder (benchmarks/agents/<task>/<algo>) or a run folder; TASK only when given.
+evaluate: $(STAMP)
+	@test -n "$(AGENT)" || (echo "usage: make evaluate AGENT=benchmarks/agents/position/sac [TASK=] [EPISODES=20] [FIRST_SEED=1000] [PARAMS=\"key=value ...\"]" >&2 && exit 2)
+	$(PY) -m tasks.cli evaluate --agent $(AGENT) $(if $(call given,TASK),--task $(TASK)) --episodes $(EPISODES) \
+		--first-seed $(FIRST_SEED) $(if $(PARAMS),--param $(PARAMS))
+
+# The learning benchmark (benchmarks/learning.py): TASKS are setting names (default all), runs under
+# logs/learning/, resumable; the table is benchmarks/results/learning.md. WORKERS defaults to 2 here.
+learn: $(STAMP)
+	$(PY) benchmarks/learning.py $(if $(TASKS),--settings $(TASKS)) --algos $(ALGOS) --seeds $(SEEDS) \
+		--workers $(if $(call given,WORKERS),$(WORKERS),2) $(if $(STEPS),--steps $(STEPS))
+
 sweep: $(STAMP)
 	$(PY) -m tasks.cli sweep --spec $(SWEEP) --workers $(WORKERS) $(if $(filter command line,$(origin TASK)),--task $(TASK)) \
 		$(if $(STORAGE),--storage $(STORAGE)) $(if $(THREADS),--threads $(THREADS))
@@ -68,8 +86,8 @@ report: $(STAMP)
 	$(PY) -m tasks.cli report $(if $(STUDY),--study $(STUDY)) $(if $(RUNS),--runs $(RUNS)) $(if $(STORAGE),--storage $(STORAGE))
 
 view: $(STAMP)
-	@test -n "$(RUN)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1" >&2 && exit 2)
-	$(PY) -m tasks.cli view --run $(RUN)
+	@test -n "$(RUN)$(AGENT)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1 | AGENT=benchmarks/agents/position/sac" >&2 && exit 2)
+	$(PY) -m tasks.cli view $(if $(AGENT),--agent $(AGENT) $(if $(call given,TASK),--task $(TASK)) $(if $(PARAMS),--param $(PARAMS)),--run $(RUN))
 
 view-web: $(STAMP)
 	@test -n "$(RUN)" || (echo "usage: make view-web RUN=logs/sac/MagManTask-position-v0_1" >&2 && exit 2)

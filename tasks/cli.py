@@ -1,8 +1,10 @@
 """The command line: ``python -m tasks.cli {train,baseline,sweep,sweep-worker,report,view} ... [--debug]``.
 
 ``train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] [--checkpoint 10000] [--threads 1]``,
-``baseline --task position [--controller pid] [--episodes 20] [--coils]``, ``sweep --spec SPEC``,
-``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]``.
+``baseline --task position [--controller pid] [--episodes 20] [--coils]``,
+``evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000] [--param key=value ...]``,
+``sweep --spec SPEC``, ``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]`` or
+``view --agent FOLDER``.
 
 Every error is one line on stderr naming the problem (and the valid values) with exit status 2, and leaves no
 run folder behind; ``--debug`` shows the traceback instead.
@@ -14,7 +16,7 @@ import os
 import sys
 from collections.abc import Callable
 
-COMMANDS = ("train", "baseline", "sweep", "sweep-worker", "report", "view")
+COMMANDS = ("train", "baseline", "evaluate", "sweep", "sweep-worker", "report", "view")
 
 
 def _early_threads(argv: list[str]) -> None:
@@ -38,6 +40,8 @@ def _command(name: str) -> Callable[[list[str]], None]:
         from tasks.train import main
     elif name == "baseline":
         from tasks.evaluate import main
+    elif name == "evaluate":
+        from tasks.agent import main
     elif name == "sweep":
         from tasks.sweep import main
     elif name == "sweep-worker":

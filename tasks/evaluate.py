@@ -24,7 +24,7 @@ from magman_env.control.allocation import CoilForceAllocator
 from rewards.density import density_loss_and_grad
 from rewards.mixing import mixing_loss_and_grad
 from tasks.catalogue import TaskSpec, get_task
-from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
+from tasks.envs import ModelPolicy
 
 CONTROLLERS: dict[str, Callable[[], Any]] = {
     "pid": PIDController,
@@ -53,19 +53,16 @@ def make_controller(name: str) -> Any:
     return CONTROLLERS[name]()
 
 
-def evaluate_run(run: str | Path, seeds: range = range(5)) -> dict[str, Any]:
-    """The harness's figures for a training run's final model, on the env the run trained on (the same
-    factory: wrappers, frame stacking) with its VecNormalize statistics."""
-    from tasks.configs import algo_class
-    from tasks.run_folder import RunFolder
+def evaluate_run(run: str | Path, seeds: range = range(5), params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The harness's figures for a training run's (or agent folder's) final model, on the env it trained on
+    (the same factory: wrappers, frame stacking) with its VecNormalize statistics; ``params``: env parameters
+    on top (e.g. ``{"position_error_std": 0.0007}``)."""
+    from tasks.agent import Agent
 
-    folder = run if isinstance(run, RunFolder) else RunFolder.open(run)
-    args = folder.read_args()
-    factory = EnvFactory.from_run(folder)
-    model = algo_class(args["algo"]).load(folder.model)
-    normalizer = load_normalizer(folder.vecnormalize) if folder.vecnormalize.exists() else None
-    return evaluate(args["task"], model=model, seeds=seeds, policy=ModelPolicy(model, normalizer),
-                    make_env=factory.make)
+    agent = Agent.open(run.path if hasattr(run, "path") else run)
+    factory = agent.factory(None, params)
+    model = agent.load_model()
+    return evaluate(agent.task, model=model, seeds=seeds, policy=agent.policy(model), make_env=factory.make)
 
 
 def build_env(spec: TaskSpec, via_allocator: bool = False, **overrides: Any) -> gym.Env:
@@ -176,6 +173,7 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
         "success_rate": float(np.mean([r.success for r in results])),
         "final_loss": float(np.mean([r.final_loss for r in results])),
         "final_loss_std": float(np.std([r.final_loss for r in results])),
+        "final_loss_median": float(np.median([r.final_loss for r in results])),
     }
     times = [r.time_to_success for r in results if r.time_to_success is not None]
     summary["time_to_success_s"] = float(np.mean(times)) if times else None

@@ -1,0 +1,208 @@
+"""Trained agents as folders, the RL Zoo's way: score one with the evaluation harness (``make evaluate``), record
+one of its episodes in Rerun (``make view AGENT=...``), and ship a run's final model as one.
+
+An agent folder (``benchmarks/agents/<task>/<algo>/``) holds
+
+    model.zip           the SB3 model (the run's final model, not its best one)
+    vecnormalize.pkl    its VecNormalize statistics, when it trained with them
+    config.yml          the hyperparameters (``{<TaskId>: {...}}``, as in the run folder)
+    args.yml            task, algo, seed, steps, env overrides (as in the run folder)
+    score.yml           what the learning benchmark measured (optional)
+
+A run folder (``logs/<algo>/<TaskId>_<n>``) is accepted wherever an agent folder is.
+"""
+
+from __future__ import annotations
+
+import shutil
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
+from tasks.errors import Parser, UsageError
+
+AGENT_FILES = ("model.zip", "config.yml", "args.yml")
+DEFAULT_FIRST_SEED = 1000  # the held-out seeds (tasks.train.HELD_OUT_SEEDS): no training env saw them
+DEFAULT_EPISODES = 20
+
+
+@dataclass
+class Agent:
+    """A trained agent: where its model and statistics are, and how its env was built."""
+
+    path: Path
+    task: str
+    algo: str
+    model_path: Path
+    vecnormalize: Path | None
+    hyper: dict[str, Any] = field(default_factory=dict)
+    env_overrides: dict[str, Any] = field(default_factory=dict)
+    args: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def open(cls, path: str | Path) -> Agent:
+        """An agent folder or a run folder; a :class:`UsageError` naming what is missing."""
+        path = Path(path)
+        if not path.is_dir():
+            raise UsageError(f"no agent folder {str(path)!r} (an agent folder such as "
+                             "benchmarks/agents/position/sac, or a run folder under logs/)")
+        if (path / "model.zip").exists() or (path / "args.yml").exists():
+            missing = [name for name in AGENT_FILES if not (path / name).exists()]
+            if missing:
+                raise UsageError(f"{path} is not a complete agent folder: {', '.join(missing)} missing")
+            args = _read_yaml(path / "args.yml")
+            config = _read_yaml(path / "config.yml")
+            if not isinstance(args, dict) or not {"task", "algo"} <= set(args):
+                raise UsageError(f"{path / 'args.yml'} is corrupt (no task and algo in it)")
+            if not isinstance(config, dict) or len(config) != 1:
+                raise UsageError(f"{path / 'config.yml'} is corrupt (one env id with its hyperparameters expected)")
+            stats = path / "vecnormalize.pkl"
+            return cls(path, args["task"], args["algo"], path / "model.zip", stats if stats.exists() else None,
+                       dict(next(iter(config.values()))), dict(args.get("env_overrides") or {}), args)
+        from tasks.run_folder import RunFolder
+
+        try:
+            run = RunFolder.open(path)
+        except UsageError:
+            raise UsageError(f"{path} is neither an agent folder (model.zip, config.yml, args.yml) nor a run "
+                             "folder") from None
+        args = run.read_args()
+        if not run.model.exists():
+            raise UsageError(f"{path} has no final model yet ({run.model.name} missing)")
+        return cls(run.path, args["task"], args["algo"], run.model,
+                   run.vecnormalize if run.vecnormalize.exists() else None, run.read_hyper(),
+                   dict(args.get("env_overrides") or {}), args)
+
+    def factory(self, task: str | None = None, params: dict[str, Any] | None = None) -> EnvFactory:
+        """The env factory the agent trained with (``task`` another catalogue task, ``params`` env
+        parameters on top); a :class:`UsageError` for an unknown task or parameter or a bad value."""
+        from tasks.catalogue import get_task
+
+        task = task or self.task
+        try:
+            get_task(task)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+        factory = EnvFactory(task, self.hyper, {**self.env_overrides, **(params or {})})
+        try:
+            factory.make().close()
+        except (ValueError, TypeError) as exc:
+            raise UsageError(f"PARAMS: {' '.join(str(exc).split())}") from None
+        return factory
+
+    def load_model(self) -> Any:
+        from tasks.configs import algo_class
+
+        try:
+            return algo_class(self.algo).load(self.model_path, device="cpu")
+        except Exception as exc:
+            raise UsageError(f"{self.model_path} does not load as a {self.algo.upper()} model "
+                             f"({' '.join(str(exc).split())})") from None
+
+    def policy(self, model: Any = None) -> ModelPolicy:
+        """The deterministic policy on raw observations (normalised with the agent's statistics)."""
+        model = model if model is not None else self.load_model()
+        return ModelPolicy(model, load_normalizer(self.vecnormalize) if self.vecnormalize else None)
+
+
+def _read_yaml(path: Path) -> Any:
+    try:
+        return yaml.safe_load(path.read_text())
+    except yaml.YAMLError:
+        raise UsageError(f"{path} is corrupt (not YAML)") from None
+
+
+def parse_params(items: list[str] | None) -> dict[str, Any]:
+    """``key=value`` env parameters (``PARAMS=`` / ``--param``), values read with ``yaml.safe_load``."""
+    out: dict[str, Any] = {}
+    for item in items or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise UsageError(f"PARAMS takes key=value pairs, e.g. position_error_std=0.0007 delay=2 (got {item!r})")
+        try:
+            out[key.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError:
+            raise UsageError(f"PARAMS {key}: cannot read {value!r} (YAML)") from None
+    return out
+
+
+def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes: int = DEFAULT_EPISODES,
+                   first_seed: int = DEFAULT_FIRST_SEED, params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The harness's summary (success rate, final loss, normalised score, ...) of ``agent`` on ``task``
+    (default its own) over the seeds ``first_seed ..``, with env ``params`` on top of the agent's."""
+    from tasks.evaluate import evaluate
+
+    if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes < 1:
+        raise UsageError(f"EPISODES must be an integer >= 1 (got {episodes!r})")
+    if isinstance(first_seed, bool) or not isinstance(first_seed, int) or first_seed < 0:
+        raise UsageError(f"FIRST_SEED must be an integer >= 0 (got {first_seed!r})")
+    agent = agent if isinstance(agent, Agent) else Agent.open(agent)
+    factory = agent.factory(task, params)
+    model = agent.load_model()
+    probe = factory.make()
+    space = probe.observation_space
+    probe.close()
+    if getattr(model.observation_space, "shape", None) != getattr(space, "shape", None):
+        raise UsageError(f"{agent.path} was trained on {agent.task} with observations of shape "
+                         f"{model.observation_space.shape}; {factory.task} with these PARAMS gives {space.shape}")
+    return evaluate(factory.task, model=model, seeds=range(first_seed, first_seed + episodes),
+                    policy=agent.policy(model), make_env=factory.make)
+
+
+def print_summary(summary: dict[str, Any]) -> None:
+    """The summary as ``make baseline`` prints it (``success_rate:``, ``final_loss:``, ``normalised_score:``,
+    ...; ``-`` where a task has no normalised score)."""
+    summary = {k: v for k, v in summary.items() if k != "episodes_detail"}
+    summary.setdefault("normalised_score", "-")
+    for key, value in summary.items():
+        print(f"{key:>20}: {value}")
+
+
+def ship(run: Any, dest: str | Path, score: dict[str, Any] | None = None) -> Path:
+    """Copy a run folder's final model, VecNormalize statistics and config into agent folder ``dest``
+    (replacing what was there, through a temporary folder renamed when complete)."""
+    from tasks.run_folder import RunFolder
+
+    run = run if isinstance(run, RunFolder) else RunFolder.open(run)
+    dest = Path(dest)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    tmp = dest.with_name(f".{dest.name}.tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    shutil.copyfile(run.model, tmp / "model.zip")
+    if run.vecnormalize.exists():
+        shutil.copyfile(run.vecnormalize, tmp / "vecnormalize.pkl")
+    shutil.copyfile(run.config_file, tmp / "config.yml")
+    shutil.copyfile(run.args_file, tmp / "args.yml")
+    if score is not None:
+        (tmp / "score.yml").write_text(yaml.safe_dump(score, sort_keys=False))
+    old = dest.with_name(f".{dest.name}.old")
+    shutil.rmtree(old, ignore_errors=True)
+    if dest.exists():
+        dest.rename(old)
+    tmp.rename(dest)
+    shutil.rmtree(old, ignore_errors=True)
+    return dest
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m tasks.cli evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000]
+    [--param key=value ...]``."""
+    parser = Parser(prog="evaluate", description="Score a trained agent (agent or run folder) with the harness.")
+    parser.add_argument("--agent", required=True, help="an agent folder (benchmarks/agents/<task>/<algo>) or run")
+    parser.add_argument("--task", default=None, help="the task to score on (default the agent's own)")
+    parser.add_argument("--episodes", type=int, default=DEFAULT_EPISODES)
+    parser.add_argument("--first-seed", type=int, default=DEFAULT_FIRST_SEED,
+                        help="episode seeds first_seed .. first_seed + episodes - 1 (default the held-out 1000..)")
+    parser.add_argument("--param", nargs="*", action="extend", default=[], metavar="KEY=VALUE",
+                        help="env parameters, e.g. position_error_std=0.0007 delay=2 objects=[ball20]")
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes (EPISODES=) must be an integer >= 1 (got {args.episodes})")
+    if args.first_seed < 0:
+        parser.error(f"--first-seed (FIRST_SEED=) must be an integer >= 0 (got {args.first_seed})")
+    summary = evaluate_agent(args.agent, args.task, args.episodes, args.first_seed, parse_params(args.param))
+    print_summary(summary)
