@@ -1,0 +1,586 @@
+"""The learning benchmark (issue 14): train every setting of the seed's chapter 4 with SAC and DDPG over several
+seeds, score each final model with the evaluation harness on held-out episodes, and write the table
+``benchmarks/results/learning.md`` with one curve figure per setting (``learning_<setting>.png``).
+
+Run: ``make learn [TASKS="position coil-arena"] [ALGOS="sac ddpg"] [SEEDS=3] [WORKERS=2] [STEPS=N]``, or
+``.venv/bin/python benchmarks/learning.py --settings ... --seeds 3 --workers 2``; ``--report-only`` writes the
+table (partial: unfinished runs are listed as running / stopped / not started) from whatever runs exist.
+
+- **Runs.** Each (setting's task, algorithm, seed) is one run of :func:`tasks.train.train` with the task's zoo
+  hyperparameters (``zoo_configs/<algo>.yml``; ``n_timesteps`` unless ``--steps``), one torch / OpenMP thread,
+  in ``logs/learning/seed_<k>/<algo>/MagManTask-<task>-v0_1``. At most ``--workers`` runs go at once, each a
+  subprocess (``OMP_NUM_THREADS=1``) whose output goes to ``logs/learning/seed_<k>/<algo>/<task>.log``.
+  Progress is in the run folder: ``0.monitor.csv`` (every episode), ``evaluations.npz`` (every 5000 steps,
+  10 episodes), ``timing.yml``, ``checkpoints/``.
+- **Resume.** Running it again skips every complete run (its newest checkpoint holds the steps asked for),
+  resumes an incomplete one from its newest checkpoint (a kill loses at most 10000 steps; SIGTERM saves
+  first), and starts afresh one that died before its first checkpoint. Scores are cached in the run folder
+  (``learning_score.yml``), so a rerun only scores what is new.
+- **Held-out scoring.** Every final model is scored by the harness (:func:`tasks.agent.evaluate_agent`) on 20
+  episodes reset with seeds 1000-1019. No training or evaluation episode used one of them: the training env of
+  seed k is reset once with seed k (its later episodes continue that generator), the periodic evaluation env
+  once with 10000 + k, the recorder with 20000 + k, and a resume at step s adds s, moved off 1000-1999 if it
+  would land there (:func:`tasks.train.env_seed`).
+- **Shipped agents.** When the seed-0 run of a setting is complete and scored, its final model (not the best
+  seed's), VecNormalize statistics, config and score are copied to ``benchmarks/agents/<task>/<algo>/``.
+- **References.** The classical controller of each setting (PID, allocator, gradient flow) is scored by the
+  same harness on the same seeds (cached in ``logs/learning/references.yml``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
+
+LOG_DIR = ROOT / "logs" / "learning"
+RESULTS = ROOT / "benchmarks" / "results"
+AGENTS = ROOT / "benchmarks" / "agents"
+FIRST_SEED = 1000
+EPISODES = 20
+EVAL_FREQ = 5000
+EVAL_EPISODES = 10
+SCORE_FILE = "learning_score.yml"
+
+
+@dataclass(frozen=True)
+class Setting:
+    """One row of the issue's targets: the task trained, how its final models are scored, and the target.
+
+    kind: ``success`` (harness success rate >= threshold), ``force`` (median relative force error <=
+    threshold) or ``score`` (normalised score >= threshold). ``every_seed``: the target holds for the worst
+    seed, not the mean. ``max_median_error``: also the median final distance (m) at most this.
+    ``eval_params``: env parameters of the scoring episodes only (the training env is the task's).
+    ``reference``: (task, env parameters) the classical controller is scored on (its default controller).
+    """
+
+    name: str
+    task: str
+    label: str
+    kind: str
+    threshold: float
+    seed_result: str
+    eval_params: dict[str, Any] = field(default_factory=dict)
+    every_seed: bool = False
+    max_median_error: float | None = None
+    reference: tuple[str, dict[str, Any]] | None = None
+
+    def target_text(self) -> str:
+        if self.kind == "force":
+            text = f"median relative force error <= {self.threshold:.0%}"
+        elif self.kind == "score":
+            text = f"normalised score >= {self.threshold:g}"
+        else:
+            text = f"success >= {self.threshold:.0%}" + (" over every seed" if self.every_seed else "")
+        if self.max_median_error is not None:
+            text += f", median final error <= {self.max_median_error * 1e3:g} mm"
+        return text
+
+
+_REAL = {"share_velocity": False, "delay": LOOP_DELAY_FRAMES_REAL, "position_error_std": POSITION_NOISE_STD_REAL}
+SETTINGS: dict[str, Setting] = {s.name: s for s in [
+    Setting("position", "position", "position, 1 ball, velocities", "success", 0.95, "learned",
+            max_median_error=0.002),
+    Setting("position-delay", "position-delay", "position, 40 ms delay, evaluated with 0.7 mm noise", "success",
+            0.90, "learned (no noise)", eval_params={"position_error_std": POSITION_NOISE_STD_REAL},
+            reference=("position", {"delay": LOOP_DELAY_FRAMES_REAL, "position_error_std": POSITION_NOISE_STD_REAL})),
+    Setting("position-novel", "position-novel", "position without velocities (past frames and actions)", "success",
+            0.95, "failed", every_seed=True, reference=("position", {"share_velocity": False})),
+    Setting("position-real", "position-real", "position as the real platform senses it: no velocities, 40 ms "
+            "delay, 0.7 mm noise", "success", 0.90, "never tried", reference=("position", _REAL)),
+    Setting("position-5", "position-5", "position, 5 balls", "success", 0.90, '"significantly greater challenge"'),
+    Setting("coil-arena", "coil-arena", "coil control over the whole 8 x 8 arena", "force", 0.10,
+            "failed (centre only)"),
+    Setting("shaping-nodyn", "shaping-nodyn", "shaping, 10 balls, no dynamics", "score", 0.9, "learned"),
+    Setting("shaping-20-nodyn", "shaping-20-nodyn", "shaping, 20 balls, no dynamics", "score", 0.85, "learned"),
+    Setting("mixing-nodyn", "mixing-nodyn", "mixing, 5 + 5, no dynamics", "score", 0.7,
+            "learned (gradient controller 0.78)"),
+]}
+
+
+# --- where things are ---------------------------------------------------------------------------------------
+def seed_dir(log_dir: Path, seed: int) -> Path:
+    return Path(log_dir) / f"seed_{seed}"
+
+
+def find_run(log_dir: Path, task: str, algo: str, seed: int) -> Any:
+    """The run folder of (task, algo, seed), or None."""
+    from tasks.run_folder import RunFolder
+
+    runs = RunFolder.find(seed_dir(log_dir, seed), algo, task)
+    return runs[0] if runs else None
+
+
+def job_log(log_dir: Path, task: str, algo: str, seed: int) -> Path:
+    return seed_dir(log_dir, seed) / algo / f"{task}.log"
+
+
+def job_pid(log_dir: Path, task: str, algo: str, seed: int) -> Path:
+    return seed_dir(log_dir, seed) / algo / f"{task}.pid"
+
+
+def target_steps(task: str, algo: str, steps: int | None) -> int:
+    from tasks.configs import task_hyperparams
+
+    return int(steps if steps is not None else task_hyperparams(algo, task, None)["n_timesteps"])
+
+
+def checkpoint_steps(run: Any) -> int:
+    """Env steps of the run's newest complete checkpoint (0 when it has none)."""
+    from tasks.errors import UsageError
+
+    if run is None:
+        return 0
+    try:
+        return max(0, run.latest_checkpoint().steps)
+    except UsageError:
+        return 0
+
+
+def _alive(pid_file: Path) -> bool:
+    try:
+        pid = int(pid_file.read_text().split()[0])
+        os.kill(pid, 0)
+    except (OSError, ValueError, IndexError):
+        return False
+    return True
+
+
+# --- one worker: train (or resume, or skip), score, ship ---------------------------------------------------
+def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, settings: list[Setting],
+            episodes: int = EPISODES, first_seed: int = FIRST_SEED, agents: Path | None = AGENTS,
+            hyper_overrides: dict[str, Any] | None = None, eval_freq: int = EVAL_FREQ,
+            eval_episodes: int = EVAL_EPISODES, rerun: bool = False) -> Path:
+    """Train (task, algo, seed) to ``steps`` (resuming or skipping what exists), score its final model for each
+    setting of that task, and ship the seed-0 model. Returns the run folder."""
+    from tasks.train import train
+
+    total = target_steps(task, algo, steps)
+    run = find_run(log_dir, task, algo, seed)
+    done = checkpoint_steps(run)
+    if run is not None and done == 0:
+        print(f"{run.path}: no complete checkpoint, starting afresh", flush=True)
+        run.remove()
+        run = None
+    if run is None:
+        path = train(task, algo, seed=seed, steps=total, log_dir=seed_dir(log_dir, seed), eval_freq=eval_freq,
+                     eval_episodes=eval_episodes, progress_bar=False, rerun=rerun, threads=1,
+                     hyper_overrides=hyper_overrides)
+    elif done < total:
+        print(f"{run.path}: resuming from {done} to {total} env steps", flush=True)
+        path = train(None, steps=total, resume=run.path, eval_freq=eval_freq, progress_bar=False, rerun=rerun,
+                     threads=1)
+    else:
+        print(f"{run.path}: complete ({done} env steps), skipped", flush=True)
+        path = run.path
+    run = find_run(log_dir, task, algo, seed)
+    if checkpoint_steps(run) < total:  # stopped by a signal: resumed next time
+        return Path(path)
+    for setting in settings:
+        score = score_run(run, setting, episodes, first_seed)
+        if seed == 0 and agents is not None and setting.task == task:
+            from tasks.agent import ship
+
+            dest = Path(agents) / task / algo
+            if not (dest / "score.yml").exists() or yaml.safe_load((dest / "score.yml").read_text()) != score:
+                ship(run, dest, score)
+                print(f"shipped {dest}", flush=True)
+    return Path(path)
+
+
+def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: int = FIRST_SEED) -> dict[str, Any]:
+    """The harness's figures of the run's final model for ``setting`` (cached in the run folder)."""
+    from tasks.agent import evaluate_agent
+
+    steps = checkpoint_steps(run)
+    key = {"setting": setting.name, "steps": steps, "episodes": episodes, "first_seed": first_seed,
+           "params": dict(setting.eval_params)}
+    cache_file = run.path / SCORE_FILE
+    cache = yaml.safe_load(cache_file.read_text()) if cache_file.exists() else None
+    cache = cache if isinstance(cache, dict) else {}
+    hit = cache.get(setting.name)
+    if hit and all(hit.get(k) == v for k, v in key.items()):
+        return hit
+    summary = evaluate_agent(run.path, None, episodes, first_seed, dict(setting.eval_params))
+    finals = [float(e["final_loss"]) for e in summary["episodes_detail"]]
+    score = {**key, "success_rate": float(summary["success_rate"]), "final_loss": float(summary["final_loss"]),
+             "final_loss_median": float(np.median(finals)), "final_losses": finals,
+             "normalised_score": (float(summary["normalised_score"]) if "normalised_score" in summary else None)}
+    cache[setting.name] = score
+    tmp = cache_file.with_name(f".{cache_file.name}.tmp-{os.getpid()}")
+    tmp.write_text(yaml.safe_dump(cache, sort_keys=False))
+    os.replace(tmp, cache_file)
+    return score
+
+
+def value_of(setting: Setting, score: dict[str, Any]) -> float:
+    """The figure the target is about: success rate, median relative force error or normalised score."""
+    if setting.kind == "force":
+        return float(score["final_loss_median"])
+    if setting.kind == "score":
+        return float(score["normalised_score"])
+    return float(score["success_rate"])
+
+
+# --- the classical references ---------------------------------------------------------------------------
+def reference(setting: Setting, log_dir: Path, episodes: int, first_seed: int) -> dict[str, Any]:
+    """The default classical controller of the setting, scored by the harness on the same seeds (cached)."""
+    from tasks.evaluate import evaluate
+
+    cache_file = Path(log_dir) / "references.yml"
+    cache = (yaml.safe_load(cache_file.read_text()) if cache_file.exists() else None) or {}
+    task, params = setting.reference or (setting.task, setting.eval_params)
+    key = f"{setting.name}|{task}|{json.dumps(params, sort_keys=True)}|{episodes}|{first_seed}"
+    if key not in cache:
+        s = evaluate(task, seeds=range(first_seed, first_seed + episodes), **params)
+        finals = [float(e["final_loss"]) for e in s["episodes_detail"]]
+        cache[key] = {"policy": s["policy"], "success_rate": float(s["success_rate"]),
+                      "final_loss_median": float(np.median(finals)),
+                      "normalised_score": float(s["normalised_score"]) if "normalised_score" in s else None}
+        cache_file.parent.mkdir(parents=True, exist_ok=True)
+        tmp = cache_file.with_name(f".{cache_file.name}.tmp-{os.getpid()}")
+        tmp.write_text(yaml.safe_dump(cache, sort_keys=False))
+        os.replace(tmp, cache_file)
+    return cache[key]
+
+
+# --- the report ------------------------------------------------------------------------------------------
+def fmt_value(setting: Setting, value: float) -> str:
+    if setting.kind == "success":
+        return f"{value:.0%}"
+    if setting.kind == "force":
+        return f"{value:.1%}"
+    return f"{value:.3f}"
+
+
+def fmt_wall(seconds: float | None) -> str:
+    if seconds is None:
+        return "-"
+    return f"{seconds / 60:.1f} min" if seconds < 3600 else f"{seconds / 3600:.2f} h"
+
+
+def wall_at(timing: dict[str, Any], step: float) -> float:
+    """Wall time (s, every session together) at env step ``step``, linear within each session."""
+    wall = 0.0
+    for seg in timing.get("segments", []):
+        start, end, seg_wall = seg["start_step"], seg["end_step"], seg["wall_s"]
+        if step <= end:
+            return wall + seg_wall * (step - start) / max(end - start, 1)
+        wall += seg_wall
+    return wall
+
+
+def time_to_target(run: Any, setting: Setting) -> float | None:
+    """Wall time at the first periodic evaluation (10 episodes, the callback's own seeds) that meets the
+    target: success rate >= threshold (coil control: half the episodes' median error within it, i.e. the
+    median episode meets it). None for score targets (the callback does not compute the normalised score)
+    or when it was not reached."""
+    if setting.kind == "score" or not run.evaluations.exists():
+        return None
+    data = np.load(run.evaluations)
+    if "successes" not in data or not len(data["successes"]):
+        return None
+    need = 0.5 if setting.kind == "force" else setting.threshold
+    rates = np.asarray(data["successes"], dtype=float).mean(axis=1)
+    hits = np.flatnonzero(rates >= need - 1e-9)
+    if not hits.size:
+        return None
+    return wall_at(run.read_timing(), float(data["timesteps"][hits[0]]))
+
+
+def policy_label(algo: str, run: Any) -> str:
+    from tasks.configs import parse_python_literal, task_hyperparams
+    from tasks.sweep import arch_label
+
+    hyper = run.read_hyper() if run is not None else task_hyperparams(algo, "position", None)
+    kwargs = hyper.get("policy_kwargs") or {}
+    kwargs = parse_python_literal(kwargs) if isinstance(kwargs, str) else kwargs
+    net = kwargs.get("net_arch") if isinstance(kwargs, dict) else None
+    return arch_label(algo, net if isinstance(net, list) else None)
+
+
+def status_of(log_dir: Path, task: str, algo: str, seed: int, total: int) -> tuple[str, Any]:
+    """('complete' | 'running' | 'stopped' | 'not started', run folder or None)."""
+    run = find_run(log_dir, task, algo, seed)
+    if run is not None and checkpoint_steps(run) >= total:
+        return "complete", run
+    if _alive(job_pid(log_dir, task, algo, seed)):
+        return "running", run
+    return ("stopped" if run is not None else "not started"), run
+
+
+def write_report(settings: list[Setting], algos: list[str], seeds: list[int], steps: int | None, log_dir: Path,
+                 results: Path, episodes: int = EPISODES, first_seed: int = FIRST_SEED, figures: bool = True,
+                 score_missing: bool = True, name: str = "learning") -> Path:
+    """``<results>/<name>.md`` and one ``<name>_<setting>.png`` per setting from whatever runs exist."""
+    from tasks.report import WINDOW, band, monitor_curve
+
+    rows = ["# Learning benchmark (issue 14)\n",
+            f"Final models scored by the evaluation harness on {episodes} episodes, seeds {first_seed}-"
+            f"{first_seed + episodes - 1} (no training or evaluation-callback episode used them), deterministic "
+            "policy. Value: mean over the seeds done (min - max; each seed's value in seed order). Wall time "
+            "with one thread per run, two runs at a time on 2 cores; to the target: the first periodic "
+            "evaluation meeting it, mean over the seeds that reached it. Reference: the classical "
+            "controller on the same episodes. Curves: `" + name + "_<setting>.png`.\n",
+            "| setting | task | algorithm | policy | env steps | wall to target | wall total | result | "
+            "classical reference | seed (thesis) | target | met | runs |",
+            "|---|---|---|---|---:|---:|---:|---|---|---|---|---|---|"]
+    for setting in settings:
+        ref = reference(setting, log_dir, episodes, first_seed)
+        ref_value = ref["final_loss_median"] if setting.kind == "force" else (
+            ref["normalised_score"] if setting.kind == "score" else ref["success_rate"])
+        ref_text = f"{ref['policy']}: {fmt_value(setting, ref_value)}" + (
+            f", median error {ref['final_loss_median'] * 1e3:.1f} mm" if setting.max_median_error else "")
+        curves: dict[str, list[Any]] = {}
+        for algo in algos:
+            total = target_steps(setting.task, algo, steps)
+            values, errors, walls, to_target, states, label_run = [], [], [], [], [], None
+            for seed in seeds:
+                state, run = status_of(log_dir, setting.task, algo, seed, total)
+                label_run = label_run or run
+                if run is not None and run.monitor.exists():
+                    curves.setdefault(algo, []).append(run)
+                if state != "complete":
+                    done = checkpoint_steps(run)
+                    states.append(f"seed {seed} {state}" + (f" ({done:,} steps)" if done else ""))
+                    continue
+                cache = yaml.safe_load((run.path / SCORE_FILE).read_text()) if (run.path / SCORE_FILE).exists() \
+                    else {}
+                score = (cache or {}).get(setting.name)
+                if score is None or score.get("steps") != checkpoint_steps(run) or score.get("episodes") != episodes:
+                    if not score_missing:
+                        states.append(f"seed {seed} not scored")
+                        continue
+                    score = score_run(run, setting, episodes, first_seed)
+                values.append(value_of(setting, score))
+                errors.append(score["final_loss_median"])
+                walls.append(float(run.read_timing().get("wall_s", 0.0)))
+                to_target.append(time_to_target(run, setting))
+            done_n = len(values)
+            if values:
+                per_seed = ", ".join(fmt_value(setting, v) for v in values)
+                result = (f"{fmt_value(setting, float(np.mean(values)))} ({fmt_value(setting, min(values))} - "
+                          f"{fmt_value(setting, max(values))}; {per_seed})")
+                if setting.max_median_error is not None:
+                    result += f"; median error {np.mean(errors) * 1e3:.2f} mm"
+                agg = min(values) if setting.every_seed else float(np.mean(values))
+                met = agg <= setting.threshold if setting.kind == "force" else agg >= setting.threshold - 1e-9
+                if setting.max_median_error is not None:
+                    met = met and float(np.mean(errors)) <= setting.max_median_error
+                met_text = ("met" if met else "missed") + ("" if done_n == len(seeds) else
+                                                          f" so far ({done_n} of {len(seeds)} seeds)")
+                reached = [t for t in to_target if t is not None]
+                target_wall = "-" if setting.kind == "score" else (
+                    f"{fmt_wall(float(np.mean(reached)))} ({len(reached)}/{done_n})" if reached else "not reached")
+                wall = f"{fmt_wall(float(np.mean(walls)))} per run"
+            else:
+                result, met_text, target_wall, wall = "-", "-", "-", "-"
+            runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
+            rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy_label(algo, label_run)} | "
+                        f"{total:,} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
+                        f"{setting.target_text()} | {met_text} | {runs_text} |")
+        if figures and curves:
+            _figure(setting, curves, results / f"{name}_{setting.name}.png", WINDOW, band, monitor_curve)
+    results.mkdir(parents=True, exist_ok=True)
+    out = results / f"{name}.md"
+    out.write_text("\n".join(rows) + "\n")
+    return out
+
+
+def _figure(setting: Setting, curves: dict[str, list[Any]], path: Path, window: int, band: Any,
+            monitor_curve: Any) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import warnings
+
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for algo, runs in sorted(curves.items()):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a monitor file without a finished episode yet
+            data = [monitor_curve(r.path) for r in runs]
+        x, mean, low, high = band(data)
+        if len(x):
+            (line,) = ax.plot(x, mean, label=f"{policy_label(algo, runs[0])}, {len(runs)} seeds")
+            ax.fill_between(x, low, high, color=line.get_color(), alpha=0.25, linewidth=0)
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel(f"episode reward (running mean of {window})")
+    ax.set_title(f"{setting.label} ({setting.task})", fontsize=9)
+    ax.grid(alpha=0.3)
+    if ax.lines:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# --- the scheduler ---------------------------------------------------------------------------------------
+def jobs_for(settings: list[Setting], algos: list[str], seeds: list[int]) -> list[tuple[str, str, int]]:
+    """(task, algo, seed), seed-major (every setting's seed 0 first, so agents ship early), no duplicates."""
+    out: list[tuple[str, str, int]] = []
+    for seed in seeds:
+        for s in settings:
+            for algo in algos:
+                if (s.task, algo, seed) not in out:
+                    out.append((s.task, algo, seed))
+    return out
+
+
+def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
+    """Run every job in a subprocess, at most ``args.workers`` at once; the report after each one ends.
+    Returns the number of failed jobs. SIGTERM / Ctrl-C stop the workers (they save a checkpoint)."""
+    seeds = list(range(args.seeds))
+    pending = [j for j in jobs_for(settings, args.algos, seeds)]
+    running: dict[tuple[str, str, int], subprocess.Popen] = {}
+    failed: list[str] = []
+    stop = {"now": False}
+
+    def _stop(signum: int, frame: Any) -> None:
+        stop["now"] = True
+
+    signal.signal(signal.SIGTERM, _stop)
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+           "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    try:
+        while (pending or running) and not stop["now"]:
+            while pending and len(running) < args.workers:
+                task, algo, seed = job = pending.pop(0)
+                total = target_steps(task, algo, args.steps)
+                state, run = status_of(args.log_dir, task, algo, seed, total)
+                if state == "running":
+                    print(f"{task} {algo} seed {seed}: already running elsewhere, left to it", flush=True)
+                    continue
+                log = job_log(args.log_dir, task, algo, seed)
+                log.parent.mkdir(parents=True, exist_ok=True)
+                cmd = [sys.executable, str(Path(__file__).resolve()), "--worker", task, algo, str(seed),
+                       "--log-dir", str(args.log_dir), "--episodes", str(args.episodes), "--first-seed",
+                       str(args.first_seed), "--agents", str(args.agents), "--eval-freq", str(args.eval_freq),
+                       "--eval-episodes", str(args.eval_episodes), "--settings", *[s.name for s in settings]]
+                if args.steps is not None:
+                    cmd += ["--steps", str(args.steps)]
+                if args.hyperparams:
+                    cmd += ["--hyperparams", args.hyperparams]
+                if args.rerun:
+                    cmd.append("--rerun")
+                with open(log, "a") as fh:
+                    fh.write(f"\n--- {time.strftime('%Y-%m-%d %H:%M:%S')} {task} {algo} seed {seed} ---\n")
+                    fh.flush()
+                    proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
+                job_pid(args.log_dir, task, algo, seed).write_text(str(proc.pid))
+                running[job] = proc
+                print(f"started {task} {algo} seed {seed} (pid {proc.pid}, log {log})", flush=True)
+            time.sleep(args.poll)
+            for job, proc in list(running.items()):
+                if proc.poll() is None:
+                    continue
+                del running[job]
+                job_pid(args.log_dir, *job).unlink(missing_ok=True)
+                task, algo, seed = job
+                if proc.returncode:
+                    failed.append(f"{task} {algo} seed {seed} (exit {proc.returncode}, "
+                                  f"see {job_log(args.log_dir, *job)})")
+                print(f"finished {task} {algo} seed {seed} (exit {proc.returncode})", flush=True)
+                report(args, settings)
+    except KeyboardInterrupt:
+        stop["now"] = True
+    finally:
+        for proc in running.values():
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGTERM)  # train saves a checkpoint, then exits
+        for job, proc in running.items():
+            try:
+                proc.wait(timeout=120)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+            job_pid(args.log_dir, *job).unlink(missing_ok=True)
+    if stop["now"]:
+        print("stopped; run the same command again to resume", flush=True)
+    for line in failed:
+        print(f"failed: {line}", file=sys.stderr)
+    return len(failed)
+
+
+def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
+    out = write_report(settings, args.algos, list(range(args.seeds)), args.steps, args.log_dir, args.results,
+                       args.episodes, args.first_seed, figures=not args.no_figures,
+                       score_missing=not args.no_score, name=args.name)
+    print(f"table: {out}", flush=True)
+    return out
+
+
+def parse(argv: list[str] | None) -> tuple[argparse.Namespace, list[Setting]]:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--settings", nargs="*", default=None, help=f"default all: {', '.join(SETTINGS)}")
+    parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"])
+    parser.add_argument("--seeds", type=int, default=3, help="seeds 0 .. N-1")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--steps", type=int, default=None, help="every run's total env steps (default: zoo's)")
+    parser.add_argument("--episodes", type=int, default=EPISODES, help="held-out scoring episodes")
+    parser.add_argument("--first-seed", type=int, default=FIRST_SEED)
+    parser.add_argument("--eval-freq", type=int, default=EVAL_FREQ)
+    parser.add_argument("--eval-episodes", type=int, default=EVAL_EPISODES)
+    parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
+    parser.add_argument("--results", type=Path, default=RESULTS)
+    parser.add_argument("--agents", type=Path, default=AGENTS)
+    parser.add_argument("--name", default="learning", help="table and figure file stem")
+    parser.add_argument("--hyperparams", default=None, help="JSON dict over the zoo's (new runs only; tests)")
+    parser.add_argument("--rerun", action="store_true", help="write Rerun recordings of the evaluations")
+    parser.add_argument("--report-only", action="store_true", help="write the table from the runs there are")
+    parser.add_argument("--no-score", action="store_true", help="with --report-only: do not score, list as such")
+    parser.add_argument("--no-figures", action="store_true")
+    parser.add_argument("--poll", type=float, default=5.0, help=argparse.SUPPRESS)
+    parser.add_argument("--worker", nargs=3, metavar=("TASK", "ALGO", "SEED"), default=None, help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    unknown = [s for s in (args.settings or []) if s not in SETTINGS]
+    if unknown:
+        parser.error(f"unknown setting(s) {unknown}; valid: {', '.join(SETTINGS)}")
+    if args.episodes < 1 or args.seeds < 1 or args.workers < 1:
+        parser.error("--episodes, --seeds and --workers must be >= 1")
+    from tasks.configs import ALGOS
+
+    bad = [a for a in args.algos if a not in ALGOS]
+    if bad:
+        parser.error(f"unknown algorithm(s) {bad}; valid: {', '.join(ALGOS)}")
+    args.log_dir, args.results, args.agents = args.log_dir.resolve(), args.results.resolve(), args.agents.resolve()
+    settings = [SETTINGS[s] for s in (args.settings or SETTINGS)]
+    return args, settings
+
+
+def main(argv: list[str] | None = None) -> int:
+    args, settings = parse(argv)
+    if args.worker:
+        task, algo, seed = args.worker
+        run_job(task, algo, int(seed), args.steps, args.log_dir, [s for s in settings if s.task == task],
+                args.episodes, args.first_seed, args.agents,
+                json.loads(args.hyperparams) if args.hyperparams else None, args.eval_freq, args.eval_episodes,
+                args.rerun)
+        return 0
+    if not args.report_only:
+        failed = schedule(args, settings)
+    else:
+        failed = 0
+    report(args, settings)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,177 @@
+"""The learning benchmark, shipped agents and ``evaluate`` (issue 14), on smoke budgets: a tiny setting trained
+for two seeds, resumed (skipped when complete), scored; an agent folder scored with the harness, env
+parameters passed through, one-line errors; the new tasks (position-real, coil control over the arena)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3")
+
+from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
+from tasks.catalogue import get_task  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+TINY = '{"learning_starts": 100, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}}'
+
+
+def _learn(base: Path, *extra: str) -> subprocess.CompletedProcess:
+    cmd = [sys.executable, str(ROOT / "benchmarks" / "learning.py"), "--settings", "position", "--algos", "sac",
+           "--seeds", "2", "--workers", "2", "--steps", "300", "--episodes", "2", "--eval-freq", "200",
+           "--eval-episodes", "1", "--log-dir", str(base / "logs"), "--results", str(base / "results"),
+           "--agents", str(base / "agents"), "--poll", "0.5", "--hyperparams", TINY, *extra]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=ROOT)
+
+
+@pytest.fixture(scope="module")
+def bench(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    base = tmp_path_factory.mktemp("learning")
+    proc = _learn(base)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return base
+
+
+def test_benchmark_trains_two_seeds_scores_them_and_writes_the_table(bench: Path) -> None:
+    table = (bench / "results" / "learning.md").read_text()
+    row = next(line for line in table.splitlines() if line.startswith("| position, 1 ball"))
+    assert "| SAC | SAC (2x16) | 300 |" in row and "2/2 done" in row
+    result = row.split(" | ")[7]
+    assert result.count("%") >= 5  # mean (min - max; seed 0, seed 1)
+    assert "pid: 100%" in row and "learned" in row and "success >= 95%" in row
+    for seed in (0, 1):
+        run = next((bench / "logs" / f"seed_{seed}" / "sac").glob("MagManTask-position-v0_*"))
+        score = yaml.safe_load((run / "learning_score.yml").read_text())["position"]
+        assert score["first_seed"] == 1000 and score["episodes"] == 2 and score["steps"] == 300
+        assert (run / "0.monitor.csv").exists() and (run / "evaluations.npz").exists()
+        args = yaml.safe_load((run / "MagManTask-position-v0" / "args.yml").read_text())
+        assert args["seed"] == seed
+    assert (bench / "results" / "learning_position.png").exists()
+    agent = bench / "agents" / "position" / "sac"
+    assert {p.name for p in agent.iterdir()} >= {"model.zip", "config.yml", "args.yml", "score.yml"}
+    assert yaml.safe_load((agent / "args.yml").read_text())["seed"] == 0  # seed 0, not the best seed
+
+
+def test_a_complete_run_is_skipped_and_the_report_is_partial_without_runs(bench: Path, tmp_path: Path) -> None:
+    run = next((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))
+    stamp = (run / "MagManTask-position-v0.zip").stat().st_mtime_ns
+    proc = _learn(bench)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert (run / "MagManTask-position-v0.zip").stat().st_mtime_ns == stamp
+    assert "complete (300 env steps), skipped" in (bench / "logs" / "seed_0" / "sac" / "position.log").read_text()
+    assert len(list((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))) == 1
+    # a report from no runs at all: every seed listed as not started
+    proc = _learn(tmp_path, "--report-only", "--no-figures")
+    assert proc.returncode == 0, proc.stderr
+    row = next(line for line in (tmp_path / "results" / "learning.md").read_text().splitlines()
+               if line.startswith("| position, 1 ball"))
+    assert "0/2 done; seed 0 not started; seed 1 not started" in row
+
+
+def test_resume_continues_an_incomplete_run(bench: Path) -> None:
+    proc = _learn(bench, "--steps", "400", "--settings", "position")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    log = (bench / "logs" / "seed_1" / "sac" / "position.log").read_text()
+    assert "resuming from 300 to 400 env steps" in log
+    run = next((bench / "logs" / "seed_1" / "sac").glob("MagManTask-position-v0_*"))
+    assert yaml.safe_load((run / "learning_score.yml").read_text())["position"]["steps"] == 400
+
+
+def test_cli_evaluate_prints_the_harness_lines(bench: Path, capsys: pytest.CaptureFixture) -> None:
+    from tasks.cli import main
+
+    main(["evaluate", "--agent", str(bench / "agents" / "position" / "sac"), "--episodes", "2",
+          "--param", "position_error_std=0.0007"])
+    out = capsys.readouterr().out
+    for key in ("success_rate:", "final_loss:", "normalised_score:"):
+        assert sum(line.strip().startswith(key) for line in out.splitlines()) == 1, out
+
+
+def test_params_reach_the_env_and_a_run_folder_is_an_agent(bench: Path) -> None:
+    from tasks.agent import Agent, parse_params
+
+    agent = Agent.open(bench / "agents" / "position" / "sac")
+    params = parse_params(["position_error_std=0.0007", "delay=2", "objects=[ball20]"])
+    assert params == {"position_error_std": 0.0007, "delay": 2, "objects": ["ball20"]}
+    env = agent.factory(None, params).make()
+    config = env.unwrapped.config
+    assert config["position_error_std"] == 0.0007 and config["delay"] == 2 and config["objects"] == ["ball20"]
+    assert env.unwrapped.reward_weights["distance"] == -10.0  # the task's own parameters stay
+    env.close()
+    run = next((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))
+    assert Agent.open(run).task == "position"
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["--agent", "no/such/agent"], "no agent folder"),
+    (["--agent", "AGENT", "--param", "no_such_param=1", "--episodes", "1"], "no_such_param"),
+    (["--agent", "AGENT", "--param", "delay"], "key=value"),
+    (["--agent", "AGENT", "--episodes", "0"], "--episodes"),
+    (["--agent", "AGENT", "--param", "delay=2", "--episodes", "1"], "shape"),
+])
+def test_one_line_errors(bench: Path, argv: list[str], needle: str, capsys: pytest.CaptureFixture) -> None:
+    from tasks.cli import main
+
+    agent = str(bench / "agents" / "position" / "sac")
+    with pytest.raises(SystemExit) as exc:
+        main(["evaluate", *[agent if a == "AGENT" else a for a in argv]])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and needle in err, err
+
+
+def test_view_records_one_episode_of_an_agent(bench: Path, tmp_path: Path, capsys: pytest.CaptureFixture,
+                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    import tasks.view as view
+    from tasks.cli import main
+
+    monkeypatch.setattr(view, "VIEW_DIR", tmp_path)
+    main(["view", "--agent", str(bench / "agents" / "position" / "sac"), "--dry-run"])
+    out = capsys.readouterr().out
+    assert "recorded one episode" in out
+    assert list(tmp_path.glob("*.rrd"))
+
+
+def test_position_real_is_the_platforms_sensing() -> None:
+    env = get_task("position-real").make()
+    c = env.unwrapped.config
+    assert c["delay"] == LOOP_DELAY_FRAMES_REAL and c["position_error_std"] == POSITION_NOISE_STD_REAL
+    assert not c["share_velocity"]
+    assert env.unwrapped.reward_weights["distance"] == -10.0
+    import gymnasium as gym
+
+    assert gym.make("MagMan/Position-v0").unwrapped.reward_weights["distance"] == -1.0  # the source's default
+
+
+def test_coil_arena_asks_a_fresh_reachable_question_every_step_and_the_allocator_answers_it() -> None:
+    from magman_env.control.allocation import CoilForceAllocator
+
+    env = get_task("coil-arena").make()
+    policy = CoilForceAllocator()
+    obs, _ = env.reset(seed=1000)
+    policy.reset(env)
+    base = env.unwrapped
+    f_max = base.config["desired_force_max"]
+    positions, desired = [], []
+    while True:
+        positions.append(base.engine.positions[0].copy())
+        desired.append(base.desired[0].copy())
+        np.testing.assert_allclose(obs[-2:], base.desired[0], rtol=1e-6)  # the observation shows the question
+        obs, _, terminated, truncated, info = env.step(policy(obs))
+        if terminated or truncated:
+            break
+    positions, desired = np.array(positions), np.array(desired)
+    assert len(positions) == 100
+    assert np.ptp(positions, axis=0).min() > 0.12  # spread over the arena, not the centre
+    assert len(np.unique(positions[:, 0])) == 100  # a fresh position every step
+    magnitude = np.hypot(desired[:, 0], desired[:, 1])
+    assert magnitude.max() <= f_max + 1e-12 and np.mean(magnitude >= 0.1 * f_max - 1e-12) >= 0.9
+    assert magnitude.min() > 0.0
+    # reachable: the allocator meets them (issue 14: ~0.25 % over 10 balls)
+    assert info["reward_terms"]["median_relative_force_error"] < 0.01
+    assert info["is_success"]
