@@ -106,8 +106,6 @@ def uniform_integral(kernels: GaussianSet, width: float, height: float,
     dj = np.exp(-kernels.alpha * c * c) - np.exp(-kernels.alpha * (lengths - c) ** 2)
     djx, djy = dj[:, 0], dj[:, 1]
     value = float((scale * jx * jy).sum())
-    if not with_grad:
-        return value, None
     return value, np.stack([scale * djx * jy, scale * jx * djy], axis=1)
 
 

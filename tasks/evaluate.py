@@ -73,10 +73,9 @@ def build_env(spec: TaskSpec, via_allocator: bool = False, **overrides: Any) -> 
 
 
 def run_episode(env: gym.Env, policy: Any, seed: int, metric: str) -> EpisodeResult:
-    obs, _ = env.reset(seed=seed)
-    base = env.unwrapped
+    obs, reset_info = env.reset(seed=seed)
     policy.reset(env)
-    initial = base._reward_terms(base._idle_action()).get(metric, float("nan"))
+    initial = reset_info["reward_terms"].get(metric, float("nan"))  # the terms at reset
     hint = env if isinstance(env, ForceToCurrent) else None
     first_success: int | None = None
     terms: dict[str, float] = {}

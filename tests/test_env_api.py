@@ -10,6 +10,7 @@ from gymnasium.utils.env_checker import check_env
 
 import magman_env
 from magman_env import ActuatorArray, Ball10mm, Ball15mm, Ball20mm, Polygon, grid_positions
+from magman_env.palette import STEEL
 from magman_env.physics.coil_model import CoilInteraction
 from magman_env.physics.constants import BALL_15MM
 
@@ -23,10 +24,22 @@ VARIANTS = [
 ]
 
 
-def test_ids_are_registered() -> None:
-    assert "MagMan/Position-v0" in magman_env.ENV_IDS
-    for env_id in magman_env.ENV_IDS:
-        assert env_id in gym.registry
+EPISODE_STEPS = {"MagMan/Position-v0": 500, "MagMan/CoilForce-v0": 100, "MagMan/Shaping-v0": 200,
+                 "MagMan/Mixing-v0": 200, "MagMan/Brownian-v0": 1000}
+
+
+def test_every_id_truncates_after_its_documented_length(env_id: str) -> None:
+    """gym.make gives the task's class, and the episode is truncated exactly at the documented length."""
+    env = gym.make(env_id, simulate_dynamics=False)
+    assert type(env.unwrapped).__name__ == env_id.split("/")[1].split("-")[0] + "Env"
+    env.reset(seed=0)
+    idle = np.clip(np.zeros(env.action_space.shape), env.action_space.low, env.action_space.high)
+    for k in range(EPISODE_STEPS[env_id]):
+        _, _, terminated, truncated, _ = env.step(idle)
+        assert truncated == (k == EPISODE_STEPS[env_id] - 1) or terminated
+        if terminated:
+            break
+    assert set(magman_env.ENV_IDS) == set(EPISODE_STEPS)
 
 
 @pytest.mark.parametrize("kwargs", VARIANTS, ids=lambda k: ",".join(f"{a}={b}" for a, b in k.items()) or "default")
@@ -249,6 +262,22 @@ def test_rgb_array_render() -> None:
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
     assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 5  # coils, balls, polygon, glass, walls
+
+
+def test_rgb_frame_draws_y_up() -> None:
+    """A ball in the lower-left corner is in the frame's lower-left (high row, low column), in its colour,
+    and nothing is drawn at the mirrored (upper-left) place."""
+    env = make(n_objects=1, render_mode="rgb_array")
+    env.reset(seed=0, options={"starting_positions": [[0.04, 0.03]], "goals": [[0.16, 0.16]]})
+    frame = env.render()
+    h, w, _ = frame.shape
+    is_steel = (np.abs(frame.astype(int) - np.array(STEEL)).max(axis=2) <= 2)
+    rows, cols = np.nonzero(is_steel)
+    assert len(rows) > 50
+    scale = w / (0.2 * 1.06)
+    assert abs(cols.mean() - (0.03 * 0.2 * scale + 0.04 * scale)) < 2  # x right from the left wall
+    assert abs(rows.mean() - (h - 0.03 * 0.2 * scale - 0.03 * scale)) < 2  # y up from the bottom wall
+    assert rows.min() > h / 2 and cols.max() < w / 2
 
 
 def test_record_video_writes_an_mp4(tmp_path) -> None:

@@ -104,3 +104,23 @@ def test_training_writes_one_recording_per_run(tmp_path: Path) -> None:
     monitor = np.genfromtxt(run / "0.monitor.csv", delimiter=",", skip_header=2, usecols=0)
     np.testing.assert_allclose(sorted(rewards), sorted(np.atleast_1d(monitor)), rtol=1e-5)
     assert "/train/actor_loss" in rows
+
+
+def test_density_images_are_y_up_and_the_reward_kernels(tmp_path: Path) -> None:
+    """Balls in the lower-left corner are hot in the image's lower-left (row 0 is y = height), and the image
+    is the shaping reward's kernel density (rewards.kernels) on the pixel grid."""
+    from magman_env.rerun_view import EpisodeRecorder, new_stream
+    from rewards.kernels import GaussianSet
+
+    env = make("MagMan/Shaping-v0", simulate_dynamics=False)
+    env.reset(seed=0)
+    recorder = EpisodeRecorder(env, new_stream(tmp_path / "d.rrd", env=env))
+    recorder.begin()
+    corner = np.array([[0.02 + 0.016 * (k % 5), 0.02 + 0.016 * (k // 5)] for k in range(10)])
+    image = recorder.density_image(corner)
+    n = image.shape[0]
+    row, col = np.unravel_index(np.argmax(image), image.shape)
+    assert row > 3 * n // 4 and col < n // 2
+    x = (np.arange(n) + 0.5) * 0.2 / n
+    np.testing.assert_allclose(image[::-1], GaussianSet.balls(corner, 0.04).evaluate(x, x))
+    recorder.stream.disconnect()
