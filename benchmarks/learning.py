@@ -264,7 +264,7 @@ def fmt_value(setting: Setting, value: float) -> str:
     if setting.kind == "success":
         return f"{value:.0%}"
     if setting.kind == "force":
-        return f"{value:.1%}"
+        return f"{value:.2%}"
     return f"{value:.3f}"
 
 
