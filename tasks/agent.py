@@ -3,7 +3,8 @@ one of its episodes in Rerun (``make view AGENT=...``), and ship a run's final m
 
 An agent folder (``benchmarks/agents/<task>/<algo>/``) holds
 
-    model.zip           the SB3 model (the run's final model, not its best one)
+    model.zip           the SB3 model (the run's final model, not its best one), its optimizers' moments
+                        dropped to halve the size: for evaluation (continue training from the run folder)
     vecnormalize.pkl    its VecNormalize statistics, when it trained with them
     config.yml          the hyperparameters (``{<TaskId>: {...}}``, as in the run folder)
     args.yml            task, algo, seed, steps, env overrides (as in the run folder)
@@ -172,7 +173,7 @@ def ship(run: Any, dest: str | Path, score: dict[str, Any] | None = None) -> Pat
     tmp = dest.with_name(f".{dest.name}.tmp")
     shutil.rmtree(tmp, ignore_errors=True)
     tmp.mkdir()
-    shutil.copyfile(run.model, tmp / "model.zip")
+    _save_small(run.read_args()["algo"], run.model, tmp / "model.zip")
     if run.vecnormalize.exists():
         shutil.copyfile(run.vecnormalize, tmp / "vecnormalize.pkl")
     shutil.copyfile(run.config_file, tmp / "config.yml")
@@ -186,6 +187,23 @@ def ship(run: Any, dest: str | Path, score: dict[str, Any] | None = None) -> Pat
     tmp.rename(dest)
     shutil.rmtree(old, ignore_errors=True)
     return dest
+
+
+def _save_small(algo: str, src: Path, dst: Path) -> None:
+    """``src``'s model saved to ``dst`` without its optimizers' state (Adam's moments: half the file); it
+    still loads with ``<Algo>.load`` and predicts exactly as before."""
+    import functools
+
+    from tasks.configs import algo_class
+
+    model = algo_class(algo).load(src, device="cpu")
+    names, _ = model._get_torch_save_params()
+    for name in names:
+        if name != "policy":
+            optimizer = functools.reduce(getattr, name.split("."), model)
+            if hasattr(optimizer, "state"):
+                optimizer.state.clear()
+    model.save(dst)
 
 
 def main(argv: list[str] | None = None) -> None:

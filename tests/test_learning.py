@@ -55,6 +55,14 @@ def test_benchmark_trains_two_seeds_scores_them_and_writes_the_table(bench: Path
     agent = bench / "agents" / "position" / "sac"
     assert {p.name for p in agent.iterdir()} >= {"model.zip", "config.yml", "args.yml", "score.yml"}
     assert yaml.safe_load((agent / "args.yml").read_text())["seed"] == 0  # seed 0, not the best seed
+    # the shipped model acts exactly as the run's final model
+    from stable_baselines3 import SAC
+
+    run = next((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))
+    obs = get_task("position").make().reset(seed=1000)[0]
+    shipped = SAC.load(agent / "model.zip").predict(obs, deterministic=True)[0]
+    final = SAC.load(run / "MagManTask-position-v0.zip").predict(obs, deterministic=True)[0]
+    np.testing.assert_array_equal(shipped, final)
 
 
 def test_a_complete_run_is_skipped_and_the_report_is_partial_without_runs(bench: Path, tmp_path: Path) -> None:
