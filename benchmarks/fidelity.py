@@ -2,7 +2,7 @@
 
 Run: ``.venv/bin/python benchmarks/fidelity.py``. For each scenario of ``tests/reference_model.py`` (1 s in
 coils mode, one ball starting at rest) and each ball size, the maximum distance over the second between the
-engine's ball and an independent RK4 integration of SPEC 2-3 (25 x finer step); for each scheme, control
+engine's ball and an independent RK4 integration of model.md 2-3 (25 x finer step); for each scheme, control
 steps/s of the speed benchmark's hardest case (64 coils, 20 balls, random currents). The last column of the
 first table is the scenario's conditioning: how far the reference itself moves when the start moves by 1 um.
 Prints the tables and saves them to ``benchmarks/results/fidelity.md``.
@@ -25,7 +25,7 @@ import reference_model as ref  # noqa: E402
 import magman_env  # noqa: E402, F401
 
 SCHEMES: list[tuple[str, dict[str, object]]] = [
-    ("4 sub-steps (default, SPEC 6's 1/200 s)", {}),
+    ("4 sub-steps (default, model.md 6's 1/200 s)", {}),
     ("8 sub-steps", {"physics_substeps": 8}),
     ("16 sub-steps", {"physics_substeps": 16}),
     ("adaptive, 1 um per sub-step", {"substep_tolerance": 1e-6}),

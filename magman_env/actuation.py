@@ -1,4 +1,4 @@
-"""Turn an action into the forces on the bodies, with the resistive inputs each mode implies (SPEC 2, 3, 6).
+"""Turn an action into the forces on the bodies, with the resistive inputs each mode implies (model.md 2, 3, 6).
 
 An actuation is asked for a :class:`Drive` at each physics sub-step (coils mode: the force depends on where
 the balls are) and tells the engine everything it needs: the driving force and torque on each body, the
@@ -38,7 +38,7 @@ class Drive:
 
 
 class CoilActuation:
-    """Coils mode: the action is every coil's current in amperes (SPEC 6)."""
+    """Coils mode: the action is every coil's current in amperes (model.md 6)."""
 
     def __init__(self, arrays: list[ActuatorArray], world: World, with_eddy: bool = True) -> None:
         self.arrays = arrays
@@ -96,7 +96,7 @@ class CoilActuation:
 
     def stiffness(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
         """(n,) stiffness scale of the coil force on each body, N/m: sum over coils of f^2 |c| / s^3 (the
-        exact stiffness over the centre of a lone coil, SPEC 2; it bounds the step the integrator may take).
+        exact stiffness over the centre of a lone coil, model.md 2; it bounds the step the integrator may take).
         Computed as |F_z| / d. Zero for custom force laws (no adaptive refinement)."""
         w = self.world
         if not self._fused:
@@ -137,13 +137,13 @@ class CoilActuation:
             return Drive(force, self._no_torque, self._weight + np.abs(fz), grad)
         arm = w.rotated_offsets(angles)
         torque = w.gather(arm[:, 0] * force[:, 1] - arm[:, 1] * force[:, 0])
-        # Resistances of carried balls are folded into the polygon's casing damping (SPEC 4).
+        # Resistances of carried balls are folded into the polygon's casing damping (model.md 4).
         normal = self._weight + np.where(w.is_ball, np.abs(w.gather(fz)), 0.0)
         return Drive(w.gather(force), torque, normal, np.where(w.is_ball[:, None], w.gather(grad), 0.0))
 
 
 class ForceActuation:
-    """Forces mode: the action is the desired planar force on every body (SPEC 6).
+    """Forces mode: the action is the desired planar force on every body (model.md 6).
 
     The resistances need F_z and grad|B|, which a bare force does not give. As the source does (seed
     eq. 3.4-3.16), they are taken from one virtual coil at distance l = pitch / 2 in the direction of the

@@ -1,4 +1,4 @@
-"""Coil arrays: where the coils are, what current they take, and the force law they follow (SPEC 1-3).
+"""Coil arrays: where the coils are, what current they take, and the force law they follow (model.md 1-3).
 
 An :class:`ActuatorArray` holds M coils that share one force law, evaluated for all coils and all balls at
 once (the source's ``ActuatorArray``, seed 3.2.3). Several arrays may be used together; their currents are
@@ -28,7 +28,7 @@ class ActuatorArray:
     Args:
         positions: (M, 2) coil centres in metres.
         current_min, current_max: A; the action range of each coil (hardware: 0 .. 0.44 A).
-        force_function: the force law; default the identified MagMan coil (SPEC 2-3).
+        force_function: the force law; default the identified MagMan coil (model.md 2-3).
     """
 
     positions: NDArray[np.float64]
@@ -55,7 +55,7 @@ def grid_positions(rows: int = GRID_SIZE, cols: int = GRID_SIZE, pitch: float = 
 
 
 def magman_grid() -> ActuatorArray:
-    """The real platform: 8 x 8 coils, pitch 25 mm, the first centred 12.5 mm from the walls (SPEC 1)."""
+    """The real platform: 8 x 8 coils, pitch 25 mm, the first centred 12.5 mm from the walls (model.md 1)."""
     return ActuatorArray(grid_positions())
 
 

@@ -1,4 +1,4 @@
-"""The objects MagMan moves: steel balls and convex plastic polygons carrying balls (SPEC 2, 4).
+"""The objects MagMan moves: steel balls and convex plastic polygons carrying balls (model.md 2, 4).
 
 Geometry is in metres, in the body frame whose origin is the centre of mass. Polygons are checked with
 shapely: a non-convex outline, or a ball not inside its polygon, raises ``ValueError``.
@@ -46,7 +46,7 @@ class Ball:
 
     @property
     def effective_mass(self) -> float:
-        """7/5 m in kg: the translational inertia of a rolling solid sphere (SPEC 3)."""
+        """7/5 m in kg: the translational inertia of a rolling solid sphere (model.md 3)."""
         return ROLLING_MASS_FACTOR * self.spec.mass
 
     @property
@@ -77,7 +77,7 @@ def Ball30mm(group: int = -1) -> Ball:  # noqa: N802
 
 @dataclass(frozen=True)
 class Polygon:
-    """A convex plastic polygon carrying steel balls (SPEC 4).
+    """A convex plastic polygon carrying steel balls (model.md 4).
 
     Args:
         vertices: (K, 2) outline in metres, any frame; re-expressed about the centre of mass.
@@ -166,7 +166,7 @@ def _inset_vertices(vertices: NDArray[np.float64], inset: float) -> list[tuple[f
 def Triangle(  # noqa: N802 - the source's class name (seed 3.2.2)
     leg: float = TRIANGLE_LEG, ball: BallSpec = BALL_15MM, damping: float = TRIANGLE_DAMPING, group: int = -1
 ) -> Polygon:
-    """The right isosceles triangle of MagMan with a steel ball in each corner (SPEC 4).
+    """The right isosceles triangle of MagMan with a steel ball in each corner (model.md 4).
 
     Args:
         leg: length of each leg, m.

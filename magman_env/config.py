@@ -33,9 +33,9 @@ def platform_defaults() -> dict[str, Any]:
     delay: frames of loop delay (the real loop has 2). share_velocity: velocities in the observation.
     force_limit: N per axis of the forces-mode action. kinematic_gain: m/N per step without dynamics.
     kinematic_law: the displacement rule without dynamics, "model" (default: ``kinematic_gain`` x the force
-    of SPEC 2 in coils mode, of the action in forces mode) or "seed" (coils mode: the source's eq. 3.28,
+    of model.md 2 in coils mode, of the action in forces mode) or "seed" (coils mode: the source's eq. 3.28,
     Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3; see :data:`KINEMATIC_LAWS`).
-    physics_substeps: physics sub-steps per 20 ms control step in coils mode (4: SPEC 6's 1/200 s).
+    physics_substeps: physics sub-steps per 20 ms control step in coils mode (4: model.md 6's 1/200 s).
     substep_tolerance: None, or a position error in m that each sub-step may make in coils mode: more
     sub-steps are taken where a ball moves fast through a stiff field (see :mod:`magman_env.engines.rigid`
     and benchmarks/results/fidelity.md for the cost).

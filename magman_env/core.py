@@ -1,4 +1,4 @@
-"""MagManEnv: the simulator's Gymnasium face (SPEC 1-7).
+"""MagManEnv: the simulator's Gymnasium face (model.md 1-7).
 
 One control step, as data: the action is validated and saturated -> the actuation turns it into forces on the
 bodies -> the engine integrates its sub-steps -> the task updates its state from the true state -> the true

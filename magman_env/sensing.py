@@ -1,4 +1,4 @@
-"""Measurement noise and frame delay of the camera loop (SPEC 1, 7).
+"""Measurement noise and frame delay of the camera loop (model.md 1, 7).
 
 The camera reports positions with Gaussian error N(mean, std) per axis, clipped to the arena (a camera
 never reports a point off the glass). Decision (issue 9): clip rather than widen the observation space, so

@@ -1,4 +1,4 @@
-"""Reward terms for the MagMan tasks: pure numpy, no simulator import (SPEC section 8).
+"""Reward terms for the MagMan tasks: pure numpy, no simulator import (model.md 8).
 
 A reward is an object with ``TERMS`` (names), ``DEFAULT_WEIGHTS`` (name -> weight) and
 ``terms(ctx) -> dict[name, float]``; the task's reward is the weighted sum of the terms, and every term

@@ -1,4 +1,4 @@
-"""Coil control (SPEC 8, seed eq. 4.6-4.8): reach a desired planar force on each ball.
+"""Coil control (model.md 8, seed eq. 4.6-4.8): reach a desired planar force on each ball.
 
 L1 = sum_i |F_i - F_i*| (N). L2 = sum_i cos(phi_i) + (cos(phi_i) - 1.5) |F_i - F_i*|, phi_i the angle between
 the exerted and the desired force. Decision: the source calls L2 a loss, but its first term rewards

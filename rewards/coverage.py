@@ -1,4 +1,4 @@
-"""Coverage of the arena by wandering objects (SPEC 8, feedback-controlled Brownian motion).
+"""Coverage of the arena by wandering objects (model.md 8, feedback-controlled Brownian motion).
 
 Ergodic metric (Mathew and Mezic 2011): with the cosine basis f_k(x) = prod_d cos(k_d pi x_d / L_d) / h_k
 (normalised on the arena), the time-averaged coefficients of a trajectory c_k(t) = (1/t) int_0^t f_k(x(s)) ds

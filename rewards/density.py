@@ -1,4 +1,4 @@
-"""Distribution shaping loss (SPEC 8): L = int_arena (f - sum_i g_i)^2 for a target density f.
+"""Distribution shaping loss (model.md 8): L = int_arena (f - sum_i g_i)^2 for a target density f.
 
 Closed form for the analytic targets (uniform, normal, axis-aligned normal, mixtures of normals), O(N^2) erf
 terms; exact too for a target given on a grid (taken as constant on each cell, each kernel integrated exactly
@@ -188,7 +188,7 @@ def density_loss_quadrature(positions: FloatArray, width: float, height: float, 
 
 class ShapingReward:
     """Terms: ``density`` (the loss above, 1/m^2) and ``action`` (mean squared action per ball);
-    reward = -density - action (SPEC 8). ``ctx``: positions, action_per_object, width, height."""
+    reward = -density - action (model.md 8). ``ctx``: positions, action_per_object, width, height."""
 
     TERMS = ("density", "action")
     DEFAULT_WEIGHTS: Mapping[str, float] = {"density": -1.0, "action": -1.0}

@@ -1,4 +1,4 @@
-"""Gaussian kernels and their exact integrals over the arena box (SPEC 8, distribution shaping).
+"""Gaussian kernels and their exact integrals over the arena box (model.md 8, distribution shaping).
 
 A "Gaussian set" is a sum of terms amp_i exp(-alpha_ix (x - a_ix)^2 - alpha_iy (y - a_iy)^2). Ball kernels
 (g_i = k exp(-|x - x_i|^2 / sigma^2)), normal targets and mixtures are all Gaussian sets, and the integral of

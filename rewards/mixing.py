@@ -1,4 +1,4 @@
-"""Mixing of two groups (SPEC 8): L = ||G_r - u|| + ||G_b - u|| + ||G_r - G_b||.
+"""Mixing of two groups (model.md 8): L = ||G_r - u|| + ||G_b - u|| + ||G_r - G_b||.
 
 G_r and G_b are the kernel sums of the red and blue balls, each normalised like the shaping kernels (sigma and
 k from the group's own count); u is the uniform density; ||.|| is the L2 norm over the arena, computed in

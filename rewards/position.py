@@ -1,4 +1,4 @@
-"""Position control (SPEC 8, seed eq. 4.1-4.2).
+"""Position control (model.md 8, seed eq. 4.1-4.2).
 
 L = (1/N) sum_i (|x_i - goal_i| + |a_i|^2); a ball is done when |x_i - goal_i| < 5 mm and |v_i| < 0.01 m/s;
 +1 for each done ball each step, +10 and the episode ends when all are done. Positions in metres,
@@ -13,10 +13,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-GOAL_TOLERANCE = 0.005  # m (SPEC 8)
-SPEED_TOLERANCE = 0.01  # m/s (SPEC 8)
-BALL_DONE_BONUS = 1.0  # per done ball per step (SPEC 8)
-ALL_DONE_BONUS = 10.0  # when every ball is done (SPEC 8)
+GOAL_TOLERANCE = 0.005  # m (model.md 8)
+SPEED_TOLERANCE = 0.01  # m/s (model.md 8)
+BALL_DONE_BONUS = 1.0  # per done ball per step (model.md 8)
+ALL_DONE_BONUS = 10.0  # when every ball is done (model.md 8)
 
 
 def goal_distances(positions: NDArray[np.float64], goals: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -1,4 +1,4 @@
-"""An independent reference of the identified ball model (SPEC 1-3), for judging the engine's trajectories.
+"""An independent reference of the identified ball model (model.md 1-3), for judging the engine's trajectories.
 
 Written from the spec's formulas alone: nothing here imports the simulator's physics. Forces and fields are
 summed coil by coil in plain numpy, grad |B| is taken by central finite differences of |B| (the engine uses
@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# Constants re-typed from SPEC 1-3 on purpose (not imported from the simulator).
+# Constants re-typed from model.md 1-3 on purpose (not imported from the simulator).
 PITCH = 0.025  # m
 OFFSET = 0.0125  # m
 GAIN = (0.889, 2.51, 5.38)  # f(i) = 0.889 atan(2.51 |i| + 5.38 i^2) sgn(i)
@@ -77,7 +77,7 @@ class Ball:
 
 
 def _field_norm(p: np.ndarray, f: np.ndarray, d: float) -> float:
-    """|B| at p (m) of the monopole coils with gains f, T (SPEC 3)."""
+    """|B| at p (m) of the monopole coils with gains f, T (model.md 3)."""
     x, y = p[0] - COILS[:, 0], p[1] - COILS[:, 1]
     w = A_FIELD * f / (x * x + y * y + d * d) ** 1.5
     b = np.array([w @ x, w @ y, d * w.sum()])

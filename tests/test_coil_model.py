@@ -1,4 +1,4 @@
-"""The coil model against SPEC 1-3's formulas and check values."""
+"""The coil model against model.md 1-3's formulas and check values."""
 
 from __future__ import annotations
 
@@ -65,7 +65,7 @@ def test_ball_table(mm: int, mass: float, c: float, d: float) -> None:
 
 
 def test_steel_density_confirms_diameters() -> None:
-    """The table's masses are those of steel balls of that diameter (SPEC 2's decision)."""
+    """The table's masses are those of steel balls of that diameter (model.md 2's decision)."""
     for spec in (BALL_10MM, BALL_15MM, BALL_20MM, BALL_30MM):
         density = spec.mass / (np.pi / 6 * spec.diameter**3)
         assert 7500 < density < 8000

@@ -1,4 +1,4 @@
-"""Ball and polygon dynamics against SPEC 3-6."""
+"""Ball and polygon dynamics against model.md 3-6."""
 
 from __future__ import annotations
 
@@ -68,7 +68,7 @@ def test_ball_rolls_to_a_stop_by_rolling_resistance_alone() -> None:
 
 
 def test_static_friction_holds_a_ball_below_the_threshold() -> None:
-    """A ball at rest does not move while the net force is below C_rr F_N (SPEC 3)."""
+    """A ball at rest does not move while the net force is below C_rr F_N (model.md 3)."""
     env = make().unwrapped  # forces mode
     env.reset(seed=0, options={"starting_positions": [[0.1, 0.1]]})
     # F_N = m g + (d / l) |F|; below the threshold C_rr F_N the ball stays

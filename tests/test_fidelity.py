@@ -1,7 +1,7 @@
 """The engine's trajectories against an independent reference of the spec's model (physics-accuracy issue).
 
-``reference_model`` integrates SPEC 2-3 by RK4 from its own formulas; forces mode is checked against the
-closed form of m_eff v' = F - C_rr F_N - C_eddy |grad B| v for a constant force (SPEC 3, 6).
+``reference_model`` integrates model.md 2-3 by RK4 from its own formulas; forces mode is checked against the
+closed form of m_eff v' = F - C_rr F_N - C_eddy |grad B| v for a constant force (model.md 3, 6).
 """
 
 from __future__ import annotations
@@ -71,8 +71,8 @@ def test_error_shrinks_at_second_order() -> None:
 
 # --- forces mode: the closed form of a constant force ------------------------------------------------------
 def _virtual_coil_rate(force: float, ball: ref.Ball) -> tuple[float, float]:
-    """Eddy rate b (1/s) and normal force (N) of SPEC 6's virtual coil at l = pitch / 2 that produces
-    ``force``: its gain from SPEC 2's force law, grad |B| by finite differences of the reference's field."""
+    """Eddy rate b (1/s) and normal force (N) of model.md 6's virtual coil at l = pitch / 2 that produces
+    ``force``: its gain from model.md 2's force law, grad |B| by finite differences of the reference's field."""
     l_ = ref.PITCH / 2.0
     s = l_ * l_ + ball.d**2
     gain = np.sqrt(force * s**3 / (abs(ball.c) * l_))

@@ -1,6 +1,6 @@
 """Force-to-current allocation: the coil currents that exert desired planar forces on the balls.
 
-With u_k = f(i_k)^2 the coil force on ball j is linear in u (SPEC 2): F_j = sum_k u_k c_j r_jk / s_jk^3. The
+With u_k = f(i_k)^2 the coil force on ball j is linear in u (model.md 2): F_j = sum_k u_k c_j r_jk / s_jk^3. The
 allocator solves the box-constrained least-squares problem min |A u - F*|^2 + effort |u|^2 with
 0 <= u <= f(i_max)^2 by non-negative least squares (scipy's NNLS) on the effort-augmented system, clamping
 and re-solving the coils that would exceed their maximum, then i = f^-1(sqrt(u)). It assumes the identified

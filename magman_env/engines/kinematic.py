@@ -1,9 +1,9 @@
-"""No dynamics (``simulate_dynamics=False``, seed 3.2.5, SPEC 6): each step moves each ball by a
+"""No dynamics (``simulate_dynamics=False``, seed 3.2.5, model.md 6): each step moves each ball by a
 displacement proportional to the force it would feel, clipped to the arena. Balls only, no collisions.
 
 Two laws (``kinematic_law``):
 
-- ``"model"`` (default): displacement = gain * F / max(1, gain * k) with F the force of SPEC 2 (coils mode)
+- ``"model"`` (default): displacement = gain * F / max(1, gain * k) with F the force of model.md 2 (coils mode)
   or the requested force (forces mode) and k the local coil stiffness (sum over coils of f^2 |c| / s^3, the
   exact stiffness over a lone coil's centre and an upper bound of the radial stiffness elsewhere). Far from
   a powered coil gain * k < 1 and the step is the plain gain * F; near one the step is at most a Newton step

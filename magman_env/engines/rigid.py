@@ -1,4 +1,4 @@
-"""Rigid-body dynamics on pymunk (SPEC 3-5): masses, rolling resistance, eddy damping, polygon casing
+"""Rigid-body dynamics on pymunk (model.md 3-5): masses, rolling resistance, eddy damping, polygon casing
 friction, restitution, friction and walls.
 
 One control step is n sub-steps of an exponential midpoint scheme (second order; see
@@ -8,18 +8,18 @@ benchmarks/results/fidelity.md for its error against an independent RK4 of the m
    midpoint x + v dt/2 (forces mode: the requested force, which does not depend on the pose);
 2. with the drive held, every body's velocity equation is linear, m dv/dt = F - R u - m beta v (u the
    direction of motion taken at the half step, R = C_rr F_N the rolling resistance of free balls, beta their
-   eddy rate C_eddy |u . grad|B|| / m, SPEC 3, or a polygon's casing rate k, SPEC 4), and is solved exactly
+   eddy rate C_eddy |u . grad|B|| / m, model.md 3, or a polygon's casing rate k, model.md 4), and is solved exactly
    for the end velocity and the mean velocity over the sub-step. So a constant requested force gives the
    closed-form response at any step length (forces mode is exact and continuous in the starting speed), and
    the resistances only dissipate. Where rolling resistance would turn a ball back within the sub-step the
-   sub-step is split at the stop; a ball at rest stays at rest while |F| <= R (static friction, SPEC 3).
+   sub-step is split at the stop; a ball at rest stays at rest while |F| <= R (static friction, model.md 3).
    Where a ball passes the field maximum, |u . grad|B|| has a kink; its mean over the sub-step is taken from
    the linear variation between two midpoints instead of the midpoint value;
 3. pymunk moves the bodies by dt times the mean velocity, resolves contacts and walls; the contact impulse is
    carried over to the end velocity.
 
 n is the nominal dt's count (4 per control step in coils mode, 1 in forces mode), raised so no body travels
-more than half the smallest radius in a sub-step (SPEC 6: bodies cannot pass through each other) and, with
+more than half the smallest radius in a sub-step (model.md 6: bodies cannot pass through each other) and, with
 ``tolerance``, so the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24 with omega^2 the
 coil stiffness over the mass, stays below it.
 
@@ -52,7 +52,7 @@ _STATE = pb.BodyFields.POSITION | pb.BodyFields.ANGLE | pb.BodyFields.VELOCITY |
 _MOTION = pb.BodyFields.VELOCITY | pb.BodyFields.ANGULAR_VELOCITY
 _WALL_THICKNESS = 0.5  # m; walls far thicker than any step can cross, so nothing tunnels out
 COLLISION_BIAS = 1e-6  # fraction of an overlap left after 1 s (pymunk default 0.9 ** 60 = 1.8e-3)
-# Decision (SPEC 5 is silent on the walls): the frame has the balls' friction and restitution, and a contact
+# Decision (model.md 5 is silent on the walls): the frame has the balls' friction and restitution, and a contact
 # with it takes the body's own restitution (balls 0.7, polygons 0.1; see _polygon_against_wall).
 WALL_RESTITUTION = BALL_RESTITUTION
 WALL_FRICTION = BALL_FRICTION
@@ -68,13 +68,13 @@ def _material(shape: pymunk.Shape, restitution: float, friction: float, kind: in
 
 
 def _higher_restitution(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
-    """Mixed-material contacts use the higher restitution of the two (SPEC 5)."""
+    """Mixed-material contacts use the higher restitution of the two (model.md 5)."""
     a, b = arbiter.shapes
     arbiter.restitution = max(a.elasticity, b.elasticity) ** 2
 
 
 def _polygon_against_wall(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
-    """A wall is not a body of SPEC 5's pairs: a polygon bounces off it with its own restitution (0.1,
+    """A wall is not a body of model.md 5's pairs: a polygon bounces off it with its own restitution (0.1,
     seed 3.1.1), as a ball does with its own 0.7 (equal to the walls' stored value)."""
     arbiter.restitution = POLYGON_RESTITUTION
 
@@ -93,7 +93,7 @@ class RigidEngine(Engine):
         width, height: arena in metres; walls on all four sides.
         dt: nominal physics step, s (1/200 coils mode, 1/50 forces mode).
         max_travel: fraction of the smallest body radius a body may travel in one sub-step; faster motion
-            splits the step further so that bodies cannot pass through each other (SPEC 6).
+            splits the step further so that bodies cannot pass through each other (model.md 6).
         with_eddy: apply eddy-current damping (on by default).
     """
 
@@ -123,7 +123,7 @@ class RigidEngine(Engine):
         self._dt_prev = 0.0
         self._all_balls = world.all_balls
         self._rolling = world.rolling  # C_rr of free balls, 0 for polygons
-        self._casing = np.where(world.is_ball, 0.0, world.damping)  # 1/s, polygons' k (SPEC 4)
+        self._casing = np.where(world.is_ball, 0.0, world.damping)  # 1/s, polygons' k (model.md 4)
         self._eddy_rate = np.where(world.is_ball, C_EDDY * self._inv_mass, 0.0)  # 1/(T/m s)... see _advance
         self._buf = pb.Buffer()  # state read back from pymunk
         self._out = pb.Buffer()  # velocities written into pymunk
@@ -267,7 +267,7 @@ class RigidEngine(Engine):
 
         Every body obeys dv/dt = (F - R u) / m - beta v (and d(omega)/dt = tau / I - beta omega), with
         u the direction of motion (of F from rest), R the rolling resistance C_rr F_N of free balls and beta
-        their eddy rate C_eddy |u . grad|B|| / m (SPEC 3) or a polygon's casing rate k (SPEC 4). With the
+        their eddy rate C_eddy |u . grad|B|| / m (model.md 3) or a polygon's casing rate k (model.md 4). With the
         drive, u and beta constant this is linear and solved exactly:
         v(dt) = v e^{-beta dt} + a dt phi1, mean velocity v phi1 + a dt phi2,
         phi1 = (1 - e^{-z}) / z, phi2 = (z - 1 + e^{-z}) / z^2, z = beta dt.

@@ -1,4 +1,4 @@
-"""Feedback-controlled Brownian motion (SPEC 8; guideline 3 of the source): every ball wanders the arena."""
+"""Feedback-controlled Brownian motion (model.md 8; guideline 3 of the source): every ball wanders the arena."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Coil control (SPEC 8; seed 4.3): find the currents that exert a desired force on each ball."""
+"""Coil control (model.md 8; seed 4.3): find the currents that exert a desired force on each ball."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from rewards.coil_force import CoilForceReward, force_errors
 
 # Decision: the desired-force columns of the observation are bounded by +-max(desired_force_max,
 # DESIRED_FORCE_BOUND) N per axis, so a user-given desired force up to 1 N (four times the 0.24 N peak of one
-# coil on a 15 mm ball, SPEC 2) fits the space; a larger one is refused at reset.
+# coil on a 15 mm ball, model.md 2) fits the space; a larger one is refused at reset.
 DESIRED_FORCE_BOUND = 1.0  # N per axis
 
 
@@ -47,7 +47,7 @@ class CoilForceEnv(MagManEnv):
     answers. Reachable: the forces of random currents (each coil on with probability 0.3, uniform current),
     all scaled by one factor so the largest has a magnitude drawn like a uniform disc of radius
     ``desired_force_max`` (at least a tenth of it; where no draw reaches that magnitude, the largest drawn
-    force); forces are linear in f(i)^2 (SPEC 2), so the scaled forces
+    force); forces are linear in f(i)^2 (model.md 2), so the scaled forces
     are exerted by real currents, jointly for all balls. Success: the median relative error over the
     episode so far is below ``success_tolerance``.
 

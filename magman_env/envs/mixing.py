@@ -1,4 +1,4 @@
-"""Mixing of two groups (SPEC 8; seed 4.5): interleave a red and a blue group evenly over the arena."""
+"""Mixing of two groups (model.md 8; seed 4.5): interleave a red and a blue group evenly over the arena."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Position control (SPEC 8; seed 4.2): drive each ball to its goal."""
+"""Position control (model.md 8; seed 4.2): drive each ball to its goal."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Distribution shaping (SPEC 8; seed 4.4): spread the balls into a target density."""
+"""Distribution shaping (model.md 8; seed 4.4): spread the balls into a target density."""
 
 from __future__ import annotations
 

@@ -1,1 +1,1 @@
-"""Physics of the MagMan platform: constants and the vectorised coil model (SPEC sections 1-3)."""
+"""Physics of the MagMan platform: constants and the vectorised coil model (model.md 1-3)."""

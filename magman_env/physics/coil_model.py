@@ -1,4 +1,4 @@
-"""The identified coil model of MagMan as vectorised pure functions (SPEC sections 1-3).
+"""The identified coil model of MagMan as vectorised pure functions (model.md 1-3).
 
 Shapes: N balls, M coils. Positions in metres, currents in amperes, forces in newtons, fields in tesla.
 Nothing here loops in Python over balls or coils.
@@ -22,7 +22,7 @@ FloatArray = NDArray[np.float64]
 
 
 def field_gain(current: NDArray[np.floating] | float) -> FloatArray:
-    """f(i) = 0.889 atan(2.51 |i| + 5.38 i^2) sgn(i), dimensionless; i in amperes (SPEC 1)."""
+    """f(i) = 0.889 atan(2.51 |i| + 5.38 i^2) sgn(i), dimensionless; i in amperes (model.md 1)."""
     i = np.asarray(current, dtype=np.float64)
     a = np.abs(i)
     return F_GAIN_SCALE * np.arctan(F_GAIN_LINEAR * a + F_GAIN_QUADRATIC * a * a) * np.sign(i)
@@ -44,7 +44,7 @@ class CoilInteraction:
     """What a set of coils does to N balls.
 
     Attributes:
-        force: (N, 2) planar force in newtons (SPEC 2, summed over coils).
+        force: (N, 2) planar force in newtons (model.md 2, summed over coils).
         force_z: (N,) vertical force in newtons; negative pulls the ball onto the glass.
         field: (N, 3) total flux density B in tesla at each ball, or None when not asked for.
         jacobian: (N, 3, 2) dB/d(x, y) in T/m, or None.
@@ -64,7 +64,7 @@ def coil_interaction(
     d: FloatArray,
     with_field: bool = True,
 ) -> CoilInteraction:
-    """Forces (SPEC 2) and, optionally, the total monopole field and its exact Jacobian (SPEC 3).
+    """Forces (model.md 2) and, optionally, the total monopole field and its exact Jacobian (model.md 3).
 
     Args:
         balls: (N, 2) ball centres, m.
@@ -108,7 +108,7 @@ def coil_interaction(
 
 
 def field_magnitude_gradient(field: FloatArray, jacobian: FloatArray) -> FloatArray:
-    """grad |B| = J^T B / |B| in T/m, shape (N, 2); zero where |B| = 0 (SPEC 3)."""
+    """grad |B| = J^T B / |B| in T/m, shape (N, 2); zero where |B| = 0 (model.md 3)."""
     norm = np.sqrt((field * field).sum(axis=1))
     safe = np.where(norm > 0.0, norm, 1.0)
     grad = np.einsum("nij,ni->nj", jacobian, field) / safe[:, None]
@@ -120,7 +120,7 @@ def potential_energy(balls: FloatArray, coils: FloatArray, currents: FloatArray,
                      d: FloatArray) -> FloatArray:
     """Potential U of each ball in the coils' force field, J, such that F_xy = -grad U.
 
-    U = sum_m f_m^2 c / (4 s_m^2), s = x^2 + y^2 + d^2 (integral of SPEC 2's planar force).
+    U = sum_m f_m^2 c / (4 s_m^2), s = x^2 + y^2 + d^2 (integral of model.md 2's planar force).
     """
     f = field_gain(currents)
     dx = balls[:, 0:1] - coils[None, :, 0]
@@ -132,7 +132,7 @@ def potential_energy(balls: FloatArray, coils: FloatArray, currents: FloatArray,
 def coil_drive(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatArray, d: FloatArray,
                with_field: bool = True, cg2: FloatArray | None = None
                ) -> tuple[FloatArray, FloatArray, FloatArray | None]:
-    """Planar force (N, 2) N, vertical force (N,) N and grad |B| (N, 2) T/m in one pass (SPEC 2-3).
+    """Planar force (N, 2) N, vertical force (N,) N and grad |B| (N, 2) T/m in one pass (model.md 2-3).
 
     The same quantities as :func:`coil_interaction` followed by :func:`field_magnitude_gradient`, with the
     field gains ``gain = f(i)`` (M,) given (they are fixed over a control step) and without forming the

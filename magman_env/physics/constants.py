@@ -1,6 +1,7 @@
 """Every physical constant of the simulator, named once, with its source.
 
-"SPEC" is ``shared/SPEC.md``; "seed" is the source thesis (``shared/seeds/000_*.txt``).
+"model.md N" is section N of ``docs/model.md``, the model's own document; "seed x.y" is section x.y of the
+source thesis it cites.
 All values are SI: metres, kilograms, seconds, newtons, amperes, tesla.
 """
 
@@ -8,63 +9,63 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-# --- The platform (SPEC 1) ---------------------------------------------------------------------------
-COIL_PITCH = 0.025  # m, distance between neighbouring coil centres (SPEC 1)
-COIL_OFFSET = 0.0125  # m, centre of the first coil from the arena edge (SPEC 1)
-GRID_SIZE = 8  # coils per side of the MagMan array (SPEC 1)
-ARENA_WIDTH = 0.2  # m (SPEC 1)
-ARENA_HEIGHT = 0.2  # m (SPEC 1)
-CURRENT_MIN = 0.0  # A, hardware range (SPEC 1)
-CURRENT_MAX = 0.44  # A, hardware range (SPEC 1)
+# --- The platform (model.md 1) ---------------------------------------------------------------------------
+COIL_PITCH = 0.025  # m, distance between neighbouring coil centres (model.md 1)
+COIL_OFFSET = 0.0125  # m, centre of the first coil from the arena edge (model.md 1)
+GRID_SIZE = 8  # coils per side of the MagMan array (model.md 1)
+ARENA_WIDTH = 0.2  # m (model.md 1)
+ARENA_HEIGHT = 0.2  # m (model.md 1)
+CURRENT_MIN = 0.0  # A, hardware range (model.md 1)
+CURRENT_MAX = 0.44  # A, hardware range (model.md 1)
 
-# Field gain f(i) = F_GAIN_SCALE * atan(F_GAIN_LINEAR |i| + F_GAIN_QUADRATIC i^2) * sgn(i) (SPEC 1).
+# Field gain f(i) = F_GAIN_SCALE * atan(F_GAIN_LINEAR |i| + F_GAIN_QUADRATIC i^2) * sgn(i) (model.md 1).
 F_GAIN_SCALE = 0.889  # dimensionless
 F_GAIN_LINEAR = 2.51  # 1/A
 F_GAIN_QUADRATIC = 5.38  # 1/A^2
 
-CONTROL_PERIOD = 0.02  # s, camera and control loop at 50 frames/s (SPEC 1)
-POSITION_NOISE_STD_REAL = 0.0007  # m, camera measurement noise of the real platform (SPEC 1)
-LOOP_DELAY_FRAMES_REAL = 2  # frames (40 ms) of loop delay of the real platform (SPEC 1)
+CONTROL_PERIOD = 0.02  # s, camera and control loop at 50 frames/s (model.md 1)
+POSITION_NOISE_STD_REAL = 0.0007  # m, camera measurement noise of the real platform (model.md 1)
+LOOP_DELAY_FRAMES_REAL = 2  # frames (40 ms) of loop delay of the real platform (model.md 1)
 
-# --- Field model (SPEC 3) ----------------------------------------------------------------------------
-FIELD_A = 3.565e-5  # T m^2, monopole field constant a (SPEC 3)
+# --- Field model (model.md 3) ----------------------------------------------------------------------------
+FIELD_A = 3.565e-5  # T m^2, monopole field constant a (model.md 3)
 
-# --- Ball dynamics (SPEC 3) --------------------------------------------------------------------------
-ROLLING_MASS_FACTOR = 7.0 / 5.0  # m_eff = 7/5 m for a rolling solid sphere (SPEC 3)
-C_RR_15MM = 4.25e-4  # rolling-resistance coefficient of the 15 mm ball (SPEC 3)
-C_RR_REFERENCE_DIAMETER = 0.015  # m; C_rr = C_RR_15MM * (15 mm / D) (SPEC 3)
-C_EDDY = 0.115  # N s/T, eddy-current damping coefficient, all sizes (SPEC 3, seed 3.1.1)
-GRAVITY = 9.81  # m/s^2, standard gravity (normal force m g, SPEC 3)
+# --- Ball dynamics (model.md 3) --------------------------------------------------------------------------
+ROLLING_MASS_FACTOR = 7.0 / 5.0  # m_eff = 7/5 m for a rolling solid sphere (model.md 3)
+C_RR_15MM = 4.25e-4  # rolling-resistance coefficient of the 15 mm ball (model.md 3)
+C_RR_REFERENCE_DIAMETER = 0.015  # m; C_rr = C_RR_15MM * (15 mm / D) (model.md 3)
+C_EDDY = 0.115  # N s/T, eddy-current damping coefficient, all sizes (model.md 3, seed 3.1.1)
+GRAVITY = 9.81  # m/s^2, standard gravity (normal force m g, model.md 3)
 
-# --- Polygons (SPEC 4) -------------------------------------------------------------------------------
-TRIANGLE_DAMPING = 0.58  # 1/s, casing friction k of the right triangle (SPEC 4, seed eq. 3.2-3.3)
-# Decision (SPEC 4 leaves it to us): the casing is 3 mm PLA, 1240 kg/m^3 -> 3.72 kg/m^2 of plate.
+# --- Polygons (model.md 4) -------------------------------------------------------------------------------
+TRIANGLE_DAMPING = 0.58  # 1/s, casing friction k of the right triangle (model.md 4, seed eq. 3.2-3.3)
+# Decision (model.md 4 leaves it to us): the casing is 3 mm PLA, 1240 kg/m^3 -> 3.72 kg/m^2 of plate.
 PLASTIC_AREAL_DENSITY = 1240.0 * 0.003  # kg/m^2
 TRIANGLE_LEG = 0.05  # m, default leg of the right isosceles triangle (decision; seed fig. 1.3 shows ~5 cm)
 
-# --- Collisions (SPEC 5) -----------------------------------------------------------------------------
+# --- Collisions (model.md 5) -----------------------------------------------------------------------------
 BALL_RESTITUTION = 0.7
 BALL_FRICTION = 0.2
 POLYGON_RESTITUTION = 0.1
 POLYGON_FRICTION = 0.3
-COLLISION_SLOP = 1e-4  # m; pymunk's default 0.1 would be 100 mm in metre units (SPEC 5)
+COLLISION_SLOP = 1e-4  # m; pymunk's default 0.1 would be 100 mm in metre units (model.md 5)
 
-# --- Simulation modes (SPEC 6) -----------------------------------------------------------------------
-COILS_PHYSICS_DT = 1.0 / 200.0  # s, 4 sub-steps per control step in coils mode (SPEC 6)
-FORCES_PHYSICS_DT = 1.0 / 50.0  # s, the source's step in forces mode (SPEC 6)
-COILS_SUBSTEPS = round(CONTROL_PERIOD / COILS_PHYSICS_DT)  # 4 physics sub-steps per control step (SPEC 6)
+# --- Simulation modes (model.md 6) -----------------------------------------------------------------------
+COILS_PHYSICS_DT = 1.0 / 200.0  # s, 4 sub-steps per control step in coils mode (model.md 6)
+FORCES_PHYSICS_DT = 1.0 / 50.0  # s, the source's step in forces mode (model.md 6)
+COILS_SUBSTEPS = round(CONTROL_PERIOD / COILS_PHYSICS_DT)  # 4 physics sub-steps per control step (model.md 6)
 # Decision: at most 64 sub-steps per control step (0.3 ms), however fast or stiff the motion.
 MAX_SUBSTEPS = 64
-FORCE_ACTION_LIMIT = 0.2  # N per axis, position-control bound of the requested force (SPEC 6, seed 4.2.2)
-VIRTUAL_COIL_DISTANCE = COIL_PITCH / 2.0  # m, l in the forces-mode resistance model (SPEC 6, seed 3.1.2)
-# Decision (SPEC 6 says only "proportional"): without dynamics a ball moves KINEMATIC_GAIN metres per
+FORCE_ACTION_LIMIT = 0.2  # N per axis, position-control bound of the requested force (model.md 6, seed 4.2.2)
+VIRTUAL_COIL_DISTANCE = COIL_PITCH / 2.0  # m, l in the forces-mode resistance model (model.md 6, seed 3.1.2)
+# Decision (model.md 6 says only "proportional"): without dynamics a ball moves KINEMATIC_GAIN metres per
 # newton each control step, so the 0.2 N bound moves it 5 mm per step (0.25 m/s).
 KINEMATIC_GAIN = 0.025  # m/N per control step
 
 
 @dataclass(frozen=True)
 class BallSpec:
-    """Identified constants of one steel ball size (SPEC 2, table; the column is the DIAMETER).
+    """Identified constants of one steel ball size (model.md 2, table; the column is the DIAMETER).
 
     Attributes:
         diameter: m.
@@ -85,11 +86,11 @@ class BallSpec:
 
     @property
     def rolling_resistance(self) -> float:
-        """C_rr = 4.25e-4 * (15 mm / D), dimensionless (SPEC 3: C_rr = b / r)."""
+        """C_rr = 4.25e-4 * (15 mm / D), dimensionless (model.md 3: C_rr = b / r)."""
         return C_RR_15MM * (C_RR_REFERENCE_DIAMETER / self.diameter)
 
 
-# SPEC 2, table 1.1 of the source (diameters).
+# model.md 2, table 1.1 of the source (diameters).
 BALL_10MM = BallSpec(diameter=0.010, mass=4.09e-3, c=-2.041e-10, d=0.0133)
 BALL_15MM = BallSpec(diameter=0.015, mass=13.76e-3, c=-5.407e-10, d=0.0143)
 BALL_20MM = BallSpec(diameter=0.020, mass=32.64e-3, c=-16.60e-10, d=0.0166)
