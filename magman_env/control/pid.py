@@ -64,7 +64,9 @@ class PIDController:
         goals = block[:, self.goal_cols] if self.goal_cols is not None else None
         return block[:, :2], present(block), goals
 
-    def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
+    def observe(self, obs: NDArray[np.floating]) -> FloatArray:
+        """Update the filter with this measurement and return the predicted present positions (n, 2), m
+        (absent objects: whatever the filter holds). Call once per control step, before :meth:`command`."""
         z, present, goals = self._latest(obs)
         dt = CONTROL_PERIOD
         applied = self.history[0]  # the action that acted between the previous and this measurement
@@ -82,6 +84,15 @@ class PIDController:
             v = v + a / self.mass[:, None] * dt
             x = x + v * dt
         self.predicted = x
+        self._v_predicted, self._present, self._goals = v, present, goals
+        return x
+
+    def command(self) -> NDArray[np.float32]:
+        """The force (N, flat Fx_1, Fy_1, ...) toward ``targets`` (else the goals) from the state :meth:`observe`
+        predicted; recorded as applied (the delay prediction rolls through it)."""
+        assert self.predicted is not None, "call observe() first"
+        x, v, present, goals = self.predicted, self._v_predicted, self._present, self._goals
+        dt = CONTROL_PERIOD
         target = self.targets if self.targets is not None else goals
         if target is None:
             raise ValueError("PIDController needs goals in the observation or targets set by a planner")
@@ -95,6 +106,10 @@ class PIDController:
         force[~present] = 0.0
         self.history.append(force)
         return force.reshape(-1).astype(np.float32)
+
+    def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
+        self.observe(obs)
+        return self.command()
 
     def predicted_active(self) -> FloatArray | None:
         """Predicted present positions of the active balls, (n_active, 2) m."""

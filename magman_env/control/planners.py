@@ -18,6 +18,27 @@ FloatArray = NDArray[np.float64]
 GradientFn = Callable[[FloatArray], FloatArray]
 
 
+def loss_gradient(base: gym.Env) -> GradientFn:
+    """The gradient (n_active, 2) of the episode's loss at the active balls' positions (n_active, 2) m, read
+    from ``base``'s :class:`~magman_env.scene.Scene` just after reset: the mixing loss when it has groups, else
+    the density loss against its density target (uniform when it has none)."""
+    w, h = base.width, base.height
+    scene = base.scene  # the episode just reset: its groups (mixing) or density target (shaping)
+    if scene.groups is not None:
+        g = scene.groups
+
+        def grad(p: FloatArray) -> FloatArray:
+            out = np.zeros_like(p)
+            _, out[g == 0], out[g == 1] = mixing_loss_and_grad(p[g == 0], p[g == 1], w, h)
+            return out
+        return grad
+    target = scene.density_target if scene.density_target is not None else "uniform"
+
+    def density_grad(p: FloatArray) -> FloatArray:
+        return density_loss_and_grad(p, w, h, target)[1]
+    return density_grad
+
+
 class GradientFlowController:
     """Moves the balls down the gradient of the task's loss. A plan starts at the first estimated positions
     and flows each step by -eta grad L(plan) (eta fixed at the first step so the largest move is ``max_step``
@@ -35,21 +56,7 @@ class GradientFlowController:
         self.base = base
         self.eta: float | None = None
         self.plan: FloatArray | None = None
-        w, h = base.width, base.height
-        scene = base.scene  # the episode just reset: its groups (mixing) or density target (shaping)
-        if scene.groups is not None:
-            g = scene.groups
-
-            def grad(p: FloatArray) -> FloatArray:
-                out = np.zeros_like(p)
-                _, out[g == 0], out[g == 1] = mixing_loss_and_grad(p[g == 0], p[g == 1], w, h)
-                return out
-        else:
-            target = scene.density_target if scene.density_target is not None else "uniform"
-
-            def grad(p: FloatArray) -> FloatArray:
-                return density_loss_and_grad(p, w, h, target)[1]
-        self.grad: GradientFn = grad
+        self.grad: GradientFn = loss_gradient(base)
         self.margin = base.world.radius[:, None]
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
