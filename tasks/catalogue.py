@@ -15,10 +15,12 @@ from typing import Any
 import gymnasium as gym
 
 import magman_env  # noqa: F401  (registers the ids)
+from magman_env.control.hierarchy import HierarchicalAction
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL
 from magman_env.wrappers import HistoryStack, StartCurriculum, VariableObjects
 
-WRAPPERS = {"HistoryStack": HistoryStack, "StartCurriculum": StartCurriculum, "VariableObjects": VariableObjects}
+WRAPPERS = {"HistoryStack": HistoryStack, "StartCurriculum": StartCurriculum, "VariableObjects": VariableObjects,
+            "HierarchicalAction": HierarchicalAction}
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,23 @@ TASK_NAMESPACE = "MagManTask"
 #: from the goal, at the 5 mm tolerance (issue 14). With -10 the term is -1 per step at 10 cm and -0.05 at the
 #: tolerance: still below the bonus, so finishing stays the best return. ``reward_weights=`` overrides it.
 POSITION_REWARD_WEIGHTS = {"distance": -10.0}
+
+
+#: Decision: the hierarchical tasks (planner -> PID -> allocator, :mod:`magman_env.control.hierarchy`) hold each
+#: decision for HIER_HOLD = 10 control steps (200 ms: a 5 mm step settles to about a millimetre) and last
+#: HIER_DECISIONS = 100 decisions (1000 control steps, 20 s), in coils mode with dynamics. Their observation is
+#: the no-dynamics task's (newest frame, kinematic velocities, no target columns), so an agent trained on
+#: shaping-nodyn / mixing-nodyn is scored (``make evaluate AGENT=... TASK=shaping-hier``) and fine-tuned on them
+#: unchanged.
+HIER_HOLD = 10
+HIER_DECISIONS = 100
+
+
+def _hier(**kwargs: Any) -> dict[str, Any]:
+    return {"simulation_mode": "coils", "max_episode_steps": HIER_HOLD * HIER_DECISIONS, **kwargs}
+
+
+HIER_WRAPPERS: tuple[tuple[str, dict[str, Any]], ...] = (("HierarchicalAction", {"hold": HIER_HOLD}),)
 
 
 def _pos() -> dict[str, Any]:
@@ -107,6 +126,15 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-20-nodyn": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10, "n_blue": 10},
                                 metric="mixing", description="10 + 10 balls, no dynamics"),
     "brownian": TaskSpec("MagMan/Brownian-v0", {}, metric="ergodic", description="5 balls"),
+    "shaping-hier": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
+                             description="10 balls, dynamics, coils mode; the action a target displacement "
+                                         "(0.025 m/N x a) held 10 steps, PID + allocator; 100 decisions"),
+    "shaping-hier-real": TaskSpec("MagMan/Shaping-v0", _hier(delay=LOOP_DELAY_FRAMES_REAL,
+                                                              position_error_std=POSITION_NOISE_STD_REAL),
+                                  HIER_WRAPPERS, metric="density",
+                                  description="shaping-hier with 40 ms delay and 0.7 mm camera noise"),
+    "mixing-hier": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
+                            description="5 + 5 balls, dynamics, coils mode, through the hierarchy as shaping-hier"),
 }
 
 

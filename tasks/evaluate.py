@@ -21,6 +21,8 @@ from scipy.optimize import minimize
 
 from magman_env.control import BrownianController, ForceToCurrent, GradientFlowController, PIDController
 from magman_env.control.allocation import CoilForceAllocator
+from magman_env.control.coverage import SpectralCoverageController
+from magman_env.control.hierarchy import GradientFlowPlanner
 from rewards.density import density_loss_and_grad
 from rewards.mixing import mixing_loss_and_grad
 from tasks.catalogue import TaskSpec, get_task
@@ -31,9 +33,20 @@ CONTROLLERS: dict[str, Callable[[], Any]] = {
     "gradient": GradientFlowController,
     "waypoints": BrownianController,
     "allocator": CoilForceAllocator,
+    # a planner: its action is a displacement (0.025 m/N x a), for the no-dynamics and the hierarchical tasks
+    "planner": GradientFlowPlanner,
+    "smc": SpectralCoverageController,
 }
 DEFAULT_CONTROLLER = {"MagMan/Position-v0": "pid", "MagMan/Shaping-v0": "gradient", "MagMan/Mixing-v0": "gradient",
                       "MagMan/Brownian-v0": "waypoints", "MagMan/CoilForce-v0": "allocator"}
+
+
+def default_controller(spec: TaskSpec) -> str:
+    """The classical controller a task is scored with by default: the gradient-flow planner on the
+    hierarchical tasks (whose action is a displacement), else by env id (:data:`DEFAULT_CONTROLLER`)."""
+    if any(name == "HierarchicalAction" for name, _ in spec.wrappers):
+        return "planner"
+    return DEFAULT_CONTROLLER[spec.env_id]
 
 
 @dataclass
@@ -77,7 +90,8 @@ def run_episode(env: gym.Env, policy: Any, seed: int, metric: str) -> EpisodeRes
     policy.reset(env)
     initial = reset_info["reward_terms"].get(metric, float("nan"))  # the terms at reset
     hint = env if isinstance(env, ForceToCurrent) else None
-    first_success: int | None = None
+    first_success: int | None = None  # control steps (a hierarchical env's decision holds several)
+    control_steps = 0
     terms: dict[str, float] = {}
     start = time.perf_counter()
     steps = 0
@@ -89,10 +103,11 @@ def run_episode(env: gym.Env, policy: Any, seed: int, metric: str) -> EpisodeRes
             hint.positions_hint = pid.predicted_active() if hasattr(pid, "predicted_active") else None
         obs, _, terminated, truncated, info = env.step(action)
         steps += 1
+        control_steps += int(info.get("hold_steps", 1))
         terms = info["reward_terms"]
         success = info["is_success"]
         if success and first_success is None:
-            first_success = steps
+            first_success = control_steps
         if terminated or truncated:
             break
     return EpisodeResult(seed, bool(success), float(terms.get(metric, float("nan"))), float(initial),
@@ -164,7 +179,7 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
         policy = policy or ModelPolicy(model)
         name = type(model).__name__
     else:
-        name = controller or DEFAULT_CONTROLLER[spec.env_id]
+        name = controller or default_controller(spec)
         policy = make_controller(name)
     results = [run_episode(env, policy, s, spec.metric) for s in seeds]
     summary: dict[str, Any] = {

@@ -128,3 +128,46 @@ MagManTask/mixing-20-nodyn-v0:
   learning_starts: 2000
 MagManTask/brownian-v0:
   <<: *ddpg-brownian
+
+# --- Planner hierarchy (issue 13): one env step is one decision (10 control steps through PID + allocator),
+# 100 decisions per episode; the observation is the no-dynamics task's, so these also fine-tune its agents.
+MagManTask/shaping-hier-v0:
+  <<: *ddpg-shaping
+  n_timesteps: !!float 5e4
+MagManTask/shaping-hier-real-v0:
+  <<: *ddpg-shaping
+  n_timesteps: !!float 5e4
+MagManTask/mixing-hier-v0:
+  <<: *ddpg-mixing
+  n_timesteps: !!float 5e4
+
+# --- Object-set policies (issue 12; tasks/set_policy.py): one permutation-equivariant actor and critic for any
+# number of objects, trained over a range of counts (VariableObjects) and scored per count with
+# `python -m tasks.cli evaluate --agent RUN --n-objects 5,10,15,20`. The ids below are the variable-count tasks
+# the issue's targets need; they train once tasks/catalogue.py defines them (see README "Object-set policies").
+# On an existing task: `python -m tasks.cli train --task shaping-nodyn --hyperparams policy=SetPolicy`.
+# net_arch: the per-object widths (encoder, head and critic alike); normalize and frame_stack are refused.
+MagManTask/position-1to5-set-v0:         # 5 slots, 1-5 balls present
+  <<: *ddpg-position
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[128, 128])"
+  learning_starts: 2000
+  n_timesteps: !!float 3e5
+MagManTask/shaping-5to20-nodyn-set-v0:   # 20 slots, 5-20 balls present
+  <<: *ddpg-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[128, 128])"
+  learning_starts: 2000
+  n_timesteps: !!float 3e5
+MagManTask/shaping-5to15-nodyn-set-v0:   # 15 slots, 5-15 present; scored at 20 with PARAMS="n_objects=20"
+  <<: *ddpg-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[128, 128])"
+  learning_starts: 2000
+  n_timesteps: !!float 3e5
+MagManTask/mixing-4to20-nodyn-set-v0:    # 20 slots, 4-20 balls present, half of them red
+  <<: *ddpg-mixing
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[128, 128])"
+  learning_starts: 2000
+  n_timesteps: !!float 3e5
