@@ -36,6 +36,8 @@ CONTROLLERS: dict[str, Callable[[], Any]] = {
     # a planner: its action is a displacement (0.025 m/N x a), for the no-dynamics and the hierarchical tasks
     "planner": GradientFlowPlanner,
     "smc": SpectralCoverageController,
+    # SMC with an Ornstein-Uhlenbeck heading perturbation per ball (less alike paths, a little less coverage)
+    "smc-wander": functools.partial(SpectralCoverageController, wander=1.0, wander_time=0.5),
 }
 DEFAULT_CONTROLLER = {"MagMan/Position-v0": "pid", "MagMan/Shaping-v0": "gradient", "MagMan/Mixing-v0": "gradient",
                       "MagMan/Brownian-v0": "waypoints", "MagMan/CoilForce-v0": "allocator"}
@@ -207,7 +209,8 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """``python -m tasks.cli baseline --task shaping-nodyn [--controller gradient] [--episodes 20]``."""
+    """``python -m tasks.cli baseline --task shaping-nodyn [--controller gradient] [--episodes 20]
+    [--first-seed 0]``."""
     from tasks.catalogue import TASKS
     from tasks.errors import Parser
 
@@ -216,6 +219,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--controller", default=None, help=f"one of {', '.join(CONTROLLERS)}")
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--coils", action="store_true", help="coils mode through the force-to-current allocator")
+    parser.add_argument("--first-seed", type=int, default=0,
+                        help="episode seeds first_seed .. (default 0; 1000.. are the held-out seeds)")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes (EPISODES=) must be an integer >= 1 (got {args.episodes})")
@@ -223,7 +228,10 @@ def main(argv: list[str] | None = None) -> None:
         parser.error(f"unknown task {args.task!r}; valid tasks: {', '.join(sorted(TASKS))}")
     if args.controller is not None and args.controller not in CONTROLLERS:
         parser.error(f"unknown controller {args.controller!r}; valid: {', '.join(CONTROLLERS)}")
-    summary = evaluate(args.task, args.controller, seeds=range(args.episodes), via_allocator=args.coils)
+    if args.first_seed < 0:
+        parser.error(f"--first-seed must be an integer >= 0 (got {args.first_seed})")
+    seeds = range(args.first_seed, args.first_seed + args.episodes)
+    summary = evaluate(args.task, args.controller, seeds=seeds, via_allocator=args.coils)
     summary.pop("episodes_detail")
     for key, value in summary.items():
         print(f"{key:>20}: {value}")

@@ -68,6 +68,6 @@ def test_path_correlation() -> None:
 def test_smc_is_a_harness_controller() -> None:
     from tasks.evaluate import CONTROLLERS, evaluate
 
-    assert "smc" in CONTROLLERS
+    assert "smc" in CONTROLLERS and "smc-wander" in CONTROLLERS
     s = evaluate("brownian", "smc", seeds=range(1000, 1001), max_episode_steps=100)
     assert s["policy"] == "smc" and s["episodes"] == 1

@@ -33,8 +33,10 @@ class SpectralCoverageController:
     the PID. The basis has ``modes`` x ``modes`` terms (default the env's ``coverage_modes``)."""
 
     def __init__(self, speed: float = DEFAULT_SPEED, margin: float = 0.0, modes: int | None = None,
+                 wander: float = 0.0, wander_time: float = 0.5, seed: int = 0,
                  pid: PIDController | None = None) -> None:
         self.speed, self.margin, self.modes = float(speed), float(margin), modes
+        self.wander, self.wander_time, self.seed = float(wander), float(wander_time), int(seed)
         self.pid = pid or PIDController()
 
     def reset(self, env: gym.Env) -> None:
@@ -49,6 +51,9 @@ class SpectralCoverageController:
         r = base.world.radius[:, None] + self.margin
         self.low, self.high = r, np.array([base.width, base.height]) - r
         self.reference: FloatArray | None = None
+        self.rng = np.random.default_rng(self.seed)
+        self.seed += 1
+        self.noise = np.zeros((len(base.active_idx), 2))
 
     def direction(self, at: FloatArray) -> FloatArray:
         """-B / |B| at the reference points ``at`` (n_active, 2): unit vectors (zero where B vanishes)."""
@@ -70,7 +75,13 @@ class SpectralCoverageController:
         self.coverage.update(here)
         if self.reference is None:
             self.reference = here.copy()
-        step = self.speed * CONTROL_PERIOD * self.direction(self.reference)
+        u = self.direction(self.reference)
+        if self.wander > 0:  # an Ornstein-Uhlenbeck heading perturbation per ball (unit variance per axis)
+            a = CONTROL_PERIOD / self.wander_time
+            self.noise += -a * self.noise + np.sqrt(2 * a) * self.rng.standard_normal(self.noise.shape)
+            u = u + self.wander * self.noise
+            u /= np.maximum(np.hypot(u[:, 0], u[:, 1]), 1e-12)[:, None]
+        step = self.speed * CONTROL_PERIOD * u
         self.reference = np.clip(self.reference + step, self.low, self.high)
         targets = est.copy()
         targets[idx] = self.reference
