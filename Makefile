@@ -64,7 +64,7 @@ train: $(STAMP)
 		$(if $(CHECKPOINT),--checkpoint $(CHECKPOINT)) $(if $(THREADS),--threads $(THREADS))
 
 baseline: $(STAMP)
-	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
+	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) --first-seed $(FIRST_SEED) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
 
 # AGENT: an agent folder (benchmarks/agents/<task>/<algo>) or a run folder; TASK only when given.
 evaluate: $(STAMP)
