@@ -47,6 +47,8 @@ def algo_class(algo: str) -> type:
         raise ValueError(f"unknown algorithm {algo!r}; valid: {', '.join(ALGOS)}")
     import stable_baselines3
 
+    import tasks.set_policy  # noqa: F401  (adds "SetPolicy" to the algorithms' policy_aliases)
+
     return getattr(stable_baselines3, algo.upper())
 
 

@@ -66,6 +66,13 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
         raise ValueError(f"{unsupported}: not supported by make train; run rl_zoo3.train for these")
     if "policy_kwargs" in params:
         params["policy_kwargs"] = resolve_policy_kwargs(params["policy_kwargs"])
+    from tasks.set_policy import is_set_policy, layout_kwargs
+
+    if is_set_policy(hyper["policy"]):  # the object-set policy reads the env's layout (tasks/set_policy.py)
+        if normalize_kwargs(hyper.get("normalize")) is not None or int(hyper.get("frame_stack") or 0) > 1:
+            raise ValueError("policy SetPolicy reads the raw observation through its layout: normalize and "
+                             "frame_stack are not supported with it (HistoryStack is)")
+        params["policy_kwargs"] = {**layout_kwargs(env), **params.get("policy_kwargs", {})}
     if hyper.get("noise_type"):
         from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
 
