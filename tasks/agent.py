@@ -131,9 +131,18 @@ def parse_params(items: list[str] | None) -> dict[str, Any]:
 
 
 def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes: int = DEFAULT_EPISODES,
-                   first_seed: int = DEFAULT_FIRST_SEED, params: dict[str, Any] | None = None) -> dict[str, Any]:
+                   first_seed: int = DEFAULT_FIRST_SEED, params: dict[str, Any] | None = None,
+                   n_objects: int | None = None) -> dict[str, Any]:
     """The harness's summary (success rate, final loss, normalised score, ...) of ``agent`` on ``task``
-    (default its own) over the seeds ``first_seed ..``, with env ``params`` on top of the agent's."""
+    (default its own) over the seeds ``first_seed ..``, with env ``params`` on top of the agent's.
+
+    ``n_objects``: every episode with exactly that many objects present, on the env's full observation
+    (:class:`~magman_env.wrappers.VariableObjects` with ``min_objects = max_objects = n_objects``); shaping's
+    normalised score is then against the optimum of ``n_objects`` balls. An object-set policy
+    (:mod:`tasks.set_policy`) also runs on an env of another size (``PARAMS="n_objects=20"``): its weights do
+    not depend on the count."""
+    from magman_env.layout import observation_layout
+    from magman_env.wrappers import VariableObjects
     from tasks.evaluate import evaluate
 
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes < 1:
@@ -145,12 +154,82 @@ def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes:
     model = agent.load_model()
     probe = factory.make()
     space = probe.observation_space
-    probe.close()
+    total = int(probe.unwrapped.n_total)
     if getattr(model.observation_space, "shape", None) != getattr(space, "shape", None):
-        raise UsageError(f"{agent.path} was trained on {agent.task} with observations of shape "
-                         f"{model.observation_space.shape}; {factory.task} with these PARAMS gives {space.shape}")
-    return evaluate(factory.task, model=model, seeds=range(first_seed, first_seed + episodes),
-                    policy=agent.policy(model), make_env=factory.make)
+        from tasks.set_policy import adapt_model, is_set_policy
+
+        if not is_set_policy(model.policy):
+            probe.close()
+            raise UsageError(f"{agent.path} was trained on {agent.task} with observations of shape "
+                             f"{model.observation_space.shape}; {factory.task} with these PARAMS gives "
+                             f"{space.shape}")
+        adapt_model(model, space, probe.action_space, observation_layout(probe))
+    probe.close()
+    make_env = factory.make
+    if n_objects is not None:
+        if isinstance(n_objects, bool) or not isinstance(n_objects, int) or not 1 <= n_objects <= total:
+            raise UsageError(f"N_OBJECTS {n_objects!r}: this env has {total} objects; give counts from 1 to {total}")
+
+        def make_env() -> Any:
+            return VariableObjects(factory.make(), n_objects, n_objects)
+
+    summary = evaluate(factory.task, model=model, seeds=range(first_seed, first_seed + episodes),
+                       policy=agent.policy(model), make_env=make_env)
+    if n_objects is not None:
+        summary = {"n_objects": n_objects, **summary}
+        if n_objects != total and "normalised_score" in summary:
+            _rescore(summary, factory, n_objects)
+    return summary
+
+
+def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
+    """The normalised score of ``summary`` (episodes of ``n`` present objects) against the optimum of ``n``
+    balls; shaping only (its balls are alike). Mixing's present subset is random in colour, so there the
+    score has no per-count optimum: it is dropped (use an object-set policy with ``PARAMS="n_red=.. n_blue=.."``)."""
+    import json
+
+    import numpy as np
+
+    from tasks.evaluate import optimal_loss
+
+    probe = factory.make()
+    base = probe.unwrapped
+    probe.close()
+    if hasattr(base, "all_groups"):
+        summary["normalised_score"] = "-"
+        summary.pop("l_opt", None)
+        return
+    from tasks.catalogue import get_task
+
+    l_opt = optimal_loss(get_task(factory.task).env_id, n, 0,
+                         json.dumps(base.config.get("target", "uniform")), base.width, base.height,
+                         float(base.world.radius.max()))
+    scores = [(e["initial_loss"] - e["final_loss"]) / (e["initial_loss"] - l_opt) for e in summary["episodes_detail"]]
+    summary["l_opt"] = l_opt
+    summary["normalised_score"] = float(np.mean(scores))
+
+
+def parse_counts(text: str | None) -> list[int] | None:
+    """``--n-objects 5,10,15`` (or ``N_OBJECTS=``) as a list of counts; a :class:`UsageError` otherwise."""
+    if text is None or not str(text).strip():
+        return None
+    try:
+        counts = [int(v) for v in str(text).replace(" ", ",").split(",") if v]
+    except ValueError:
+        raise UsageError(f"--n-objects takes counts such as 5,10,15 (got {text!r})") from None
+    if not counts or min(counts) < 1:
+        raise UsageError(f"--n-objects takes counts >= 1 such as 5,10,15 (got {text!r})")
+    return counts
+
+
+def count_line(summary: dict[str, Any]) -> str:
+    """One line of a per-count evaluation: ``n_objects=5  success_rate=0.95  normalised_score=0.83  ...``."""
+    keys = ("success_rate", "normalised_score", "final_loss", "final_loss_median", "time_to_success_s")
+    parts = [f"n_objects={summary['n_objects']:<3d}", f"episodes={summary['episodes']}"]
+    for key in keys:
+        value = summary.get(key, "-")
+        parts.append(f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={'-' if value is None else value}")
+    return "  ".join(parts)
 
 
 def print_summary(summary: dict[str, Any]) -> None:
@@ -208,7 +287,7 @@ def _save_small(algo: str, src: Path, dst: Path) -> None:
 
 def main(argv: list[str] | None = None) -> None:
     """``python -m tasks.cli evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000]
-    [--param key=value ...]``."""
+    [--param key=value ...] [--n-objects 5,10,15]``."""
     parser = Parser(prog="evaluate", description="Score a trained agent (agent or run folder) with the harness.")
     parser.add_argument("--agent", required=True, help="an agent folder (benchmarks/agents/<task>/<algo>) or run")
     parser.add_argument("--task", default=None, help="the task to score on (default the agent's own)")
@@ -217,10 +296,19 @@ def main(argv: list[str] | None = None) -> None:
                         help="episode seeds first_seed .. first_seed + episodes - 1 (default the held-out 1000..)")
     parser.add_argument("--param", nargs="*", action="extend", default=[], metavar="KEY=VALUE",
                         help="env parameters, e.g. position_error_std=0.0007 delay=2 objects=[ball20]")
+    parser.add_argument("--n-objects", default=None, metavar="N,N,...",
+                        help="evaluate at each of these object counts (episodes with exactly N present objects on "
+                             "the env's full observation); one line per count")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes (EPISODES=) must be an integer >= 1 (got {args.episodes})")
     if args.first_seed < 0:
         parser.error(f"--first-seed (FIRST_SEED=) must be an integer >= 0 (got {args.first_seed})")
-    summary = evaluate_agent(args.agent, args.task, args.episodes, args.first_seed, parse_params(args.param))
-    print_summary(summary)
+    counts = parse_counts(args.n_objects)
+    params = parse_params(args.param)
+    if counts is None:
+        print_summary(evaluate_agent(args.agent, args.task, args.episodes, args.first_seed, params))
+        return
+    agent = Agent.open(args.agent)
+    for n in counts:
+        print(count_line(evaluate_agent(agent, args.task, args.episodes, args.first_seed, params, n)), flush=True)

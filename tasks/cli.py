@@ -2,7 +2,8 @@
 
 ``train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] [--checkpoint 10000] [--threads 1]``,
 ``baseline --task position [--controller pid] [--episodes 20] [--coils]``,
-``evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000] [--param key=value ...]``,
+``evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000] [--param key=value ...]
+[--n-objects 5,10,15]``,
 ``sweep --spec SPEC``, ``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]`` or
 ``view --agent FOLDER``.
 
