@@ -150,24 +150,24 @@ MagManTask/mixing-hier-v0:
 MagManTask/position-1to5-set-v0:         # 5 slots, 1-5 balls present
   <<: *ddpg-position
   policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[128, 128])"
+  policy_kwargs: "dict(net_arch=[64, 64])"
   learning_starts: 2000
   n_timesteps: !!float 3e5
 MagManTask/shaping-5to20-nodyn-set-v0:   # 20 slots, 5-20 balls present
   <<: *ddpg-shaping
   policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[128, 128])"
+  policy_kwargs: "dict(net_arch=[64, 64])"
   learning_starts: 2000
   n_timesteps: !!float 3e5
 MagManTask/shaping-5to15-nodyn-set-v0:   # 15 slots, 5-15 present; scored at 20 with PARAMS="n_objects=20"
   <<: *ddpg-shaping
   policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[128, 128])"
+  policy_kwargs: "dict(net_arch=[64, 64])"
   learning_starts: 2000
   n_timesteps: !!float 3e5
 MagManTask/mixing-4to20-nodyn-set-v0:    # 20 slots, 4-20 balls present, half of them red
   <<: *ddpg-mixing
   policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[128, 128])"
+  policy_kwargs: "dict(net_arch=[64, 64])"
   learning_starts: 2000
   n_timesteps: !!float 3e5
