@@ -22,6 +22,7 @@ RUNS ?=
 RUN ?=
 AGENT ?=
 FIRST_SEED ?= 1000
+N_OBJECTS ?=
 PARAMS ?=
 TASKS ?=
 ALGOS ?= sac ddpg
@@ -68,9 +69,9 @@ baseline: $(STAMP)
 
 # AGENT: an agent folder (benchmarks/agents/<task>/<algo>) or a run folder; TASK only when given.
 evaluate: $(STAMP)
-	@test -n "$(AGENT)" || (echo "usage: make evaluate AGENT=benchmarks/agents/position/sac [TASK=] [EPISODES=20] [FIRST_SEED=1000] [PARAMS=\"key=value ...\"]" >&2 && exit 2)
+	@test -n "$(AGENT)" || (echo "usage: make evaluate AGENT=benchmarks/agents/position/sac [TASK=] [EPISODES=20] [FIRST_SEED=1000] [PARAMS=\"key=value ...\"] [N_OBJECTS=5,10]" >&2 && exit 2)
 	$(PY) -m tasks.cli evaluate --agent $(AGENT) $(if $(call given,TASK),--task $(TASK)) --episodes $(EPISODES) \
-		--first-seed $(FIRST_SEED) $(if $(PARAMS),--param $(PARAMS))
+		--first-seed $(FIRST_SEED) $(if $(PARAMS),--param $(PARAMS)) $(if $(N_OBJECTS),--n-objects $(N_OBJECTS))
 
 # The learning benchmark (benchmarks/learning.py): TASKS are setting names (default all), runs under
 # logs/learning/, resumable; the table is benchmarks/results/learning.md. WORKERS defaults to 2 here.

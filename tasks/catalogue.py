@@ -135,6 +135,17 @@ TASKS: dict[str, TaskSpec] = {
                                   description="shaping-hier with 40 ms delay and 0.7 mm camera noise"),
     "mixing-hier": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
                             description="5 + 5 balls, dynamics, coils mode, through the hierarchy as shaping-hier"),
+    # Object-set policies (issue 12, tasks/set_policy.py): one policy trained over a range of counts.
+    "position-1to5-set": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
+                                  (("VariableObjects", {"min_objects": 1}),), metric="distance",
+                                  description="1-5 balls present of 5 slots; distance weight -10; set policy"),
+    "shaping-5to20-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 20},
+                                        (("VariableObjects", {"min_objects": 5}),), metric="density",
+                                        description="5-20 balls present of 20, no dynamics; set policy"),
+    "shaping-5to15-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 15},
+                                        (("VariableObjects", {"min_objects": 5}),), metric="density",
+                                        description="5-15 balls present of 15, no dynamics; set policy, "
+                                                    "scored at 20 with --param n_objects=20"),
 }
 
 
