@@ -14,15 +14,12 @@ import argparse
 import sys
 from pathlib import Path
 
-import gymnasium as gym
 import numpy as np
 from sim_speed import CASES, measure
 from table import save_table
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import reference_model as ref  # noqa: E402
-
-import magman_env  # noqa: E402, F401
 
 SCHEMES: list[tuple[str, dict[str, object]]] = [
     ("4 sub-steps (default, model.md 6's 1/200 s)", {}),
@@ -32,16 +29,6 @@ SCHEMES: list[tuple[str, dict[str, object]]] = [
     ("adaptive, 0.2 um per sub-step", {"substep_tolerance": 2e-7}),
 ]
 SIZES = (10, 15)
-
-
-def engine_path(scenario: ref.Scenario, diameter: int, params: dict[str, object]) -> np.ndarray:
-    env = gym.make("MagMan/Position-v0", simulation_mode="coils", objects=[f"ball{diameter}"], **params)
-    env.reset(seed=0, options={"starting_positions": [scenario.start]})
-    out = [np.array(scenario.start)]
-    for k in range(scenario.steps):
-        *_, info = env.step(scenario.schedule(k).astype(np.float32))
-        out.append(info["true_positions"][0].copy())
-    return np.array(out)
 
 
 def max_error(a: np.ndarray, b: np.ndarray) -> float:
@@ -61,7 +48,7 @@ def main() -> None:
             truth = ref.rk4_trajectory(start, scenario.schedule, ref.Ball(d), scenario.steps, substeps=50)
             shifted = ref.rk4_trajectory(start + [1e-6, 0.0], scenario.schedule, ref.Ball(d), scenario.steps,
                                          substeps=50)
-            errors = [max_error(engine_path(scenario, d, p), truth) for _, p in SCHEMES]
+            errors = [max_error(ref.engine_trajectory(scenario, d, **p), truth) for _, p in SCHEMES]
             cells = " | ".join(f"{e * 1e3:.3f} mm" + (" **> 1 mm**" if e > 1e-3 else "") for e in errors)
             rows.append(f"| {scenario.name} | {d} mm | {cells} | {max_error(shifted, truth) * 1e6:.0f} um |")
             print(rows[-1], flush=True)

@@ -86,24 +86,15 @@ class CoilActuation:
         return w.gather(force)
 
     def force_and_stiffness(self, positions: FloatArray, angles: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """:meth:`magnetic_force` and :meth:`stiffness` from one pass over the coils."""
+        """:meth:`magnetic_force` and the (n,) stiffness scale of the coil force on each body, N/m, from one
+        pass over the coils: sum over coils of f^2 |c| / s^3 = |F_z| / d (model.md 2; the exact stiffness over
+        a lone coil's centre). The stiffness is zero for custom force laws (no refinement)."""
         w = self.world
         if not self._fused:
             return self.magnetic_force(positions, angles), np.zeros(w.n)
         mag = w.magnetic_positions(positions, angles)
         force, fz, _ = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)
         return w.gather(force), w.gather(np.abs(fz) / w.d)
-
-    def stiffness(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
-        """(n,) stiffness scale of the coil force on each body, N/m: sum over coils of f^2 |c| / s^3 (the
-        exact stiffness over the centre of a lone coil, model.md 2; it bounds the step the integrator may take).
-        Computed as |F_z| / d. Zero for custom force laws (no adaptive refinement)."""
-        w = self.world
-        if not self._fused:
-            return np.zeros(w.n)
-        mag = w.magnetic_positions(positions, angles)
-        fz = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)[1]
-        return w.gather(np.abs(fz) / w.d)
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
         """Forces of all coils on all bodies at this configuration."""

@@ -103,15 +103,21 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
     return params
 
 
-def read_zoo_file(path: Path) -> dict[str, Any]:
-    """A zoo YAML file (safe loader; anchors and ``<<`` merges as rl_zoo3 reads them)."""
+def read_yaml(path: str | Path, missing: str, error: type[Exception] = ValueError) -> Any:
+    """The safe-loaded contents of a YAML file; ``error(missing)`` when it does not exist, ``error`` naming
+    the file and the parser's message (one line) when it is not YAML."""
     try:
         with open(path) as fh:
-            data = yaml.safe_load(fh)
+            return yaml.safe_load(fh)
     except FileNotFoundError:
-        raise ValueError(f"no hyperparameter file {path}") from None
+        raise error(missing) from None
     except yaml.YAMLError as exc:
-        raise ValueError(f"{path} is not valid YAML: {' '.join(str(exc).split())}") from None
+        raise error(f"{path} is not valid YAML: {' '.join(str(exc).split())}") from None
+
+
+def read_zoo_file(path: Path) -> dict[str, Any]:
+    """A zoo YAML file (safe loader; anchors and ``<<`` merges as rl_zoo3 reads them)."""
+    data = read_yaml(path, f"no hyperparameter file {path}")
     if not isinstance(data, dict):
         raise ValueError(f"{path}: a zoo file is a mapping of env ids to hyperparameters")
     return data

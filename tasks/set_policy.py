@@ -368,7 +368,24 @@ def _set_kwargs(observation_space: spaces.Space, action_space: spaces.Space, lay
     return {"layout": asdict(lay), "net_arch": _check_arch(net_arch, pooling), "pooling": pooling}
 
 
-class SetSACPolicy(SACPolicy):
+class _SetParts:
+    """What the SAC and TD3 set policies share: the set critic and the saved constructor arguments."""
+
+    _set: dict[str, Any]
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        data = super()._get_constructor_parameters()  # type: ignore[misc]
+        data.pop("features_extractor_class", None)
+        data.update(layout=self._set["layout"], pooling=self._set["pooling"])
+        return data
+
+    def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> SetCritic:
+        kwargs = self._update_features_extractor(self.critic_kwargs, features_extractor)  # type: ignore[attr-defined]
+        return SetCritic(**kwargs, layout=self._set["layout"], pooling=self._set["pooling"]).to(
+            self.device)  # type: ignore[attr-defined]
+
+
+class SetSACPolicy(_SetParts, SACPolicy):
     """SAC's policy with the set actor and critics (module docstring). ``layout``: the env's
     :class:`ObservationLayout` or its dict (inferred from the spaces when None); ``net_arch``: the per-object
     widths of the encoders (default [64, 64]); ``pooling``: "meanmax"."""
@@ -394,24 +411,15 @@ class SetSACPolicy(SACPolicy):
                          optimizer_kwargs=optimizer_kwargs, n_critics=n_critics,
                          share_features_extractor=share_features_extractor)
 
-    def _get_constructor_parameters(self) -> dict[str, Any]:
-        data = super()._get_constructor_parameters()
-        data.pop("features_extractor_class", None)
-        data.update(layout=self._set["layout"], pooling=self._set["pooling"])
-        return data
-
     def make_actor(self, features_extractor: BaseFeaturesExtractor | None = None) -> SetSACActor:  # type: ignore[override]
         kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)
         for key in ("use_sde", "log_std_init", "use_expln", "clip_mean"):
             kwargs.pop(key, None)
         return SetSACActor(**kwargs, layout=self._set["layout"], pooling=self._set["pooling"]).to(self.device)
 
-    def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> SetCritic:  # type: ignore[override]
-        kwargs = self._update_features_extractor(self.critic_kwargs, features_extractor)
-        return SetCritic(**kwargs, layout=self._set["layout"], pooling=self._set["pooling"]).to(self.device)
 
 
-class SetTD3Policy(TD3Policy):
+class SetTD3Policy(_SetParts, TD3Policy):
     """TD3's (and so DDPG's) policy with the set actor and critics; arguments as :class:`SetSACPolicy`."""
 
     def __init__(self, observation_space: spaces.Space, action_space: spaces.Box, lr_schedule: Any,
@@ -431,19 +439,10 @@ class SetTD3Policy(TD3Policy):
                          optimizer_kwargs=optimizer_kwargs, n_critics=n_critics,
                          share_features_extractor=share_features_extractor)
 
-    def _get_constructor_parameters(self) -> dict[str, Any]:
-        data = super()._get_constructor_parameters()
-        data.pop("features_extractor_class", None)
-        data.update(layout=self._set["layout"], pooling=self._set["pooling"])
-        return data
-
     def make_actor(self, features_extractor: BaseFeaturesExtractor | None = None) -> SetActor:  # type: ignore[override]
         kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)
         return SetActor(**kwargs, layout=self._set["layout"], pooling=self._set["pooling"]).to(self.device)
 
-    def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> SetCritic:  # type: ignore[override]
-        kwargs = self._update_features_extractor(self.critic_kwargs, features_extractor)
-        return SetCritic(**kwargs, layout=self._set["layout"], pooling=self._set["pooling"]).to(self.device)
 
 
 SET_POLICIES: tuple[type, ...] = (SetSACPolicy, SetTD3Policy)

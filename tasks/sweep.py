@@ -56,7 +56,7 @@ from optuna.trial import TrialState
 
 from tasks.catalogue import get_task
 from tasks.claims import Claims
-from tasks.configs import algo_class, allowed_hyperparams, validate_hyperparams
+from tasks.configs import algo_class, allowed_hyperparams, read_yaml, validate_hyperparams
 from tasks.errors import Parser, UsageError, one_line
 from tasks.threads import DEFAULT_THREADS, set_threads, thread_env
 from tasks.train import LOG_DIR, train
@@ -189,13 +189,7 @@ def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
 
 def load_spec(path: str | Path) -> dict[str, Any]:
     """Read (safe YAML) and validate a sweep spec; :class:`UsageError` naming the problem."""
-    try:
-        with open(path) as fh:
-            spec = yaml.safe_load(fh)
-    except FileNotFoundError:
-        raise UsageError(f"no sweep spec {str(path)!r}") from None
-    except yaml.YAMLError as exc:
-        raise UsageError(f"{path} is not valid YAML ({' '.join(str(exc).split())})") from None
+    spec = read_yaml(path, f"no sweep spec {str(path)!r}", UsageError)
     return validate_spec(spec, f"{path}: ")
 
 

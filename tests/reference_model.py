@@ -11,7 +11,8 @@ v / sqrt(|v|^2 + eps^2) with eps = 1e-5 m/s so that RK4 stays stable when a ball
 interest are 1e-2 .. 1 m/s). Free balls only, away from the walls: contacts are pymunk's and are not judged.
 
 The scenarios (coils mode, 1 s) are the ones of the physics-accuracy issue; ``benchmarks/fidelity.py`` and
-``tests/test_fidelity.py`` both use them.
+``tests/test_fidelity.py`` both use them and :func:`engine_trajectory`, which runs a scenario through the
+simulator's public env (only that function touches the simulator).
 """
 
 from __future__ import annotations
@@ -171,3 +172,19 @@ SCENARIOS: tuple[Scenario, ...] = (
              _walking),
     Scenario("neighbours toggled every 100 ms", (COILS[_CENTRE][0] + 0.005, COILS[_CENTRE][1] + 0.002), _toggled),
 )
+
+
+def engine_trajectory(scenario: Scenario, diameter: int, **params: object) -> np.ndarray:
+    """The simulator's ball positions (steps + 1, 2), m, over ``scenario`` through ``gym.make`` in coils mode
+    with env ``params`` (e.g. ``physics_substeps``, ``substep_tolerance``)."""
+    import gymnasium as gym
+
+    import magman_env  # noqa: F401  (registers the ids)
+
+    env = gym.make("MagMan/Position-v0", simulation_mode="coils", objects=[f"ball{diameter}"], **params)
+    env.reset(seed=0, options={"starting_positions": [scenario.start]})
+    out = [np.array(scenario.start)]
+    for k in range(scenario.steps):
+        *_, info = env.step(scenario.schedule(k).astype(np.float32))
+        out.append(info["true_positions"][0].copy())
+    return np.array(out)

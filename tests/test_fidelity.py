@@ -26,14 +26,7 @@ def reference(name: str, diameter: int) -> np.ndarray:
 
 
 def engine_trajectory(name: str, diameter: int, **params: object) -> np.ndarray:
-    scenario = next(s for s in ref.SCENARIOS if s.name == name)
-    env = gym.make("MagMan/Position-v0", simulation_mode="coils", objects=[f"ball{diameter}"], **params)
-    env.reset(seed=0, options={"starting_positions": [scenario.start]})
-    out = [np.array(scenario.start)]
-    for k in range(scenario.steps):
-        *_, info = env.step(scenario.schedule(k).astype(np.float32))
-        out.append(info["true_positions"][0].copy())
-    return np.array(out)
+    return ref.engine_trajectory(next(s for s in ref.SCENARIOS if s.name == name), diameter, **params)
 
 
 def test_reference_is_converged() -> None:

@@ -211,14 +211,13 @@ class RigidEngine(Engine):
         extra = math.ceil(travel / self.max_travel) if travel > self.max_travel else 1
         return base * min(extra, max(1, self.max_substeps // base))
 
-    def _substeps_for_stiffness(self, actuation: CoilActuation, duration: float, force: np.ndarray) -> int:
+    def _substeps_for_stiffness(self, duration: float, force: np.ndarray, stiffness: np.ndarray) -> int:
         """Sub-steps that keep the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24,
-        below ``tolerance`` (m) for every body; omega^2 = k / m with k the coil stiffness at the body and |v|
-        bounded by its speed plus what its force can add over the control step."""
-        k = actuation.stiffness(self.positions, self.angles)
+        below ``tolerance`` (m) for every body; omega^2 = k / m with k the coil ``stiffness`` (N/m) at the body
+        and |v| bounded by its speed plus what its ``force`` (N) can add over the control step."""
         speed = np.sqrt(np.einsum("ij,ij->i", self.velocities, self.velocities)) \
             + np.sqrt(np.einsum("ij,ij->i", force, force)) * self._inv_mass * duration
-        worst = float((speed * k * self._inv_mass).max())  # |v| omega^2, m/s^3
+        worst = float((speed * stiffness * self._inv_mass).max())  # |v| omega^2, m/s^3
         if worst <= 0.0:
             return 1
         dt = (24.0 * self.tolerance / worst) ** (1.0 / 3.0)
@@ -226,10 +225,14 @@ class RigidEngine(Engine):
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
-        start_force = actuation.magnetic_force(self.positions, self.angles)
+        refine = self.tolerance is not None and isinstance(actuation, CoilActuation)
+        if refine:
+            start_force, stiffness = actuation.force_and_stiffness(self.positions, self.angles)
+        else:
+            start_force = actuation.magnetic_force(self.positions, self.angles)
         n = self.substeps_for(duration, start_force)
-        if self.tolerance is not None and isinstance(actuation, CoilActuation):
-            n = max(n, self._substeps_for_stiffness(actuation, duration, start_force))
+        if refine:
+            n = max(n, self._substeps_for_stiffness(duration, start_force, stiffness))
         dt = duration / n
         v, w = self.velocities, self.angular_velocities
         moves = isinstance(actuation, CoilActuation)  # forces mode: the drive does not depend on the pose
