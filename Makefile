@@ -50,6 +50,7 @@ lint: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/sim_speed.py
+	$(PY) benchmarks/fidelity.py
 	$(PY) benchmarks/reward_speed.py
 	$(PY) benchmarks/baselines.py
 	$(PY) benchmarks/recorder_cost.py
