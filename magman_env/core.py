@@ -11,6 +11,8 @@ Task hooks, and when each runs (each has one job; only the two marked *state* ma
 - ``_default_reward()``: once, in ``__init__``: the reward object when the ``reward`` parameter is None.
 - ``_task_column_bounds()``: once, in ``__init__``: the bounds of the task's observation columns.
 - ``_task_option_names()``: the reset options the task takes besides the platform's.
+- ``_task_subset(n)``: once per reset with a random count (``min_objects`` / ``max_objects``): which ``n``
+  of the objects take part (the platform's: any ``n``, uniformly, from ``self.np_random``).
 - ``_task_start_placement()``: once per reset: start positions and angles (reads the start distribution,
   see :meth:`MagManEnv.set_start_distribution`).
 - ``_task_reset(options)`` (*state*): once per reset, after the bodies are placed: the episode's task
@@ -445,8 +447,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if lo == hi == self.n_total:
             idx = np.arange(self.n_total)
         else:
-            n = int(self.np_random.integers(lo, hi + 1))
-            idx = np.sort(self.np_random.choice(self.n_total, size=n, replace=False))
+            idx = np.sort(self._task_subset(int(self.np_random.integers(lo, hi + 1))))
         self._build_episode(idx)  # a fresh pymunk space: no contact cache leaks between episodes
         pos, angles = self._task_start_placement()
         if "starting_angles" in options:
@@ -592,6 +593,10 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def _task_option_names(self) -> tuple[str, ...]:
         return ()
+
+    def _task_subset(self, n: int) -> np.ndarray:
+        """Indices of the ``n`` objects taking part in this episode; the platform's: any ``n``, uniformly."""
+        return self.np_random.choice(self.n_total, size=n, replace=False)
 
     def _task_start_placement(self) -> tuple[FloatArray, FloatArray]:
         """Start positions (n_active, 2) m and angles (n_active,) rad; the platform's is uniform."""

@@ -129,6 +129,9 @@ TASKS: dict[str, TaskSpec] = {
     "shaping-hier": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
                              description="10 balls, dynamics, coils mode; the action a target displacement "
                                          "(0.025 m/N x a) held 10 steps, PID + allocator; 100 decisions"),
+    "shaping-hier-ft": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
+                                description="shaping-hier, training from the shipped shaping-nodyn agent "
+                                            "(zoo key trained_agent): the planner fine-tuned on the dynamics"),
     "shaping-hier-real": TaskSpec("MagMan/Shaping-v0", _hier(delay=LOOP_DELAY_FRAMES_REAL,
                                                               position_error_std=POSITION_NOISE_STD_REAL),
                                   HIER_WRAPPERS, metric="density",
@@ -139,6 +142,8 @@ TASKS: dict[str, TaskSpec] = {
     "position-1to5-set": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
                                   (("VariableObjects", {"min_objects": 1}),), metric="distance",
                                   description="1-5 balls present of 5 slots; distance weight -10; set policy"),
+    "shaping-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                  description="10 balls, no dynamics (shaping-nodyn); set policy"),
     "shaping-5to20-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 20},
                                         (("VariableObjects", {"min_objects": 5}),), metric="density",
                                         description="5-20 balls present of 20, no dynamics; set policy"),
@@ -146,6 +151,10 @@ TASKS: dict[str, TaskSpec] = {
                                         (("VariableObjects", {"min_objects": 5}),), metric="density",
                                         description="5-15 balls present of 15, no dynamics; set policy, "
                                                     "scored at 20 with --param n_objects=20"),
+    "mixing-4to20-nodyn-set": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10, "n_blue": 10},
+                                       (("VariableObjects", {"min_objects": 4}),), metric="mixing",
+                                       description="4-20 balls present of 20, half of them red, no "
+                                                   "dynamics; set policy"),
 }
 
 

@@ -15,7 +15,8 @@ CONFIG_DIR = Path(__file__).resolve().parent.parent / "zoo_configs"
 ALGOS = ("sac", "ddpg")
 #: keys the zoo handles itself rather than passing to the algorithm
 ZOO_KEYS = {"n_timesteps", "policy", "policy_kwargs", "env_wrapper", "normalize", "noise_type", "noise_std",
-            "n_envs", "frame_stack", "callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs"}
+            "n_envs", "frame_stack", "callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs",
+            "trained_agent"}
 ACTIVATIONS = {"nn.ReLU", "nn.Tanh", "nn.ELU", "nn.LeakyReLU", "nn.SiLU", "nn.GELU"}
 
 

@@ -66,6 +66,8 @@ __all__ = ["POLICY_NAME", "SetActor", "SetCritic", "SetSACActor", "SetSACPolicy"
 POLICY_NAME = "SetPolicy"
 DEFAULT_ARCH = [64, 64]
 POOLINGS = ("meanmax",)
+#: how far below the present objects an absent object's activations are put before the max pool
+ABSENT_OFFSET = 1e30
 LayoutLike = ObservationLayout | Mapping[str, Any]
 
 
@@ -182,10 +184,12 @@ def mlp(sizes: Sequence[int], activation: type[nn.Module], last_activation: bool
 
 def masked_pool(h: th.Tensor, mask: th.Tensor) -> th.Tensor:
     """[mean, max] of ``h`` (B, N, H) over the present objects (mask (B, N)): (B, 2H); zeros with none."""
-    absent = ~mask.unsqueeze(-1)
+    present = mask.unsqueeze(-1).to(h.dtype)
     count = mask.sum(dim=1, keepdim=True).clamp(min=1)
-    mean = h.masked_fill(absent, 0.0).sum(dim=1) / count
-    top = h.masked_fill(absent, -th.inf).amax(dim=1).masked_fill(~mask.any(dim=1, keepdim=True), 0.0)
+    mean = (h * present).sum(dim=1) / count
+    # absent entries pushed far below any activation (a multiply and an add: faster than masked_fill, whose
+    # backward dominated the set policy's update time); all-absent rows are set to 0 below
+    top = (h + (present - 1.0) * ABSENT_OFFSET).amax(dim=1).masked_fill(~mask.any(dim=1, keepdim=True), 0.0)
     return th.cat([mean, top], dim=-1)
 
 

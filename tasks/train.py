@@ -37,7 +37,8 @@ __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_fol
 #: env steps between checkpoints (``CHECKPOINT=`` / ``--checkpoint``; 0: only at the end and on a signal)
 DEFAULT_CHECKPOINT = 10_000
 UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
-ZOO_ONLY = {"n_timesteps", "policy", "noise_type", "noise_std", "normalize", "env_wrapper", "n_envs", "frame_stack"}
+ZOO_ONLY = {"n_timesteps", "policy", "noise_type", "noise_std", "normalize", "env_wrapper", "n_envs", "frame_stack",
+            "trained_agent"}
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
 #: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
@@ -57,9 +58,10 @@ def env_seed(seed: int, stream: str, done: int = 0) -> int:
     return value + 1_000_000 if value in HELD_OUT_SEEDS else value
 
 
-def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path | None):  # type: ignore[no-untyped-def]
-    """The SB3 model from zoo hyperparameters (action noise for DDPG from ``noise_type`` / ``noise_std``)."""
-    cls = algo_class(algo)
+def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    """The SB3 constructor arguments of zoo hyperparameters ``hyper`` on ``env`` (``policy`` and the zoo's own
+    keys left out; ``policy_kwargs`` parsed, the set policy's layout added; DDPG's action noise built from
+    ``noise_type`` / ``noise_std``)."""
     params = {k: v for k, v in hyper.items() if k not in ZOO_ONLY}
     unsupported = [k for k in UNSUPPORTED if k in params]
     if unsupported:
@@ -84,8 +86,46 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
         noise_cls = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}[
             hyper["noise_type"]]
         params["action_noise"] = noise_cls(mean=np.zeros(n), sigma=sigma)
-    return cls(hyper["policy"], env, seed=seed, verbose=0,
-               tensorboard_log=str(tb_dir) if tb_dir is not None else None, **params)
+    return params
+
+
+def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path | None):  # type: ignore[no-untyped-def]
+    """The SB3 model from zoo hyperparameters (see :func:`model_params`)."""
+    return algo_class(algo)(hyper["policy"], env, seed=seed, verbose=0,
+                            tensorboard_log=str(tb_dir) if tb_dir is not None else None,
+                            **model_params(algo, hyper, env))
+
+
+def open_trained_agent(path: str | Path, algo: str) -> Any:
+    """The agent (:class:`tasks.agent.Agent`) a fine-tuning run starts from; a :class:`UsageError` when it is
+    missing or of another algorithm."""
+    from tasks.agent import Agent
+
+    path = Path(path)
+    if not path.is_absolute() and not path.exists():  # zoo entries name agents from the repository root
+        path = Path(__file__).resolve().parent.parent / path
+    agent = Agent.open(path)
+    if agent.algo != algo:
+        raise UsageError(f"trained_agent {str(path)!r} is a {agent.algo.upper()} agent; this run is "
+                         f"{algo.upper()}")
+    return agent
+
+
+def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int,  # type: ignore[no-untyped-def]
+                    tb_dir: Path | None):
+    """The agent's networks (actor, critics, their targets, SAC's entropy coefficient) on ``env`` with the
+    run's hyperparameters (learning rate, buffer, ``learning_starts``, ...) and a fresh replay buffer: the
+    zoo's ``--trained-agent``. The policy's architecture is the agent's (``policy_kwargs`` of ``hyper`` are
+    not applied); observation and action spaces must match, else a :class:`UsageError`."""
+    params = {k: v for k, v in model_params(algo, hyper, env).items() if k != "policy_kwargs"}
+    try:
+        model = algo_class(algo).load(agent.model_path, env=env, device="auto",
+                                      tensorboard_log=str(tb_dir) if tb_dir is not None else None, **params)
+    except ValueError as exc:  # SB3: the spaces do not match
+        raise UsageError(f"trained_agent {str(agent.path)!r} does not fit this task: "
+                         f"{' '.join(str(exc).split())}") from None
+    model.set_random_seed(seed)
+    return model
 
 
 class _Stop:
@@ -178,14 +218,16 @@ def _load_checkpoint(run: RunFolder, algo: str, ckpt: Checkpoint) -> tuple[Any, 
                              f"{' '.join(str(exc).split())})") from None
     elif not ckpt.state.get("legacy"):
         raise UsageError(f"{ckpt.replay_buffer} is missing")
-    stats = None
-    if ckpt.vecnormalize is not None:
-        try:
-            with open(ckpt.vecnormalize, "rb") as fh:
-                stats = pickle.load(fh)
-        except Exception as exc:
-            raise UsageError(f"{ckpt.vecnormalize} is truncated or corrupt ({type(exc).__name__})") from None
-    return model, stats
+    return model, (_read_stats(ckpt.vecnormalize) if ckpt.vecnormalize is not None else None)
+
+
+def _read_stats(path: Path) -> Any:
+    """Pickled VecNormalize statistics; a :class:`UsageError` naming the file when it does not load."""
+    try:
+        with open(path, "rb") as fh:
+            return pickle.load(fh)
+    except Exception as exc:
+        raise UsageError(f"{path} is truncated or corrupt ({type(exc).__name__})") from None
 
 
 def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int | None = None,
@@ -242,6 +284,13 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         algo_class(algo)
         hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
         hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
+        if hyper.get("trained_agent"):
+            agent = open_trained_agent(hyper["trained_agent"], algo)
+            if (agent.vecnormalize is not None) != (normalize_kwargs(hyper.get("normalize")) is not None):
+                raise UsageError(f"trained_agent {hyper['trained_agent']!r} "
+                                 f"{'normalises' if agent.vecnormalize else 'does not normalise'} its "
+                                 "observations; the run's normalize must match")
+            stats = _read_stats(agent.vecnormalize) if agent.vecnormalize is not None else None
         env_overrides = dict(env_overrides or {})
         factory = EnvFactory(task, hyper, env_overrides)
         factory.make().close()  # a bad env parameter or wrapper fails here, before any folder exists
@@ -264,6 +313,8 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         if model is not None:
             model.set_env(env)
             model.tensorboard_log = str(run.tb)
+        elif hyper.get("trained_agent"):
+            model = fine_tune_model(open_trained_agent(hyper["trained_agent"], algo), algo, hyper, env, seed, run.tb)
         else:
             model = build_model(algo, hyper, env, seed, run.tb)
     except BaseException:
@@ -358,6 +409,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--threads", type=int, default=DEFAULT_THREADS, help="torch threads (0: torch's default)")
     parser.add_argument("--conf-file", type=Path, default=None, help="a zoo YAML file instead of zoo_configs/")
     parser.add_argument("--hyperparams", nargs="*", default=None, metavar="KEY=VALUE")
+    parser.add_argument("--trained-agent", "-i", default=None,
+                        help="fine-tune this agent (agent or run folder) instead of a fresh model")
     parser.add_argument("--no-rerun", action="store_true", help="no Rerun recording of the evaluations")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
@@ -367,8 +420,11 @@ def main(argv: list[str] | None = None) -> None:
         get_task(args.task)
     if args.algo is not None:
         algo_class(args.algo)
+    overrides = parse_hyperparams(args.hyperparams)
+    if args.trained_agent is not None:
+        overrides["trained_agent"] = args.trained_agent
     run = train(args.task, args.algo, args.seed, args.steps, args.resume, args.log_dir, args.eval_freq,
                 rerun=not args.no_rerun, checkpoint_freq=args.checkpoint, threads=args.threads,
-                conf_file=args.conf_file, hyper_overrides=parse_hyperparams(args.hyperparams) or None,
+                conf_file=args.conf_file, hyper_overrides=overrides or None,
                 progress_bar=not args.no_progress)
     print(f"run folder: {run}")

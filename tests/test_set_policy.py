@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 TOL = 1e-5
 SMALL = {"net_arch": [32, 32]}
 SMOKE = {"policy": POLICY_NAME, "learning_starts": 50, "batch_size": 32, "buffer_size": 2000,
-         "policy_kwargs": SMALL}
+         "policy_kwargs": SMALL, "normalize": False}  # the position tasks normalise; the set policy may not
 
 
 def build(kind: str, min_objects: int | None = None) -> gym.Env:

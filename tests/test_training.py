@@ -181,3 +181,44 @@ def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
     assert (run / "MagManTask-shaping-nodyn-v0.zip").exists() and (run / "replay_buffer.pkl").exists()
     steps = yaml.safe_load((run / "timing.yml").read_text())["num_timesteps"]
     assert 400 <= steps < 100000
+
+
+def test_fine_tuning_starts_from_the_agents_networks(tmp_path: Path) -> None:
+    """A run with ``trained_agent`` (the zoo's --trained-agent) starts from that agent's weights, with the run's
+    own hyperparameters and a fresh replay buffer; the no-dynamics planner fits the hierarchical task."""
+    import torch as th
+
+    from tasks.configs import algo_class
+
+    base = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path / "a", eval_freq=1000,
+                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY)
+    # learning_starts above the run's steps: no gradient step, so the weights must be the agent's exactly
+    tuned = train("shaping-hier", "sac", seed=1, steps=20, log_dir=tmp_path / "b", eval_freq=1000,
+                  eval_episodes=1, progress_bar=False, rerun=False,
+                  hyper_overrides={"trained_agent": str(base), "learning_starts": 500, "buffer_size": 777})
+    src = algo_class("sac").load(base / "MagManTask-shaping-nodyn-v0.zip")
+    dst = algo_class("sac").load(tuned / "MagManTask-shaping-hier-v0.zip")
+    assert dst.num_timesteps == 20 and dst.buffer_size == 777 and dst.learning_starts == 500
+    for (name, a), (_, b) in zip(src.policy.state_dict().items(), dst.policy.state_dict().items(), strict=True):
+        assert th.equal(a, b), name
+    dst.load_replay_buffer(tuned / "replay_buffer.pkl")
+    assert dst.replay_buffer.size() == 20  # only the new env's transitions
+    args = yaml.safe_load((tuned / "MagManTask-shaping-hier-v0" / "config.yml").read_text())
+    assert str(base) in str(args)
+
+
+def test_fine_tuning_refuses_an_agent_that_does_not_fit(tmp_path: Path) -> None:
+    from tasks.errors import UsageError
+
+    base = train("position", "sac", seed=0, steps=50, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
+                 progress_bar=False, rerun=False, hyper_overrides={**TINY, "normalize": False})
+    with pytest.raises(UsageError, match="does not fit this task"):
+        train("shaping-nodyn", "sac", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
+              hyper_overrides={"trained_agent": str(base)})
+    with pytest.raises(UsageError, match="is a SAC agent; this run is DDPG"):
+        train("position", "ddpg", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
+              hyper_overrides={"trained_agent": str(base), "normalize": False})
+    with pytest.raises(UsageError, match="does not normalise its observations"):
+        train("position", "sac", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
+              hyper_overrides={"trained_agent": str(base)})
+    assert len(list((tmp_path / "sac").iterdir())) == 1  # the refused runs left no folder

@@ -77,3 +77,21 @@ def test_curriculum_widens_on_success_and_on_request() -> None:
 def test_variable_objects_rejects_bad_bounds() -> None:
     with pytest.raises(ValueError, match="min_objects"):
         VariableObjects(make(n_objects=2), 3)
+
+
+def test_variable_mixing_keeps_half_of_each_group() -> None:
+    """Mixing with a random count draws half red and half blue (4-20 of 10 + 10), each group uniformly."""
+    env = gym.make("MagMan/Mixing-v0", simulate_dynamics=False, n_red=10, n_blue=10)
+    env = VariableObjects(env, min_objects=4)
+    seen_counts, seen_red = set(), set()
+    for seed in range(40):
+        env.reset(seed=seed)
+        groups = env.unwrapped.groups
+        n = len(groups)
+        assert 4 <= n <= 20 and int((groups == 0).sum()) == n // 2 and int((groups == 1).sum()) == n - n // 2
+        seen_counts.add(n)
+        seen_red.update(int(i) for i in env.unwrapped.active_idx[groups == 0])
+    assert len(seen_counts) > 8 and seen_red == set(range(10))  # counts vary; every red ball takes part
+    uneven = gym.make("MagMan/Mixing-v0", simulate_dynamics=False, n_red=2, n_blue=8).unwrapped
+    uneven.reset(seed=0, options={"min_objects": 9, "max_objects": 9})
+    assert sorted(uneven.groups.tolist()) == [0, 0, 1, 1, 1, 1, 1, 1, 1]  # red has only 2: blue takes the rest

@@ -79,23 +79,31 @@ MagMan/Brownian-v0: &ddpg-brownian
   policy_kwargs: "dict(net_arch=[400, 300])"
 
 # The catalogue's tasks.
+# Decision (issue 14): the position tasks normalise their
+# observations. Positions are metres in 0-0.2 and goals too, so the 5 mm the success needs is 0.005 of an input:
+# the unnormalised seed-0 agent (85 % held out) stopped at rest 6-10 mm from its goal, action ~0, in every failure.
 MagManTask/position-v0:
   <<: *ddpg-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
   n_timesteps: !!float 1.5e5
 MagManTask/position-delay-v0:
   <<: *ddpg-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
   n_timesteps: !!float 1.5e5
 MagManTask/position-novel-v0:
   <<: *ddpg-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
   n_timesteps: !!float 1.5e5
 # The real platform's sensing: no velocities, 40 ms delay, 0.7 mm camera noise (issue 14).
 MagManTask/position-real-v0:
   <<: *ddpg-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
   n_timesteps: !!float 3e5
 MagManTask/position-2-v0:
   <<: *ddpg-position
 MagManTask/position-5-v0:
   <<: *ddpg-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
   learning_starts: 2000
   n_timesteps: !!float 3e5
 MagManTask/coil-v0:
@@ -134,6 +142,14 @@ MagManTask/brownian-v0:
 MagManTask/shaping-hier-v0:
   <<: *ddpg-shaping
   n_timesteps: !!float 5e4
+# Fine-tuning (issue 13): the shipped no-dynamics agent's networks continue on the hierarchy (the zoo's
+# --trained-agent; `make train TASK=shaping-hier-ft`). rl_zoo3 does not read `trained_agent`: give it -i.
+# (no DDPG shaping-nodyn agent is shipped yet: this entry names where it will be.)
+MagManTask/shaping-hier-ft-v0:
+  <<: *ddpg-shaping
+  trained_agent: "benchmarks/agents/shaping-nodyn/ddpg"
+  learning_starts: 200
+  n_timesteps: !!float 1e4
 MagManTask/shaping-hier-real-v0:
   <<: *ddpg-shaping
   n_timesteps: !!float 5e4
@@ -153,6 +169,13 @@ MagManTask/position-1to5-set-v0:         # 5 slots, 1-5 balls present
   policy_kwargs: "dict(net_arch=[64, 64])"
   learning_starts: 2000
   n_timesteps: !!float 3e5
+# 10 balls as shaping-nodyn, the set policy against the flat MLP: 50k steps, half the MLP's 100k, which is what
+# issue 12's sample-efficiency target asks (the MLP's final score in at most half its steps).
+MagManTask/shaping-nodyn-set-v0:
+  <<: *ddpg-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  n_timesteps: !!float 5e4
 MagManTask/shaping-5to20-nodyn-set-v0:   # 20 slots, 5-20 balls present
   <<: *ddpg-shaping
   policy: "SetPolicy"
