@@ -318,10 +318,32 @@ def policy_label(algo: str, run: Any) -> str:
     return arch_label(algo, net if isinstance(net, list) else None)
 
 
+def run_total(run: Any, default: int) -> int:
+    """The env steps ``run`` was started (or last resumed) for."""
+    try:
+        return int(run.read_args().get("steps", default))
+    except Exception:  # an unreadable args file: the benchmark's own target
+        return default
+
+
+def on_disk(log_dir: Path) -> tuple[set[str], set[str], int]:
+    """(tasks, algorithms, number of seeds) of the run folders under ``log_dir``."""
+    tasks, algos, n_seeds = set(), set(), 0
+    for folder in Path(log_dir).glob("seed_*/*/MagManTask-*-v0_*"):
+        try:
+            n_seeds = max(n_seeds, int(folder.parent.parent.name.split("_", 1)[1]) + 1)
+        except ValueError:
+            continue
+        algos.add(folder.parent.name)
+        tasks.add(folder.name.split("-", 1)[1].rsplit("-v0_", 1)[0])
+    return tasks, algos, n_seeds
+
+
 def status_of(log_dir: Path, task: str, algo: str, seed: int, total: int) -> tuple[str, Any]:
-    """('complete' | 'running' | 'stopped' | 'not started', run folder or None)."""
+    """('complete' | 'running' | 'stopped' | 'not started', run folder or None). A run is complete when it
+    holds the steps it was started for (``total`` when it records none)."""
     run = find_run(log_dir, task, algo, seed)
-    if run is not None and checkpoint_steps(run) >= total:
+    if run is not None and checkpoint_steps(run) >= run_total(run, total):
         return "complete", run
     if _alive(job_pid(log_dir, task, algo, seed)):
         return "running", run
@@ -354,9 +376,11 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
         for algo in algos:
             total = target_steps(setting.task, algo, steps)
             values, errors, walls, to_target, states, label_run = [], [], [], [], [], None
+            totals: set[int] = set()
             for seed in seeds:
                 state, run = status_of(log_dir, setting.task, algo, seed, total)
                 label_run = label_run or run
+                totals.add(run_total(run, total) if run is not None else total)
                 if run is not None and run.monitor.exists():
                     curves.setdefault(algo, []).append(run)
                 if state != "complete":
@@ -396,7 +420,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                 result, met_text, target_wall, wall = "-", "-", "-", "-"
             runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
             rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy_label(algo, label_run)} | "
-                        f"{total:,} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
+                        f"{' / '.join(f'{n:,}' for n in sorted(totals))} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
                         f"{setting.target_text()} | {met_text} | {runs_text} |")
         if figures and curves:
             _figure(setting, curves, results / f"{name}_{setting.name}.png", WINDOW, band, monitor_curve)
@@ -523,7 +547,13 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
 
 
 def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
-    out = write_report(settings, args.algos, list(range(args.seeds)), args.steps, args.log_dir, args.results,
+    """The table of this invocation's settings and of every other setting with runs on disk (so that two
+    schedulers on different settings, or a run of one setting, never drop the others' rows)."""
+    tasks, algos, n_seeds = on_disk(args.log_dir)
+    names = {s.name for s in settings}
+    settings = [s for s in SETTINGS.values() if s.name in names or s.task in tasks]
+    algos = [a for a in ("sac", "ddpg") if a in set(args.algos) | algos]
+    out = write_report(settings, algos, list(range(max(args.seeds, n_seeds))), args.steps, args.log_dir, args.results,
                        args.episodes, args.first_seed, figures=not args.no_figures,
                        score_missing=not args.no_score, name=args.name)
     print(f"table: {out}", flush=True)

@@ -79,6 +79,13 @@ def test_a_complete_run_is_skipped_and_the_report_is_partial_without_runs(bench:
     row = next(line for line in (tmp_path / "results" / "learning.md").read_text().splitlines()
                if line.startswith("| position, 1 ball"))
     assert "0/2 done; seed 0 not started; seed 1 not started" in row
+    # the table of another setting keeps the rows of the runs on disk (two schedulers never drop each other's)
+    proc = _learn(bench, "--report-only", "--no-figures", "--no-score", "--settings", "shaping-nodyn")
+    assert proc.returncode == 0, proc.stderr
+    table = (bench / "results" / "learning.md").read_text()
+    assert "| position, 1 ball" in table and "| shaping, 10 balls, no dynamics |" in table
+    row = next(line for line in table.splitlines() if line.startswith("| position, 1 ball"))
+    assert "2/2 done" in row
 
 
 def test_resume_continues_an_incomplete_run(bench: Path) -> None:
