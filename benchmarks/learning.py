@@ -419,8 +419,9 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
             else:
                 result, met_text, target_wall, wall = "-", "-", "-", "-"
             runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
+            steps_text = " / ".join(f"{n:,}" for n in sorted(totals))
             rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy_label(algo, label_run)} | "
-                        f"{' / '.join(f'{n:,}' for n in sorted(totals))} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
+                        f"{steps_text} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
                         f"{setting.target_text()} | {met_text} | {runs_text} |")
         if figures and curves:
             _figure(setting, curves, results / f"{name}_{setting.name}.png", WINDOW, band, monitor_curve)
