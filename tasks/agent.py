@@ -184,8 +184,7 @@ def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes:
 
 def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
     """The normalised score of ``summary`` (episodes of ``n`` present objects) against the optimum of ``n``
-    balls; shaping only (its balls are alike). Mixing's present subset is random in colour, so there the
-    score has no per-count optimum: it is dropped (use an object-set policy with ``PARAMS="n_red=.. n_blue=.."``)."""
+    balls (mixing: of the env's :meth:`~magman_env.envs.mixing.MixingEnv.subset_counts` red and blue)."""
     import json
 
     import numpy as np
@@ -195,13 +194,10 @@ def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
     probe = factory.make()
     base = probe.unwrapped
     probe.close()
-    if hasattr(base, "all_groups"):
-        summary["normalised_score"] = "-"
-        summary.pop("l_opt", None)
-        return
     from tasks.catalogue import get_task
 
-    l_opt = optimal_loss(get_task(factory.task).env_id, n, 0,
+    n_red, n_blue = base.subset_counts(n) if hasattr(base, "subset_counts") else (n, 0)
+    l_opt = optimal_loss(get_task(factory.task).env_id, n_red, n_blue,
                          json.dumps(base.config.get("target", "uniform")), base.width, base.height,
                          float(base.world.radius.max()))
     scores = [(e["initial_loss"] - e["final_loss"]) / (e["initial_loss"] - l_opt) for e in summary["episodes_detail"]]

@@ -5,6 +5,7 @@ several object counts, and ``evaluate --n-objects``."""
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -275,3 +276,19 @@ def test_rl_zoo_trains_the_set_policy(tmp_path: Path) -> None:
     saved = next(tmp_path.glob("sac/MagManTask-position-5-v0_1/*.zip"))
     loaded = SAC.load(saved, device="cpu")
     assert isinstance(loaded.policy, SetSACPolicy)
+
+
+def test_mixing_per_count_score_is_against_the_optimum_of_half_red_half_blue(tmp_path: Path) -> None:
+    from tasks.agent import evaluate_agent
+    from tasks.evaluate import optimal_loss
+    from tasks.train import train
+
+    run = train("mixing-4to20-nodyn-set", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=60,
+                eval_episodes=1, progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
+                hyper_overrides={**SMOKE, "learning_starts": 30})
+    summary = evaluate_agent(run, episodes=1, n_objects=5)
+    env = get_task("mixing-4to20-nodyn-set").make().unwrapped
+    want = optimal_loss("MagMan/Mixing-v0", 2, 3, json.dumps("uniform"), env.width, env.height,
+                        float(env.world.radius.max()))
+    assert summary["l_opt"] == pytest.approx(want) and isinstance(summary["normalised_score"], float)
+    assert env.subset_counts(5) == (2, 3)

@@ -67,12 +67,18 @@ class MixingEnv(MagManEnv):
         halves = np.array([[[0.0, 0.0], [half, self.height]], [[half, 0.0], [self.width, self.height]]])
         return self.sample_placement(halves[self.all_groups[self.active_idx]])
 
+    def subset_counts(self, n: int) -> tuple[int, int]:
+        """(red, blue) of an episode with ``n`` balls present: half each, red the smaller half of an odd
+        count, a group with too few balls giving its shortfall to the other."""
+        n_red_all = int((self.all_groups == 0).sum())
+        n_red = min(max(n // 2, n - (len(self.all_groups) - n_red_all)), n_red_all)
+        return n_red, n - n_red
+
     def _task_subset(self, n: int) -> np.ndarray:
-        """Half of a random count red and half blue (red gets the smaller half of an odd count; a group with
-        too few balls gives its shortfall to the other), each group's balls chosen uniformly; at least one
-        of each group whenever n >= 2."""
+        """:meth:`subset_counts` of each group, each group's balls chosen uniformly (so both groups take part
+        whenever n >= 2)."""
         red, blue = np.flatnonzero(self.all_groups == 0), np.flatnonzero(self.all_groups == 1)
-        n_red = min(max(n // 2, n - len(blue)), len(red))
+        n_red, _ = self.subset_counts(n)
         return np.concatenate([self.np_random.choice(red, size=n_red, replace=False),
                                self.np_random.choice(blue, size=n - n_red, replace=False)])
 
