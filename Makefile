@@ -21,6 +21,7 @@ STUDY ?=
 RUNS ?=
 RUN ?=
 AGENT ?=
+TRAINED_AGENT ?=
 FIRST_SEED ?= 1000
 N_OBJECTS ?=
 PARAMS ?=
@@ -63,7 +64,8 @@ train: $(STAMP)
 	$(PY) -m tasks.cli train $(if $(or $(call given,TASK),$(if $(RESUME),,new)),--task $(TASK)) \
 		$(if $(or $(call given,ALGO),$(if $(RESUME),,new)),--algo $(ALGO)) --seed $(SEED) \
 		$(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME)) \
-		$(if $(CHECKPOINT),--checkpoint $(CHECKPOINT)) $(if $(THREADS),--threads $(THREADS))
+		$(if $(CHECKPOINT),--checkpoint $(CHECKPOINT)) $(if $(THREADS),--threads $(THREADS)) \
+		$(if $(TRAINED_AGENT),--trained-agent $(TRAINED_AGENT))
 
 baseline: $(STAMP)
 	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) --first-seed $(FIRST_SEED) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)

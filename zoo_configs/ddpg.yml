@@ -85,7 +85,6 @@ MagMan/Brownian-v0: &ddpg-brownian
 MagManTask/position-v0:
   <<: *ddpg-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
-  n_timesteps: !!float 1.5e5
 MagManTask/position-delay-v0:
   <<: *ddpg-position
   normalize: "dict(norm_obs=True, norm_reward=False)"

@@ -75,7 +75,6 @@ MagMan/Brownian-v0: &sac-brownian
 MagManTask/position-v0:
   <<: *sac-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
-  n_timesteps: !!float 1.5e5
 MagManTask/position-delay-v0:
   <<: *sac-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
