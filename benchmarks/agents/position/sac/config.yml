@@ -6,6 +6,7 @@ MagManTask/position-v0:
   learning_rate: 0.0003
   learning_starts: 1000
   n_timesteps: 150000.0
+  normalize: dict(norm_obs=True, norm_reward=False)
   policy: MlpPolicy
   policy_kwargs:
     net_arch:
