@@ -129,9 +129,11 @@ TASKS: dict[str, TaskSpec] = {
     "shaping-hier": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
                              description="10 balls, dynamics, coils mode; the action a target displacement "
                                          "(0.025 m/N x a) held 10 steps, PID + allocator; 100 decisions"),
-    "shaping-hier-ft": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
+    "shaping-hier-ft": TaskSpec("MagMan/Shaping-v0", _hier(),
+                                (("HierarchicalAction", {"hold": HIER_HOLD, "reward": "mean"}),), metric="density",
                                 description="shaping-hier, training from the shipped shaping-nodyn agent "
-                                            "(zoo key trained_agent): the planner fine-tuned on the dynamics"),
+                                            "(zoo key trained_agent): the planner fine-tuned on the dynamics; "
+                                            "reward the mean over the held steps (the no-dynamics env's scale)"),
     "shaping-hier-real": TaskSpec("MagMan/Shaping-v0", _hier(delay=LOOP_DELAY_FRAMES_REAL,
                                                               position_error_std=POSITION_NOISE_STD_REAL),
                                   HIER_WRAPPERS, metric="density",

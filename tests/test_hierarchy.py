@@ -94,6 +94,11 @@ def test_reward_is_the_sum_over_the_hold() -> None:
     assert len(inner.rewards) == info["hold_steps"] == 4
     assert reward == pytest.approx(sum(inner.rewards))
     assert info["reward_terms"] == inner.env.unwrapped._reward_terms() or "density" in info["reward_terms"]
+    inner.rewards = []
+    mean = HierarchicalAction(inner, hold=4, reward="mean")
+    mean.reset(seed=1)
+    _, reward, _, _, info = mean.step(np.full(20, 0.1, dtype=np.float32))
+    assert len(inner.rewards) == 4 and reward == pytest.approx(sum(inner.rewards) / 4)  # the same held steps
 
 
 def test_hold_stops_at_the_episode_end() -> None:
@@ -161,6 +166,8 @@ def test_bad_arguments() -> None:
         HierarchicalAction(gym.make("MagMan/Shaping-v0"), hold=0)
     with pytest.raises(ValueError, match="velocities"):
         HierarchicalAction(gym.make("MagMan/Shaping-v0"), velocities="fast")
+    with pytest.raises(ValueError, match="reward must be one of sum, mean"):
+        HierarchicalAction(gym.make("MagMan/Shaping-v0"), reward="max")
 
 
 def test_catalogue_tasks() -> None:

@@ -17,8 +17,11 @@ after the hold the balls stand about where the no-dynamics env would have put th
 
 Decisions (documented here, tested in tests/test_hierarchy.py):
 
-* Reward: the task's reward summed over the held control steps (the control steps' terms are in
-  ``info["reward_terms"]`` of the last one, as the task reports them; ``info["hold_steps"]`` counts them).
+* Reward: the task's reward summed over the held control steps (``reward="sum"``, default), or their mean
+  (``reward="mean"``: one decision's reward on the no-dynamics env's per-step scale, which a critic trained
+  there expects when it is fine-tuned here; summed, its targets are ``hold`` times larger). The control
+  steps' terms are in ``info["reward_terms"]`` of the last one, as the task reports them;
+  ``info["hold_steps"]`` counts them.
   The hold ends early when the inner episode terminates or is truncated.
 * Observation: the newest frame of the inner observation (the delay line's stack of frames and actions is the
   PID's business, not the planner's), so its layout is the no-dynamics env's whatever the delay. With
@@ -55,6 +58,7 @@ DEFAULT_HOLD = 10  # control steps per decision (200 ms)
 #: within the 200 ms hold (critically damped: 20 % left after 0.2 s at 15 rad/s, 59 % at 7 rad/s).
 HIERARCHY_PID = {"bandwidth": 15.0, "damping": 1.0, "ki": 0.02}
 TARGET_COLUMNS = ("target_x", "target_y")
+REWARD_REDUCTIONS = ("sum", "mean")
 
 
 def _find_force_to_current(env: gym.Env) -> ForceToCurrent | None:
@@ -78,13 +82,14 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
         velocities: "kinematic" (the no-dynamics env's meaning, default) or "measured".
         pid: keyword arguments of the :class:`PIDController` (default :data:`HIERARCHY_PID`).
         effort: the allocator's effort weight (coils mode).
+        reward: "sum" (default) or "mean" of the task's reward over the held steps.
     """
 
     def __init__(self, env: gym.Env, hold: int = DEFAULT_HOLD, show_targets: bool = False,
                  velocities: str = "kinematic", pid: dict[str, float] | None = None,
-                 effort: float = DEFAULT_EFFORT) -> None:
+                 effort: float = DEFAULT_EFFORT, reward: str = "sum") -> None:
         RecordConstructorArgs.__init__(self, hold=hold, show_targets=show_targets, velocities=velocities,
-                                       pid=pid, effort=effort)
+                                       pid=pid, effort=effort, reward=reward)
         base = env.unwrapped
         if base.coils_mode and _find_force_to_current(env) is None:
             env = ForceToCurrent(env, effort=effort)
@@ -93,6 +98,9 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
             raise ValueError(f"hold must be >= 1 control step (got {hold})")
         if velocities not in ("kinematic", "measured"):
             raise ValueError(f"velocities must be 'kinematic' or 'measured' (got {velocities!r})")
+        if reward not in REWARD_REDUCTIONS:
+            raise ValueError(f"reward must be one of {', '.join(REWARD_REDUCTIONS)} (got {reward!r})")
+        self.reward = reward
         self.hold = int(hold)
         self.show_targets = bool(show_targets)
         self.velocities = velocities
@@ -190,7 +198,8 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
                 break
         self._obs = obs
         info = {**info, "targets": self.targets.copy(), "hold_steps": steps}
-        return self._observation(obs, first=False), total, terminated, truncated, info
+        reward_out = total / steps if self.reward == "mean" else total
+        return self._observation(obs, first=False), reward_out, terminated, truncated, info
 
 
 class GradientFlowPlanner:
