@@ -328,14 +328,15 @@ def run_total(run: Any, default: int) -> int:
 
 def on_disk(log_dir: Path) -> tuple[set[str], set[str], int]:
     """(tasks, algorithms, number of seeds) of the run folders under ``log_dir``."""
+    from tasks.run_folder import RunFolder
+
     tasks, algos, n_seeds = set(), set(), 0
-    for folder in Path(log_dir).glob("seed_*/*/MagManTask-*-v0_*"):
-        try:
-            n_seeds = max(n_seeds, int(folder.parent.parent.name.split("_", 1)[1]) + 1)
-        except ValueError:
-            continue
-        algos.add(folder.parent.name)
-        tasks.add(folder.name.split("-", 1)[1].rsplit("-v0_", 1)[0])
+    for folder in Path(log_dir).glob("seed_*"):
+        runs = RunFolder.find(folder)
+        if runs and folder.name.split("_", 1)[1].isdigit():
+            n_seeds = max(n_seeds, int(folder.name.split("_", 1)[1]) + 1)
+            algos.update(run.path.parent.name for run in runs)
+            tasks.update(run.read_args()["task"] for run in runs)
     return tasks, algos, n_seeds
 
 

@@ -231,8 +231,11 @@ class _SetModule:
         return self.view(flat)
 
 
-class SetActor(_SetModule, BasePolicy):
-    """The deterministic set actor of TD3 / DDPG: tanh of each present object's head, 0 for absent ones."""
+class _SetActorBase(_SetModule, BasePolicy):
+    """What both set actors are: the object view and one set encoder with ``head_dim`` outputs per object
+    (the constructor's arguments are what the model saves)."""
+
+    head_dim: int
 
     def __init__(self, observation_space: spaces.Box, action_space: spaces.Box, layout: LayoutLike,
                  features_extractor: nn.Module, features_dim: int, net_arch: Sequence[int] = DEFAULT_ARCH,
@@ -244,7 +247,7 @@ class SetActor(_SetModule, BasePolicy):
         self.net_arch, self.activation_fn, self.pooling = _check_arch(net_arch, pooling), activation_fn, pooling
         self.features_dim = features_dim
         self.view = ObjectView(self.layout, observation_space, int(np.prod(action_space.shape)))
-        self.net = SetEncoder(self.view.feature_dim, self.net_arch, 2, activation_fn)
+        self.net = SetEncoder(self.view.feature_dim, self.net_arch, self.head_dim, activation_fn)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()
@@ -252,6 +255,12 @@ class SetActor(_SetModule, BasePolicy):
                     pooling=self.pooling, features_extractor=self.features_extractor,
                     features_dim=self.features_dim)
         return data
+
+
+class SetActor(_SetActorBase):
+    """The deterministic set actor of TD3 / DDPG: tanh of each present object's head, 0 for absent ones."""
+
+    head_dim = 2  # (Fx, Fy)
 
     def forward(self, obs: th.Tensor) -> th.Tensor:
         x, mask = self._objects(obs)
@@ -262,32 +271,21 @@ class SetActor(_SetModule, BasePolicy):
         return self(observation)
 
 
-class SetSACActor(_SetModule, BasePolicy):
+class SetSACActor(_SetActorBase):
     """The stochastic set actor of SAC: each present object's head gives the mean and log std of its two
     squashed Gaussian dimensions; absent objects' actions are 0 and out of the log-probability (module
     docstring)."""
+
+    head_dim = 4  # mean and log std of (Fx, Fy)
 
     def __init__(self, observation_space: spaces.Box, action_space: spaces.Box, layout: LayoutLike,
                  features_extractor: nn.Module, features_dim: int, net_arch: Sequence[int] = DEFAULT_ARCH,
                  activation_fn: type[nn.Module] = nn.ReLU, pooling: str = "meanmax",
                  normalize_images: bool = True) -> None:
-        super().__init__(observation_space, action_space, features_extractor=features_extractor,
-                         normalize_images=normalize_images, squash_output=True)
-        self.layout = layout_from(layout)
-        self.net_arch, self.activation_fn, self.pooling = _check_arch(net_arch, pooling), activation_fn, pooling
-        self.features_dim = features_dim
+        super().__init__(observation_space, action_space, layout, features_extractor, features_dim, net_arch,
+                         activation_fn, pooling, normalize_images)
         self.use_sde = False
-        action_dim = int(np.prod(action_space.shape))
-        self.view = ObjectView(self.layout, observation_space, action_dim)
-        self.net = SetEncoder(self.view.feature_dim, self.net_arch, 4, activation_fn)
-        self.action_dist = SquashedDiagGaussianDistribution(action_dim)
-
-    def _get_constructor_parameters(self) -> dict[str, Any]:
-        data = super()._get_constructor_parameters()
-        data.update(layout=asdict(self.layout), net_arch=self.net_arch, activation_fn=self.activation_fn,
-                    pooling=self.pooling, features_extractor=self.features_extractor,
-                    features_dim=self.features_dim)
-        return data
+        self.action_dist = SquashedDiagGaussianDistribution(int(np.prod(action_space.shape)))
 
     def get_action_dist_params(self, obs: th.Tensor) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
         """Mean and log std (B, 2N) of the Gaussian before the tanh, and the (B, 2N) mask of present

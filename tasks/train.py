@@ -252,6 +252,7 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
     set_threads(threads)
     model: Any = None
     stats: Any = None
+    agent: Any = None  # the trained agent a fine-tuning run starts from
     done = 0
     if resume:
         run = RunFolder.open(resume)
@@ -313,8 +314,8 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         if model is not None:
             model.set_env(env)
             model.tensorboard_log = str(run.tb)
-        elif hyper.get("trained_agent"):
-            model = fine_tune_model(open_trained_agent(hyper["trained_agent"], algo), algo, hyper, env, seed, run.tb)
+        elif agent is not None:
+            model = fine_tune_model(agent, algo, hyper, env, seed, run.tb)
         else:
             model = build_model(algo, hyper, env, seed, run.tb)
     except BaseException:
