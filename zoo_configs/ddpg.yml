@@ -97,7 +97,7 @@ MagManTask/position-novel-v0:
 MagManTask/position-real-v0:
   <<: *ddpg-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
-  n_timesteps: !!float 3e5
+  n_timesteps: !!float 1.5e5
 MagManTask/position-2-v0:
   <<: *ddpg-position
 MagManTask/position-5-v0:

@@ -83,11 +83,12 @@ MagManTask/position-novel-v0:
   <<: *sac-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
   n_timesteps: !!float 1.5e5
-# The real platform's sensing: no velocities, 40 ms delay, 0.7 mm camera noise (issue 14).
+# The real platform's sensing: no velocities, 40 ms delay, 0.7 mm camera noise (issue 14). 150k steps, as
+# position-delay and position-novel: position with velocities reached 100 % in its callback evaluations at 25k.
 MagManTask/position-real-v0:
   <<: *sac-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
-  n_timesteps: !!float 3e5
+  n_timesteps: !!float 1.5e5
 MagManTask/position-2-v0:
   <<: *sac-position
 MagManTask/position-5-v0:
