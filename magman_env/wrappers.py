@@ -139,3 +139,98 @@ class StartCurriculum(gym.Wrapper, RecordConstructorArgs):
                 self.set_sigma(self.sigma * self.growth)
         info["start_sigma"] = self.sigma
         return obs, reward, terminated, truncated, info
+
+
+class CoilPatch(gym.Wrapper, RecordConstructorArgs):
+    """Coil control with the coils that matter: the action is the currents (A) of the ``size`` x ``size``
+    coils around the ball, the patch following the ball over the whole grid; every other coil is off.
+
+    The source's coil control drove a fixed 4 x 4 patch in the centre (seed 4.3). The force of a coil falls
+    off within a few pitches, so the allocator restricted to the 2 x 2 coils around the ball already reaches
+    a median relative force error of 2e-4 on ``coil-arena``'s questions (4 x 4: 1.4e-4, all 64 coils:
+    1.4e-4). A patch that moves with the ball keeps the action small and makes the question the same at
+    every cell (the force law is translation invariant away from the walls).
+
+    Patch: for even ``size`` the coils around the grid cell that holds the ball, for odd ``size`` those around
+    the nearest coil, shifted inwards at the grid's edges. Chosen from the newest measured position in the
+    observation (what a controller on the platform knows).
+
+    Observation (4,): ``patch_dx``, ``patch_dy`` (m), the ball's measured position minus the patch's centre,
+    then the desired force ``desired_fx``, ``desired_fy`` (N). The patch's coils sit at fixed offsets from
+    its centre (:attr:`coil_offsets`), so these four numbers are the whole question.
+
+    Needs ``MagMan/CoilForce-v0`` in coils mode with one ball, one regular coil grid and no stacked frames or
+    actions (no delay, no history).
+    """
+
+    def __init__(self, env: gym.Env, size: int = 4) -> None:
+        RecordConstructorArgs.__init__(self, size=size)
+        gym.Wrapper.__init__(self, env)
+        base = env.unwrapped
+        if not getattr(base, "coils_mode", False) or "desired_fx" not in observation_layout(env).columns:
+            raise ValueError("CoilPatch wraps MagMan/CoilForce-v0 in coils mode")
+        layout = observation_layout(env)
+        if base.n_total != 1 or layout.n_frames != 1 or layout.action_blocks:
+            raise ValueError("CoilPatch needs one ball and no delay or history (one frame, no stacked actions)")
+        if len(base.arrays) != 1:
+            raise ValueError("CoilPatch needs one coil array (a regular grid)")
+        coils = base.arrays[0].positions
+        xs, ys = np.unique(coils[:, 0]), np.unique(coils[:, 1])
+        self._cols, self._rows = len(xs), len(ys)
+        if self._cols * self._rows != len(coils) or not np.allclose(
+                coils, np.stack(np.meshgrid(xs, ys), axis=-1).reshape(-1, 2)):
+            raise ValueError("CoilPatch needs the coils on a regular grid, numbered row by row")
+        pitch = np.diff(xs) if len(xs) > 1 else np.array([0.0])
+        if not 1 <= int(size) <= min(self._cols, self._rows) or (len(xs) > 1 and not np.allclose(pitch, pitch[0])):
+            raise ValueError(f"size must be in 1..{min(self._cols, self._rows)} on an evenly spaced grid")
+        self.size = int(size)
+        self._origin, self._pitch = coils[0], float(pitch[0]) if len(xs) > 1 else 1.0
+        r, c = np.divmod(np.arange(self.size * self.size), self.size)
+        #: (size^2, 2) m: the patch's coils relative to its centre, in action order (row by row).
+        self.coil_offsets = self._pitch * (np.stack([c, r], axis=1) - (self.size - 1) / 2.0)
+        self._columns = [layout.column(k) for k in ("x", "y", "desired_fx", "desired_fy")]
+        a = base.arrays[0]
+        self.action_space = gym.spaces.Box(a.current_min, a.current_max, (self.size * self.size,), dtype=np.float32)
+        reach = self._pitch * self.size
+        bound = float(base.observation_space.high[self._columns[2]])
+        high = np.array([reach, reach, bound, bound], dtype=np.float32)
+        self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
+        self.observation_layout = ObservationLayout.frame(1, ("patch_dx", "patch_dy", "desired_fx", "desired_fy"))
+        self._idle = np.clip(np.zeros(len(coils)), a.current_min, a.current_max).astype(np.float32)
+        self.patch = np.zeros(self.size * self.size, dtype=np.intp)
+
+    def _first(self, position: float, n: int) -> int:
+        """The patch's first coil index along one axis for a ball at ``position`` (m from the first coil)."""
+        u = position / self._pitch
+        start = np.floor(u) - (self.size // 2 - 1) if self.size % 2 == 0 else np.round(u) - self.size // 2
+        return int(np.clip(start, 0, n - self.size))
+
+    def _observe(self, obs: np.ndarray) -> np.ndarray:
+        """Chooses the patch for the newest measurement and returns the patch-relative observation."""
+        row = observation_layout(self.env).latest_frame(obs)[0]
+        x, y, fx, fy = (row[k] for k in self._columns)
+        rel = np.array([x, y]) - self._origin
+        i, j = self._first(rel[0], self._cols), self._first(rel[1], self._rows)
+        r, c = np.divmod(np.arange(self.size * self.size), self.size)
+        self.patch = ((j + r) * self._cols + i + c).astype(np.intp)
+        centre = self._origin + self._pitch * (np.array([i, j]) + (self.size - 1) / 2.0)
+        return np.array([x - centre[0], y - centre[1], fx, fy], dtype=np.float32)
+
+    def currents(self, action: Any) -> np.ndarray:
+        """All coils' currents (A) for a patch action: the patch's coils get it, the others are off."""
+        full = self._idle.copy()
+        full[self.patch] = np.clip(np.asarray(action, dtype=np.float32).reshape(-1), self.action_space.low,
+                                   self.action_space.high)
+        return full
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
+        obs, info = self.env.reset(seed=seed, options=options)
+        return self._observe(obs), info
+
+    def step(self, action: Any):  # type: ignore[override]
+        a = np.asarray(action, dtype=np.float32)
+        if a.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        obs, reward, terminated, truncated, info = self.env.step(self.currents(a))
+        info["coil_patch"] = self.patch.copy()
+        return self._observe(obs), reward, terminated, truncated, info

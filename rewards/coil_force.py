@@ -4,6 +4,10 @@ L1 = sum_i |F_i - F_i*| (N). L2 = sum_i cos(phi_i) + (cos(phi_i) - 1.5) |F_i - F
 the exerted and the desired force. Decision: the source calls L2 a loss, but its first term rewards
 alignment and its second is always a penalty (cos - 1.5 < 0), so L2 is used as a reward (maximised), and
 L1 as a loss (reward = -L1).
+
+``relative_error`` = sum_i |F_i - F_i*| / |F_i*| (dimensionless) is the coil-control metric's own term (the
+task catalogue's median relative force error); a task weights it instead of L1 where forces of every size
+should count alike (``coil-arena``).
 """
 
 from __future__ import annotations
@@ -32,14 +36,15 @@ def cosines(exerted: FloatArray, desired: FloatArray) -> FloatArray:
 
 
 class CoilForceReward:
-    """Terms: ``force_error`` (L1, N), ``cos_angle`` (sum of cosines), ``angle_weighted_error``
-    (sum (cos - 1.5) |dF|), ``action`` (sum of squared currents, A^2).
+    """Terms: ``force_error`` (L1, N), ``relative_error`` (sum |dF| / |F*|, dimensionless; 0 where F* = 0
+    exactly), ``cos_angle`` (sum of cosines), ``angle_weighted_error`` (sum (cos - 1.5) |dF|), ``action`` (sum
+    of squared currents, A^2).
 
     ``reward_type="L1"``: reward = -force_error; ``"L2"``: reward = cos_angle + angle_weighted_error.
     ``ctx``: coil_forces (N, 2) exerted at the start of the step, desired_forces (N, 2), action.
     """
 
-    TERMS = ("force_error", "cos_angle", "angle_weighted_error", "action")
+    TERMS = ("force_error", "relative_error", "cos_angle", "angle_weighted_error", "action")
 
     def __init__(self, reward_type: str = "L1") -> None:
         if reward_type not in REWARD_TYPES:
@@ -52,8 +57,10 @@ class CoilForceReward:
         exerted, desired, action = ctx["coil_forces"], ctx["desired_forces"], ctx["action"]
         err = force_errors(exerted, desired)
         cos = cosines(exerted, desired)
+        size = np.hypot(desired[:, 0], desired[:, 1])
         return {
             "force_error": float(err.sum()),
+            "relative_error": float(np.where(size > 0, err / np.where(size > 0, size, 1.0), 0.0).sum()),
             "cos_angle": float(cos.sum()),
             "angle_weighted_error": float(((cos - 1.5) * err).sum()),
             "action": float((action * action).sum()),

@@ -17,10 +17,10 @@ import gymnasium as gym
 import magman_env  # noqa: F401  (registers the ids)
 from magman_env.control.hierarchy import HierarchicalAction
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL
-from magman_env.wrappers import HistoryStack, StartCurriculum, VariableObjects
+from magman_env.wrappers import CoilPatch, HistoryStack, StartCurriculum, VariableObjects
 
 WRAPPERS = {"HistoryStack": HistoryStack, "StartCurriculum": StartCurriculum, "VariableObjects": VariableObjects,
-            "HierarchicalAction": HierarchicalAction}
+            "HierarchicalAction": HierarchicalAction, "CoilPatch": CoilPatch}
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,16 @@ class TaskSpec:
 
 
 TASK_NAMESPACE = "MagManTask"
+
+#: The allocator's question (issue 14): every step a fresh ball position and a reachable desired force; success
+#: while the episode's median relative force error is at most 10 %. Decision: the reward is the relative force
+#: error itself (weight -1), the metric the task is judged by, so small and large desired forces count alike.
+_COIL_ARENA: dict[str, Any] = {"resample_every_step": True, "success_tolerance": 0.1,
+                               "reward_weights": {"force_error": 0.0, "relative_error": -1.0}}
+#: Decision: coil-arena's action is the 2 x 2 coils around the ball (``CoilPatch``), the smallest patch that
+#: reaches its questions (allocator on the patch: median relative error 2e-4; on all 64 coils 1.4e-4). The
+#: all-64 action (``coil-arena-full``) did not learn: SAC's evaluations stayed at 0 % over 57k steps.
+COIL_ARENA_PATCH = 2
 
 #: Decision: the position tasks weight the distance term by -10 (the env's default, the source's reward, is -1).
 #: The distance is in metres: with weight -1 a ball 10 mm from its goal costs 0.01 per step against the +1 /
@@ -106,12 +116,17 @@ TASKS: dict[str, TaskSpec] = {
                      (("StartCurriculum", {"sigma": 0.005}),), metric="force_error",
                      description="the seed's variant: 4 x 4 coils in the centre, 1 ball rolling under the force "
                                  "it asked for, start curriculum (unsolvable as posed: the allocator reaches 0 %)"),
-    "coil-arena": TaskSpec("MagMan/CoilForce-v0", {"resample_every_step": True, "success_tolerance": 0.1,
-                                                   "reward_weights": {"force_error": -10.0}},
+    "coil-arena": TaskSpec("MagMan/CoilForce-v0", _COIL_ARENA, (("CoilPatch", {"size": COIL_ARENA_PATCH}),),
                            metric="median_relative_force_error",
-                           description="the allocator's question over the whole 8 x 8 arena: every step a fresh "
-                                       "ball position (uniform) and a reachable desired force; metric the "
-                                       "median relative force error; force error weight -10 (per 0.1 N)"),
+                           description="the allocator's question over the whole 8 x 8 arena, answered with the "
+                                       "2 x 2 coils around the ball (the patch follows it): every step a fresh "
+                                       "ball position (uniform) and a reachable desired force; reward the "
+                                       "relative force error; metric its median"),
+    "coil-arena-full": TaskSpec("MagMan/CoilForce-v0", {**_COIL_ARENA, "reward_weights": {"force_error": -10.0}},
+                                metric="median_relative_force_error",
+                                description="coil-arena with all 64 currents as the action and the L1 force "
+                                            "error (weight -10, per 0.1 N) as the reward (SAC did not learn it: "
+                                            "0 % in its evaluations over 57k steps)"),
     "shaping": TaskSpec("MagMan/Shaping-v0", {}, metric="density", description="10 balls, dynamics"),
     "shaping-nodyn": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
                               description="10 balls, no dynamics"),

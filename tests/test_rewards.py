@@ -126,6 +126,10 @@ def test_coil_force_rewards() -> None:
     assert l1["force_error"] == pytest.approx(np.hypot(0.05, 0.05))
     assert l1["cos_angle"] == pytest.approx(np.cos(np.pi / 4))
     assert l1["angle_weighted_error"] == pytest.approx((np.cos(np.pi / 4) - 1.5) * np.hypot(0.05, 0.05))
+    assert l1["relative_error"] == pytest.approx(np.hypot(0.05, 0.05) / 0.1)
+    two = {**ctx, "coil_forces": np.array([[0.05, 0.05], [0.0, 0.0]]), "desired_forces": np.array([[0.1, 0.0],
+                                                                                                     [0.0, 0.0]])}
+    assert CoilForceReward("L1").terms(two)["relative_error"] == pytest.approx(np.hypot(0.05, 0.05) / 0.1)
     with pytest.raises(ValueError, match="reward_type"):
         CoilForceReward("L3")
 

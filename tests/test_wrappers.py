@@ -8,7 +8,7 @@ import pytest
 from conftest import make
 from gymnasium.utils.env_checker import check_env
 
-from magman_env.wrappers import HistoryStack, MeasurementNoise, StartCurriculum, VariableObjects
+from magman_env.wrappers import CoilPatch, HistoryStack, MeasurementNoise, StartCurriculum, VariableObjects
 
 
 def stacks(env_id: str) -> list[gym.Env]:
@@ -95,3 +95,76 @@ def test_variable_mixing_keeps_half_of_each_group() -> None:
     uneven = gym.make("MagMan/Mixing-v0", simulate_dynamics=False, n_red=2, n_blue=8).unwrapped
     uneven.reset(seed=0, options={"min_objects": 9, "max_objects": 9})
     assert sorted(uneven.groups.tolist()) == [0, 0, 1, 1, 1, 1, 1, 1, 1]  # red has only 2: blue takes the rest
+
+
+def _coil_arena(size: int = 2) -> tuple[gym.Env, np.ndarray]:
+    env = CoilPatch(make("MagMan/CoilForce-v0", resample_every_step=True), size=size)
+    return env, env.unwrapped.arrays[0].positions
+
+
+@pytest.mark.parametrize("size", [1, 2, 3, 4])
+def test_coil_patch_follows_the_ball_and_drives_only_its_coils(size: int) -> None:
+    env, coils = _coil_arena(size)
+    check_env(env)
+    obs, _ = env.reset(seed=3)
+    base = env.unwrapped
+    for _ in range(40):
+        ball = base.engine.positions[0].copy()
+        patch = coils[env.patch]
+        # the patch is the size x size block of coils nearest the ball, shifted inwards at the edges
+        assert len(np.unique(patch[:, 0])) == size and len(np.unique(patch[:, 1])) == size
+        for axis in (0, 1):
+            centres = np.unique(coils[:, axis])
+            picked = np.unique(patch[:, axis])
+            best = min((centres[k:k + size] for k in range(len(centres) - size + 1)),
+                       key=lambda w: (np.abs(w - ball[axis]).max(), w[0]))
+            assert np.abs(picked - ball[axis]).max() <= np.abs(best - ball[axis]).max() + 1e-12
+        np.testing.assert_allclose(obs[:2], ball - patch.mean(axis=0), atol=1e-6)
+        np.testing.assert_allclose(obs[2:], base.desired[0], rtol=1e-6)
+        action = env.action_space.sample()
+        obs, _, _, _, info = env.step(action)
+        currents = base.actuation.current_vector
+        np.testing.assert_allclose(currents[info["coil_patch"]], action, rtol=1e-6)
+        assert np.all(np.delete(currents, info["coil_patch"]) == 0.0)
+
+
+def test_the_allocator_answers_through_the_patch_and_the_question_is_the_same_in_every_cell() -> None:
+    from magman_env.control.allocation import CoilForceAllocator, CurrentAllocator
+    from magman_env.physics.coil_model import field_gain
+
+    env, coils = _coil_arena(2)
+    policy = CoilForceAllocator()
+    obs, _ = env.reset(seed=5)
+    policy.reset(env)
+    errors = []
+    for _ in range(60):
+        obs, _, _, _, info = env.step(policy(obs))
+        errors.append(info["reward_terms"]["relative_force_error"])
+    assert np.median(errors) < 0.01
+    # the same offset in two inner cells: the same currents exert the same force (the full grid's force law)
+    base = env.unwrapped
+    full = CurrentAllocator(base.arrays)
+    offset, currents = np.array([0.004, -0.007]), np.array([0.1, 0.3, 0.0, 0.44])
+    forces = []
+    for cell in ((2, 3), (5, 1)):
+        patch = np.array([(cell[1] + r) * 8 + cell[0] + c for r in (0, 1) for c in (0, 1)])
+        ball = coils[patch].mean(axis=0) + offset
+        u = np.zeros(len(coils))
+        u[patch] = field_gain(currents) ** 2
+        forces.append(full.force_matrix(ball[None], base.world.c, base.world.d) @ u)
+    np.testing.assert_allclose(forces[0], forces[1], rtol=1e-9)
+
+
+def test_coil_patch_refuses_what_it_cannot_drive() -> None:
+    with pytest.raises(ValueError, match="coils mode"):
+        CoilPatch(make("MagMan/Position-v0"))
+    with pytest.raises(ValueError, match="one ball"):
+        CoilPatch(make("MagMan/CoilForce-v0", n_objects=2))
+    with pytest.raises(ValueError, match="no delay"):
+        CoilPatch(make("MagMan/CoilForce-v0", delay=2))
+    with pytest.raises(ValueError, match="size must be"):
+        CoilPatch(make("MagMan/CoilForce-v0"), size=9)
+    env, _ = _coil_arena(2)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="shape"):
+        env.step(np.zeros(64, dtype=np.float32))

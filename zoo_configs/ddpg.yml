@@ -113,6 +113,11 @@ MagManTask/coil-arena-v0:
   <<: *ddpg-coil
   gamma: 0.0
   normalize: "dict(norm_obs=True, norm_reward=False)"
+# The all-64-coil variant (SAC: 0 % in its evaluations over 57k steps).
+MagManTask/coil-arena-full-v0:
+  <<: *ddpg-coil
+  gamma: 0.0
+  normalize: "dict(norm_obs=True, norm_reward=False)"
 MagManTask/shaping-v0:
   <<: *ddpg-shaping
 MagManTask/shaping-nodyn-v0:

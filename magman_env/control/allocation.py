@@ -18,6 +18,7 @@ from scipy.optimize import nnls
 
 from magman_env.actuators import ActuatorArray
 from magman_env.layout import observation_layout
+from magman_env.wrappers import CoilPatch
 from magman_env.physics.coil_model import field_gain, field_gain_inverse
 
 FloatArray = NDArray[np.float64]
@@ -105,17 +106,38 @@ class ForceToCurrent(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
 
 class CoilForceAllocator:
     """The classical answer to coil control: read each ball's position and desired force from the
-    observation of ``MagMan/CoilForce-v0`` and allocate the currents directly."""
+    observation of ``MagMan/CoilForce-v0`` and allocate the currents directly.
+
+    Under :class:`~magman_env.wrappers.CoilPatch` it answers with the patch's currents, the ball's offset
+    from the patch centre and the patch's coil offsets being the whole question."""
 
     def reset(self, env: gym.Env) -> None:
         self.base = env.unwrapped
         self.layout = observation_layout(env)
-        self.columns = [self.layout.column(c) for c in ("x", "y", "desired_fx", "desired_fy")]
-        self.allocator = CurrentAllocator(self.base.arrays)
+        self.patch = _find_wrapper(env, CoilPatch)
+        if self.patch is None:
+            self.columns = [self.layout.column(c) for c in ("x", "y", "desired_fx", "desired_fy")]
+            self.allocator = CurrentAllocator(self.base.arrays)
+            return
+        self.columns = [self.layout.column(c) for c in ("patch_dx", "patch_dy", "desired_fx", "desired_fy")]
+        a = self.base.arrays[0]
+        self.allocator = CurrentAllocator([ActuatorArray(self.patch.coil_offsets, a.current_min, a.current_max)])
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
         base = self.base
-        block = self.layout.latest_frame(obs)[base.active_idx]
+        block = self.layout.latest_frame(obs)
+        if self.patch is None:
+            block = block[base.active_idx]
         w = base.world
+        c, d = w.c[base.active_idx], w.d[base.active_idx]
         x, y, fx, fy = self.columns
-        return self.allocator.currents(block[:, [x, y]], block[:, [fx, fy]], w.c, w.d).astype(np.float32)
+        return self.allocator.currents(block[:, [x, y]], block[:, [fx, fy]], c, d).astype(np.float32)
+
+
+def _find_wrapper(env: gym.Env, kind: type) -> Any:
+    """The outermost wrapper of type ``kind`` on ``env``'s stack, or None."""
+    while isinstance(env, gym.Wrapper):
+        if isinstance(env, kind):
+            return env
+        env = env.env
+    return None
