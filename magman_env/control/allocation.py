@@ -18,8 +18,8 @@ from scipy.optimize import nnls
 
 from magman_env.actuators import ActuatorArray
 from magman_env.layout import observation_layout
-from magman_env.wrappers import CoilPatch
 from magman_env.physics.coil_model import field_gain, field_gain_inverse
+from magman_env.wrappers import CoilPatch
 
 FloatArray = NDArray[np.float64]
 DEFAULT_EFFORT = 1e-4  # effort weight relative to the largest squared entry of A (dimensionless)
