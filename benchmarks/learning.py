@@ -104,7 +104,8 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("position-real", "position-real", "position as the real platform senses it: no velocities, 40 ms "
             "delay, 0.7 mm noise", "success", 0.90, "never tried", reference=("position", _REAL)),
     Setting("position-5", "position-5", "position, 5 balls", "success", 0.90, '"significantly greater challenge"'),
-    Setting("coil-arena", "coil-arena", "coil control over the whole 8 x 8 arena", "force", 0.10,
+    Setting("coil-arena", "coil-arena", "coil control over the whole 8 x 8 arena (the 2 x 2 coils around the "
+            "ball)", "force", 0.10,
             "failed (centre only)"),
     Setting("shaping-nodyn", "shaping-nodyn", "shaping, 10 balls, no dynamics", "score", 0.9, "learned"),
     Setting("shaping-nodyn-set", "shaping-nodyn-set", "shaping, 10 balls, no dynamics, object-set policy "
@@ -114,6 +115,8 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("shaping-20-nodyn", "shaping-20-nodyn", "shaping, 20 balls, no dynamics", "score", 0.85, "learned"),
     Setting("mixing-nodyn", "mixing-nodyn", "mixing, 5 + 5, no dynamics", "score", 0.7,
             "learned (gradient controller 0.78)"),
+    Setting("brownian-coverage", "brownian-coverage", "Brownian motion, 5 balls, 20 s, the coverage so far in "
+            "the observation (issue 13; reference SMC)", "success", 0.70, "-"),
 ]}
 
 

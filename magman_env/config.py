@@ -138,6 +138,8 @@ CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "success_tolerance": (_positive, "a positive fraction"),
     "success_metric": (_positive, "a positive number"),
     "coverage_modes": (lambda v: _count(v) and v >= 1, "an integer >= 1"),
+    "observe_coverage": (lambda v: isinstance(v, bool), "True or False"),
+    "resample_every_step": (lambda v: isinstance(v, bool), "True or False"),
 }
 
 

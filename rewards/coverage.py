@@ -57,6 +57,23 @@ class ErgodicCoverage:
         self.count += 1
         return self.metric()
 
+    def descent(self, at: FloatArray) -> FloatArray:
+        """The first-order SMC direction of every object's path at the points ``at`` (N, 2) m: -B / |B| with
+        B = sum_k Lambda_k S_k grad f_k(at), S_k the path's unnormalised coefficient sums (the uniform target
+        has mu_k = 0 wherever Lambda_k != 0); unit vectors (N, 2), zero where B vanishes (Mathew and Mezic 2011,
+        eq. 21: the direction that lowers the metric fastest for a speed-limited agent)."""
+        assert self.sums is not None
+        modes = self.weights.shape[0]
+        wx, wy = np.pi * np.arange(modes) / self.width, np.pi * np.arange(modes) / self.height  # rad/m
+        cx, sx = np.cos(wx[None] * at[:, 0:1]), np.sin(wx[None] * at[:, 0:1])  # (N, K)
+        cy, sy = np.cos(wy[None] * at[:, 1:2]), np.sin(wy[None] * at[:, 1:2])
+        a = self.weights[None] * self.sums / self.h[None]  # (N, K, K)
+        bx = -np.einsum("nij,ni,nj->n", a, wx[None] * sx, cy)
+        by = -np.einsum("nij,ni,nj->n", a, cx, wy[None] * sy)
+        b = np.stack([bx, by], axis=1)
+        norm = np.hypot(bx, by)[:, None]
+        return np.where(norm > 1e-12, -b / np.maximum(norm, 1e-12), 0.0)
+
     def metric(self) -> FloatArray:
         """E of each object's trajectory so far, (N,); dimensionless."""
         assert self.sums is not None and self.count > 0

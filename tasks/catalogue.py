@@ -141,6 +141,9 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-20-nodyn": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10, "n_blue": 10},
                                 metric="mixing", description="10 + 10 balls, no dynamics"),
     "brownian": TaskSpec("MagMan/Brownian-v0", {}, metric="ergodic", description="5 balls"),
+    "brownian-coverage": TaskSpec("MagMan/Brownian-v0", {"observe_coverage": True}, metric="ergodic",
+                                  description="5 balls; the observation adds each ball's SMC descent direction "
+                                              "and ergodic metric (the task is Markov with them)"),
     "shaping-hier": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
                              description="10 balls, dynamics, coils mode; the action a target displacement "
                                          "(0.025 m/N x a) held 10 steps, PID + allocator; 100 decisions"),

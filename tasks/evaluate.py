@@ -40,7 +40,7 @@ CONTROLLERS: dict[str, Callable[[], Any]] = {
     "smc-wander": functools.partial(SpectralCoverageController, wander=1.0, wander_time=0.5),
 }
 DEFAULT_CONTROLLER = {"MagMan/Position-v0": "pid", "MagMan/Shaping-v0": "gradient", "MagMan/Mixing-v0": "gradient",
-                      "MagMan/Brownian-v0": "waypoints", "MagMan/CoilForce-v0": "allocator"}
+                      "MagMan/Brownian-v0": "smc", "MagMan/CoilForce-v0": "allocator"}
 
 
 def default_controller(spec: TaskSpec) -> str:

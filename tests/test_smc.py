@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gymnasium as gym
 import numpy as np
+import pytest
 
 import magman_env  # noqa: F401
 from magman_env.control import BrownianController
@@ -71,3 +72,42 @@ def test_smc_is_a_harness_controller() -> None:
     assert "smc" in CONTROLLERS and "smc-wander" in CONTROLLERS
     s = evaluate("brownian", "smc", seeds=range(1000, 1001), max_episode_steps=100)
     assert s["policy"] == "smc" and s["episodes"] == 1
+
+
+def test_descent_is_the_normalised_negative_gradient_of_the_path_coefficients() -> None:
+    """descent(x) = -grad h / |grad h| with h(x) = sum_k Lambda_k S_k f_k(x), by central differences of the
+    basis (the linearised change of the metric when the path's next sample is at x)."""
+    cov = ErgodicCoverage(0.2, 0.2, 8)
+    rng = np.random.default_rng(3)
+    for p in 0.2 * rng.random((30, 3, 2)):
+        cov.update(p)
+    at = 0.02 + 0.16 * rng.random((3, 2))
+
+    def h(x: np.ndarray) -> np.ndarray:
+        return (cov.weights[None] * cov.sums * cov.basis(x)).sum(axis=(1, 2))
+
+    eps = 1e-6
+    grad = np.stack([(h(at + eps * e) - h(at - eps * e)) / (2 * eps) for e in np.eye(2)], axis=1)
+    expected = -grad / np.hypot(grad[:, 0], grad[:, 1])[:, None]
+    np.testing.assert_allclose(cov.descent(at), expected, atol=1e-6)
+
+
+def test_observe_coverage_adds_the_descent_direction_and_metric_of_each_ball() -> None:
+    from gymnasium.utils.env_checker import check_env
+
+    from magman_env.layout import observation_layout
+
+    env = gym.make("MagMan/Brownian-v0", observe_coverage=True)
+    check_env(env.unwrapped)
+    layout = observation_layout(env)
+    assert layout.columns[-3:] == ("coverage_ux", "coverage_uy", "ergodic")
+    obs, _ = env.reset(seed=4)
+    base = env.unwrapped
+    for _ in range(20):
+        obs, _, _, _, info = env.step(env.action_space.sample())
+    rows = layout.latest_frame(obs)
+    ux, uy, e = (layout.column(c) for c in ("coverage_ux", "coverage_uy", "ergodic"))
+    np.testing.assert_allclose(rows[:, [ux, uy]], base.coverage.descent(base.engine.positions), atol=1e-6)
+    np.testing.assert_allclose(np.hypot(rows[:, ux], rows[:, uy]), 1.0, atol=1e-5)
+    assert np.mean(rows[:, e]) == pytest.approx(info["reward_terms"]["ergodic"], rel=1e-5)
+    assert gym.make("MagMan/Brownian-v0").unwrapped.observation_space.shape == (5 * 4,)  # the source's: none

@@ -140,6 +140,10 @@ MagManTask/mixing-20-nodyn-v0:
   learning_starts: 2000
 MagManTask/brownian-v0:
   <<: *ddpg-brownian
+# The coverage so far in the observation (issue 13); observations normalised as in the position tasks.
+MagManTask/brownian-coverage-v0:
+  <<: *ddpg-brownian
+  normalize: "dict(norm_obs=True, norm_reward=False)"
 
 # --- Planner hierarchy (issue 13): one env step is one decision (10 control steps through PID + allocator),
 # 100 decisions per episode; the observation is the no-dynamics task's, so these also fine-tune its agents.

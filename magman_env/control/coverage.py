@@ -46,8 +46,6 @@ class SpectralCoverageController:
         modes = self.modes if self.modes is not None else int(base.config.get("coverage_modes", DEFAULT_MODES))
         self.coverage = ErgodicCoverage(base.width, base.height, modes)
         self.coverage.reset(len(base.active_idx))
-        k = np.arange(modes)
-        self.wx, self.wy = np.pi * k / base.width, np.pi * k / base.height  # rad/m
         r = base.world.radius[:, None] + self.margin
         self.low, self.high = r, np.array([base.width, base.height]) - r
         self.reference: FloatArray | None = None
@@ -57,16 +55,7 @@ class SpectralCoverageController:
 
     def direction(self, at: FloatArray) -> FloatArray:
         """-B / |B| at the reference points ``at`` (n_active, 2): unit vectors (zero where B vanishes)."""
-        cov = self.coverage
-        assert cov.sums is not None
-        cx, sx = np.cos(self.wx[None] * at[:, 0:1]), np.sin(self.wx[None] * at[:, 0:1])  # (n, K)
-        cy, sy = np.cos(self.wy[None] * at[:, 1:2]), np.sin(self.wy[None] * at[:, 1:2])
-        a = cov.weights[None] * cov.sums / cov.h[None]  # (n, K, K); uniform target: mu_k = 0 where weighted
-        bx = -np.einsum("nij,ni,nj->n", a, self.wx[None] * sx, cy)
-        by = -np.einsum("nij,ni,nj->n", a, cx, self.wy[None] * sy)
-        b = np.stack([bx, by], axis=1)
-        norm = np.hypot(bx, by)[:, None]
-        return np.where(norm > 1e-12, -b / np.maximum(norm, 1e-12), 0.0)
+        return self.coverage.descent(at)
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
         idx = self.base.active_idx

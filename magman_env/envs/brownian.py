@@ -10,6 +10,8 @@ import numpy as np
 from magman_env.core import MagManEnv
 from rewards.coverage import CoverageReward, ErgodicCoverage
 
+COVERAGE_COLUMNS = ("coverage_ux", "coverage_uy", "ergodic")
+
 
 class BrownianEnv(MagManEnv):
     """Brownian motion: each ball travels (pseudo)randomly all over the surface, independently of the others.
@@ -17,7 +19,10 @@ class BrownianEnv(MagManEnv):
     Registered as ``MagMan/Brownian-v0`` (forces mode, 5 balls, 1000 steps = 20 s).
 
     ## Observation
-    Per ball: (x, y, [vx, vy]).
+    Per ball: (x, y, [vx, vy]); with ``observe_coverage=True`` also (coverage_ux, coverage_uy, ergodic): the
+    unit direction that lowers this ball's ergodic metric fastest from where it is (the first-order SMC
+    direction of its path so far, ``ErgodicCoverage.descent``) and the metric itself. The metric depends on
+    the whole path, so without these the task is not Markov in the observation; the source's task has none.
 
     ## Reward (``rewards.coverage.CoverageReward``)
     1000 x the decrease this step of the mean ergodic metric of the balls' paths (Mathew and Mezic 2011,
@@ -34,7 +39,22 @@ class BrownianEnv(MagManEnv):
 
     @classmethod
     def default_config(cls) -> dict[str, Any]:
-        return {**super().default_config(), "n_objects": 5, "coverage_modes": 8, "success_metric": 0.2}
+        return {**super().default_config(), "n_objects": 5, "coverage_modes": 8, "success_metric": 0.2,
+                "observe_coverage": False}
+
+    @property
+    def task_columns(self) -> tuple[str, ...]:  # type: ignore[override]
+        """The coverage columns where ``observe_coverage`` is set, else none."""
+        return COVERAGE_COLUMNS if self.config["observe_coverage"] else ()
+
+    def _task_column_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        k = len(self.task_columns)  # the direction's components within +-1, the metric >= 0 (absent: -1)
+        return np.array([-1.0, -1.0, -1.0])[:k], np.array([1.0, 1.0, np.inf])[:k]
+
+    def _task_columns(self) -> np.ndarray:
+        """(n_active, 3): the SMC descent direction at each ball's true position and its metric."""
+        here = self.engine.positions
+        return np.concatenate([self.coverage.descent(here), self.ergodic[:, None]], axis=1)
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         self.coverage = ErgodicCoverage(self.width, self.height, int(self.config["coverage_modes"]))
