@@ -93,3 +93,42 @@ class RerunCallback(BaseCallback):
         self.stream.flush()
         self.stream.disconnect()
         self.env.close()
+
+
+class ActorWarmup(BaseCallback):
+    """Critic warm-up for fine-tuning (zoo key ``actor_warmup``): for the first ``steps`` env steps of the run
+    the actor (and DDPG's target actor) is put back to its weights at the start of training before every
+    rollout, so the data are collected and the critics learn the value of the trained policy, on the new env,
+    before the actor follows them. After it the actor's optimiser starts afresh (its moments were taken on
+    gradients that were thrown away). SAC's entropy coefficient trains throughout."""
+
+    def __init__(self, steps: int) -> None:
+        super().__init__()
+        self.steps = int(steps)
+        self.frozen = True
+
+    def _on_training_start(self) -> None:
+        import copy
+
+        policy = self.model.policy
+        self._nets = [net for net in (policy.actor, getattr(policy, "actor_target", None)) if net is not None]
+        self._saved = [copy.deepcopy(net.state_dict()) for net in self._nets]
+        self.frozen = self.num_timesteps < self.steps
+
+    def _on_rollout_start(self) -> None:
+        if not self.frozen:
+            return
+        for net, state in zip(self._nets, self._saved, strict=True):
+            net.load_state_dict(state)
+        if self.num_timesteps >= self.steps:
+            self.frozen = False
+            self.model.policy.actor.optimizer.state.clear()
+
+    def _on_training_end(self) -> None:
+        """A run that ends inside the warm-up saves the actor it started from."""
+        if self.frozen:
+            for net, state in zip(self._nets, self._saved, strict=True):
+                net.load_state_dict(state)
+
+    def _on_step(self) -> bool:
+        return True

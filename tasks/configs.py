@@ -16,7 +16,7 @@ ALGOS = ("sac", "ddpg")
 #: keys the zoo handles itself rather than passing to the algorithm
 ZOO_KEYS = {"n_timesteps", "policy", "policy_kwargs", "env_wrapper", "normalize", "noise_type", "noise_std",
             "n_envs", "frame_stack", "callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs",
-            "trained_agent"}
+            "trained_agent", "actor_warmup"}
 ACTIVATIONS = {"nn.ReLU", "nn.Tanh", "nn.ELU", "nn.LeakyReLU", "nn.SiLU", "nn.GELU"}
 
 
@@ -97,9 +97,9 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
                                                        [x for vs in arch.values() for x in vs]))):
             raise ValueError(f"policy_kwargs net_arch in {where} must be a list of positive layer sizes, "
                              f"got {arch!r}")
-    for key in ("learning_starts", "batch_size", "buffer_size", "n_timesteps"):
-        if key in params and not (isinstance(params[key], int | float) and params[key] >= (0 if key ==
-                                                                                             "learning_starts" else 1)):
+    for key in ("learning_starts", "batch_size", "buffer_size", "n_timesteps", "actor_warmup"):
+        if key in params and not (isinstance(params[key], int | float) and params[key] >= (
+                0 if key in ("learning_starts", "actor_warmup") else 1)):
             raise ValueError(f"{key} in {where} must be a positive number, got {params[key]!r}")
     return params
 

@@ -38,7 +38,7 @@ __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_fol
 DEFAULT_CHECKPOINT = 10_000
 UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
 ZOO_ONLY = {"n_timesteps", "policy", "noise_type", "noise_std", "normalize", "env_wrapper", "n_envs", "frame_stack",
-            "trained_agent"}
+            "trained_agent", "actor_warmup"}
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
 #: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
@@ -348,6 +348,10 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         run.write_timing(timing)
 
     callbacks: list[Any] = [eval_cb, _checkpoint_callback(run, checkpoint_freq, stop, save)]
+    if hyper.get("actor_warmup"):
+        from tasks.callbacks import ActorWarmup
+
+        callbacks.insert(0, ActorWarmup(int(hyper["actor_warmup"])))
     recorder = None
     if rerun:
         from tasks.callbacks import RerunCallback

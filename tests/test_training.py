@@ -7,6 +7,7 @@ from __future__ import annotations
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -205,6 +206,39 @@ def test_fine_tuning_starts_from_the_agents_networks(tmp_path: Path) -> None:
     assert dst.replay_buffer.size() == 20  # only the new env's transitions
     args = yaml.safe_load((tuned / "MagManTask-shaping-hier-v0" / "config.yml").read_text())
     assert str(base) in str(args)
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_actor_warmup_keeps_the_actor_while_the_critics_learn(tmp_path: Path, algo: str) -> None:
+    """``actor_warmup``: inside it the actor is the trained agent's exactly while the critics change; after it
+    the actor trains too."""
+    import torch as th
+
+    from tasks.configs import algo_class
+
+    base = train("shaping-nodyn", algo, seed=0, steps=60, log_dir=tmp_path / "a", eval_freq=1000,
+                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY)
+    src = algo_class(algo).load(base / "MagManTask-shaping-nodyn-v0.zip")
+
+    def tuned(warmup: int, name: str) -> Any:
+        run = train("shaping-hier", algo, seed=1, steps=30, log_dir=tmp_path / name, eval_freq=1000,
+                    eval_episodes=1, progress_bar=False, rerun=False,
+                    hyper_overrides={"trained_agent": str(base), "learning_starts": 5, "actor_warmup": warmup,
+                                     "batch_size": 8})
+        return algo_class(algo).load(run / "MagManTask-shaping-hier-v0.zip")
+
+    def same(a: Any, b: Any) -> bool:
+        return all(th.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values(), strict=True))
+
+    held = tuned(1000, "held")
+    assert same(held.actor, src.actor) and not same(held.critic, src.critic)
+    if algo == "ddpg":
+        assert same(held.actor_target, src.actor_target)
+    moved = tuned(10, "moved")
+    assert not same(moved.actor, src.actor)
+    with pytest.raises(ValueError, match="actor_warmup"):
+        train("shaping-hier", algo, steps=10, log_dir=tmp_path / "bad", progress_bar=False, rerun=False,
+              hyper_overrides={"actor_warmup": -1})
 
 
 def test_fine_tuning_refuses_an_agent_that_does_not_fit(tmp_path: Path) -> None:

@@ -157,6 +157,7 @@ MagManTask/shaping-hier-ft-v0:
   <<: *ddpg-shaping
   trained_agent: "benchmarks/agents/shaping-nodyn/ddpg"
   learning_starts: 200
+  actor_warmup: 2000  # as SAC's: the trained actor held while the critic learns its value on the dynamics
   n_timesteps: !!float 1e4
 MagManTask/shaping-hier-real-v0:
   <<: *ddpg-shaping

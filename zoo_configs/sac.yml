@@ -147,6 +147,9 @@ MagManTask/shaping-hier-ft-v0:
   <<: *sac-shaping
   trained_agent: "benchmarks/agents/shaping-nodyn/sac"
   learning_starts: 200
+  # Critic warm-up: the trained actor is held for the first 2000 decisions while the critics learn its value
+  # on the dynamics (without it the score fell from the unchanged transfer's 0.721 to 0.648 in 10k decisions).
+  actor_warmup: 2000
   n_timesteps: !!float 1e4
 MagManTask/shaping-hier-real-v0:
   <<: *sac-shaping
