@@ -110,6 +110,8 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("shaping-nodyn", "shaping-nodyn", "shaping, 10 balls, no dynamics", "score", 0.9, "learned"),
     Setting("shaping-nodyn-set", "shaping-nodyn-set", "shaping, 10 balls, no dynamics, object-set policy "
             "(issue 12: the MLP's final score in half its steps)", "score", 0.9, "learned (flat MLP)"),
+    Setting("shaping-nodyn-set-relation", "shaping-nodyn-set-relation", "shaping, 10 balls, no dynamics, "
+            "object-set policy with the relation pool (issue 12)", "score", 0.9, "learned (flat MLP)"),
     Setting("shaping-hier-ft", "shaping-hier-ft", "shaping, 10 balls, dynamics, coils mode: the shipped "
             "shaping-nodyn planner fine-tuned through PID + allocator (issue 13)", "score", 0.85, "failed"),
     Setting("shaping-20-nodyn", "shaping-20-nodyn", "shaping, 20 balls, no dynamics", "score", 0.85, "learned"),

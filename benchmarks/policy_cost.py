@@ -1,7 +1,8 @@
 """What a set policy costs against the flat MLP (issue 12): parameters and the time of one gradient update.
 
 Run: ``.venv/bin/python benchmarks/policy_cost.py [--updates 200] [--tasks shaping-nodyn position-5]``. For each
-task and algorithm, the zoo's flat MLP and ``policy: "SetPolicy"`` (the zoo's set widths, [64, 64]) are built
+task and algorithm, the zoo's flat MLP and ``policy: "SetPolicy"`` (the zoo's set widths, [64, 64]; pooling
+"meanmax" and "relation") are built
 on the task's env, their buffers filled with 600 env steps, and ``model.train`` timed over ``--updates``
 gradient steps (batch 256, one torch thread). Prints a Markdown table, saved to
 ``benchmarks/results/policy_cost.md``. Run it on a quiet machine: a training run on the other core slows every
@@ -34,13 +35,13 @@ def parameters(module) -> int:  # type: ignore[no-untyped-def]
     return sum(p.numel() for p in module.parameters())
 
 
-def measure(task: str, algo: str, policy: str, updates: int) -> dict[str, float]:
+def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "meanmax") -> dict[str, float]:
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     env = DummyVecEnv([lambda: get_task(task).make()])
     hyper = {**task_hyperparams(algo, task, None), "learning_starts": 100, "normalize": False}
     if policy == "SetPolicy":
-        hyper.update(policy="SetPolicy", policy_kwargs={"net_arch": SET_ARCH})
+        hyper.update(policy="SetPolicy", policy_kwargs={"net_arch": SET_ARCH, "pooling": pooling})
     model = build_model(algo, validate_hyperparams(algo, hyper), env, seed=0, tb_dir=None)
     model.learn(FILL_STEPS)
     start = time.perf_counter()
@@ -61,11 +62,12 @@ def main() -> None:
             "(batch 256) | updates/s |", "|---|---|---|---:|---:|---:|---:|"]
     for task in args.tasks:
         for algo in args.algos:
-            for policy in ("MlpPolicy", "SetPolicy"):
-                r = measure(task, algo, policy, args.updates)
+            for policy, pooling in (("MlpPolicy", ""), ("SetPolicy", "meanmax"), ("SetPolicy", "relation")):
+                r = measure(task, algo, policy, args.updates, pooling or "meanmax")
                 mlp = task_hyperparams(algo, task, None)["policy_kwargs"]["net_arch"]
                 arch = SET_ARCH if policy == "SetPolicy" else mlp
-                rows.append(f"| {task} | {algo.upper()} | {policy} {arch} | {r['actor']:,} | {r['critic']:,} | "
+                name = f"{policy} {arch}" + (f", {pooling}" if pooling else "")
+                rows.append(f"| {task} | {algo.upper()} | {name} | {r['actor']:,} | {r['critic']:,} | "
                             f"{r['ms']:.1f} | {1e3 / r['ms']:.0f} |")
                 print(rows[-1], flush=True)
     save_table(rows, "policy_cost")

@@ -164,6 +164,9 @@ TASKS: dict[str, TaskSpec] = {
                                   description="1-5 balls present of 5 slots; distance weight -10; set policy"),
     "shaping-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
                                   description="10 balls, no dynamics (shaping-nodyn); set policy"),
+    "shaping-nodyn-set-relation": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                           description="10 balls, no dynamics (shaping-nodyn); set policy with "
+                                                       "the relation pool (neighbours' relative positions)"),
     "shaping-5to20-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 20},
                                         (("VariableObjects", {"min_objects": 5}),), metric="density",
                                         description="5-20 balls present of 20, no dynamics; set policy"),

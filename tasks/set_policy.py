@@ -18,10 +18,15 @@ the env's :class:`~magman_env.layout.ObservationLayout` and share every weight a
   std). The action vector is laid out as the forces-mode action (Fx_1, Fy_1, Fx_2, ...); absent objects get 0.
 * **Critic.** The same two stages over (object, action) pairs: e_i = phi([x_i, a_i]), c = pool(e), h_i =
   psi([e_i, c]), Q = g(pool(h)) with the same masked mean/max pool: one value, invariant to the order.
-* **Pooling.** Masked mean + max, not attention. Decision (argued, not measured): the targets go to 20 balls,
-  where mean/max is O(N) per sample and attention O(N^2); the two-stage encoder-pool-head already lets every
-  object's output depend on all the others; and mean/max are exactly invariant with no extra
-  hyperparameters. Attention stays a possible extension (``pooling`` is a keyword for that reason).
+* **Pooling.** ``pooling="meanmax"`` (the default): masked mean + max, O(N) per sample and exactly invariant.
+  ``pooling="relation"`` adds, for every object i, a pool over the others of pair messages that see where
+  they are from i: m_ij = act(W_e e_j + W_p (p_j - p_i)) (a quarter of the encoder's width),
+  r_i = [masked mean, max]_j m_ij, with p the newest
+  measured positions, so each object's output can depend on its neighbours' relative positions, not only on
+  a summary of the whole set. It is O(N^2) per sample (a relational layer rather than softmax attention: the
+  same pairwise reach without a softmax over a handful of objects). Measured on shaping, 10 balls (issue 12):
+  the mean/max policy missed the flat MLP's score in half its steps; ``benchmarks/policy_cost.py`` gives the
+  relation pool's cost.
 * **SAC's entropy over absent objects.** Their Gaussian dimensions are fixed (mean 0, std 1, action set to 0)
   and left out of the log-probability, which is the present dimensions' sum scaled by
   ``action_dim / present_dims``: the per-dimension entropy SAC's target ``-action_dim`` asks for stays -1
@@ -65,7 +70,10 @@ __all__ = ["POLICY_NAME", "SetActor", "SetCritic", "SetSACActor", "SetSACPolicy"
 #: the name zoo entries use: ``policy: "SetPolicy"``
 POLICY_NAME = "SetPolicy"
 DEFAULT_ARCH = [64, 64]
-POOLINGS = ("meanmax",)
+POOLINGS = ("meanmax", "relation")
+#: the pair messages of ``pooling="relation"`` are this many times narrower than the encoder (their cost is
+#: O(N^2) per sample: at the full width a SAC update on 10 balls took 272 ms against 59 for mean/max)
+PAIR_WIDTH_DIVISOR = 4
 #: how far below the present objects an absent object's activations are put before the max pool
 ABSENT_OFFSET = 1e30
 LayoutLike = ObservationLayout | Mapping[str, Any]
@@ -161,6 +169,9 @@ class ObjectView(nn.Module):
         scale = np.where(np.isfinite(high) & (high > 0), 1.0 / np.where(high > 0, high, 1.0), 1.0)
         self.n_objects = n
         self.feature_dim = idx.shape[1]
+        #: where the newest frame's x and y sit in an object's feature vector
+        self.position_features = ((layout.n_frames - 1) * per + layout.column("x"),
+                                  (layout.n_frames - 1) * per + layout.column("y"))
         self.register_buffer("index", th.as_tensor(idx), persistent=False)
         self.register_buffer("x_index", th.as_tensor(layout.frame_offsets[-1] + per * np.arange(n)), persistent=False)
         self.register_buffer("scale", th.as_tensor(scale, dtype=th.float32), persistent=False)
@@ -196,20 +207,38 @@ def masked_pool(h: th.Tensor, mask: th.Tensor) -> th.Tensor:
 class SetEncoder(nn.Module):
     """phi, pool, psi: per-object outputs (B, N, out) = psi([e_i, pool(e)]) with e_i = phi(x_i), from
     per-object inputs (B, N, D) and the mask. psi's first layer is split into its object and context parts
-    (the same linear map as on the concatenation), so the context's part is computed once per sample."""
+    (the same linear map as on the concatenation), so the context's part is computed once per sample.
+
+    ``relation``: the indices of x and y in the inputs; then psi also reads r_i, the pool over j of
+    act(W_e e_j + W_p (p_j - p_i)) (module docstring), W_p applied to each position once (it is linear)."""
 
     def __init__(self, in_dim: int, arch: Sequence[int], out_dim: int, activation: type[nn.Module],
-                 last_activation: bool = False) -> None:
+                 last_activation: bool = False, relation: tuple[int, int] | None = None) -> None:
         super().__init__()
         width = int(arch[-1])
         self.phi = mlp([in_dim, *arch], activation)
         self.psi_object = nn.Linear(width, width)
         self.psi_context = nn.Linear(2 * width, width, bias=False)
         self.psi = nn.Sequential(activation(), *mlp([width, out_dim], activation, last_activation))
+        self.relation = relation
+        if relation is not None:
+            pair = max(1, width // PAIR_WIDTH_DIVISOR)
+            self.pair_object = nn.Linear(width, pair)
+            self.pair_position = nn.Linear(2, pair, bias=False)
+            self.pair_activation = activation()
+            self.psi_relation = nn.Linear(2 * pair, width, bias=False)
 
     def forward(self, x: th.Tensor, mask: th.Tensor) -> th.Tensor:
         e = self.phi(x)
-        return self.psi(self.psi_object(e) + self.psi_context(masked_pool(e, mask)).unsqueeze(1))
+        h = self.psi_object(e) + self.psi_context(masked_pool(e, mask)).unsqueeze(1)
+        if self.relation is not None:
+            b, n = mask.shape
+            wp = self.pair_position(x[..., list(self.relation)])  # (B, N, P)
+            pair = self.pair_activation((self.pair_object(e) + wp).unsqueeze(1) - wp.unsqueeze(2))  # [b, i, j]
+            w = pair.shape[-1]
+            r = masked_pool(pair.reshape(b * n, n, w), mask.unsqueeze(1).expand(b, n, n).reshape(b * n, n))
+            h = h + self.psi_relation(r.reshape(b, n, 2 * w))
+        return self.psi(h)
 
 
 def _check_arch(net_arch: Any, pooling: str) -> list[int]:
@@ -247,7 +276,8 @@ class _SetActorBase(_SetModule, BasePolicy):
         self.net_arch, self.activation_fn, self.pooling = _check_arch(net_arch, pooling), activation_fn, pooling
         self.features_dim = features_dim
         self.view = ObjectView(self.layout, observation_space, int(np.prod(action_space.shape)))
-        self.net = SetEncoder(self.view.feature_dim, self.net_arch, self.head_dim, activation_fn)
+        self.net = SetEncoder(self.view.feature_dim, self.net_arch, self.head_dim, activation_fn,
+                              relation=self.view.position_features if pooling == "relation" else None)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()
@@ -340,7 +370,9 @@ class SetCritic(_SetModule, BaseModel):
         width = arch[-1]
         self.q_networks: list[nn.Module] = []
         for k in range(n_critics):
-            q = nn.ModuleDict({"objects": SetEncoder(self.view.feature_dim + 2, arch, width, activation_fn, True),
+            relation = self.view.position_features if pooling == "relation" else None
+            q = nn.ModuleDict({"objects": SetEncoder(self.view.feature_dim + 2, arch, width, activation_fn, True,
+                                                     relation),
                                "value": mlp([2 * width, width, 1], activation_fn, last_activation=False)})
             self.add_module(f"qf{k}", q)
             self.q_networks.append(q)
@@ -390,7 +422,7 @@ class _SetParts:
 class SetSACPolicy(_SetParts, SACPolicy):
     """SAC's policy with the set actor and critics (module docstring). ``layout``: the env's
     :class:`ObservationLayout` or its dict (inferred from the spaces when None); ``net_arch``: the per-object
-    widths of the encoders (default [64, 64]); ``pooling``: "meanmax"."""
+    widths of the encoders (default [64, 64]); ``pooling``: "meanmax" or "relation"."""
 
     def __init__(self, observation_space: spaces.Space, action_space: spaces.Box, lr_schedule: Any,
                  layout: LayoutLike | None = None, net_arch: list[int] | None = None,

@@ -23,6 +23,7 @@ from magman_env.wrappers import HistoryStack, VariableObjects  # noqa: E402
 from tasks.catalogue import get_task  # noqa: E402
 from tasks.set_policy import (  # noqa: E402
     POLICY_NAME,
+    POOLINGS,
     SetSACPolicy,
     SetTD3Policy,
     adapt_model,
@@ -80,9 +81,10 @@ def act_perm(perm: np.ndarray) -> np.ndarray:
     return (perm[:, None] * 2 + np.arange(2)).reshape(-1)
 
 
-def model(algo: str, env: gym.Env) -> SAC | DDPG:
+def model(algo: str, env: gym.Env, pooling: str = "meanmax") -> SAC | DDPG:
     cls = SAC if algo == "sac" else DDPG
-    return cls(POLICY_NAME, env, policy_kwargs={**SMALL, **layout_kwargs(env)}, seed=0, device="cpu")
+    return cls(POLICY_NAME, env, policy_kwargs={**SMALL, **layout_kwargs(env), "pooling": pooling}, seed=0,
+               device="cpu")
 
 
 def actor_outputs(m: SAC | DDPG, obs: th.Tensor) -> list[th.Tensor]:
@@ -99,12 +101,13 @@ def q_values(m: SAC | DDPG, obs: th.Tensor, act: th.Tensor) -> th.Tensor:
         return th.cat(m.policy.critic(obs, act), dim=1)
 
 
+@pytest.mark.parametrize("pooling", POOLINGS)
 @pytest.mark.parametrize("algo", ["sac", "ddpg"])
 @pytest.mark.parametrize("kind", ["plain", "delay", "history"])
-def test_permuting_objects_permutes_actions_and_keeps_q(algo: str, kind: str) -> None:
+def test_permuting_objects_permutes_actions_and_keeps_q(algo: str, kind: str, pooling: str) -> None:
     env = build(kind)
     layout = observation_layout(env)
-    m = model(algo, env)
+    m = model(algo, env, pooling)
     obs = th.as_tensor(observations(env))
     act = th.rand(obs.shape[0], 10) * 2 - 1
     rng = np.random.default_rng(1)
@@ -119,12 +122,13 @@ def test_permuting_objects_permutes_actions_and_keeps_q(algo: str, kind: str) ->
     assert float(out.std()) > 0
 
 
+@pytest.mark.parametrize("pooling", POOLINGS)
 @pytest.mark.parametrize("algo", ["sac", "ddpg"])
 @pytest.mark.parametrize("kind", ["plain", "history"])
-def test_absent_objects_change_nothing_whatever_their_padding(algo: str, kind: str) -> None:
+def test_absent_objects_change_nothing_whatever_their_padding(algo: str, kind: str, pooling: str) -> None:
     env = build(kind, min_objects=2)
     layout = observation_layout(env)
-    m = model(algo, env)
+    m = model(algo, env, pooling)
     batch = observations(env, 30, seed=3)
     absent = np.array([~layout.present(o) for o in batch])
     assert absent.any() and (~absent).any(axis=1).all()
@@ -157,6 +161,30 @@ def test_absent_objects_change_nothing_whatever_their_padding(algo: str, kind: s
         th.manual_seed(0)
         a2, lp2 = m.policy.actor.action_log_prob(gobs)
         assert th.all(a1[amask] == 0) and th.allclose(a1, a2, atol=TOL) and th.allclose(lp1, lp2, atol=1e-4)
+
+
+def test_relation_pool_is_the_pairwise_formula() -> None:
+    """r_i = [mean, max] over present j of relu(W_e e_j + b + W_p (p_j - p_i)), by explicit loops."""
+    from tasks.set_policy import SetEncoder
+
+    th.manual_seed(0)
+    enc = SetEncoder(5, [8, 8], 3, th.nn.ReLU, relation=(0, 1))
+    x = th.randn(2, 4, 5)
+    mask = th.tensor([[True, True, False, True], [True, False, False, False]])
+    e = enc.phi(x)
+    expected = th.zeros(2, 4, 2 * enc.pair_object.out_features)
+    for b in range(2):
+        for i in range(4):
+            msgs = [th.relu(enc.pair_object(e[b, j]) + enc.pair_position(x[b, j, :2] - x[b, i, :2]))
+                    for j in range(4) if mask[b, j]]
+            stack = th.stack(msgs)
+            expected[b, i] = th.cat([stack.mean(0), stack.amax(0)])
+    base = enc.psi_object(e) + enc.psi_context(
+        th.stack([th.cat([e[b][mask[b]].mean(0), e[b][mask[b]].amax(0)]) for b in range(2)])).unsqueeze(1)
+    want = enc.psi(base + enc.psi_relation(expected))
+    with th.no_grad():
+        got = enc(x, mask)
+    assert th.allclose(got[mask], want[mask].detach(), atol=1e-5)
 
 
 def test_log_prob_is_sb3s_with_every_object_present() -> None:

@@ -177,6 +177,12 @@ MagManTask/shaping-nodyn-set-v0:
   policy: "SetPolicy"
   policy_kwargs: "dict(net_arch=[64, 64])"
   n_timesteps: !!float 5e4
+# The relation pool (issue 12): each ball also pools messages from the others' relative positions.
+MagManTask/shaping-nodyn-set-relation-v0:
+  <<: *sac-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
+  n_timesteps: !!float 5e4
 MagManTask/shaping-5to20-nodyn-set-v0:   # 20 slots, 5-20 balls present
   <<: *sac-shaping
   policy: "SetPolicy"
