@@ -312,15 +312,24 @@ def time_to_target(run: Any, setting: Setting) -> float | None:
     return wall_at(run.read_timing(), float(data["timesteps"][hits[0]]))
 
 
-def policy_label(algo: str, run: Any) -> str:
+def policy_label(algo: str, run: Any, task: str) -> str:
+    """"SAC (2x256)", "SAC set (2x64)", "SAC set (2x64, relation)": the run's networks, else the zoo's for
+    ``task``."""
     from tasks.configs import parse_python_literal, task_hyperparams
     from tasks.sweep import arch_label
 
-    hyper = run.read_hyper() if run is not None else task_hyperparams(algo, "position", None)
+    hyper = run.read_hyper() if run is not None else task_hyperparams(algo, task, None)
     kwargs = hyper.get("policy_kwargs") or {}
     kwargs = parse_python_literal(kwargs) if isinstance(kwargs, str) else kwargs
-    net = kwargs.get("net_arch") if isinstance(kwargs, dict) else None
-    return arch_label(algo, net if isinstance(net, list) else None)
+    kwargs = kwargs if isinstance(kwargs, dict) else {}
+    net = kwargs.get("net_arch")
+    label = arch_label(algo, net if isinstance(net, list) else None)
+    if hyper.get("policy") == "SetPolicy":
+        name, _, arch = label.partition(" ")
+        label = f"{name} set {arch}" if arch else f"{name} set"
+        if kwargs.get("pooling", "meanmax") != "meanmax":
+            label = f"{label[:-1]}, {kwargs['pooling']})" if label.endswith(")") else f"{label} ({kwargs['pooling']})"
+    return label
 
 
 def run_total(run: Any, default: int) -> int:
@@ -426,7 +435,8 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                 result, met_text, target_wall, wall = "-", "-", "-", "-"
             runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
             steps_text = " / ".join(f"{n:,}" for n in sorted(totals))
-            rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy_label(algo, label_run)} | "
+            policy = policy_label(algo, label_run, setting.task)
+            rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy} | "
                         f"{steps_text} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
                         f"{setting.target_text()} | {met_text} | {runs_text} |")
         if figures and curves:
@@ -453,7 +463,7 @@ def _figure(setting: Setting, curves: dict[str, list[Any]], path: Path, window: 
             data = [monitor_curve(r.path) for r in runs]
         x, mean, low, high = band(data)
         if len(x):
-            (line,) = ax.plot(x, mean, label=f"{policy_label(algo, runs[0])}, {len(runs)} seeds")
+            (line,) = ax.plot(x, mean, label=f"{policy_label(algo, runs[0], setting.task)}, {len(runs)} seeds")
             ax.fill_between(x, low, high, color=line.get_color(), alpha=0.25, linewidth=0)
     ax.set_xlabel("environment steps")
     ax.set_ylabel(f"episode reward (running mean of {window})")
