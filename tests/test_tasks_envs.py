@@ -9,6 +9,7 @@ from conftest import make
 from magman_env.physics.coil_model import coil_interaction
 from rewards.density import density_loss
 from rewards.mixing import mixing_loss
+from tasks.catalogue import TASKS, get_task
 
 
 def test_coil_force_observation_reward_and_exerted_force() -> None:
@@ -88,3 +89,20 @@ def test_brownian_rewards_covering_new_ground() -> None:
         _, _, _, _, info_still = still.step(np.zeros(2, dtype=np.float32))
     assert info["reward_terms"]["ergodic"] < info_still["reward_terms"]["ergodic"]
     assert sum(gains) > 0
+
+
+@pytest.mark.parametrize("task", sorted(TASKS))
+def test_every_catalogue_task_passes_the_env_checker(task: str) -> None:
+    """Each task's env with its wrappers (as training builds it) passes Gymnasium's checker and steps with its
+    own action space's samples inside its observation space."""
+    from gymnasium.utils.env_checker import check_env
+
+    env = get_task(task).make()
+    check_env(env, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    env.action_space.seed(0)
+    for _ in range(2):
+        obs, reward, terminated, truncated, _ = env.step(env.action_space.sample())
+        assert env.observation_space.contains(obs) and isinstance(reward, float)
+        if terminated or truncated:
+            obs, _ = env.reset()
