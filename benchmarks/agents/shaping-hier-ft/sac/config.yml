@@ -1,4 +1,5 @@
 MagManTask/shaping-hier-ft-v0:
+  actor_warmup: 2000
   batch_size: 256
   buffer_size: 300000
   gamma: 0.99
