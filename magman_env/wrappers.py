@@ -16,6 +16,16 @@ from gymnasium.utils import RecordConstructorArgs
 from magman_env.layout import ABSENT, ObservationLayout, observation_layout
 
 
+def find_wrapper(env: gym.Env, kind: type) -> Any:
+    """The outermost wrapper of type ``kind`` on ``env``'s stack, or None."""
+    e: Any = env
+    while isinstance(e, gym.Wrapper):
+        if isinstance(e, kind):
+            return e
+        e = e.env
+    return None
+
+
 class VariableObjects(gym.Wrapper, RecordConstructorArgs):
     """Every reset uses a random number of objects in [min_objects, max_objects]; the observation keeps the
     size of the full set and absent objects read -1 (padding, seed 4.1.1)."""

@@ -19,7 +19,7 @@ from scipy.optimize import nnls
 from magman_env.actuators import ActuatorArray
 from magman_env.layout import observation_layout
 from magman_env.physics.coil_model import field_gain, field_gain_inverse
-from magman_env.wrappers import CoilPatch
+from magman_env.wrappers import CoilPatch, find_wrapper
 
 FloatArray = NDArray[np.float64]
 DEFAULT_EFFORT = 1e-4  # effort weight relative to the largest squared entry of A (dimensionless)
@@ -114,7 +114,7 @@ class CoilForceAllocator:
     def reset(self, env: gym.Env) -> None:
         self.base = env.unwrapped
         self.layout = observation_layout(env)
-        self.patch = _find_wrapper(env, CoilPatch)
+        self.patch = find_wrapper(env, CoilPatch)
         if self.patch is None:
             self.columns = [self.layout.column(c) for c in ("x", "y", "desired_fx", "desired_fy")]
             self.allocator = CurrentAllocator(self.base.arrays)
@@ -133,11 +133,3 @@ class CoilForceAllocator:
         x, y, fx, fy = self.columns
         return self.allocator.currents(block[:, [x, y]], block[:, [fx, fy]], c, d).astype(np.float32)
 
-
-def _find_wrapper(env: gym.Env, kind: type) -> Any:
-    """The outermost wrapper of type ``kind`` on ``env``'s stack, or None."""
-    while isinstance(env, gym.Wrapper):
-        if isinstance(env, kind):
-            return env
-        env = env.env
-    return None

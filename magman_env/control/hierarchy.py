@@ -50,6 +50,7 @@ from magman_env.control.pid import PIDController
 from magman_env.control.planners import loss_gradient
 from magman_env.layout import ABSENT, VELOCITY_COLUMNS, ObservationLayout, observation_layout
 from magman_env.physics.constants import CONTROL_PERIOD, KINEMATIC_GAIN
+from magman_env.wrappers import find_wrapper
 
 FloatArray = NDArray[np.float64]
 __all__ = ["KINEMATIC_GAIN", "GradientFlowPlanner", "HierarchicalAction"]
@@ -59,15 +60,6 @@ DEFAULT_HOLD = 10  # control steps per decision (200 ms)
 HIERARCHY_PID = {"bandwidth": 15.0, "damping": 1.0, "ki": 0.02}
 TARGET_COLUMNS = ("target_x", "target_y")
 REWARD_REDUCTIONS = ("sum", "mean")
-
-
-def _find_force_to_current(env: gym.Env) -> ForceToCurrent | None:
-    e: Any = env
-    while isinstance(e, gym.Wrapper):
-        if isinstance(e, ForceToCurrent):
-            return e
-        e = e.env
-    return None
 
 
 class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
@@ -91,7 +83,7 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
         RecordConstructorArgs.__init__(self, hold=hold, show_targets=show_targets, velocities=velocities,
                                        pid=pid, effort=effort, reward=reward)
         base = env.unwrapped
-        if base.coils_mode and _find_force_to_current(env) is None:
+        if base.coils_mode and find_wrapper(env, ForceToCurrent) is None:
             env = ForceToCurrent(env, effort=effort)
         gym.Wrapper.__init__(self, env)
         if int(hold) < 1:
@@ -105,7 +97,7 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
         self.show_targets = bool(show_targets)
         self.velocities = velocities
         self.base = base
-        self.allocator = _find_force_to_current(env)
+        self.allocator = find_wrapper(env, ForceToCurrent)
         self.gain = float(base.config["kinematic_gain"])  # m/N: the no-dynamics env's displacement per force
         limit = float(base.config["force_limit"])  # N per axis: the no-dynamics env's action bound
         self.limit = limit
