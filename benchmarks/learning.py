@@ -324,12 +324,12 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     kwargs = kwargs if isinstance(kwargs, dict) else {}
     net = kwargs.get("net_arch")
     label = arch_label(algo, net if isinstance(net, list) else None)
-    if hyper.get("policy") == "SetPolicy":
-        name, _, arch = label.partition(" ")
-        label = f"{name} set {arch}" if arch else f"{name} set"
-        if kwargs.get("pooling", "meanmax") != "meanmax":
-            label = f"{label[:-1]}, {kwargs['pooling']})" if label.endswith(")") else f"{label} ({kwargs['pooling']})"
-    return label
+    if hyper.get("policy") != "SetPolicy":
+        return label
+    pooling = kwargs.get("pooling", "meanmax")
+    arch = label[len(algo) + 1:].strip("()")  # "2x64", or "" without a net_arch
+    inside = ", ".join(part for part in (arch, "" if pooling == "meanmax" else pooling) if part)
+    return f"{algo.upper()} set" + (f" ({inside})" if inside else "")
 
 
 def run_total(run: Any, default: int) -> int:

@@ -177,9 +177,9 @@ class CoilPatch(gym.Wrapper, RecordConstructorArgs):
         RecordConstructorArgs.__init__(self, size=size)
         gym.Wrapper.__init__(self, env)
         base = env.unwrapped
-        if not getattr(base, "coils_mode", False) or "desired_fx" not in observation_layout(env).columns:
-            raise ValueError("CoilPatch wraps MagMan/CoilForce-v0 in coils mode")
         layout = observation_layout(env)
+        if not getattr(base, "coils_mode", False) or "desired_fx" not in layout.columns:
+            raise ValueError("CoilPatch wraps MagMan/CoilForce-v0 in coils mode")
         if base.n_total != 1 or layout.n_frames != 1 or layout.action_blocks:
             raise ValueError("CoilPatch needs one ball and no delay or history (one frame, no stacked actions)")
         if len(base.arrays) != 1:
@@ -190,14 +190,15 @@ class CoilPatch(gym.Wrapper, RecordConstructorArgs):
         if self._cols * self._rows != len(coils) or not np.allclose(
                 coils, np.stack(np.meshgrid(xs, ys), axis=-1).reshape(-1, 2)):
             raise ValueError("CoilPatch needs the coils on a regular grid, numbered row by row")
-        pitch = np.diff(xs) if len(xs) > 1 else np.array([0.0])
-        if not 1 <= int(size) <= min(self._cols, self._rows) or (len(xs) > 1 and not np.allclose(pitch, pitch[0])):
+        pitch = float(xs[1] - xs[0]) if len(xs) > 1 else 1.0
+        if not 1 <= int(size) <= min(self._cols, self._rows) or not np.allclose(np.diff(xs), pitch):
             raise ValueError(f"size must be in 1..{min(self._cols, self._rows)} on an evenly spaced grid")
         self.size = int(size)
-        self._origin, self._pitch = coils[0], float(pitch[0]) if len(xs) > 1 else 1.0
-        r, c = np.divmod(np.arange(self.size * self.size), self.size)
+        self._origin, self._pitch = coils[0], pitch
+        self._row, self._col = np.divmod(np.arange(self.size * self.size), self.size)  # action order, row by row
         #: (size^2, 2) m: the patch's coils relative to its centre, in action order (row by row).
-        self.coil_offsets = self._pitch * (np.stack([c, r], axis=1) - (self.size - 1) / 2.0)
+        self.coil_offsets = self._pitch * (np.stack([self._col, self._row], axis=1) - (self.size - 1) / 2.0)
+        self._layout = layout
         self._columns = [layout.column(k) for k in ("x", "y", "desired_fx", "desired_fy")]
         a = base.arrays[0]
         self.action_space = gym.spaces.Box(a.current_min, a.current_max, (self.size * self.size,), dtype=np.float32)
@@ -217,12 +218,11 @@ class CoilPatch(gym.Wrapper, RecordConstructorArgs):
 
     def _observe(self, obs: np.ndarray) -> np.ndarray:
         """Chooses the patch for the newest measurement and returns the patch-relative observation."""
-        row = observation_layout(self.env).latest_frame(obs)[0]
+        row = self._layout.latest_frame(obs)[0]
         x, y, fx, fy = (row[k] for k in self._columns)
         rel = np.array([x, y]) - self._origin
         i, j = self._first(rel[0], self._cols), self._first(rel[1], self._rows)
-        r, c = np.divmod(np.arange(self.size * self.size), self.size)
-        self.patch = ((j + r) * self._cols + i + c).astype(np.intp)
+        self.patch = ((j + self._row) * self._cols + i + self._col).astype(np.intp)
         centre = self._origin + self._pitch * (np.array([i, j]) + (self.size - 1) / 2.0)
         return np.array([x - centre[0], y - centre[1], fx, fy], dtype=np.float32)
 

@@ -34,6 +34,7 @@ class ErgodicCoverage:
         self.h = np.outer(norm_x, norm_x)
         self.weights = (1.0 + self.kx**2 + self.ky**2) ** -1.5
         self.weights[0, 0] = 0.0  # uniform target: the mean term is matched by construction
+        self.wx, self.wy = np.pi * k / width, np.pi * k / height  # rad/m, the basis' wavenumbers
         self.sums: FloatArray | None = None
         self.count = 0
 
@@ -63,8 +64,7 @@ class ErgodicCoverage:
         has mu_k = 0 wherever Lambda_k != 0); unit vectors (N, 2), zero where B vanishes (Mathew and Mezic 2011,
         eq. 21: the direction that lowers the metric fastest for a speed-limited agent)."""
         assert self.sums is not None
-        modes = self.weights.shape[0]
-        wx, wy = np.pi * np.arange(modes) / self.width, np.pi * np.arange(modes) / self.height  # rad/m
+        wx, wy = self.wx, self.wy
         cx, sx = np.cos(wx[None] * at[:, 0:1]), np.sin(wx[None] * at[:, 0:1])  # (N, K)
         cy, sy = np.cos(wy[None] * at[:, 1:2]), np.sin(wy[None] * at[:, 1:2])
         a = self.weights[None] * self.sums / self.h[None]  # (N, K, K)

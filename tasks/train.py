@@ -20,6 +20,7 @@ import numpy as np
 
 from tasks.catalogue import get_task
 from tasks.configs import (
+    ZOO_KEYS,
     algo_class,
     parse_python_literal,
     resolve_policy_kwargs,
@@ -37,8 +38,8 @@ __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_fol
 #: env steps between checkpoints (``CHECKPOINT=`` / ``--checkpoint``; 0: only at the end and on a signal)
 DEFAULT_CHECKPOINT = 10_000
 UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
-ZOO_ONLY = {"n_timesteps", "policy", "noise_type", "noise_std", "normalize", "env_wrapper", "n_envs", "frame_stack",
-            "trained_agent", "actor_warmup"}
+#: the zoo's keys that are not the algorithm's arguments (``policy_kwargs`` is; the unsupported ones are refused)
+ZOO_ONLY = ZOO_KEYS - {"policy_kwargs", *UNSUPPORTED}
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
 #: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
