@@ -81,6 +81,12 @@ class ErgodicCoverage:
         return (self.weights[None] * c * c).sum(axis=(1, 2))
 
 
+def error_growth(now: FloatArray, before: FloatArray, samples: int) -> float:
+    """Mean over objects of n^2 E(n) - (n - 1)^2 E(n - 1), n = ``samples`` (the first sample: E(1)); the growth
+    of the unnormalised coverage error sum_k Lambda_k S_k^2 with this sample, dimensionless."""
+    return float(np.mean(samples**2 * np.asarray(now) - (samples - 1) ** 2 * np.asarray(before)))
+
+
 def ergodic_metric(trajectory: FloatArray, width: float, height: float, modes: int = DEFAULT_MODES) -> float:
     """E of one trajectory (T, 2) against the uniform density."""
     cov = ErgodicCoverage(width, height, modes)
@@ -103,13 +109,21 @@ def proximity(positions: FloatArray, scale: float = DEFAULT_PROXIMITY_SCALE) -> 
 
 class CoverageReward:
     """Terms: ``ergodic`` (mean metric E of the objects' paths so far), ``coverage_gain`` (its decrease this
-    step, x1000), ``proximity`` and ``action`` (mean squared action per object).
-    reward = coverage_gain - proximity - action. ``ctx``: ergodic (N,) now, ergodic_before (N,), positions,
-    action_per_object."""
+    step, x1000), ``coverage_growth`` (the growth this step of the unnormalised error n^2 E, x GROWTH_SCALE),
+    ``proximity`` and ``action`` (mean squared action per object).
+    Default reward = coverage_gain - proximity - action. ``ctx``: ergodic (N,) now, ergodic_before (N,),
+    samples (n, the path's samples so far, now), positions, action_per_object.
 
-    TERMS = ("ergodic", "coverage_gain", "proximity", "action")
+    ``coverage_growth``: with S_k(n) = sum_{s <= n} (f_k(x_s) - mu_k), the SMC objective (Mathew and Mezic
+    2011) is Phi(n) = sum_k Lambda_k S_k(n)^2 = n^2 E(n). Its growth this step, Phi(n) - Phi(n - 1), depends on
+    the new sample through 2 S_k(n - 1) f_k(x_n), and its sum over an episode of T samples telescopes to
+    T^2 E(T): weighted -1, the undiscounted return is the final metric the task is judged by (times -T^2
+    GROWTH_SCALE), and the per-step term does not shrink as 1/n as ``coverage_gain`` does."""
+
+    TERMS = ("ergodic", "coverage_gain", "coverage_growth", "proximity", "action")
     DEFAULT_WEIGHTS: Mapping[str, float] = {"coverage_gain": 1.0, "proximity": -1.0, "action": -1.0}
     GAIN_SCALE = 1000.0
+    GROWTH_SCALE = 1e-3  # per sample^2: a 1000-step path with E = 0.2 (success) sums to 200
 
     def __init__(self, proximity_scale: float = DEFAULT_PROXIMITY_SCALE) -> None:
         self.proximity_scale = proximity_scale
@@ -119,6 +133,7 @@ class CoverageReward:
         return {
             "ergodic": float(np.mean(now)),
             "coverage_gain": float(self.GAIN_SCALE * (np.mean(before) - np.mean(now))),
+            "coverage_growth": float(self.GROWTH_SCALE * error_growth(now, before, int(ctx["samples"]))),
             "proximity": proximity(ctx["positions"], self.proximity_scale),
             "action": float((act * act).sum() / len(act)),
         }

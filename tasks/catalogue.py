@@ -89,6 +89,13 @@ def _hier(**kwargs: Any) -> dict[str, Any]:
 HIER_WRAPPERS: tuple[tuple[str, dict[str, Any]], ...] = (("HierarchicalAction", {"hold": HIER_HOLD}),)
 
 
+#: Decision: brownian-coverage rewards -coverage_growth (the growth this step of n^2 E, whose episode sum is the
+#: final metric times T^2) in place of coverage_gain (the decrease of E, which shrinks as 1/n and sums to E(1) -
+#: E(T), dominated by the start). With coverage_gain, SAC reached 15 % held out after 100k steps (issue 13).
+#: Per step, for scale: SMC 0.015, random forces 0.37, balls at rest 1.1; proximity ~0.03-0.05.
+BROWNIAN_COVERAGE_WEIGHTS = {"coverage_gain": 0.0, "coverage_growth": -1.0, "proximity": -1.0, "action": -1.0}
+
+
 def _pos() -> dict[str, Any]:
     return {"reward_weights": dict(POSITION_REWARD_WEIGHTS)}
 
@@ -141,9 +148,13 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-20-nodyn": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10, "n_blue": 10},
                                 metric="mixing", description="10 + 10 balls, no dynamics"),
     "brownian": TaskSpec("MagMan/Brownian-v0", {}, metric="ergodic", description="5 balls"),
-    "brownian-coverage": TaskSpec("MagMan/Brownian-v0", {"observe_coverage": True}, metric="ergodic",
+    "brownian-coverage": TaskSpec("MagMan/Brownian-v0", {"observe_coverage": True,
+                                                         "reward_weights": dict(BROWNIAN_COVERAGE_WEIGHTS)},
+                                  metric="ergodic",
                                   description="5 balls; the observation adds each ball's SMC descent direction "
-                                              "and ergodic metric (the task is Markov with them)"),
+                                              "and ergodic metric (the task is Markov with them); reward the "
+                                              "growth of the unnormalised coverage error (its return is the "
+                                              "final metric)"),
     "shaping-hier": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
                              description="10 balls, dynamics, coils mode; the action a target displacement "
                                          "(0.025 m/N x a) held 10 steps, PID + allocator; 100 decisions"),

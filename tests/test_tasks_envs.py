@@ -106,3 +106,36 @@ def test_every_catalogue_task_passes_the_env_checker(task: str) -> None:
         assert env.observation_space.contains(obs) and isinstance(reward, float)
         if terminated or truncated:
             obs, _ = env.reset()
+
+
+def test_brownian_coverage_growth_sums_to_the_final_metric_times_samples_squared() -> None:
+    """The episode sum of ``coverage_growth`` telescopes to T^2 E(T) - E(1) (x GROWTH_SCALE), E(T) recomputed
+    from the recorded true path by ``ergodic_metric`` (an independent evaluation of the same formula)."""
+    from rewards.coverage import CoverageReward, ergodic_metric
+
+    env = make("MagMan/Brownian-v0", n_objects=2, max_episode_steps=120)
+    env.reset(seed=3)
+    base = env.unwrapped
+    paths = [base.engine.positions.copy()]
+    growth = 0.0
+    rng = np.random.default_rng(0)
+    for _ in range(119):
+        _, _, _, _, info = env.step(rng.uniform(-0.2, 0.2, 4).astype(np.float32))
+        growth += info["reward_terms"]["coverage_growth"]
+        paths.append(base.engine.positions.copy())
+    p = np.array(paths)  # (T, 2, 2)
+    t = len(p)
+    final = np.array([ergodic_metric(p[:, i], base.width, base.height) for i in range(2)])
+    first = np.array([ergodic_metric(p[:1, i], base.width, base.height) for i in range(2)])
+    expected = CoverageReward.GROWTH_SCALE * np.mean(t**2 * final - first)
+    assert np.isclose(growth, expected, rtol=1e-9)
+    assert np.isclose(info["reward_terms"]["ergodic"], final.mean(), rtol=1e-9)
+
+
+def test_brownian_coverage_task_rewards_the_error_growth() -> None:
+    """The catalogue's brownian-coverage weights: reward = -coverage_growth - proximity - action."""
+    env = get_task("brownian-coverage").make()
+    env.reset(seed=0)
+    _, reward, _, _, info = env.step(env.action_space.sample())
+    t = info["reward_terms"]
+    assert np.isclose(reward, -t["coverage_growth"] - t["proximity"] - t["action"])

@@ -144,6 +144,9 @@ MagManTask/brownian-v0:
 MagManTask/brownian-coverage-v0:
   <<: *ddpg-brownian
   normalize: "dict(norm_obs=True, norm_reward=False)"
+  # Its reward's episode sum is the final metric and SMC, the greedy descent on it, reaches 100 %: a short
+  # horizon (0.95: ~20 steps, 0.4 s, the ball's response to a force) is enough.
+  gamma: 0.95
 
 # --- Planner hierarchy (issue 13): one env step is one decision (10 control steps through PID + allocator),
 # 100 decisions per episode; the observation is the no-dynamics task's, so these also fine-tune its agents.

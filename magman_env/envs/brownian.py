@@ -67,7 +67,8 @@ class BrownianEnv(MagManEnv):
         self.ergodic = ergodic
 
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
-        return {**super()._reward_context(action), "ergodic": self.ergodic, "ergodic_before": self.ergodic_before}
+        return {**super()._reward_context(action), "ergodic": self.ergodic, "ergodic_before": self.ergodic_before,
+                "samples": self.coverage.count}
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         return False, bool(np.all(self.ergodic < self.config["success_metric"]))
