@@ -26,7 +26,10 @@ class BrownianEnv(MagManEnv):
 
     ## Reward (``rewards.coverage.CoverageReward``)
     1000 x the decrease this step of the mean ergodic metric of the balls' paths (Mathew and Mezic 2011,
-    against the uniform density) - the mean pairwise proximity of the balls - mean |a_i|^2.
+    against the uniform density) - the mean pairwise proximity of the balls - mean |a_i|^2. The term
+    ``coverage_growth`` (the growth this step of n^2 E, n the samples so far; its episode sum is T^2 times the
+    final metric) is computed too; ``reward_weights={"coverage_gain": 0, "coverage_growth": -1, ...}`` rewards
+    it instead (the catalogue's brownian-coverage does).
 
     ## Success
     ``is_success`` while every ball's ergodic metric is below ``success_metric`` (default 0.2). For scale,
