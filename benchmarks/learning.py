@@ -96,6 +96,8 @@ _REAL = {"share_velocity": False, "delay": LOOP_DELAY_FRAMES_REAL, "position_err
 SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("position", "position", "position, 1 ball, velocities", "success", 0.95, "learned",
             max_median_error=0.002),
+    Setting("position-precise", "position-precise", "position, 1 ball, velocities, finish bonus graded by "
+            "closeness", "success", 0.95, "learned", max_median_error=0.002, reference=("position", {})),
     Setting("position-delay", "position-delay", "position, 40 ms delay, evaluated with 0.7 mm noise", "success",
             0.90, "learned (no noise)", eval_params={"position_error_std": POSITION_NOISE_STD_REAL},
             reference=("position", {"delay": LOOP_DELAY_FRAMES_REAL, "position_error_std": POSITION_NOISE_STD_REAL})),

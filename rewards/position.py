@@ -34,14 +34,15 @@ def balls_done(positions: NDArray[np.float64], velocities: NDArray[np.float64], 
 
 class PositionReward:
     """Terms: ``distance`` (mean goal distance, m), ``action`` (mean squared action per ball), ``ball_done``
-    (number of done balls), ``all_done`` (1 when all are done). Reward = -distance - action + ball_done +
-    10 all_done.
+    (number of done balls), ``all_done`` (1 when all are done), ``finish_closeness`` (when all are done,
+    1 - mean distance / tolerance: 1 at the goal, 0 at the tolerance; else 0). Default reward = -distance -
+    action + ball_done + 10 all_done (``finish_closeness`` weighted 0: the source's reward).
 
     ``ctx`` keys: positions (N, 2), velocities (N, 2), goals (N, 2), action_per_object (N, k); optional
     balls_done (N,) bool, the task's own done test, used instead of recomputing it.
     """
 
-    TERMS = ("distance", "action", "ball_done", "all_done")
+    TERMS = ("distance", "action", "ball_done", "all_done", "finish_closeness")
     DEFAULT_WEIGHTS: Mapping[str, float] = {"distance": -1.0, "action": -1.0, "ball_done": BALL_DONE_BONUS,
                                             "all_done": ALL_DONE_BONUS}
 
@@ -55,9 +56,11 @@ class PositionReward:
         if done is None:
             done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance)
         n = len(pos)
+        distance = float(goal_distances(pos, goals).sum() / n)
         return {
-            "distance": float(goal_distances(pos, goals).sum() / n),
+            "distance": distance,
             "action": float((act * act).sum() / n),
             "ball_done": float(done.sum()),
             "all_done": float(done.all()),
+            "finish_closeness": float(done.all()) * max(0.0, 1.0 - distance / self.tolerance),
         }

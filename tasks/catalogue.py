@@ -96,13 +96,23 @@ HIER_WRAPPERS: tuple[tuple[str, dict[str, Any]], ...] = (("HierarchicalAction", 
 BROWNIAN_COVERAGE_WEIGHTS = {"coverage_gain": 0.0, "coverage_growth": -1.0, "proximity": -1.0, "action": -1.0}
 
 
-def _pos() -> dict[str, Any]:
-    return {"reward_weights": dict(POSITION_REWARD_WEIGHTS)}
+#: Decision: position-precise grades the finish: + 10 x finish_closeness (1 - d / 5 mm when the episode ends
+#: done), on top of the source's + 10. With the flat + 10, finishing anywhere inside 5 mm pays the same, and
+#: SAC's three seeds stopped at a median 2.15 mm (target 2 mm; the PID 2.3 mm); 1 mm closer is now worth + 2.
+POSITION_PRECISE_FINISH = 10.0
+
+
+def _pos(**weights: float) -> dict[str, Any]:
+    return {"reward_weights": {**POSITION_REWARD_WEIGHTS, **weights}}
 
 
 TASKS: dict[str, TaskSpec] = {
     "position": TaskSpec("MagMan/Position-v0", {**_pos()}, metric="distance",
                          description="1 ball, velocities, no delay; distance weight -10"),
+    "position-precise": TaskSpec("MagMan/Position-v0", {**_pos(finish_closeness=POSITION_PRECISE_FINISH)},
+                                 metric="distance",
+                                 description="position with the finish bonus graded by closeness (+10 x (1 - d "
+                                             "/ 5 mm) when done); distance weight -10"),
     "position-delay": TaskSpec("MagMan/Position-v0", {**_pos(), "delay": LOOP_DELAY_FRAMES_REAL}, metric="distance",
                                description="1 ball, 40 ms delay; distance weight -10"),
     "position-novel": TaskSpec("MagMan/Position-v0", {**_pos(), "share_velocity": False},

@@ -148,3 +148,23 @@ def test_gaussian_set_evaluates_separably() -> None:
     direct = np.array([[sum(g.amp[i] * np.exp(-g.alpha[i, 0] * ((xx - pos[i, 0]) ** 2 + (yy - pos[i, 1]) ** 2))
                             for i in range(2)) for xx in x] for yy in y])
     np.testing.assert_allclose(g.evaluate(x, y), direct, rtol=1e-12)
+
+
+def test_position_finish_closeness_grades_the_finish_by_distance() -> None:
+    """1 - d / tolerance when every ball is done (1 at the goal, 0 at the edge), 0 otherwise; weighted 0 by
+    default, so the source's reward is unchanged."""
+    r = PositionReward()
+    goals = np.array([[0.1, 0.1]])
+    still = np.zeros((1, 2))
+    act = np.zeros((1, 2))
+
+    def closeness(offset: float, vel: np.ndarray = still) -> float:
+        ctx = {"positions": goals + [[offset, 0.0]], "velocities": vel, "goals": goals, "action_per_object": act}
+        return r.terms(ctx)["finish_closeness"]
+
+    assert closeness(0.0) == 1.0
+    assert np.isclose(closeness(0.001), 0.8)
+    assert np.isclose(closeness(0.004), 0.2)
+    assert closeness(0.006) == 0.0  # outside the tolerance: not done
+    assert closeness(0.001, np.array([[0.02, 0.0]])) == 0.0  # too fast: not done
+    assert PositionReward.DEFAULT_WEIGHTS.get("finish_closeness", 0.0) == 0.0

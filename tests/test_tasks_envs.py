@@ -139,3 +139,16 @@ def test_brownian_coverage_task_rewards_the_error_growth() -> None:
     _, reward, _, _, info = env.step(env.action_space.sample())
     t = info["reward_terms"]
     assert np.isclose(reward, -t["coverage_growth"] - t["proximity"] - t["action"])
+
+
+def test_position_precise_pays_more_for_a_closer_finish() -> None:
+    """position-precise: a ball placed at rest 1 mm from its goal ends the episode with 8 more reward than one
+    placed 4 mm away (10 x (0.8 - 0.2)), less the distance term's 10 x 3 mm."""
+    rewards = []
+    for offset in (0.001, 0.004):
+        env = get_task("position-precise").make()
+        env.reset(seed=0, options={"goals": [[0.1, 0.1]], "starting_positions": [[0.1 + offset, 0.1]]})
+        _, reward, terminated, _, info = env.step(np.zeros(2, dtype=np.float32))
+        assert terminated and info["reward_terms"]["all_done"] == 1.0
+        rewards.append(reward)
+    assert np.isclose(rewards[0] - rewards[1], 10 * 0.6 + 10 * 0.003, atol=2e-3)

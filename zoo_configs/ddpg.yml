@@ -85,6 +85,9 @@ MagMan/Brownian-v0: &ddpg-brownian
 MagManTask/position-v0:
   <<: *ddpg-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
+MagManTask/position-precise-v0:
+  <<: *ddpg-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
 MagManTask/position-delay-v0:
   <<: *ddpg-position
   normalize: "dict(norm_obs=True, norm_reward=False)"

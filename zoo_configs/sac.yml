@@ -75,6 +75,9 @@ MagMan/Brownian-v0: &sac-brownian
 MagManTask/position-v0:
   <<: *sac-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
+MagManTask/position-precise-v0:
+  <<: *sac-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
 MagManTask/position-delay-v0:
   <<: *sac-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
