@@ -1,0 +1,71 @@
+"""Transfer (issue 13): planners trained without dynamics, scored unchanged on the full dynamics.
+
+Run: ``.venv/bin/python benchmarks/transfer.py [--episodes 20] [--first-seed 1000] [--algos sac ddpg]``. Every
+shipped no-dynamics agent (``benchmarks/agents/<task>/<algo>``, the learning benchmark's seed-0 model) is scored
+by the harness on its own task and, unchanged, on the hierarchical tasks built on it (coils mode with dynamics:
+planner -> PID -> allocator, ``tasks.catalogue.HIER_WRAPPERS``), next to the gradient-flow planner through the
+same hierarchy. A missing agent is listed as not shipped. Prints a Markdown table, saved to
+``benchmarks/results/transfer.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from table import save_table  # noqa: E402
+
+from tasks.agent import evaluate_agent  # noqa: E402
+from tasks.catalogue import get_task  # noqa: E402
+from tasks.evaluate import default_controller, evaluate  # noqa: E402
+from tasks.threads import set_threads  # noqa: E402
+
+AGENTS = Path(__file__).resolve().parent / "agents"
+
+#: (the no-dynamics task the planner is trained on, the hierarchical task, issue 13's target normalised score)
+TRANSFERS: tuple[tuple[str, str, float], ...] = (
+    ("shaping-nodyn", "shaping-hier", 0.85),
+    ("shaping-nodyn", "shaping-hier-real", 0.75),
+    ("mixing-nodyn", "mixing-hier", 0.65),
+)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--episodes", type=int, default=20)
+    parser.add_argument("--first-seed", type=int, default=1000)
+    parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"])
+    args = parser.parse_args()
+    set_threads(1)
+    seeds = range(args.first_seed, args.first_seed + args.episodes)
+    rows = [f"Shipped seed-0 agents, deterministic, {args.episodes} episodes (seeds {seeds[0]}-{seeds[-1]}); "
+            "normalised score (L0 - L_final) / (L0 - L_opt).", "",
+            "| trained on | agent | its own task | hierarchical task (unchanged) | target | met | planner "
+            "through the hierarchy |", "|---|---|---:|---|---:|---|---:|"]
+    references: dict[str, float] = {}
+    for source, task, target in TRANSFERS:
+        if task not in references:
+            ref = evaluate(task, default_controller(get_task(task)), seeds=seeds)
+            references[task] = float(ref["normalised_score"])
+        for algo in args.algos:
+            folder = AGENTS / source / algo
+            if not folder.is_dir():
+                rows.append(f"| {source} | {algo.upper()} | not shipped | {task}: - | {target:g} | - | "
+                            f"{references[task]:.3f} |")
+                continue
+            own = evaluate_agent(folder, None, args.episodes, args.first_seed)["normalised_score"]
+            there = evaluate_agent(folder, task, args.episodes, args.first_seed)["normalised_score"]
+            met = "met" if there >= target else "missed"
+            rows.append(f"| {source} | {algo.upper()} | {own:.3f} | {task}: {there:.3f} | {target:g} | {met} | "
+                        f"{references[task]:.3f} |")
+            print(rows[-1], flush=True)
+    save_table(rows, "transfer")
+
+
+if __name__ == "__main__":
+    main()
