@@ -1,7 +1,7 @@
 MagManTask/brownian-coverage-v0:
   batch_size: 256
   buffer_size: 300000
-  gamma: 0.99
+  gamma: 0.95
   gradient_steps: 1
   learning_rate: 0.0003
   learning_starts: 1000
