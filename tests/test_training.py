@@ -175,7 +175,7 @@ def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
     while time.time() < deadline and not (monitor.exists() and len(monitor.read_text().splitlines()) > 3):
         time.sleep(0.5)  # two finished episodes: 400 steps in
     proc.send_signal(signal.SIGINT)
-    out, _ = proc.communicate(timeout=120)
+    out, _ = proc.communicate(timeout=300)  # saving a 300k-step buffer on a loaded 2-core machine
     assert proc.returncode == 0, out[-2000:]
     run = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1"
     assert "interrupted after" in out
