@@ -169,13 +169,16 @@ def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
 
     cmd = [sys.executable, "-m", "tasks.cli", "train", "--task", "shaping-nodyn", "--steps", "100000",
            "--log-dir", str(tmp_path), "--no-rerun"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    # Ctrl-C as a terminal sends it: a shell without job control starts background jobs (`... &`, as CI may
+    # be launched) with SIGINT ignored, children inherit that, and Python then installs no KeyboardInterrupt
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     monitor = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1" / "0.monitor.csv"
     while time.time() < deadline and not (monitor.exists() and len(monitor.read_text().splitlines()) > 3):
         time.sleep(0.5)  # two finished episodes: 400 steps in
     proc.send_signal(signal.SIGINT)
-    out, _ = proc.communicate(timeout=300)  # saving a 300k-step buffer on a loaded 2-core machine
+    out, _ = proc.communicate(timeout=120)
     assert proc.returncode == 0, out[-2000:]
     run = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1"
     assert "interrupted after" in out
