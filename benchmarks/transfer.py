@@ -35,6 +35,17 @@ TRANSFERS: tuple[tuple[str, str, float], ...] = (
 )
 
 
+def own_score(folder: Path, episodes: int, first_seed: int) -> float:
+    """The agent's normalised score on its own task: the learning benchmark's ``score.yml`` when it was scored on
+    these episodes, else scored now."""
+    import yaml
+
+    shipped = yaml.safe_load((folder / "score.yml").read_text()) if (folder / "score.yml").is_file() else {}
+    if (shipped.get("episodes"), shipped.get("first_seed"), shipped.get("params")) == (episodes, first_seed, {}):
+        return float(shipped["normalised_score"])
+    return float(evaluate_agent(folder, None, episodes, first_seed)["normalised_score"])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--episodes", type=int, default=20)
@@ -58,7 +69,7 @@ def main() -> None:
                 rows.append(f"| {source} | {algo.upper()} | not shipped | {task}: - | {target:g} | - | "
                             f"{references[task]:.3f} |")
                 continue
-            own = evaluate_agent(folder, None, args.episodes, args.first_seed)["normalised_score"]
+            own = own_score(folder, args.episodes, args.first_seed)
             there = evaluate_agent(folder, task, args.episodes, args.first_seed)["normalised_score"]
             met = "met" if there >= target else "missed"
             rows.append(f"| {source} | {algo.upper()} | {own:.3f} | {task}: {there:.3f} | {target:g} | {met} | "
