@@ -66,6 +66,8 @@ class Setting:
     threshold) or ``score`` (normalised score >= threshold). ``every_seed``: the target holds for the worst
     seed, not the mean. ``max_median_error``: also the median final distance (m) at most this.
     ``eval_params``: env parameters of the scoring episodes only (the training env is the task's).
+    ``n_objects``: every scoring episode has exactly that many objects present (an object-set policy's count;
+    shaping's normalised score against the optimum of that many balls).
     ``reference``: (task, env parameters) the classical controller is scored on (its default controller).
     """
 
@@ -76,6 +78,7 @@ class Setting:
     threshold: float
     seed_result: str
     eval_params: dict[str, Any] = field(default_factory=dict)
+    n_objects: int | None = None
     every_seed: bool = False
     max_median_error: float | None = None
     reference: tuple[str, dict[str, Any]] | None = None
@@ -114,11 +117,19 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
             "(issue 12: the MLP's final score in half its steps)", "score", 0.9, "learned (flat MLP)"),
     Setting("shaping-nodyn-set-relation", "shaping-nodyn-set-relation", "shaping, 10 balls, no dynamics, "
             "object-set policy with the relation pool (issue 12)", "score", 0.9, "learned (flat MLP)"),
+    Setting("shaping-nodyn-dagger", "shaping-nodyn-dagger", "shaping, 10 balls, no dynamics, learned from the "
+            "gradient planner (DAgger; no RL update)", "score", 0.9, "learned (RL)"),
+    *[Setting(f"shaping-nodyn-dagger-n{n}", "shaping-nodyn-dagger", f"shaping, {n} balls, no dynamics: the "
+              "10-ball DAgger policy unchanged (issue 12: one policy, >= 0.8 at every count)", "score", 0.8,
+              "failed for N != 10", eval_params={"n_objects": n}, reference=("shaping-nodyn", {"n_objects": n}))
+      for n in (5, 15, 20)],
     Setting("shaping-hier-ft", "shaping-hier-ft", "shaping, 10 balls, dynamics, coils mode: the shipped "
             "shaping-nodyn planner fine-tuned through PID + allocator (issue 13)", "score", 0.85, "failed"),
     Setting("shaping-20-nodyn", "shaping-20-nodyn", "shaping, 20 balls, no dynamics", "score", 0.85, "learned"),
     Setting("mixing-nodyn", "mixing-nodyn", "mixing, 5 + 5, no dynamics", "score", 0.7,
             "learned (gradient controller 0.78)"),
+    Setting("mixing-nodyn-dagger", "mixing-nodyn-dagger", "mixing, 5 + 5, no dynamics, learned from the "
+            "gradient planner (DAgger; no RL update)", "score", 0.7, "learned (RL; gradient controller 0.78)"),
     Setting("brownian-coverage", "brownian-coverage", "Brownian motion, 5 balls, 20 s, the coverage so far in "
             "the observation (issue 13; reference SMC)", "success", 0.70, "-"),
 ]}
@@ -220,14 +231,15 @@ def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: 
 
     steps = checkpoint_steps(run)
     key = {"setting": setting.name, "steps": steps, "episodes": episodes, "first_seed": first_seed,
-           "params": dict(setting.eval_params)}
+           "params": dict(setting.eval_params), "n_objects": setting.n_objects}
     cache_file = run.path / SCORE_FILE
     cache = yaml.safe_load(cache_file.read_text()) if cache_file.exists() else None
     cache = cache if isinstance(cache, dict) else {}
     hit = cache.get(setting.name)
     if hit and all(hit.get(k) == v for k, v in key.items()):
         return hit
-    summary = evaluate_agent(run.path, None, episodes, first_seed, dict(setting.eval_params))
+    summary = evaluate_agent(run.path, None, episodes, first_seed, dict(setting.eval_params),
+                             n_objects=setting.n_objects)
     finals = [float(e["final_loss"]) for e in summary["episodes_detail"]]
     score = {**key, "success_rate": float(summary["success_rate"]), "final_loss": float(summary["final_loss"]),
              "final_loss_median": float(np.median(finals)), "final_losses": finals,
@@ -326,12 +338,24 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     kwargs = kwargs if isinstance(kwargs, dict) else {}
     net = kwargs.get("net_arch")
     label = arch_label(algo, net if isinstance(net, list) else None)
+    demos = hyper.get("demonstrations")
+    demos = parse_python_literal(demos) if isinstance(demos, str) else demos
+    taught = "" if not isinstance(demos, dict) else (
+        f" + DAgger on {demos.get('expert')} ({demos.get('iterations', 10) * demos.get('episodes', 20)} episodes)")
     if hyper.get("policy") != "SetPolicy":
-        return label
+        return label + taught
     pooling = kwargs.get("pooling", "meanmax")
     arch = label[len(algo) + 1:].strip("()")  # "2x64", or "" without a net_arch
     inside = ", ".join(part for part in (arch, "" if pooling == "meanmax" else pooling) if part)
-    return f"{algo.upper()} set" + (f" ({inside})" if inside else "")
+    return f"{algo.upper()} set" + (f" ({inside})" if inside else "") + taught
+
+
+def demonstration_steps(run: Any) -> int:
+    """The env steps of ``run``'s demonstrations (``demonstrations.yml``; 0 when it had none)."""
+    path = None if run is None else run.path / "demonstrations.yml"
+    if path is None or not path.exists():
+        return 0
+    return int((yaml.safe_load(path.read_text()) or {}).get("env_steps", 0))
 
 
 def run_total(run: Any, default: int) -> int:
@@ -437,6 +461,9 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                 result, met_text, target_wall, wall = "-", "-", "-", "-"
             runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
             steps_text = " / ".join(f"{n:,}" for n in sorted(totals))
+            demo_steps = demonstration_steps(label_run)
+            if demo_steps:
+                steps_text = f"{demo_steps:,} labelled + {steps_text} RL"
             policy = policy_label(algo, label_run, setting.task)
             rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy} | "
                         f"{steps_text} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "

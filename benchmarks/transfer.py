@@ -32,6 +32,10 @@ TRANSFERS: tuple[tuple[str, str, float], ...] = (
     ("shaping-nodyn", "shaping-hier", 0.85),
     ("shaping-nodyn", "shaping-hier-real", 0.75),
     ("mixing-nodyn", "mixing-hier", 0.65),
+    # the relation set policy taught by DAgger on the gradient planner (tasks/demonstrations.py)
+    ("shaping-nodyn-dagger", "shaping-hier", 0.85),
+    ("shaping-nodyn-dagger", "shaping-hier-real", 0.75),
+    ("mixing-nodyn-dagger", "mixing-hier", 0.65),
 )
 
 

@@ -179,6 +179,13 @@ TASKS: dict[str, TaskSpec] = {
                                   description="shaping-hier with 40 ms delay and 0.7 mm camera noise"),
     "mixing-hier": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
                             description="5 + 5 balls, dynamics, coils mode, through the hierarchy as shaping-hier"),
+    # Learned from the gradient planner (tasks/demonstrations.py, zoo key demonstrations): DAgger, relation pool.
+    "shaping-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                     description="10 balls, no dynamics (shaping-nodyn); the relation set policy "
+                                                 "taught by DAgger on the gradient planner"),
+    "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
+                                    description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
+                                                "taught by DAgger on the gradient planner"),
     # Object-set policies (issue 12, tasks/set_policy.py): one policy trained over a range of counts.
     "position-1to5-set": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
                                   (("VariableObjects", {"min_objects": 1}),), metric="distance",

@@ -16,7 +16,7 @@ ALGOS = ("sac", "ddpg")
 #: keys the zoo handles itself rather than passing to the algorithm
 ZOO_KEYS = {"n_timesteps", "policy", "policy_kwargs", "env_wrapper", "normalize", "noise_type", "noise_std",
             "n_envs", "frame_stack", "callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs",
-            "trained_agent", "actor_warmup"}
+            "trained_agent", "actor_warmup", "demonstrations"}
 ACTIVATIONS = {"nn.ReLU", "nn.Tanh", "nn.ELU", "nn.LeakyReLU", "nn.SiLU", "nn.GELU"}
 
 
@@ -78,6 +78,16 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
     if unknown:
         raise ValueError(f"unknown hyperparameter(s) {unknown} for {algo} in {where}; valid: {sorted(allowed)}")
     params = dict(params)
+    demos = params.get("demonstrations")
+    if isinstance(demos, str):
+        demos = params["demonstrations"] = parse_python_literal(demos)
+    if demos is not None:
+        from tasks.demonstrations import Demonstrations
+
+        try:
+            Demonstrations.parse(demos)
+        except Exception as exc:
+            raise ValueError(f"{exc} (in {where})") from None
     kwargs = params.get("policy_kwargs")
     if isinstance(kwargs, str):
         kwargs = params["policy_kwargs"] = parse_python_literal(kwargs)

@@ -46,8 +46,8 @@ MAX_SEED = 2**31 - 1
 #: no training env, periodic evaluation or recorder is ever reset with one of them (see :func:`env_seed`).
 HELD_OUT_SEEDS = range(1000, 2000)
 #: offsets of the env seed streams from the run's seed: training env, periodic evaluation (EvalCallback),
-#: the Rerun recorder's episodes
-SEED_OFFSETS = {"train": 0, "eval": 10_000, "recorder": 20_000}
+#: the Rerun recorder's episodes, the expert's demonstrations (zoo key ``demonstrations``)
+SEED_OFFSETS = {"train": 0, "eval": 10_000, "recorder": 20_000, "demo": 30_000}
 
 
 def env_seed(seed: int, stream: str, done: int = 0) -> int:
@@ -127,6 +127,20 @@ def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int
                          f"{' '.join(str(exc).split())}") from None
     model.set_random_seed(seed)
     return model
+
+
+def _learn_from_demonstrations(model: Any, factory: EnvFactory, hyper: dict[str, Any], seed: int,
+                               run: RunFolder) -> float:
+    """The zoo key ``demonstrations`` on a fresh run: the actor trained by DAgger on the expert
+    (:mod:`tasks.demonstrations`), the record in ``demonstrations.yml``; returns its wall time (s)."""
+    import yaml
+
+    from tasks.demonstrations import Demonstrations, pretrain_actor
+
+    record = pretrain_actor(model, factory.make, Demonstrations.parse(hyper["demonstrations"]),
+                            env_seed(seed, "demo"))
+    (run.path / "demonstrations.yml").write_text(yaml.safe_dump(record, sort_keys=False))
+    return float(record["wall_s"])
 
 
 class _Stop:
@@ -286,6 +300,10 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         algo_class(algo)
         hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
         hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
+        if hyper.get("demonstrations") and (hyper.get("trained_agent")
+                                           or normalize_kwargs(hyper.get("normalize")) is not None):
+            raise UsageError("demonstrations train a fresh actor on raw observations: give neither trained_agent "
+                             "nor normalize with them")
         if hyper.get("trained_agent"):
             agent = open_trained_agent(hyper["trained_agent"], algo)
             if (agent.vecnormalize is not None) != (normalize_kwargs(hyper.get("normalize")) is not None):
@@ -332,6 +350,14 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         args["resumes"] = [*args.get("resumes", []), {"from_step": done, "steps": total, "at": time.time()}]
         args["steps"] = total
     run.write_meta(spec.gym_id, hyper, args)
+    if hyper.get("demonstrations") and not resume:
+        try:
+            wall_before += _learn_from_demonstrations(model, factory, hyper, seed, run)
+        except BaseException:
+            env.close()
+            eval_env.close()
+            run.remove()
+            raise
     freq = max(1, min(eval_freq, total))
     eval_cb = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=freq, log_path=str(run.path),
                            best_model_save_path=str(run.path), deterministic=True, verbose=0)

@@ -215,3 +215,22 @@ MagManTask/mixing-4to20-nodyn-set-v0:    # 20 slots, 4-20 balls present, half of
   policy_kwargs: "dict(net_arch=[64, 64])"
   learning_starts: 2000
   n_timesteps: !!float 3e5
+
+# --- Learned from the gradient planner (tasks/demonstrations.py): the relation set policy's actor trained by
+# DAgger on the planner, 12 iterations of 20 episodes (48,000 labelled env steps), then no RL update
+# (n_timesteps <= learning_starts): the model saved is the imitation policy, in the algorithm's format.
+# rl_zoo3 does not read `demonstrations` (a project key, like actor_warmup): train these with `make train`.
+MagManTask/shaping-nodyn-dagger-v0:
+  <<: *ddpg-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000
+MagManTask/mixing-nodyn-dagger-v0:
+  <<: *ddpg-mixing
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000

@@ -1,0 +1,126 @@
+"""Learning from a classical controller (zoo key ``demonstrations``, :mod:`tasks.demonstrations`): DAgger moves
+the actor towards the expert, the run records the demonstration env steps, and bad settings fail in one line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3")
+
+from tasks.train import train  # noqa: E402
+
+TINY = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [64, 64]}}
+#: one expert iteration and one DAgger iteration of eight 200-step episodes each
+DEMO = {"expert": "planner", "iterations": 2, "episodes": 8, "grad_steps": 600, "batch_size": 64,
+        "learning_rate": 3e-3}
+
+
+def _expert_error(model: Any, seeds: range) -> float:
+    """Mean squared gap, in SB3's [-1, 1] action scale, between ``model``'s deterministic action and the
+    gradient planner's over the first 40 steps of the planner's own shaping-nodyn episodes ``seeds``."""
+    from tasks.catalogue import get_task
+    from tasks.evaluate import make_controller
+
+    env = get_task("shaping-nodyn").make()
+    expert = make_controller("planner")
+    gaps = []
+    for seed in seeds:
+        obs, _ = env.reset(seed=seed)
+        expert.reset(env)
+        for _ in range(40):
+            a = expert(obs)
+            ours = model.predict(obs, deterministic=True)[0]
+            gaps.append(np.mean((model.policy.scale_action(ours) - model.policy.scale_action(a)) ** 2))
+            obs = env.step(a)[0]
+    env.close()
+    return float(np.mean(gaps))
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_dagger_moves_the_actor_to_the_expert_and_records_its_steps(tmp_path: Path, algo: str) -> None:
+    import torch as th
+
+    from tasks.configs import algo_class
+
+    name = "MagManTask-shaping-nodyn-v0"
+    plain = train("shaping-nodyn", algo, seed=0, steps=10, log_dir=tmp_path / "plain", eval_freq=1000,
+                  eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY)
+    taught = train("shaping-nodyn", algo, seed=0, steps=10, log_dir=tmp_path / "taught", eval_freq=1000,
+                   eval_episodes=1, progress_bar=False, rerun=False,
+                   hyper_overrides={**TINY, "demonstrations": DEMO})
+    # the first demonstration episode (the run's demo seed, 30 000 + seed 0): on states the actor was taught
+    before = _expert_error(algo_class(algo).load(plain / f"{name}.zip"), range(30_000, 30_001))
+    model = algo_class(algo).load(taught / f"{name}.zip")
+    after = _expert_error(model, range(30_000, 30_001))
+    assert after < 0.2 * before, (before, after)
+    record = yaml.safe_load((taught / "demonstrations.yml").read_text())
+    assert record["env_steps"] == 2 * 8 * 200  # iterations x episodes x the episode's 200 steps
+    assert [h["env_steps"] for h in record["history"]] == [1600, 3200]
+    assert record["first_env_seed"] == 30_000 and record["expert"] == "planner"
+    assert not (plain / "demonstrations.yml").exists()
+    timing = yaml.safe_load((taught / "timing.yml").read_text())
+    assert timing["wall_s"] >= record["wall_s"]  # the run's wall time includes the demonstrations
+    if algo == "ddpg":
+        assert all(th.equal(a, b) for a, b in zip(model.actor.state_dict().values(),
+                                                  model.actor_target.state_dict().values(), strict=True))
+
+
+@pytest.mark.parametrize(("demo", "extra", "match"), [
+    ({"expert": "oracle"}, {}, "demonstrations expert 'oracle': valid: pid"),
+    ({"expert": "planner", "iterations": 0}, {}, "iterations must be an integer >= 1"),
+    ({"expert": "planner", "epochs": 3}, {}, r"unknown field\(s\) epochs"),
+    ({"expert": "planner", "learning_rate": -1}, {}, "learning_rate must be a number > 0"),
+    ({"iterations": 2}, {}, r"takes dict\(expert=..."),
+    ({"expert": "planner"}, {"normalize": True}, "give neither trained_agent nor normalize"),
+])
+def test_bad_demonstrations_fail_in_one_line_and_leave_no_run(tmp_path: Path, demo: dict[str, Any],
+                                                             extra: dict[str, Any], match: str) -> None:
+    with pytest.raises((ValueError, Exception), match=match) as info:
+        train("shaping-nodyn", "sac", steps=10, log_dir=tmp_path, progress_bar=False, rerun=False,
+              hyper_overrides={**TINY, **extra, "demonstrations": demo})
+    assert "\n" not in str(info.value)
+    assert not (tmp_path / "sac").exists() or not any((tmp_path / "sac").iterdir())
+
+
+def test_an_expert_of_another_action_space_is_refused(tmp_path: Path) -> None:
+    """The PID's action (a force per ball) on the coil task, whose action is 16 currents: refused in one line,
+    and the run folder removed."""
+    from tasks.errors import UsageError
+
+    with pytest.raises(UsageError, match="demonstrations expert 'pid'") as info:
+        train("coil", "sac", steps=10, log_dir=tmp_path, progress_bar=False, rerun=False,
+              hyper_overrides={**TINY, "normalize": False, "demonstrations": {"expert": "pid"}})
+    assert "\n" not in str(info.value)
+    assert not any((tmp_path / "sac").iterdir())
+
+
+def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(tmp_path: Path) -> None:
+    """The relation set policy taught on 10 balls (the catalogue's shaping-nodyn-dagger, smoke budget) is scored
+    by the benchmark's per-count settings on an env of 5 and of 20 balls, against those counts' optimum, with
+    the count in the cached score's key."""
+    import sys
+
+    from tasks.agent import evaluate_agent
+    from tasks.run_folder import RunFolder
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
+    import learning
+
+    hyper = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000,
+             "demonstrations": {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 20}}
+    path = train("shaping-nodyn-dagger", "sac", seed=0, steps=5, log_dir=tmp_path, eval_freq=1000,
+                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=hyper)
+    assert "pooling" in str(yaml.safe_load((path / "MagManTask-shaping-nodyn-dagger-v0" / "config.yml").read_text()))
+    run = RunFolder.open(path)
+    for n in (5, 20):
+        score = learning.score_run(run, learning.SETTINGS[f"shaping-nodyn-dagger-n{n}"], episodes=1, first_seed=1000)
+        direct = evaluate_agent(path, None, 1, 1000, {"n_objects": n})
+        assert score["params"] == {"n_objects": n} and score["normalised_score"] == direct["normalised_score"]
+        assert len(direct["episodes_detail"]) == 1
+    cache = yaml.safe_load((path / learning.SCORE_FILE).read_text())
+    assert set(cache) == {"shaping-nodyn-dagger-n5", "shaping-nodyn-dagger-n20"}
