@@ -125,6 +125,12 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
       for n in (5, 15, 20)],
     Setting("shaping-hier-ft", "shaping-hier-ft", "shaping, 10 balls, dynamics, coils mode: the shipped "
             "shaping-nodyn planner fine-tuned through PID + allocator (issue 13)", "score", 0.85, "failed"),
+    Setting("shaping-hier-dagger", "shaping-hier-dagger", "shaping, 10 balls, dynamics, coils mode: the "
+            "shaping-nodyn-dagger planner taught again by DAgger through PID + allocator (issue 13)", "score", 0.85,
+            "failed"),
+    Setting("mixing-hier-dagger", "mixing-hier-dagger", "mixing, 5 + 5, dynamics, coils mode: the "
+            "mixing-nodyn-dagger planner taught again by DAgger through PID + allocator (issue 13)", "score", 0.65,
+            "failed"),
     Setting("shaping-20-nodyn", "shaping-20-nodyn", "shaping, 20 balls, no dynamics", "score", 0.85, "learned"),
     Setting("mixing-nodyn", "mixing-nodyn", "mixing, 5 + 5, no dynamics", "score", 0.7,
             "learned (gradient controller 0.78)"),

@@ -186,6 +186,13 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
                                     description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
                                                 "taught by DAgger on the gradient planner"),
+    "shaping-hier-dagger": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
+                                    description="shaping-hier, the shipped shaping-nodyn-dagger planner taught "
+                                                "again by DAgger through the hierarchy (zoo keys trained_agent "
+                                                "and demonstrations)"),
+    "mixing-hier-dagger": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
+                                   description="mixing-hier, the shipped mixing-nodyn-dagger planner taught again "
+                                               "by DAgger through the hierarchy"),
     # Object-set policies (issue 12, tasks/set_policy.py): one policy trained over a range of counts.
     "position-1to5-set": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
                                   (("VariableObjects", {"min_objects": 1}),), metric="distance",

@@ -1,4 +1,4 @@
-"""Learning from a classical controller: the actor of a fresh SAC / DDPG model trained by DAgger on an expert.
+"""Learning from a classical controller: the actor of a SAC / DDPG model trained by DAgger on an expert.
 
 Zoo key ``demonstrations`` (a dict, e.g. ``"dict(expert='planner', iterations=12, episodes=20)"``): before
 the run's RL steps, :func:`pretrain_actor` trains the model's actor by DAgger (Ross, Gordon and Bagnell 2011)
@@ -12,16 +12,18 @@ action space: ``planner`` on the no-dynamics and hierarchical tasks, ``pid`` on 
    clipped to +-``LABEL_CLIP`` so a tanh-squashed actor can reach them), ``grad_steps`` Adam steps on batches
    of ``batch_size`` at ``learning_rate``.
 
-The RL run then starts from that actor (``actor_warmup`` holds it while the critics learn its value, as for
-fine-tuning). With ``n_timesteps <= learning_starts`` no RL update happens and the model saved is the
-imitation policy itself, in the algorithm's format (``make evaluate``, ``trained_agent``, ``SAC.load``).
+With ``trained_agent`` DAgger continues from that agent's actor on the new env (e.g. a planner taught
+without dynamics, taught again through the hierarchy). The RL run then starts from that actor
+(``actor_warmup`` holds it while the critics learn its value, as for fine-tuning). With ``n_timesteps <=
+learning_starts`` no RL update happens and the model saved is the imitation policy itself, in the algorithm's
+format (``make evaluate``, ``trained_agent``, ``SAC.load``).
 
 Decisions: the expert and the actor see the same observation (no privileged state); DAgger's mixing
 coefficient is 1 in iteration 0 and 0 afterwards (the common choice); the demonstration episodes are reset
 from the run's ``demo`` seed stream (:func:`tasks.train.env_seed`, disjoint from the held-out seeds); their
 env steps are counted and written to the run folder (``demonstrations.yml``), since they are env steps the
-agent learned from. VecNormalize is refused (the expert reads raw observations; statistics gathered on the
-expert's states would not be the RL run's).
+agent learned from. ``normalize`` (VecNormalize) is refused: the expert reads raw observations, and
+statistics gathered on the expert's states would not be the RL run's.
 """
 
 from __future__ import annotations

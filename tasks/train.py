@@ -300,10 +300,8 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         algo_class(algo)
         hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
         hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
-        if hyper.get("demonstrations") and (hyper.get("trained_agent")
-                                           or normalize_kwargs(hyper.get("normalize")) is not None):
-            raise UsageError("demonstrations train a fresh actor on raw observations: give neither trained_agent "
-                             "nor normalize with them")
+        if hyper.get("demonstrations") and normalize_kwargs(hyper.get("normalize")) is not None:
+            raise UsageError("demonstrations train the actor on raw observations: give no normalize with them")
         if hyper.get("trained_agent"):
             agent = open_trained_agent(hyper["trained_agent"], algo)
             if (agent.vecnormalize is not None) != (normalize_kwargs(hyper.get("normalize")) is not None):

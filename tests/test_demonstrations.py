@@ -76,7 +76,7 @@ def test_dagger_moves_the_actor_to_the_expert_and_records_its_steps(tmp_path: Pa
     ({"expert": "planner", "epochs": 3}, {}, r"unknown field\(s\) epochs"),
     ({"expert": "planner", "learning_rate": -1}, {}, "learning_rate must be a number > 0"),
     ({"iterations": 2}, {}, r"takes dict\(expert=..."),
-    ({"expert": "planner"}, {"normalize": True}, "give neither trained_agent nor normalize"),
+    ({"expert": "planner"}, {"normalize": True}, "give no normalize with them"),
 ])
 def test_bad_demonstrations_fail_in_one_line_and_leave_no_run(tmp_path: Path, demo: dict[str, Any],
                                                              extra: dict[str, Any], match: str) -> None:
@@ -99,10 +99,18 @@ def test_an_expert_of_another_action_space_is_refused(tmp_path: Path) -> None:
     assert not any((tmp_path / "sac").iterdir())
 
 
-def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(tmp_path: Path) -> None:
-    """The relation set policy taught on 10 balls (the catalogue's shaping-nodyn-dagger, smoke budget) is scored
-    by the benchmark's per-count settings on an env of 5 and of 20 balls, against those counts' optimum, with
-    the count in the cached score's key."""
+@pytest.fixture(scope="module")
+def taught_set_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The catalogue's shaping-nodyn-dagger (relation set policy taught by the planner) on a smoke budget."""
+    hyper = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000,
+             "demonstrations": {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 20}}
+    return train("shaping-nodyn-dagger", "sac", seed=0, steps=5, log_dir=tmp_path_factory.mktemp("taught"),
+                 eval_freq=1000, eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=hyper)
+
+
+def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taught_set_policy: Path) -> None:
+    """The relation set policy taught on 10 balls is scored by the benchmark's per-count settings on an env of
+    5 and of 20 balls, against those counts' optimum, with the count in the cached score's key."""
     import sys
 
     from tasks.agent import evaluate_agent
@@ -111,11 +119,8 @@ def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(tmp_p
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
     import learning
 
-    hyper = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000,
-             "demonstrations": {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 20}}
-    path = train("shaping-nodyn-dagger", "sac", seed=0, steps=5, log_dir=tmp_path, eval_freq=1000,
-                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=hyper)
-    assert "pooling" in str(yaml.safe_load((path / "MagManTask-shaping-nodyn-dagger-v0" / "config.yml").read_text()))
+    path = taught_set_policy
+    assert "relation" in (path / "MagManTask-shaping-nodyn-dagger-v0" / "config.yml").read_text()
     run = RunFolder.open(path)
     for n in (5, 20):
         score = learning.score_run(run, learning.SETTINGS[f"shaping-nodyn-dagger-n{n}"], episodes=1, first_seed=1000)
@@ -124,3 +129,22 @@ def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(tmp_p
         assert len(direct["episodes_detail"]) == 1
     cache = yaml.safe_load((path / learning.SCORE_FILE).read_text())
     assert set(cache) == {"shaping-nodyn-dagger-n5", "shaping-nodyn-dagger-n20"}
+
+
+def test_dagger_continues_from_a_trained_agent_through_the_hierarchy(taught_set_policy: Path,
+                                                                    tmp_path: Path) -> None:
+    """shaping-hier-dagger's keys (trained_agent + demonstrations): the taught no-dynamics planner is taught again
+    on the hierarchical dynamics env; its actor starts from the agent's and moves, one episode of 100 decisions
+    labelled."""
+    import torch as th
+    from stable_baselines3 import SAC
+
+    hyper = {"trained_agent": str(taught_set_policy), "learning_starts": 1000,
+             "demonstrations": {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 20}}
+    path = train("shaping-hier-dagger", "sac", seed=0, steps=2, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
+                 progress_bar=False, rerun=False, hyper_overrides=hyper)
+    record = yaml.safe_load((path / "demonstrations.yml").read_text())
+    assert record["env_steps"] == 100  # HIER_DECISIONS decisions of one episode
+    src = SAC.load(taught_set_policy / "MagManTask-shaping-nodyn-dagger-v0.zip").actor.state_dict()
+    new = SAC.load(path / "MagManTask-shaping-hier-dagger-v0.zip").actor.state_dict()
+    assert src.keys() == new.keys() and not all(th.equal(src[k], new[k]) for k in src)

@@ -234,3 +234,19 @@ MagManTask/mixing-nodyn-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
   learning_starts: 1000
   n_timesteps: 1000
+# The same planners taught again through the hierarchy (coils mode with dynamics, planner -> PID -> allocator):
+# DAgger from the shipped no-dynamics agent, 6 iterations of 20 episodes (12,000 labelled decisions).
+MagManTask/shaping-hier-dagger-v0:
+  <<: *ddpg-shaping
+  policy: "SetPolicy"
+  trained_agent: "benchmarks/agents/shaping-nodyn-dagger/ddpg"
+  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
+  learning_starts: 1000
+  n_timesteps: 100
+MagManTask/mixing-hier-dagger-v0:
+  <<: *ddpg-mixing
+  policy: "SetPolicy"
+  trained_agent: "benchmarks/agents/mixing-nodyn-dagger/ddpg"
+  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
+  learning_starts: 1000
+  n_timesteps: 100
