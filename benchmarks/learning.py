@@ -119,6 +119,11 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
             "object-set policy with the relation pool (issue 12)", "score", 0.9, "learned (flat MLP)"),
     Setting("shaping-nodyn-dagger", "shaping-nodyn-dagger", "shaping, 10 balls, no dynamics, learned from the "
             "gradient planner (DAgger; no RL update)", "score", 0.9, "learned (RL)"),
+    Setting("shaping-nodyn-dagger-mlp", "shaping-nodyn-dagger-mlp", "shaping, 10 balls, no dynamics, DAgger on "
+            "the gradient planner: the flat MLP (issue 12's architecture comparison)", "score", 0.9, "learned (RL)"),
+    Setting("shaping-nodyn-dagger-meanmax", "shaping-nodyn-dagger-meanmax", "shaping, 10 balls, no dynamics, "
+            "DAgger on the gradient planner: the mean/max set policy (issue 12's architecture comparison)", "score",
+            0.9, "learned (RL)"),
     *[Setting(f"shaping-nodyn-dagger-n{n}", "shaping-nodyn-dagger", f"shaping, {n} balls, no dynamics: the "
               "10-ball DAgger policy unchanged (issue 12: one policy, >= 0.8 at every count)", "score", 0.8,
               "failed for N != 10", eval_params={"n_objects": n}, reference=("shaping-nodyn", {"n_objects": n}))
@@ -136,6 +141,10 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
             "learned (gradient controller 0.78)"),
     Setting("mixing-nodyn-dagger", "mixing-nodyn-dagger", "mixing, 5 + 5, no dynamics, learned from the "
             "gradient planner (DAgger; no RL update)", "score", 0.7, "learned (RL; gradient controller 0.78)"),
+    *[Setting(f"mixing-nodyn-dagger-n{2 * k}", "mixing-nodyn-dagger", f"mixing, {k} + {k}, no dynamics: the "
+              "5 + 5 DAgger policy unchanged (issue 12: one policy, >= 0.6 at every count)", "score", 0.6, "-",
+              eval_params={"n_red": k, "n_blue": k}, reference=("mixing-nodyn", {"n_red": k, "n_blue": k}))
+      for k in (2, 10)],
     Setting("brownian-coverage", "brownian-coverage", "Brownian motion, 5 balls, 20 s, the coverage so far in "
             "the observation (issue 13; reference SMC)", "success", 0.70, "-"),
 ]}

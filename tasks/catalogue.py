@@ -183,6 +183,12 @@ TASKS: dict[str, TaskSpec] = {
     "shaping-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
                                      description="10 balls, no dynamics (shaping-nodyn); the relation set policy "
                                                  "taught by DAgger on the gradient planner"),
+    "shaping-nodyn-dagger-mlp": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                         description="shaping-nodyn-dagger with the flat [256, 256] MLP (the "
+                                                     "architecture comparison under the same teacher)"),
+    "shaping-nodyn-dagger-meanmax": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                             description="shaping-nodyn-dagger with the mean/max set policy "
+                                                         "(no relation pool)"),
     "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
                                     description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
                                                 "taught by DAgger on the gradient planner"),

@@ -219,6 +219,19 @@ MagManTask/shaping-nodyn-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
   learning_starts: 1000
   n_timesteps: 1000
+# The architectures compared under the same teacher and budget (issue 12): the flat MLP and mean/max pooling.
+MagManTask/shaping-nodyn-dagger-mlp-v0:
+  <<: *sac-shaping
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000
+MagManTask/shaping-nodyn-dagger-meanmax-v0:
+  <<: *sac-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000
 MagManTask/mixing-nodyn-dagger-v0:
   <<: *sac-mixing
   policy: "SetPolicy"
