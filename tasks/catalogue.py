@@ -180,15 +180,11 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-hier": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
                             description="5 + 5 balls, dynamics, coils mode, through the hierarchy as shaping-hier"),
     # Learned from the gradient planner (tasks/demonstrations.py, zoo key demonstrations): DAgger, relation pool.
-    "shaping-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                     description="10 balls, no dynamics (shaping-nodyn); the relation set policy "
-                                                 "taught by DAgger on the gradient planner"),
-    "shaping-nodyn-dagger-mlp": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                         description="shaping-nodyn-dagger with the flat [256, 256] MLP (the "
-                                                     "architecture comparison under the same teacher)"),
-    "shaping-nodyn-dagger-meanmax": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                             description="shaping-nodyn-dagger with the mean/max set policy "
-                                                         "(no relation pool)"),
+    **{f"shaping-nodyn{suffix}": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                          description=f"10 balls, no dynamics (shaping-nodyn); {policy} taught by "
+                                                      "DAgger on the gradient planner")
+       for suffix, policy in (("-dagger", "the relation set policy"), ("-dagger-mlp", "the flat MLP"),
+                              ("-dagger-meanmax", "the mean/max set policy"))},
     "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
                                     description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
                                                 "taught by DAgger on the gradient planner"),
