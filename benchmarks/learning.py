@@ -124,6 +124,10 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("shaping-nodyn-dagger-meanmax", "shaping-nodyn-dagger-meanmax", "shaping, 10 balls, no dynamics, "
             "DAgger on the gradient planner: the mean/max set policy (issue 12's architecture comparison)", "score",
             0.9, "learned (RL)"),
+    *[Setting(f"position-1to5-dagger-n{n}", "position-1to5-dagger", f"position, {n} of 5 balls present, one "
+              "policy for 1-5 balls taught by DAgger on the PID (issue 12; at 5 also issue 14's position-5)",
+              "success", 0.90, '"significantly greater challenge"' if n == 5 else "-", n_objects=n,
+              reference=("position", {"n_objects": n})) for n in range(1, 6)],
     *[Setting(f"shaping-nodyn-dagger-n{n}", "shaping-nodyn-dagger", f"shaping, {n} balls, no dynamics: the "
               "10-ball DAgger policy unchanged (issue 12: one policy, >= 0.8 at every count)", "score", 0.8,
               "failed for N != 10", eval_params={"n_objects": n}, reference=("shaping-nodyn", {"n_objects": n}))

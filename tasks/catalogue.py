@@ -185,6 +185,10 @@ TASKS: dict[str, TaskSpec] = {
                                                       "DAgger on the gradient planner")
        for suffix, policy in (("-dagger", "the relation set policy"), ("-dagger-mlp", "the flat MLP"),
                               ("-dagger-meanmax", "the mean/max set policy"))},
+    "position-1to5-dagger": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
+                                     (("VariableObjects", {"min_objects": 1}),), metric="distance",
+                                     description="1-5 balls present of 5 slots; distance weight -10; the mean/max "
+                                                 "set policy taught by DAgger on the PID"),
     "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
                                     description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
                                                 "taught by DAgger on the gradient planner"),

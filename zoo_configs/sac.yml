@@ -232,6 +232,14 @@ MagManTask/shaping-nodyn-dagger-meanmax-v0:
   demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
   learning_starts: 1000
   n_timesteps: 1000
+# Position, one policy for 1-5 balls (issue 12), taught by the PID: balls do not interact, so mean/max pooling.
+MagManTask/position-1to5-dagger-v0:
+  <<: *sac-position
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  demonstrations: "dict(expert='pid', iterations=10, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000
 MagManTask/mixing-nodyn-dagger-v0:
   <<: *sac-mixing
   policy: "SetPolicy"
