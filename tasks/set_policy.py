@@ -26,7 +26,9 @@ the env's :class:`~magman_env.layout.ObservationLayout` and share every weight a
   a summary of the whole set. It is O(N^2) per sample (a relational layer rather than softmax attention: the
   same pairwise reach without a softmax over a handful of objects). Measured on shaping, 10 balls (issue 12):
   the mean/max policy missed the flat MLP's score in half its steps; ``benchmarks/policy_cost.py`` gives the
-  relation pool's cost.
+  relation pool's cost. ``pooling="pairs"`` makes the message a two-layer function of both objects,
+  m_ij = act(W_2 act(W_e e_j + W_s e_i + W_p (p_j - p_i))) (half the encoder's width), so it can depend on
+  whether i and j match (mixing's groups); a one-layer message cannot make a local bump of p_j - p_i.
 * **SAC's entropy over absent objects.** Their Gaussian dimensions are fixed (mean 0, std 1, action set to 0)
   and left out of the log-probability, which is the present dimensions' sum scaled by
   ``action_dim / present_dims``: the per-dimension entropy SAC's target ``-action_dim`` asks for stays -1
@@ -70,7 +72,10 @@ __all__ = ["POLICY_NAME", "SetActor", "SetCritic", "SetSACActor", "SetSACPolicy"
 #: the name zoo entries use: ``policy: "SetPolicy"``
 POLICY_NAME = "SetPolicy"
 DEFAULT_ARCH = [64, 64]
-POOLINGS = ("meanmax", "relation")
+POOLINGS = ("meanmax", "relation", "pairs")
+#: the poolings with pair messages (``relation``: one layer from e_j and p_j - p_i; ``pairs``: two layers
+#: that also read e_i, so a message can depend on both objects' features, e.g. whether their groups match)
+PAIR_POOLINGS = ("relation", "pairs")
 #: the pair messages of ``pooling="relation"`` are this many times narrower than the encoder (their cost is
 #: O(N^2) per sample: at the full width a SAC update on 10 balls took 272 ms against 59 for mean/max)
 PAIR_WIDTH_DIVISOR = 4
@@ -210,10 +215,12 @@ class SetEncoder(nn.Module):
     (the same linear map as on the concatenation), so the context's part is computed once per sample.
 
     ``relation``: the indices of x and y in the inputs; then psi also reads r_i, the pool over j of
-    act(W_e e_j + W_p (p_j - p_i)) (module docstring), W_p applied to each position once (it is linear)."""
+    act(W_e e_j + W_p (p_j - p_i)) (module docstring), W_p applied to each position once (it is linear).
+    ``pair_mlp``: the message is act(W_2 act(W_e e_j + W_s e_i + W_p (p_j - p_i))) instead, twice as wide."""
 
     def __init__(self, in_dim: int, arch: Sequence[int], out_dim: int, activation: type[nn.Module],
-                 last_activation: bool = False, relation: tuple[int, int] | None = None) -> None:
+                 last_activation: bool = False, relation: tuple[int, int] | None = None,
+                 pair_mlp: bool = False) -> None:
         super().__init__()
         width = int(arch[-1])
         self.phi = mlp([in_dim, *arch], activation)
@@ -221,12 +228,16 @@ class SetEncoder(nn.Module):
         self.psi_context = nn.Linear(2 * width, width, bias=False)
         self.psi = nn.Sequential(activation(), *mlp([width, out_dim], activation, last_activation))
         self.relation = relation
+        self.pair_mlp = pair_mlp
         if relation is not None:
-            pair = max(1, width // PAIR_WIDTH_DIVISOR)
+            pair = max(1, (2 if pair_mlp else 1) * width // PAIR_WIDTH_DIVISOR)
             self.pair_object = nn.Linear(width, pair)
             self.pair_position = nn.Linear(2, pair, bias=False)
             self.pair_activation = activation()
             self.psi_relation = nn.Linear(2 * pair, width, bias=False)
+            if pair_mlp:
+                self.pair_self = nn.Linear(width, pair, bias=False)
+                self.pair_hidden = nn.Linear(pair, pair)
 
     def forward(self, x: th.Tensor, mask: th.Tensor) -> th.Tensor:
         e = self.phi(x)
@@ -234,7 +245,10 @@ class SetEncoder(nn.Module):
         if self.relation is not None:
             b, n = mask.shape
             wp = self.pair_position(x[..., list(self.relation)])  # (B, N, P)
-            pair = self.pair_activation((self.pair_object(e) + wp).unsqueeze(1) - wp.unsqueeze(2))  # [b, i, j]
+            pre = (self.pair_object(e) + wp).unsqueeze(1) - wp.unsqueeze(2)  # [b, i, j]
+            if self.pair_mlp:
+                pre = self.pair_hidden(self.pair_activation(pre + self.pair_self(e).unsqueeze(2)))
+            pair = self.pair_activation(pre)
             w = pair.shape[-1]
             r = masked_pool(pair.reshape(b * n, n, w), mask.unsqueeze(1).expand(b, n, n).reshape(b * n, n))
             h = h + self.psi_relation(r.reshape(b, n, 2 * w))
@@ -277,7 +291,8 @@ class _SetActorBase(_SetModule, BasePolicy):
         self.features_dim = features_dim
         self.view = ObjectView(self.layout, observation_space, int(np.prod(action_space.shape)))
         self.net = SetEncoder(self.view.feature_dim, self.net_arch, self.head_dim, activation_fn,
-                              relation=self.view.position_features if pooling == "relation" else None)
+                              relation=self.view.position_features if pooling in PAIR_POOLINGS else None,
+                              pair_mlp=pooling == "pairs")
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()
@@ -370,9 +385,9 @@ class SetCritic(_SetModule, BaseModel):
         width = arch[-1]
         self.q_networks: list[nn.Module] = []
         for k in range(n_critics):
-            relation = self.view.position_features if pooling == "relation" else None
+            relation = self.view.position_features if pooling in PAIR_POOLINGS else None
             q = nn.ModuleDict({"objects": SetEncoder(self.view.feature_dim + 2, arch, width, activation_fn, True,
-                                                     relation),
+                                                     relation, pooling == "pairs"),
                                "value": mlp([2 * width, width, 1], activation_fn, last_activation=False)})
             self.add_module(f"qf{k}", q)
             self.q_networks.append(q)
@@ -422,7 +437,7 @@ class _SetParts:
 class SetSACPolicy(_SetParts, SACPolicy):
     """SAC's policy with the set actor and critics (module docstring). ``layout``: the env's
     :class:`ObservationLayout` or its dict (inferred from the spaces when None); ``net_arch``: the per-object
-    widths of the encoders (default [64, 64]); ``pooling``: "meanmax" or "relation"."""
+    widths of the encoders (default [64, 64]); ``pooling``: "meanmax", "relation" or "pairs"."""
 
     def __init__(self, observation_space: spaces.Space, action_space: spaces.Box, lr_schedule: Any,
                  layout: LayoutLike | None = None, net_arch: list[int] | None = None,

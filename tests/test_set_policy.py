@@ -163,20 +163,26 @@ def test_absent_objects_change_nothing_whatever_their_padding(algo: str, kind: s
         assert th.all(a1[amask] == 0) and th.allclose(a1, a2, atol=TOL) and th.allclose(lp1, lp2, atol=1e-4)
 
 
-def test_relation_pool_is_the_pairwise_formula() -> None:
-    """r_i = [mean, max] over present j of relu(W_e e_j + b + W_p (p_j - p_i)), by explicit loops."""
+@pytest.mark.parametrize("pair_mlp", [False, True])
+def test_relation_pool_is_the_pairwise_formula(pair_mlp: bool) -> None:
+    """r_i = [mean, max] over present j of relu(W_e e_j + b + W_p (p_j - p_i)) (``relation``), or of
+    relu(W_2 relu(W_e e_j + b + W_s e_i + W_p (p_j - p_i)) + b_2) (``pairs``), by explicit loops."""
     from tasks.set_policy import SetEncoder
 
     th.manual_seed(0)
-    enc = SetEncoder(5, [8, 8], 3, th.nn.ReLU, relation=(0, 1))
+    enc = SetEncoder(5, [8, 8], 3, th.nn.ReLU, relation=(0, 1), pair_mlp=pair_mlp)
     x = th.randn(2, 4, 5)
     mask = th.tensor([[True, True, False, True], [True, False, False, False]])
     e = enc.phi(x)
     expected = th.zeros(2, 4, 2 * enc.pair_object.out_features)
+
+    def message(b: int, i: int, j: int) -> th.Tensor:
+        pre = enc.pair_object(e[b, j]) + enc.pair_position(x[b, j, :2] - x[b, i, :2])
+        return th.relu(enc.pair_hidden(th.relu(pre + enc.pair_self(e[b, i])))) if pair_mlp else th.relu(pre)
+
     for b in range(2):
         for i in range(4):
-            msgs = [th.relu(enc.pair_object(e[b, j]) + enc.pair_position(x[b, j, :2] - x[b, i, :2]))
-                    for j in range(4) if mask[b, j]]
+            msgs = [message(b, i, j) for j in range(4) if mask[b, j]]
             stack = th.stack(msgs)
             expected[b, i] = th.cat([stack.mean(0), stack.amax(0)])
     base = enc.psi_object(e) + enc.psi_context(
