@@ -145,6 +145,9 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
             "learned (gradient controller 0.78)"),
     Setting("mixing-nodyn-dagger", "mixing-nodyn-dagger", "mixing, 5 + 5, no dynamics, learned from the "
             "gradient planner (DAgger; no RL update)", "score", 0.7, "learned (RL; gradient controller 0.78)"),
+    Setting("mixing-nodyn-dagger-pairs", "mixing-nodyn-dagger-pairs", "mixing, 5 + 5, no dynamics, learned from "
+            "the gradient planner (DAgger; set policy with two-layer pair messages)", "score", 0.7,
+            "learned (RL; gradient controller 0.78)"),
     *[Setting(f"mixing-nodyn-dagger-n{2 * k}", "mixing-nodyn-dagger", f"mixing, {k} + {k}, no dynamics: the "
               "5 + 5 DAgger policy unchanged (issue 12: one policy, >= 0.6 at every count)", "score", 0.6, "-",
               eval_params={"n_red": k, "n_blue": k}, reference=("mixing-nodyn", {"n_red": k, "n_blue": k}))

@@ -192,6 +192,10 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
                                     description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
                                                 "taught by DAgger on the gradient planner"),
+    "mixing-nodyn-dagger-pairs": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
+                                          description="mixing-nodyn-dagger with the two-layer pair messages "
+                                                      "(pooling='pairs': a message can tell whether two balls' "
+                                                      "groups match)"),
     "shaping-hier-dagger": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
                                     description="shaping-hier, the shipped shaping-nodyn-dagger planner taught "
                                                 "again by DAgger through the hierarchy (zoo keys trained_agent "

@@ -257,6 +257,15 @@ MagManTask/mixing-nodyn-dagger-v0:
   n_timesteps: 1000
 # The same planners taught again through the hierarchy (coils mode with dynamics, planner -> PID -> allocator):
 # DAgger from the shipped no-dynamics agent, 6 iterations of 20 episodes (12,000 labelled decisions).
+# The relation pool's one-layer messages imitate the mixing planner with a loss of 0.027 (shaping: 0.0024);
+# two-layer messages that read both balls (pooling='pairs') fitted it to 0.009 in a pilot (seed 7).
+MagManTask/mixing-nodyn-dagger-pairs-v0:
+  <<: *ddpg-mixing
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000
 MagManTask/shaping-hier-dagger-v0:
   <<: *ddpg-shaping
   policy: "SetPolicy"
