@@ -36,6 +36,7 @@ TRANSFERS: tuple[tuple[str, str, float], ...] = (
     ("shaping-nodyn-dagger", "shaping-hier", 0.85),
     ("shaping-nodyn-dagger", "shaping-hier-real", 0.75),
     ("mixing-nodyn-dagger", "mixing-hier", 0.65),
+    ("mixing-nodyn-dagger-pairs", "mixing-hier", 0.65),
 )
 
 
