@@ -30,6 +30,7 @@ table (partial: unfinished runs are listed as running / stopped / not started) f
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import signal
@@ -355,7 +356,14 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     from tasks.sweep import arch_label
 
     hyper = run.read_hyper() if run is not None else task_hyperparams(algo, task, None)
-    kwargs = hyper.get("policy_kwargs") or {}
+    arch_hyper = hyper
+    if hyper.get("trained_agent"):  # a fine-tuned run has its agent's networks, whatever its policy_kwargs say
+        from tasks.errors import UsageError
+        from tasks.train import open_trained_agent
+
+        with contextlib.suppress(UsageError, OSError):
+            arch_hyper = open_trained_agent(hyper["trained_agent"], algo).hyper
+    kwargs = arch_hyper.get("policy_kwargs") or {}
     kwargs = parse_python_literal(kwargs) if isinstance(kwargs, str) else kwargs
     kwargs = kwargs if isinstance(kwargs, dict) else {}
     net = kwargs.get("net_arch")
@@ -364,7 +372,7 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     demos = parse_python_literal(demos) if isinstance(demos, str) else demos
     taught = "" if not isinstance(demos, dict) else (
         f" + DAgger on {demos.get('expert')} ({demos.get('iterations', 10) * demos.get('episodes', 20)} episodes)")
-    if hyper.get("policy") != "SetPolicy":
+    if arch_hyper.get("policy") != "SetPolicy":
         return label + taught
     pooling = kwargs.get("pooling", "meanmax")
     arch = label[len(algo) + 1:].strip("()")  # "2x64", or "" without a net_arch

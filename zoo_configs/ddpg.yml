@@ -269,6 +269,7 @@ MagManTask/mixing-nodyn-dagger-pairs-v0:
 MagManTask/shaping-hier-dagger-v0:
   <<: *ddpg-shaping
   policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
   trained_agent: "benchmarks/agents/shaping-nodyn-dagger/ddpg"
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000
@@ -276,6 +277,7 @@ MagManTask/shaping-hier-dagger-v0:
 MagManTask/mixing-hier-dagger-v0:
   <<: *ddpg-mixing
   policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
   trained_agent: "benchmarks/agents/mixing-nodyn-dagger/ddpg"
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000

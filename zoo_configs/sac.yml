@@ -261,6 +261,7 @@ MagManTask/mixing-nodyn-dagger-pairs-v0:
 MagManTask/shaping-hier-dagger-v0:
   <<: *sac-shaping
   policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
   trained_agent: "benchmarks/agents/shaping-nodyn-dagger/sac"
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000
@@ -268,6 +269,7 @@ MagManTask/shaping-hier-dagger-v0:
 MagManTask/mixing-hier-dagger-v0:
   <<: *sac-mixing
   policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
   trained_agent: "benchmarks/agents/mixing-nodyn-dagger/sac"
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000
