@@ -131,7 +131,7 @@ def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int
 
 def _learn_from_demonstrations(model: Any, factory: EnvFactory, hyper: dict[str, Any], seed: int,
                                run: RunFolder) -> float:
-    """The zoo key ``demonstrations`` on a fresh run: the actor trained by DAgger on the expert
+    """The zoo key ``demonstrations`` on a new (not resumed) run: the actor trained by DAgger on the expert
     (:mod:`tasks.demonstrations`), the record in ``demonstrations.yml``; returns its wall time (s)."""
     import yaml
 
