@@ -149,9 +149,10 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("mixing-nodyn-dagger-pairs", "mixing-nodyn-dagger-pairs", "mixing, 5 + 5, no dynamics, learned from "
             "the gradient planner (DAgger; set policy with two-layer pair messages)", "score", 0.7,
             "learned (RL; gradient controller 0.78)"),
-    *[Setting(f"mixing-nodyn-dagger-n{2 * k}", "mixing-nodyn-dagger", f"mixing, {k} + {k}, no dynamics: the "
-              "5 + 5 DAgger policy unchanged (issue 12: one policy, >= 0.6 at every count)", "score", 0.6, "-",
+    *[Setting(f"{task}-n{2 * k}", task, f"mixing, {k} + {k}, no dynamics: the 5 + 5 DAgger policy{pool} "
+              "unchanged (issue 12: one policy, >= 0.6 at every count)", "score", 0.6, "-",
               eval_params={"n_red": k, "n_blue": k}, reference=("mixing-nodyn", {"n_red": k, "n_blue": k}))
+      for task, pool in (("mixing-nodyn-dagger", ""), ("mixing-nodyn-dagger-pairs", " (pair messages)"))
       for k in (2, 10)],
     Setting("brownian-coverage", "brownian-coverage", "Brownian motion, 5 balls, 20 s, the coverage so far in "
             "the observation (issue 13; reference SMC)", "success", 0.70, "-"),
