@@ -369,10 +369,13 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     kwargs = kwargs if isinstance(kwargs, dict) else {}
     net = kwargs.get("net_arch")
     label = arch_label(algo, net if isinstance(net, list) else None)
-    demos = hyper.get("demonstrations")
-    demos = parse_python_literal(demos) if isinstance(demos, str) else demos
-    taught = "" if not isinstance(demos, dict) else (
-        f" + DAgger on {demos.get('expert')} ({demos.get('iterations', 10) * demos.get('episodes', 20)} episodes)")
+    taught = ""
+    if hyper.get("demonstrations"):
+        from tasks.demonstrations import Demonstrations
+
+        raw = hyper["demonstrations"]
+        demo = Demonstrations.parse(parse_python_literal(raw) if isinstance(raw, str) else raw)
+        taught = f" + DAgger on {demo.expert} ({demo.iterations * demo.episodes} episodes)"
     if arch_hyper.get("policy") != "SetPolicy":
         return label + taught
     pooling = kwargs.get("pooling", "meanmax")
