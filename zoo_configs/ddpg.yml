@@ -258,7 +258,8 @@ MagManTask/mixing-nodyn-dagger-v0:
 # The same planners taught again through the hierarchy (coils mode with dynamics, planner -> PID -> allocator):
 # DAgger from the shipped no-dynamics agent, 6 iterations of 20 episodes (12,000 labelled decisions).
 # The relation pool's one-layer messages imitate the mixing planner with a loss of 0.027 (shaping: 0.0024);
-# two-layer messages that read both balls (pooling='pairs') fitted it to 0.009 in a pilot (seed 7).
+# two-layer messages that read both balls (pooling='pairs') fitted it to 0.009 in a pilot (its episodes from
+# seed 10 000, judged on seeds 2000-2009, never the held-out 1000-1019).
 MagManTask/mixing-nodyn-dagger-pairs-v0:
   <<: *ddpg-mixing
   policy: "SetPolicy"
