@@ -373,8 +373,7 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     if hyper.get("demonstrations"):
         from tasks.demonstrations import Demonstrations
 
-        raw = hyper["demonstrations"]
-        demo = Demonstrations.parse(parse_python_literal(raw) if isinstance(raw, str) else raw)
+        demo = Demonstrations.parse(hyper["demonstrations"])  # a dict: validated hyperparameters
         taught = f" + DAgger on {demo.expert} ({demo.iterations * demo.episodes} episodes)"
     if arch_hyper.get("policy") != "SetPolicy":
         return label + taught

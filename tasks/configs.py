@@ -83,10 +83,11 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
         demos = params["demonstrations"] = parse_python_literal(demos)
     if demos is not None:
         from tasks.demonstrations import Demonstrations
+        from tasks.errors import UsageError
 
         try:
             Demonstrations.parse(demos)
-        except Exception as exc:
+        except UsageError as exc:
             raise ValueError(f"{exc} (in {where})") from None
     kwargs = params.get("policy_kwargs")
     if isinstance(kwargs, str):

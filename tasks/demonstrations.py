@@ -121,14 +121,13 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
     labels: list[np.ndarray] = []
     history: list[dict[str, float]] = []
     start = time.perf_counter()
-    first = True
     try:
         for it in range(demo.iterations):
             returns = []
             for _ in range(demo.episodes):
+                first = not observations  # the run's first episode: seeded, and the expert checked
                 obs, _ = env.reset(seed=env_seed if first else None)
                 _check(expert, demo.expert, env, obs, first)
-                first = False
                 total, done = 0.0, False
                 while not done:
                     label = np.asarray(expert(obs), dtype=np.float32)

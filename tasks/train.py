@@ -323,6 +323,16 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
     factory = EnvFactory(task, hyper, env_overrides)
     env: Any = None
     eval_env: Any = None
+
+    def discard() -> None:
+        """A new run failed before training: close its envs and (not on a resume) remove its folder."""
+        for e in (env, eval_env):
+            if e is not None:
+                with contextlib.suppress(Exception):
+                    e.close()
+        if not resume:
+            run.remove()
+
     try:
         env = factory.normalized(factory.make_vec(env_seed(seed, "train", done), run.path, append=bool(resume)),
                                  stats=stats)
@@ -336,12 +346,7 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         else:
             model = build_model(algo, hyper, env, seed, run.tb)
     except BaseException:
-        for e in (env, eval_env):
-            if e is not None:
-                with contextlib.suppress(Exception):
-                    e.close()
-        if not resume:
-            run.remove()
+        discard()
         raise
     # the model is loaded: only now is the folder written to
     if resume:
@@ -352,9 +357,7 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         try:
             wall_before += _learn_from_demonstrations(model, factory, hyper, seed, run)
         except BaseException:
-            env.close()
-            eval_env.close()
-            run.remove()
+            discard()
             raise
     freq = max(1, min(eval_freq, total))
     eval_cb = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=freq, log_path=str(run.path),
