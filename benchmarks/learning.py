@@ -133,6 +133,23 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
               "10-ball DAgger policy unchanged (issue 12: one policy, >= 0.8 at every count)", "score", 0.8,
               "failed for N != 10", eval_params={"n_objects": n}, reference=("shaping-nodyn", {"n_objects": n}))
       for n in (5, 15, 20)],
+    Setting("shaping-nodyn-dagger-half", "shaping-nodyn-dagger-half", "shaping, 10 balls, no dynamics, the "
+            "relation set policy with half the DAgger budget (issue 12's sample efficiency: the flat MLP's "
+            "shaping-nodyn-dagger-mlp score with 48,000 labelled steps)", "score", 0.9, "learned (RL)"),
+    *[Setting(f"shaping-5to20-nodyn-dagger-n{n}", "shaping-5to20-nodyn-dagger", f"shaping, {n} of 20 balls "
+              "present, no dynamics, one policy taught by DAgger over 5-20 balls (issue 12"
+              + ("; at 20 also issue 14's 20-ball row, target 0.85)" if n == 20 else ")"), "score", 0.8,
+              "failed for N != 10", n_objects=n, reference=("shaping-nodyn", {"n_objects": n}))
+      for n in (5, 10, 15, 20)],
+    Setting("shaping-5to15-nodyn-dagger-n20", "shaping-5to15-nodyn-dagger", "shaping, 20 balls, no dynamics: "
+            "the policy taught by DAgger over 5-15 balls, at a count it never saw (issue 12)", "score", 0.7, "-",
+            eval_params={"n_objects": 20}, reference=("shaping-nodyn", {"n_objects": 20})),
+    *[Setting(f"mixing-4to20-nodyn-dagger-n{n}", "mixing-4to20-nodyn-dagger", f"mixing, {n // 2} + {n // 2} of "
+              "20 balls present, no dynamics, one pair-message policy taught by DAgger over 4-20 balls (issue 12)",
+              "score", 0.6, "-", n_objects=n, reference=("mixing-nodyn", {"n_red": n // 2, "n_blue": n // 2}))
+      for n in range(4, 21, 2)],
+    Setting("shaping", "shaping", "shaping, 10 balls, dynamics, forces mode: end-to-end RL (issue 13's "
+            "comparison row, reported at 300k steps)", "score", 0.85, "failed"),
     Setting("shaping-hier-ft", "shaping-hier-ft", "shaping, 10 balls, dynamics, coils mode: the shipped "
             "shaping-nodyn planner fine-tuned through PID + allocator (issue 13)", "score", 0.85, "failed"),
     Setting("shaping-hier-dagger", "shaping-hier-dagger", "shaping, 10 balls, dynamics, coils mode: the "

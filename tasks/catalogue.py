@@ -203,6 +203,26 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-hier-dagger": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
                                    description="mixing-hier, the shipped mixing-nodyn-dagger planner taught again "
                                                "by DAgger through the hierarchy"),
+    # One DAgger policy over a range of counts (issue 12): VariableObjects draws each episode's count.
+    "shaping-nodyn-dagger-half": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
+                                          description="shaping-nodyn-dagger with half its DAgger budget (6 "
+                                                      "iterations, 24,000 labelled steps): issue 12's sample "
+                                                      "efficiency against the flat MLP's 48,000"),
+    "shaping-5to20-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 20},
+                                           (("VariableObjects", {"min_objects": 5}),), metric="density",
+                                           description="5-20 balls present of 20, no dynamics; the relation "
+                                                       "set policy taught by DAgger on the gradient planner"),
+    "shaping-5to15-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 15},
+                                           (("VariableObjects", {"min_objects": 5}),), metric="density",
+                                           description="5-15 balls present of 15, no dynamics; as "
+                                                       "shaping-5to20-nodyn-dagger, scored at 20 (never seen) "
+                                                       "with PARAMS=\"n_objects=20\""),
+    "mixing-4to20-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10,
+                                                               "n_blue": 10},
+                                          (("VariableObjects", {"min_objects": 4}),), metric="mixing",
+                                          description="4-20 balls present of 20, half of them red, no dynamics; "
+                                                      "the pair-message set policy taught by DAgger on the "
+                                                      "gradient planner"),
     # Object-set policies (issue 12, tasks/set_policy.py): one policy trained over a range of counts.
     "position-1to5-set": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
                                   (("VariableObjects", {"min_objects": 1}),), metric="distance",

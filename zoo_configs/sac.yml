@@ -112,8 +112,9 @@ MagManTask/coil-arena-full-v0:
   <<: *sac-coil
   gamma: 0.0
   normalize: "dict(norm_obs=True, norm_reward=False)"
-MagManTask/shaping-v0:
+MagManTask/shaping-v0:   # issue 13's end-to-end comparison row: reported at 300k steps
   <<: *sac-shaping
+  n_timesteps: !!float 3e5
 MagManTask/shaping-nodyn-v0:
   <<: *sac-shaping
   n_timesteps: !!float 3e5
@@ -275,3 +276,33 @@ MagManTask/mixing-hier-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000
   n_timesteps: 100
+# One DAgger policy over a range of counts (issue 12). With 20 slots a sample holds up to 4 x the 10-ball
+# pairs, so the regression batch is 128 (the Adam steps then cost about what the 10-ball runs' do).
+MagManTask/shaping-nodyn-dagger-half-v0:   # issue 12's sample efficiency: half the flat MLP's labelled steps
+  <<: *sac-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
+  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=3000)"
+  learning_starts: 1000
+  n_timesteps: 1000
+MagManTask/shaping-5to20-nodyn-dagger-v0:
+  <<: *sac-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
+  learning_starts: 1000
+  n_timesteps: 1000
+MagManTask/shaping-5to15-nodyn-dagger-v0:
+  <<: *sac-shaping
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
+  learning_starts: 1000
+  n_timesteps: 1000
+MagManTask/mixing-4to20-nodyn-dagger-v0:
+  <<: *sac-mixing
+  policy: "SetPolicy"
+  policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"
+  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
+  learning_starts: 1000
+  n_timesteps: 1000
