@@ -37,18 +37,36 @@ TRANSFERS: tuple[tuple[str, str, float], ...] = (
     ("shaping-nodyn-dagger", "shaping-hier-real", 0.75),
     ("mixing-nodyn-dagger", "mixing-hier", 0.65),
     ("mixing-nodyn-dagger-pairs", "mixing-hier", 0.65),
+    # one policy taught over a range of counts (VariableObjects), here at the hierarchical task's count
+    ("shaping-5to20-nodyn-dagger", "shaping-hier", 0.85),
+    ("shaping-5to20-nodyn-dagger", "shaping-hier-real", 0.75),
+    ("mixing-4to20-nodyn-dagger", "mixing-hier", 0.65),
 )
 
 
-def own_score(folder: Path, episodes: int, first_seed: int) -> float:
-    """The agent's normalised score on its own task: the learning benchmark's ``score.yml`` when it was scored on
-    these episodes, else scored now."""
+def own_score(folder: Path, episodes: int, first_seed: int, n_objects: int | None = None) -> float:
+    """The agent's normalised score on its own task (with ``n_objects`` present: a policy taught over a range of
+    counts, at the hierarchical task's count): the learning benchmark's ``score.yml`` when it was scored on these
+    episodes at that count, else scored now."""
     import yaml
 
     shipped = yaml.safe_load((folder / "score.yml").read_text()) if (folder / "score.yml").is_file() else {}
-    if (shipped.get("episodes"), shipped.get("first_seed"), shipped.get("params")) == (episodes, first_seed, {}):
+    if (shipped.get("episodes"), shipped.get("first_seed"), shipped.get("params"),
+            shipped.get("n_objects")) == (episodes, first_seed, {}, n_objects):
         return float(shipped["normalised_score"])
-    return float(evaluate_agent(folder, None, episodes, first_seed)["normalised_score"])
+    return float(evaluate_agent(folder, None, episodes, first_seed, n_objects=n_objects)["normalised_score"])
+
+
+def variable_count(source: str, task: str) -> int | None:
+    """The count ``source``'s agent is scored at on its own task: ``task``'s object count when ``source`` draws
+    its count per episode (a :class:`~magman_env.wrappers.VariableObjects` task), else None (its own)."""
+    if not any(name == "VariableObjects" for name, _ in get_task(source).wrappers):
+        return None
+    env = get_task(task).make()
+    try:
+        return int(env.unwrapped.n_total)
+    finally:
+        env.close()
 
 
 def main() -> None:
@@ -60,7 +78,8 @@ def main() -> None:
     set_threads(1)
     seeds = range(args.first_seed, args.first_seed + args.episodes)
     rows = [f"Shipped seed-0 agents, deterministic, {args.episodes} episodes (seeds {seeds[0]}-{seeds[-1]}); "
-            "normalised score (L0 - L_final) / (L0 - L_opt).", "",
+            "normalised score (L0 - L_final) / (L0 - L_opt). An agent taught over a range of counts is scored on its "
+            "own task at the hierarchical task's count.", "",
             "| trained on | agent | its own task | hierarchical task (unchanged) | target | met | planner "
             "through the hierarchy |", "|---|---|---:|---|---:|---|---:|"]
     references: dict[str, float] = {}
@@ -74,7 +93,7 @@ def main() -> None:
                 rows.append(f"| {source} | {algo.upper()} | not shipped | {task}: - | {target:g} | - | "
                             f"{references[task]:.3f} |")
                 continue
-            own = own_score(folder, args.episodes, args.first_seed)
+            own = own_score(folder, args.episodes, args.first_seed, variable_count(source, task))
             there = evaluate_agent(folder, task, args.episodes, args.first_seed)["normalised_score"]
             met = "met" if there >= target else "missed"
             rows.append(f"| {source} | {algo.upper()} | {own:.3f} | {task}: {there:.3f} | {target:g} | {met} | "
