@@ -87,13 +87,14 @@ def main() -> None:
         if task not in references:
             ref = evaluate(task, default_controller(get_task(task)), seeds=seeds)
             references[task] = float(ref["normalised_score"])
+        count = variable_count(source, task)
         for algo in args.algos:
             folder = AGENTS / source / algo
             if not folder.is_dir():
                 rows.append(f"| {source} | {algo.upper()} | not shipped | {task}: - | {target:g} | - | "
                             f"{references[task]:.3f} |")
                 continue
-            own = own_score(folder, args.episodes, args.first_seed, variable_count(source, task))
+            own = own_score(folder, args.episodes, args.first_seed, count)
             there = evaluate_agent(folder, task, args.episodes, args.first_seed)["normalised_score"]
             met = "met" if there >= target else "missed"
             rows.append(f"| {source} | {algo.upper()} | {own:.3f} | {task}: {there:.3f} | {target:g} | {met} | "

@@ -106,6 +106,13 @@ def _pos(**weights: float) -> dict[str, Any]:
     return {"reward_weights": {**POSITION_REWARD_WEIGHTS, **weights}}
 
 
+#: (env parameters, wrappers) of the variable-count setups, shared by the RL and the DAgger set-policy tasks:
+#: no dynamics, each episode a random count of the slots present (VariableObjects).
+_SHAPING_5TO20 = ({"simulate_dynamics": False, "n_objects": 20}, (("VariableObjects", {"min_objects": 5}),))
+_SHAPING_5TO15 = ({"simulate_dynamics": False, "n_objects": 15}, (("VariableObjects", {"min_objects": 5}),))
+_MIXING_4TO20 = ({"simulate_dynamics": False, "n_red": 10, "n_blue": 10}, (("VariableObjects", {"min_objects": 4}),))
+
+
 TASKS: dict[str, TaskSpec] = {
     "position": TaskSpec("MagMan/Position-v0", {**_pos()}, metric="distance",
                          description="1 ball, velocities, no delay; distance weight -10"),
@@ -208,18 +215,14 @@ TASKS: dict[str, TaskSpec] = {
                                           description="shaping-nodyn-dagger with half its DAgger budget (6 "
                                                       "iterations, 24,000 labelled steps): issue 12's sample "
                                                       "efficiency against the flat MLP's 48,000"),
-    "shaping-5to20-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 20},
-                                           (("VariableObjects", {"min_objects": 5}),), metric="density",
+    "shaping-5to20-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO20, metric="density",
                                            description="5-20 balls present of 20, no dynamics; the relation "
                                                        "set policy taught by DAgger on the gradient planner"),
-    "shaping-5to15-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 15},
-                                           (("VariableObjects", {"min_objects": 5}),), metric="density",
+    "shaping-5to15-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO15, metric="density",
                                            description="5-15 balls present of 15, no dynamics; as "
                                                        "shaping-5to20-nodyn-dagger, scored at 20 (never seen) "
                                                        "with PARAMS=\"n_objects=20\""),
-    "mixing-4to20-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10,
-                                                               "n_blue": 10},
-                                          (("VariableObjects", {"min_objects": 4}),), metric="mixing",
+    "mixing-4to20-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", *_MIXING_4TO20, metric="mixing",
                                           description="4-20 balls present of 20, half of them red, no dynamics; "
                                                       "the pair-message set policy taught by DAgger on the "
                                                       "gradient planner"),
@@ -232,15 +235,12 @@ TASKS: dict[str, TaskSpec] = {
     "shaping-nodyn-set-relation": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
                                            description="10 balls, no dynamics (shaping-nodyn); set policy with "
                                                        "the relation pool (neighbours' relative positions)"),
-    "shaping-5to20-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 20},
-                                        (("VariableObjects", {"min_objects": 5}),), metric="density",
+    "shaping-5to20-nodyn-set": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO20, metric="density",
                                         description="5-20 balls present of 20, no dynamics; set policy"),
-    "shaping-5to15-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False, "n_objects": 15},
-                                        (("VariableObjects", {"min_objects": 5}),), metric="density",
+    "shaping-5to15-nodyn-set": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO15, metric="density",
                                         description="5-15 balls present of 15, no dynamics; set policy, "
                                                     "scored at 20 with --param n_objects=20"),
-    "mixing-4to20-nodyn-set": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10, "n_blue": 10},
-                                       (("VariableObjects", {"min_objects": 4}),), metric="mixing",
+    "mixing-4to20-nodyn-set": TaskSpec("MagMan/Mixing-v0", *_MIXING_4TO20, metric="mixing",
                                        description="4-20 balls present of 20, half of them red, no "
                                                    "dynamics; set policy"),
 }
