@@ -158,6 +158,9 @@ SETTINGS: dict[str, Setting] = {s.name: s for s in [
     Setting("mixing-hier-dagger", "mixing-hier-dagger", "mixing, 5 + 5, dynamics, coils mode: the "
             "mixing-nodyn-dagger planner taught again by DAgger through PID + allocator (issue 13)", "score", 0.65,
             "failed"),
+    Setting("mixing-hier-dagger-pairs", "mixing-hier-dagger-pairs", "mixing, 5 + 5, dynamics, coils mode: the "
+            "mixing-nodyn-dagger-pairs planner (pair messages) taught again by DAgger through PID + allocator "
+            "(issue 13)", "score", 0.65, "failed"),
     Setting("shaping-20-nodyn", "shaping-20-nodyn", "shaping, 20 balls, no dynamics", "score", 0.85, "learned"),
     Setting("mixing-nodyn", "mixing-nodyn", "mixing, 5 + 5, no dynamics", "score", 0.7,
             "learned (gradient controller 0.78)"),

@@ -210,6 +210,9 @@ TASKS: dict[str, TaskSpec] = {
     "mixing-hier-dagger": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
                                    description="mixing-hier, the shipped mixing-nodyn-dagger planner taught again "
                                                "by DAgger through the hierarchy"),
+    "mixing-hier-dagger-pairs": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
+                                         description="mixing-hier-dagger from the shipped mixing-nodyn-dagger-pairs "
+                                                     "planner (pair messages, the mixing architecture of issue 12)"),
     # One DAgger policy over a range of counts (issue 12): VariableObjects draws each episode's count.
     "shaping-nodyn-dagger-half": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
                                           description="shaping-nodyn-dagger with half its DAgger budget (6 "
