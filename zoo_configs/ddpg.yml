@@ -275,7 +275,7 @@ MagManTask/shaping-hier-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000
   n_timesteps: 100
-MagManTask/mixing-hier-dagger-v0:
+MagManTask/mixing-hier-dagger-v0: &ddpg-mixing-hier-dagger
   <<: *ddpg-mixing
   policy: "SetPolicy"
   policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
@@ -286,13 +286,9 @@ MagManTask/mixing-hier-dagger-v0:
 # The same recipe from the pair-message planner (issue 12's architecture for mixing, chosen on pilot seeds).
 # Ship its DDPG planner first: make learn TASKS=mixing-nodyn-dagger-pairs ALGOS=ddpg SEEDS=1
 MagManTask/mixing-hier-dagger-pairs-v0:
-  <<: *ddpg-mixing
-  policy: "SetPolicy"
+  <<: *ddpg-mixing-hier-dagger
   policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"  # the agent's (a fine-tuned run keeps its networks)
   trained_agent: "benchmarks/agents/mixing-nodyn-dagger-pairs/ddpg"
-  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
-  learning_starts: 1000
-  n_timesteps: 100
 # One DAgger policy over a range of counts (issue 12). With 20 slots a sample holds up to 4 x the 10-ball
 # pairs, so the regression batch is 128 (the Adam steps then cost about what the 10-ball runs' do).
 MagManTask/shaping-nodyn-dagger-half-v0:   # issue 12's sample efficiency: half the flat MLP's labelled steps

@@ -268,7 +268,7 @@ MagManTask/shaping-hier-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
   learning_starts: 1000
   n_timesteps: 100
-MagManTask/mixing-hier-dagger-v0:
+MagManTask/mixing-hier-dagger-v0: &sac-mixing-hier-dagger
   <<: *sac-mixing
   policy: "SetPolicy"
   policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
@@ -278,13 +278,9 @@ MagManTask/mixing-hier-dagger-v0:
   n_timesteps: 100
 # The same recipe from the pair-message planner (issue 12's architecture for mixing, chosen on pilot seeds).
 MagManTask/mixing-hier-dagger-pairs-v0:
-  <<: *sac-mixing
-  policy: "SetPolicy"
+  <<: *sac-mixing-hier-dagger
   policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"  # the agent's (a fine-tuned run keeps its networks)
   trained_agent: "benchmarks/agents/mixing-nodyn-dagger-pairs/sac"
-  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
-  learning_starts: 1000
-  n_timesteps: 100
 # One DAgger policy over a range of counts (issue 12). With 20 slots a sample holds up to 4 x the 10-ball
 # pairs, so the regression batch is 128 (the Adam steps then cost about what the 10-ball runs' do).
 MagManTask/shaping-nodyn-dagger-half-v0:   # issue 12's sample efficiency: half the flat MLP's labelled steps
