@@ -444,6 +444,27 @@ def status_of(log_dir: Path, task: str, algo: str, seed: int, total: int) -> tup
     return ("stopped" if run is not None else "not started"), run
 
 
+def meets(setting: Setting, value: float, median_error: float) -> bool:
+    """Whether a result (one seed's, or the mean over seeds) meets the setting's target: a force error at most
+    the threshold, a success rate or score at least it, and the median final error (m) at most its bound."""
+    met = value <= setting.threshold if setting.kind == "force" else value >= setting.threshold - 1e-9
+    return met and (setting.max_median_error is None or median_error <= setting.max_median_error)
+
+
+def verdict(setting: Setting, seeds: list[int], values: list[float], errors: list[float], n_seeds: int) -> str:
+    """The table's "met" cell for the seeds done (``values`` and median final ``errors`` in m, in seed order):
+    met or missed on the mean (on the worst seed where the setting asks every seed), "so far" while seeds are
+    missing, and the seeds that miss when the others meet (a mean that hides a seed's miss says so)."""
+    met = meets(setting, min(values) if setting.every_seed else float(np.mean(values)), float(np.mean(errors)))
+    text = "met" if met else "missed"
+    if len(seeds) < n_seeds:
+        text += f" so far ({len(seeds)} of {n_seeds} seeds)"
+    missed = [s for s, v, e in zip(seeds, values, errors, strict=True) if not meets(setting, v, e)]
+    if missed and len(missed) < len(seeds):
+        text += f"; seed{'s' if len(missed) > 1 else ''} {', '.join(map(str, missed))} missed"
+    return text
+
+
 def write_report(settings: list[Setting], algos: list[str], seeds: list[int], steps: int | None, log_dir: Path,
                  results: Path, episodes: int = EPISODES, first_seed: int = FIRST_SEED, figures: bool = True,
                  score_missing: bool = True, name: str = "learning") -> Path:
@@ -470,6 +491,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
         for algo in algos:
             total = target_steps(setting.task, algo, steps)
             values, errors, walls, to_target, states, label_run = [], [], [], [], [], None
+            done_seeds: list[int] = []
             totals: set[int] = set()
             for seed in seeds:
                 state, run = status_of(log_dir, setting.task, algo, seed, total)
@@ -491,6 +513,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                     score = score_run(run, setting, episodes, first_seed)
                 values.append(value_of(setting, score))
                 errors.append(score["final_loss_median"])
+                done_seeds.append(seed)
                 walls.append(float(run.read_timing().get("wall_s", 0.0)))
                 to_target.append(time_to_target(run, setting))
             done_n = len(values)
@@ -500,12 +523,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                           f"{fmt_value(setting, max(values))}; {per_seed})")
                 if setting.max_median_error is not None:
                     result += f"; median error {np.mean(errors) * 1e3:.2f} mm"
-                agg = min(values) if setting.every_seed else float(np.mean(values))
-                met = agg <= setting.threshold if setting.kind == "force" else agg >= setting.threshold - 1e-9
-                if setting.max_median_error is not None:
-                    met = met and float(np.mean(errors)) <= setting.max_median_error
-                met_text = ("met" if met else "missed") + ("" if done_n == len(seeds) else
-                                                          f" so far ({done_n} of {len(seeds)} seeds)")
+                met_text = verdict(setting, done_seeds, values, errors, len(seeds))
                 reached = [t for t in to_target if t is not None]
                 target_wall = "-" if setting.kind == "score" else (
                     f"{fmt_wall(float(np.mean(reached)))} ({len(reached)}/{done_n})" if reached else "not reached")

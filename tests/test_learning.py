@@ -190,3 +190,22 @@ def test_coil_arena_asks_a_fresh_reachable_question_every_step_and_the_allocator
     # reachable: the allocator meets them (issue 14: ~0.25 % over 10 balls)
     assert info["reward_terms"]["median_relative_force_error"] < 0.01
     assert info["is_success"]
+
+
+def test_the_met_cell_names_the_seeds_a_mean_hides() -> None:
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from learning import SETTINGS, verdict
+
+    score = SETTINGS["mixing-hier-dagger"]  # normalised score >= 0.65 on the mean
+    assert verdict(score, [0, 1, 2], [0.657, 0.645, 0.664], [0.0] * 3, 3) == "met; seed 1 missed"
+    assert verdict(score, [0, 1, 2], [0.66, 0.70, 0.68], [0.0] * 3, 3) == "met"
+    assert verdict(score, [0, 1], [0.60, 0.61], [0.0] * 2, 3) == "missed so far (2 of 3 seeds)"
+    assert verdict(score, [0, 2], [0.70, 0.55], [0.0] * 2, 3) == "missed so far (2 of 3 seeds); seed 2 missed"
+    novel = SETTINGS["position-novel"]  # success >= 95 % on every seed: the worst seed decides
+    assert verdict(novel, [0, 1, 2], [1.0, 0.9, 1.0], [0.001] * 3, 3) == "missed; seed 1 missed"
+    precise = SETTINGS["position"]  # success >= 95 % and a median final error <= 2 mm
+    assert verdict(precise, [0, 1, 2], [1.0, 1.0, 1.0], [0.0015, 0.0030, 0.0019], 3) == "missed; seed 1 missed"
+    force = SETTINGS["coil-arena"]  # median relative force error <= 10 %
+    assert verdict(force, [0, 1], [0.04, 0.12], [0.04, 0.12], 2) == "met; seed 1 missed"  # mean 8 %
+    assert verdict(force, [0, 1], [0.04, 0.18], [0.04, 0.18], 2) == "missed; seed 1 missed"
+    assert verdict(force, [0], [0.04], [0.04], 1) == "met"
