@@ -257,15 +257,18 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
     run = find_run(log_dir, task, algo, seed)
     if checkpoint_steps(run) < total:  # stopped by a signal: resumed next time
         return Path(path)
-    for setting in settings:
-        score = score_run(run, setting, episodes, first_seed)
-        if seed == 0 and agents is not None and setting.task == task:
-            from tasks.agent import ship
+    scores = {setting.name: score_run(run, setting, episodes, first_seed) for setting in settings}
+    own = [scores[s.name] for s in settings if s.task == task]
+    if seed == 0 and agents is not None and own:
+        # Shipped once per run, with the score of its task's last setting (a task scored at several counts has
+        # one setting per count), and only when that differs from the shipped one: re-saving the same model
+        # would rewrite model.zip (its pickled addresses) for nothing.
+        from tasks.agent import ship
 
-            dest = Path(agents) / task / algo
-            if not (dest / "score.yml").exists() or yaml.safe_load((dest / "score.yml").read_text()) != score:
-                ship(run, dest, score)
-                print(f"shipped {dest}", flush=True)
+        dest = Path(agents) / task / algo
+        if not (dest / "score.yml").exists() or yaml.safe_load((dest / "score.yml").read_text()) != own[-1]:
+            ship(run, dest, own[-1])
+            print(f"shipped {dest}", flush=True)
     return Path(path)
 
 

@@ -209,3 +209,24 @@ def test_the_met_cell_names_the_seeds_a_mean_hides() -> None:
     assert verdict(force, [0, 1], [0.04, 0.12], [0.04, 0.12], 2) == "met; seed 1 missed"  # mean 8 %
     assert verdict(force, [0, 1], [0.04, 0.18], [0.04, 0.18], 2) == "missed; seed 1 missed"
     assert verdict(force, [0], [0.04], [0.04], 1) == "met"
+
+
+def test_a_task_scored_at_several_settings_is_shipped_once(bench: Path, tmp_path: Path,
+                                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    import dataclasses
+
+    import tasks.agent
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import learning
+
+    first = learning.SETTINGS["position"]
+    settings = [first, dataclasses.replace(first, name="position-noisy", eval_params={"position_error_std": 7e-4})]
+    monkeypatch.setattr(learning, "score_run", lambda run, setting, *a: {"setting": setting.name, "steps": 300})
+    shipped: list[Path] = []
+    real_ship = tasks.agent.ship
+    monkeypatch.setattr(tasks.agent, "ship", lambda run, dest, score: shipped.append(real_ship(run, dest, score)))
+    for _ in range(2):  # the complete run is skipped; the second pass finds the agent shipped and leaves it
+        learning.run_job("position", "sac", 0, 300, bench / "logs", settings, agents=tmp_path)
+    assert shipped == [tmp_path / "position" / "sac"]
+    assert yaml.safe_load((tmp_path / "position" / "sac" / "score.yml").read_text())["setting"] == "position-noisy"
