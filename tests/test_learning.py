@@ -18,6 +18,7 @@ from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_
 from tasks.catalogue import get_task  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))  # benchmarks/learning.py, imported by the unit tests below
 TINY = '{"learning_starts": 100, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}}'
 
 
@@ -193,7 +194,6 @@ def test_coil_arena_asks_a_fresh_reachable_question_every_step_and_the_allocator
 
 
 def test_the_met_cell_names_the_seeds_a_mean_hides() -> None:
-    sys.path.insert(0, str(ROOT / "benchmarks"))
     from learning import SETTINGS, verdict
 
     score = SETTINGS["mixing-hier-dagger"]  # normalised score >= 0.65 on the mean
@@ -215,10 +215,9 @@ def test_a_task_scored_at_several_settings_is_shipped_once(bench: Path, tmp_path
                                                             monkeypatch: pytest.MonkeyPatch) -> None:
     import dataclasses
 
-    import tasks.agent
-
-    sys.path.insert(0, str(ROOT / "benchmarks"))
     import learning
+
+    import tasks.agent
 
     first = learning.SETTINGS["position"]
     settings = [first, dataclasses.replace(first, name="position-noisy", eval_params={"position_error_std": 7e-4})]
