@@ -234,16 +234,21 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
             eval_episodes: int = EVAL_EPISODES, rerun: bool = False) -> Path:
     """Train (task, algo, seed) to ``steps`` (resuming or skipping what exists), score its final model for each
     setting of that task, and ship the seed-0 model. Returns the run folder."""
+    from tasks.demonstrations import has_state
     from tasks.train import train
 
     total = target_steps(task, algo, steps)
     run = find_run(log_dir, task, algo, seed)
     done = checkpoint_steps(run)
-    if run is not None and done == 0:
+    if run is not None and done == 0 and not has_state(run.path):
         print(f"{run.path}: no complete checkpoint, starting afresh", flush=True)
         run.remove()
         run = None
-    if run is None:
+    if run is not None and done == 0:
+        print(f"{run.path}: stopped during its demonstrations, continuing them", flush=True)
+        path = train(None, steps=total, resume=run.path, eval_freq=eval_freq, progress_bar=False, rerun=rerun,
+                     threads=1)
+    elif run is None:
         path = train(task, algo, seed=seed, steps=total, log_dir=seed_dir(log_dir, seed), eval_freq=eval_freq,
                      eval_episodes=eval_episodes, progress_bar=False, rerun=rerun, threads=1,
                      hyper_overrides=hyper_overrides)

@@ -24,22 +24,33 @@ from the run's ``demo`` seed stream (:func:`tasks.train.env_seed`, disjoint from
 env steps are counted and written to the run folder (``demonstrations.yml``), since they are env steps the
 agent learned from. ``normalize`` (VecNormalize) is refused: the expert reads raw observations, and
 statistics gathered on the expert's states would not be the RL run's.
+
+A run folder keeps the DAgger state after every iteration (``dagger/``: that iteration's labelled pairs, then
+``state.pt`` with the actor, its optimiser, the batch and env generators and the history, written last and
+atomically). A SIGTERM stops DAgger at the next episode's end; a resumed run continues from the last finished
+iteration and ends with the actor an uninterrupted run would have (the iteration in progress is redone from
+the same generator states).
 """
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-from tasks.errors import UsageError
+from tasks.errors import Terminated, UsageError
 
 #: largest |expert action| in SB3's [-1, 1] scale a label takes (tanh reaches 0.999 at atanh = 3.8)
 LABEL_CLIP = 0.999
+#: the run folder's DAgger state: ``iteration_<k>.npz`` per finished iteration, ``state.pt`` written last
+STATE_DIR = "dagger"
+STATE_FILE = "state.pt"
 
 
 @dataclass(frozen=True)
@@ -102,16 +113,62 @@ def _check(expert: Any, name: str, env: gym.Env, obs: Any, first: bool) -> None:
                          f"space is {env.action_space}")
 
 
+def has_state(run_path: str | Path) -> bool:
+    """Whether the run folder holds a DAgger state to continue from (a run stopped during DAgger)."""
+    return (Path(run_path) / STATE_DIR / STATE_FILE).exists()
+
+
+def _save_state(state_dir: Path, it: int, chunk: tuple[np.ndarray, np.ndarray], state: dict[str, Any]) -> None:
+    """Iteration ``it``'s labelled pairs, then the state that names it (atomic: a kill leaves the last one)."""
+    import torch as th
+
+    state_dir.mkdir(parents=True, exist_ok=True)
+    tmp = state_dir / f".iteration_{it}.npz.tmp-{os.getpid()}"
+    with open(tmp, "wb") as fh:
+        np.savez(fh, observations=chunk[0], labels=chunk[1])
+    os.replace(tmp, state_dir / f"iteration_{it}.npz")
+    tmp = state_dir / f".{STATE_FILE}.tmp-{os.getpid()}"
+    th.save(state, tmp)
+    os.replace(tmp, state_dir / STATE_FILE)
+
+
+def load_state(state_dir: Path, demo: Demonstrations, env_seed: int) -> tuple[dict[str, Any], np.ndarray, np.ndarray]:
+    """The saved state and every finished iteration's pairs; a :class:`UsageError` when it is another
+    DAgger's (other settings or seed) or a file is unreadable."""
+    import torch as th
+
+    try:
+        state = th.load(state_dir / STATE_FILE, weights_only=False)
+        chunks = [np.load(state_dir / f"iteration_{k}.npz") for k in range(state["iterations_done"])]
+        observations = np.concatenate([c["observations"] for c in chunks])
+        labels = np.concatenate([c["labels"] for c in chunks])
+    except Exception as exc:
+        raise UsageError(f"{state_dir} does not load as a DAgger state ({type(exc).__name__}: "
+                         f"{' '.join(str(exc).split())})") from None
+    if state["demo"] != asdict(demo) or state["env_seed"] != env_seed:
+        raise UsageError(f"{state_dir} is the state of another DAgger ({state['demo']}, env seed "
+                         f"{state['env_seed']}), not of {asdict(demo)} with env seed {env_seed}")
+    return state, observations, labels
+
+
 def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrations, env_seed: int,
-                   log: Callable[[str], None] | None = print) -> dict[str, Any]:
+                   log: Callable[[str], None] | None = print, state_dir: Path | None = None,
+                   stop: Callable[[], bool] | None = None) -> dict[str, Any]:
     """Train ``model``'s actor (SB3 SAC or DDPG) by DAgger on ``demo.expert`` in envs from ``make_env``; the
     first episode is reset with ``env_seed``, the rest continue its generator. DDPG's target actor is set to
     the result. Returns the record written to ``demonstrations.yml``: the settings, env steps, wall time
-    (s) and each iteration's env steps, regression loss and mean return."""
+    (s, all sessions together) and each iteration's env steps, regression loss and mean return.
+
+    With ``state_dir`` the state is saved there after every iteration, and continued from when it exists
+    (``model`` must then be the run's model as built, before any iteration). ``stop`` is asked at every
+    episode's end; when it answers True, :class:`tasks.errors.Terminated` is raised."""
     import torch as th
 
     from tasks.evaluate import make_controller
 
+    saved = None  # a stopped run's state, checked before anything is built
+    if state_dir is not None and (state_dir / STATE_FILE).exists():
+        saved = load_state(state_dir, demo, env_seed)
     expert = make_controller(demo.expert)
     policy = model.policy
     env = make_env()
@@ -120,11 +177,29 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
     observations: list[np.ndarray] = []
     labels: list[np.ndarray] = []
     history: list[dict[str, float]] = []
+    first_it, wall_before = 0, 0.0
+    if saved is not None:
+        state, obs_done, labels_done = saved
+        policy.actor.load_state_dict(state["actor"])
+        opt.load_state_dict(state["optimizer"])
+        rng.bit_generator.state = state["rng"]
+        env.unwrapped.np_random = np.random.Generator(np.random.PCG64())
+        env.unwrapped.np_random.bit_generator.state = state["env_rng"]
+        if state["expert_seed"] is not None:
+            expert.seed = state["expert_seed"]
+        observations, labels = list(obs_done), list(labels_done)
+        history, first_it, wall_before = state["history"], state["iterations_done"], state["wall_s"]
+        if log is not None:
+            log(f"DAgger: continuing after iteration {first_it}/{demo.iterations} "
+                f"({len(observations)} labelled steps)")
     start = time.perf_counter()
     try:
-        for it in range(demo.iterations):
+        for it in range(first_it, demo.iterations):
             returns = []
+            n_before = len(observations)
             for _ in range(demo.episodes):
+                if stop is not None and stop():
+                    raise Terminated
                 first = not observations  # the run's first episode: seeded, and the expert checked
                 obs, _ = env.reset(seed=env_seed if first else None)
                 _check(expert, demo.expert, env, obs, first)
@@ -151,6 +226,15 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
             policy.set_training_mode(False)
             history.append({"iteration": it, "env_steps": len(observations), "loss": float(loss.detach()),
                             "mean_return": float(np.mean(returns))})
+            if state_dir is not None:
+                # the expert's own episode counter (the Brownian and coverage controllers reseed from it)
+                expert_seed = getattr(expert, "seed", None)
+                _save_state(state_dir, it, (np.stack(observations[n_before:]), np.stack(labels[n_before:])),
+                            {"iterations_done": it + 1, "demo": asdict(demo), "env_seed": env_seed,
+                             "actor": policy.actor.state_dict(), "optimizer": opt.state_dict(),
+                             "rng": rng.bit_generator.state, "env_rng": env.unwrapped.np_random.bit_generator.state,
+                             "expert_seed": expert_seed if isinstance(expert_seed, int) else None,
+                             "history": history, "wall_s": wall_before + time.perf_counter() - start})
             if log is not None:
                 log(f"DAgger iteration {it + 1}/{demo.iterations}: {len(observations)} labelled steps, "
                     f"loss {float(loss.detach()):.5f}, mean return of its episodes {np.mean(returns):.2f}")
@@ -158,5 +242,6 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
         env.close()
     if getattr(policy, "actor_target", None) is not None:
         policy.actor_target.load_state_dict(policy.actor.state_dict())
-    return {**asdict(demo), "env_steps": len(observations), "wall_s": round(time.perf_counter() - start, 3),
-            "first_env_seed": env_seed, "history": history}
+    return {**asdict(demo), "env_steps": len(observations),
+            "wall_s": round(wall_before + time.perf_counter() - start, 3), "first_env_seed": env_seed,
+            "history": history}

@@ -11,6 +11,11 @@ class UsageError(ValueError):
     """A bad input: the message names the problem and the valid values, in one line."""
 
 
+class Terminated(Exception):
+    """Raised at a consistent point (a rollout's end, a DAgger episode's end) after a SIGTERM, so training
+    stops with every stored step saved."""
+
+
 def one_line(exc: BaseException) -> str:
     """``exc`` as one line: its message's lines joined, at most 400 characters."""
     text = " ".join(str(exc).split()) or type(exc).__name__

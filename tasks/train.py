@@ -27,8 +27,9 @@ from tasks.configs import (
     task_hyperparams,
     validate_hyperparams,
 )
+from tasks.demonstrations import has_state as has_dagger_state
 from tasks.envs import EnvFactory, normalize_kwargs, zoo_wrappers
-from tasks.errors import Parser, UsageError, positive_int
+from tasks.errors import Parser, Terminated, UsageError, positive_int
 from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, env_folder_name
 from tasks.threads import DEFAULT_THREADS, set_threads
 
@@ -130,15 +131,19 @@ def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int
 
 
 def _learn_from_demonstrations(model: Any, factory: EnvFactory, hyper: dict[str, Any], seed: int,
-                               run: RunFolder) -> float:
-    """The zoo key ``demonstrations`` on a new (not resumed) run: the actor trained by DAgger on the expert
-    (:mod:`tasks.demonstrations`), the record in ``demonstrations.yml``; returns its wall time (s)."""
+                               run: RunFolder, stop: _Stop) -> float:
+    """The zoo key ``demonstrations`` on a new run, or one stopped during DAgger: the actor trained by DAgger on
+    the expert (:mod:`tasks.demonstrations`; its state in the run folder after every iteration, a SIGTERM
+    raising :class:`Terminated` at an episode's end), the record in ``demonstrations.yml``; returns its wall
+    time (s)."""
     import yaml
 
-    from tasks.demonstrations import Demonstrations, pretrain_actor
+    from tasks.demonstrations import STATE_DIR, Demonstrations, pretrain_actor
 
-    record = pretrain_actor(model, factory.make, Demonstrations.parse(hyper["demonstrations"]),
-                            env_seed(seed, "demo"))
+    with stop:
+        record = pretrain_actor(model, factory.make, Demonstrations.parse(hyper["demonstrations"]),
+                                env_seed(seed, "demo"), state_dir=run.path / STATE_DIR,
+                                stop=lambda: stop.requested)
     (run.path / "demonstrations.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     return float(record["wall_s"])
 
@@ -161,10 +166,6 @@ class _Stop:
     def __exit__(self, *exc: object) -> None:
         if self._previous is not None:
             signal.signal(signal.SIGTERM, self._previous)
-
-
-class Terminated(Exception):
-    """Raised between rollouts after a SIGTERM, so training stops with every stored step consistent."""
 
 
 def _checkpoint_callback(run: RunFolder, freq: int, stop: _Stop, state: Any):  # type: ignore[no-untyped-def]
@@ -204,6 +205,17 @@ def _eval_history(run: RunFolder, callback: Any, upto: int) -> None:
         callback.evaluations_successes = [list(r) for r in data["successes"][keep]]
     if callback.evaluations_results:
         callback.best_mean_reward = float(max(np.mean(r) for r in callback.evaluations_results))
+
+
+def _open_agent_and_stats(hyper: dict[str, Any], algo: str) -> tuple[Any, Any]:
+    """The zoo key ``trained_agent``'s agent and its VecNormalize statistics (None when it does not
+    normalise); a :class:`UsageError` when its normalisation is not the run's."""
+    agent = open_trained_agent(hyper["trained_agent"], algo)
+    if (agent.vecnormalize is not None) != (normalize_kwargs(hyper.get("normalize")) is not None):
+        raise UsageError(f"trained_agent {hyper['trained_agent']!r} "
+                         f"{'normalises' if agent.vecnormalize else 'does not normalise'} its "
+                         "observations; the run's normalize must match")
+    return agent, (_read_stats(agent.vecnormalize) if agent.vecnormalize is not None else None)
 
 
 def _check_inputs(seed: int, steps: int | None, eval_freq: int, eval_episodes: int, checkpoint_freq: int) -> None:
@@ -269,6 +281,7 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
     stats: Any = None
     agent: Any = None  # the trained agent a fine-tuning run starts from
     done = 0
+    in_dagger = False  # a resumed run that was stopped during its demonstrations
     if resume:
         run = RunFolder.open(resume)
         args = run.read_args()
@@ -282,16 +295,26 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         hyper = run.read_hyper()
         env_overrides = dict(args.get("env_overrides") or {})
         eval_episodes = int(args.get("eval_episodes", eval_episodes))
-        ckpt = run.latest_checkpoint()
-        model, stats = _load_checkpoint(run, algo, ckpt)
-        done = int(model.num_timesteps)
         total = int(steps if steps is not None else args.get("steps", 0))
+        in_dagger = not run.checkpoints() and has_dagger_state(run.path)
+        if in_dagger:  # stopped during DAgger: the model is built as the new run built it, DAgger continues
+            from tasks.demonstrations import STATE_DIR, Demonstrations, load_state
+
+            # a state that does not load fails here, before the folder is written to
+            load_state(run.path / STATE_DIR, Demonstrations.parse(hyper["demonstrations"]), env_seed(seed, "demo"))
+            if hyper.get("trained_agent"):
+                agent, stats = _open_agent_and_stats(hyper, algo)
+            segments, wall_before = [], 0.0
+        else:
+            ckpt = run.latest_checkpoint()
+            model, stats = _load_checkpoint(run, algo, ckpt)
+            done = int(model.num_timesteps)
+            timing = ckpt.state if "segments" in ckpt.state else run.read_timing()
+            segments = [s for s in timing.get("segments", []) if s.get("end_step", 0) <= done]
+            wall_before = float(timing.get("wall_s", sum(s["wall_s"] for s in segments)))
         if total <= done:
             raise UsageError(f"{run.path} already has {done} env steps and STEPS is the run's total: give "
                              f"STEPS above {done} to train on")
-        timing = ckpt.state if "segments" in ckpt.state else run.read_timing()
-        segments = [s for s in timing.get("segments", []) if s.get("end_step", 0) <= done]
-        wall_before = float(timing.get("wall_s", sum(s["wall_s"] for s in segments)))
     else:
         if task is None:
             raise UsageError("give a task (or a run to resume)")
@@ -303,12 +326,7 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         if hyper.get("demonstrations") and normalize_kwargs(hyper.get("normalize")) is not None:
             raise UsageError("demonstrations train the actor on raw observations: give no normalize with them")
         if hyper.get("trained_agent"):
-            agent = open_trained_agent(hyper["trained_agent"], algo)
-            if (agent.vecnormalize is not None) != (normalize_kwargs(hyper.get("normalize")) is not None):
-                raise UsageError(f"trained_agent {hyper['trained_agent']!r} "
-                                 f"{'normalises' if agent.vecnormalize else 'does not normalise'} its "
-                                 "observations; the run's normalize must match")
-            stats = _read_stats(agent.vecnormalize) if agent.vecnormalize is not None else None
+            agent, stats = _open_agent_and_stats(hyper, algo)
         env_overrides = dict(env_overrides or {})
         factory = EnvFactory(task, hyper, env_overrides)
         factory.make().close()  # a bad env parameter or wrapper fails here, before any folder exists
@@ -353,9 +371,17 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
         args["resumes"] = [*args.get("resumes", []), {"from_step": done, "steps": total, "at": time.time()}]
         args["steps"] = total
     run.write_meta(spec.gym_id, hyper, args)
-    if hyper.get("demonstrations") and not resume:
+    stop = _Stop()
+    if hyper.get("demonstrations") and (in_dagger or not resume):
         try:
-            wall_before += _learn_from_demonstrations(model, factory, hyper, seed, run)
+            wall_before += _learn_from_demonstrations(model, factory, hyper, seed, run, stop)
+        except (Terminated, KeyboardInterrupt) as exc:  # the finished iterations are kept in the run folder
+            for e in (env, eval_env):
+                e.close()
+            print(f"\n{'terminated (SIGTERM)' if isinstance(exc, Terminated) else 'interrupted'} during the "
+                  f"demonstrations; their finished iterations are saved in {run.path} "
+                  f"(RESUME={run.path} continues them)")
+            return run.path
         except BaseException:
             discard()
             raise
@@ -365,7 +391,6 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
     if resume:
         _eval_history(run, eval_cb, done)
     start = time.perf_counter()
-    stop = _Stop()
 
     def save() -> None:
         wall = round(wall_before + time.perf_counter() - start, 3)

@@ -3,6 +3,7 @@ the actor towards the expert, the run records the demonstration env steps, and b
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -13,6 +14,8 @@ import yaml
 pytest.importorskip("stable_baselines3")
 
 from tasks.train import train  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))  # benchmarks/learning.py
 
 TINY = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [64, 64]}}
 #: one expert iteration and one DAgger iteration of eight 200-step episodes each
@@ -111,13 +114,10 @@ def taught_set_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taught_set_policy: Path) -> None:
     """The relation set policy taught on 10 balls is scored by the benchmark's per-count settings on an env of
     5 and of 20 balls, against those counts' optimum, with the count in the cached score's key."""
-    import sys
+    import learning
 
     from tasks.agent import evaluate_agent
     from tasks.run_folder import RunFolder
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
-    import learning
 
     path = taught_set_policy
     assert "relation" in (path / "MagManTask-shaping-nodyn-dagger-v0" / "config.yml").read_text()
@@ -148,3 +148,78 @@ def test_dagger_continues_from_a_trained_agent_through_the_hierarchy(taught_set_
     src = SAC.load(taught_set_policy / "MagManTask-shaping-nodyn-dagger-v0.zip").actor.state_dict()
     new = SAC.load(path / "MagManTask-shaping-hier-dagger-v0.zip").actor.state_dict()
     assert src.keys() == new.keys() and not all(th.equal(src[k], new[k]) for k in src)
+
+
+def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path: Path,
+                                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """A SIGTERM after DAgger's first iteration keeps that iteration in the run folder; the resumed run redoes
+    nothing before it and ends with the actor, record and env steps of a run that was never stopped."""
+    import os
+    import signal
+
+    import torch as th
+
+    import tasks.demonstrations as demonstrations
+    from tasks.configs import algo_class
+
+    demo = {"expert": "planner", "iterations": 3, "episodes": 2, "grad_steps": 40, "batch_size": 64}
+    kwargs: dict[str, Any] = {"seed": 0, "steps": 10, "eval_freq": 1000, "eval_episodes": 1, "progress_bar": False,
+                              "rerun": False, "hyper_overrides": {**TINY, "demonstrations": demo}}
+    whole = train("shaping-nodyn", "sac", log_dir=tmp_path / "whole", **kwargs)
+
+    save = demonstrations._save_state
+    saved: list[int] = []
+
+    def save_then_sigterm(state_dir: Path, it: int, chunk: Any, state: dict[str, Any]) -> None:
+        save(state_dir, it, chunk, state)
+        saved.append(it)
+        if it == 0:
+            os.kill(os.getpid(), signal.SIGTERM)  # as `kill` would: the handler stops DAgger at the next episode
+
+    monkeypatch.setattr(demonstrations, "_save_state", save_then_sigterm)
+    # laid out as the learning benchmark lays out seed 0's runs, so that its scheduler's worker resumes it
+    stopped = train("shaping-nodyn", "sac", log_dir=tmp_path / "bench" / "seed_0", **kwargs)
+    assert saved == [0]
+    assert demonstrations.has_state(stopped) and not (stopped / "demonstrations.yml").exists()
+    assert not list(stopped.glob("*.zip"))  # no model yet: only the finished iteration is kept
+    # a copy with a truncated iteration file: its resume fails in one line and leaves the folder as it was
+    import shutil
+
+    from tasks.errors import UsageError
+
+    broken = shutil.copytree(stopped, tmp_path / "broken" / "sac" / stopped.name)
+    (broken / "dagger" / "iteration_0.npz").write_bytes(b"PK")
+    before = {p: p.read_bytes() for p in sorted(broken.rglob("*")) if p.is_file()}
+    with pytest.raises(UsageError, match="does not load as a DAgger state") as info:
+        train(None, resume=broken, eval_freq=1000, progress_bar=False, rerun=False)
+    assert "\n" not in str(info.value)
+    assert {p: p.read_bytes() for p in sorted(broken.rglob("*")) if p.is_file()} == before
+
+    import learning
+
+    resumed = learning.run_job("shaping-nodyn", "sac", 0, 10, tmp_path / "bench", [], agents=None,
+                               eval_freq=1000, eval_episodes=1)
+    assert resumed == stopped and saved == [0, 1, 2]  # continued, not started afresh: iteration 0 not redone
+
+    name = "MagManTask-shaping-nodyn-v0.zip"
+    a, b = (algo_class("sac").load(run / name) for run in (whole, resumed))
+    for part in ("actor", "critic"):
+        pairs = zip(getattr(a, part).state_dict().values(), getattr(b, part).state_dict().values(), strict=True)
+        assert all(th.equal(x, y) for x, y in pairs), part
+    record, again = (yaml.safe_load((run / "demonstrations.yml").read_text()) for run in (whole, resumed))
+    assert again["history"] == record["history"] and again["env_steps"] == record["env_steps"] == 3 * 2 * 200
+
+
+def test_a_dagger_state_of_other_settings_is_refused(tmp_path: Path) -> None:
+    """Continuing a DAgger state with other settings (here more episodes per iteration) fails in one line."""
+    from tasks.demonstrations import Demonstrations, _save_state, pretrain_actor
+    from tasks.errors import UsageError
+
+    demo = Demonstrations(expert="planner", iterations=2, episodes=1)
+    _save_state(tmp_path, 0, (np.zeros((1, 2), np.float32), np.zeros((1, 2), np.float32)),
+                {"iterations_done": 1, "demo": {**vars(demo), "episodes": 5}, "env_seed": 30_000})
+    from tasks.catalogue import get_task
+
+    with pytest.raises(UsageError, match="state of another DAgger") as info:
+        pretrain_actor(None, get_task("shaping-nodyn").make, demo, 30_000, state_dir=tmp_path)
+    assert "\n" not in str(info.value)
