@@ -477,6 +477,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                  results: Path, episodes: int = EPISODES, first_seed: int = FIRST_SEED, figures: bool = True,
                  score_missing: bool = True, name: str = "learning") -> Path:
     """``<results>/<name>.md`` and one ``<name>_<setting>.png`` per setting from whatever runs exist."""
+    from tasks.demonstrations import iterations_done
     from tasks.report import WINDOW, band, monitor_curve
 
     rows = ["# Learning benchmark (issue 14)\n",
@@ -509,7 +510,9 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                     curves.setdefault(algo, []).append(run)
                 if state != "complete":
                     done = checkpoint_steps(run)
-                    states.append(f"seed {seed} {state}" + (f" ({done:,} steps)" if done else ""))
+                    dagger = iterations_done(run.path) if run is not None and not done else 0
+                    states.append(f"seed {seed} {state}" + (f" ({done:,} steps)" if done else "")
+                                  + (f" (DAgger iteration {dagger} done)" if dagger else ""))
                     continue
                 cache = yaml.safe_load((run.path / SCORE_FILE).read_text()) if (run.path / SCORE_FILE).exists() \
                     else {}

@@ -118,6 +118,15 @@ def has_state(run_path: str | Path) -> bool:
     return (Path(run_path) / STATE_DIR / STATE_FILE).exists()
 
 
+def iterations_done(run_path: str | Path) -> int:
+    """The DAgger iterations a run stopped during its demonstrations has finished (0 when it has no state)."""
+    import torch as th
+
+    if not has_state(run_path):
+        return 0
+    return int(th.load(Path(run_path) / STATE_DIR / STATE_FILE, weights_only=False)["iterations_done"])
+
+
 def _save_state(state_dir: Path, it: int, chunk: tuple[np.ndarray, np.ndarray], state: dict[str, Any]) -> None:
     """Iteration ``it``'s labelled pairs, then the state that names it (atomic: a kill leaves the last one)."""
     import torch as th

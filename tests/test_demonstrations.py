@@ -197,6 +197,9 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
 
     import learning
 
+    table = learning.write_report([learning.SETTINGS["shaping-nodyn"]], ["sac"], [0], 10, tmp_path / "bench",
+                                  tmp_path / "results", figures=False, score_missing=False).read_text()
+    assert "seed 0 stopped (DAgger iteration 1 done)" in table
     resumed = learning.run_job("shaping-nodyn", "sac", 0, 10, tmp_path / "bench", [], agents=None,
                                eval_freq=1000, eval_episodes=1)
     assert resumed == stopped and saved == [0, 1, 2]  # continued, not started afresh: iteration 0 not redone
