@@ -267,7 +267,8 @@ def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int |
 
     ``steps`` is the run's total of env steps (see the module docstring). A checkpoint (model, replay buffer,
     VecNormalize statistics) is written atomically every ``checkpoint_freq`` env steps, at the end, on Ctrl-C
-    and on SIGTERM. ``resume`` (a run folder) continues from its newest complete checkpoint: task and algorithm
+    and on SIGTERM. ``resume`` (a run folder) continues from its newest complete checkpoint (a run stopped
+    during its demonstrations, from its last finished DAgger iteration): task and algorithm
     come from the run (giving others is an error), the monitor file, evaluations and timing are appended to,
     and nothing in the folder changes before the checkpoint has loaded. With ``rerun``, evaluation episodes
     and training scalars go into the run's recording. ``threads``: torch threads (0 or None: torch's
