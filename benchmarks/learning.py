@@ -244,16 +244,13 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
         print(f"{run.path}: no complete checkpoint, starting afresh", flush=True)
         run.remove()
         run = None
-    if run is not None and done == 0:
-        print(f"{run.path}: stopped during its demonstrations, continuing them", flush=True)
-        path = train(None, steps=total, resume=run.path, eval_freq=eval_freq, progress_bar=False, rerun=rerun,
-                     threads=1)
-    elif run is None:
+    if run is None:
         path = train(task, algo, seed=seed, steps=total, log_dir=seed_dir(log_dir, seed), eval_freq=eval_freq,
                      eval_episodes=eval_episodes, progress_bar=False, rerun=rerun, threads=1,
                      hyper_overrides=hyper_overrides)
-    elif done < total:
-        print(f"{run.path}: resuming from {done} to {total} env steps", flush=True)
+    elif done < total:  # from its newest checkpoint, or (none yet) from its last finished DAgger iteration
+        print(f"{run.path}: " + (f"resuming from {done} to {total} env steps" if done else
+                                 "stopped during its demonstrations, continuing them"), flush=True)
         path = train(None, steps=total, resume=run.path, eval_freq=eval_freq, progress_bar=False, rerun=rerun,
                      threads=1)
     else:

@@ -192,8 +192,9 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
         policy.actor.load_state_dict(state["actor"])
         opt.load_state_dict(state["optimizer"])
         rng.bit_generator.state = state["rng"]
-        env.unwrapped.np_random = np.random.Generator(np.random.PCG64())
-        env.unwrapped.np_random.bit_generator.state = state["env_rng"]
+        env_rng = np.random.Generator(np.random.PCG64())
+        env_rng.bit_generator.state = state["env_rng"]
+        env.unwrapped.np_random = env_rng
         if state["expert_seed"] is not None:
             expert.seed = state["expert_seed"]
         observations, labels = list(obs_done), list(labels_done)
