@@ -12,7 +12,12 @@ table (partial: unfinished runs are listed as running / stopped / not started) f
   subprocess (``OMP_NUM_THREADS=1``) whose output goes to ``logs/learning/seed_<k>/<algo>/<task>.log``.
   Progress is in the run folder: ``0.monitor.csv`` (every episode), ``evaluations.npz`` (every 5000 steps,
   10 episodes), ``timing.yml``, ``checkpoints/``.
-- **Resume.** Running it again skips every complete run (its newest checkpoint holds the steps asked for),
+- **Record.** Each finished, scored run leaves a small committed file,
+  ``benchmarks/results/learning_runs/<task>/<algo>/seed_<k>.yml`` (:mod:`learning_record`): its scores, wall
+  times, steps, policy and reward curve. The table is built from the run folders where they exist and from these
+  records where they do not, so a fresh clone (no ``logs/``) keeps every row; a recorded run is not trained again
+  (delete its record to train it again).
+- **Resume.** Running it again skips every complete or recorded run (its newest checkpoint holds the steps asked for),
   resumes an incomplete one from its newest checkpoint (a kill loses at most 10000 steps; SIGTERM saves
   first), and starts afresh one that died before its first checkpoint. Scores are cached in the run folder
   (``learning_score.yml``), so a rerun only scores what is new.
@@ -24,7 +29,7 @@ table (partial: unfinished runs are listed as running / stopped / not started) f
 - **Shipped agents.** When the seed-0 run of a setting is complete and scored, its final model (not the best
   seed's), VecNormalize statistics, config and score are copied to ``benchmarks/agents/<task>/<algo>/``.
 - **References.** The classical controller of each setting (PID, allocator, gradient flow) is scored by the
-  same harness on the same seeds (cached in ``logs/learning/references.yml``).
+  same harness on the same seeds (kept in ``benchmarks/results/learning_references.yml``).
 """
 
 from __future__ import annotations
@@ -46,6 +51,20 @@ import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from learning_record import (  # noqa: E402
+    RECORD_DIR,
+    curve_of,
+    is_complete,
+    read_record,
+    read_references,
+    record_path,
+    thin_curve,
+    write_record,
+    write_references,
+)
 
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
 
@@ -231,14 +250,20 @@ def _alive(pid_file: Path) -> bool:
 def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, settings: list[Setting],
             episodes: int = EPISODES, first_seed: int = FIRST_SEED, agents: Path | None = AGENTS,
             hyper_overrides: dict[str, Any] | None = None, eval_freq: int = EVAL_FREQ,
-            eval_episodes: int = EVAL_EPISODES, rerun: bool = False) -> Path:
+            eval_episodes: int = EVAL_EPISODES, rerun: bool = False, results: Path | None = None) -> Path:
     """Train (task, algo, seed) to ``steps`` (resuming or skipping what exists), score its final model for each
-    setting of that task, and ship the seed-0 model. Returns the run folder."""
+    setting of that task, record it under ``results`` (none when None) and ship the seed-0 model. Returns the run
+    folder (the record, for a recorded run whose folder is gone: it is not trained again)."""
     from tasks.demonstrations import has_state
     from tasks.train import train
 
     total = target_steps(task, algo, steps)
     run = find_run(log_dir, task, algo, seed)
+    if run is None and results is not None and recorded(results, task, algo, seed):
+        path = record_path(results, task, algo, seed)
+        print(f"{task} {algo} seed {seed}: recorded in {path}, skipped (delete that file to train it again)",
+              flush=True)
+        return path
     done = checkpoint_steps(run)
     if run is not None and done == 0 and not has_state(run.path):
         print(f"{run.path}: no complete checkpoint, starting afresh", flush=True)
@@ -260,6 +285,8 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
     if checkpoint_steps(run) < total:  # stopped by a signal: resumed next time
         return Path(path)
     scores = {setting.name: score_run(run, setting, episodes, first_seed) for setting in settings}
+    if results is not None:
+        record_run(run, task, algo, seed, scores, settings, results)
     own = [scores[s.name] for s in settings if s.task == task]
     if seed == 0 and agents is not None and own:
         # Shipped once per run, with the score of its task's last setting (a task scored at several counts has
@@ -300,6 +327,35 @@ def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: 
     return score
 
 
+def recorded(results: Path, task: str, algo: str, seed: int) -> bool:
+    """Whether (task, algo, seed) is recorded complete: a final model of the steps its run was started for
+    (as a run folder is complete; a record cannot be resumed to more)."""
+    return is_complete(read_record(results, task, algo, seed))
+
+
+def record_run(run: Any, task: str, algo: str, seed: int, scores: dict[str, dict[str, Any]],
+               settings: list[Setting], results: Path) -> dict[str, Any]:
+    """Write the record of a complete, scored run (:mod:`learning_record`): ``scores`` per setting name, each
+    with its wall time to the target (s, None when not reached or a score target)."""
+    import warnings
+
+    from tasks.report import monitor_curve
+
+    steps = checkpoint_steps(run)
+    by_name = {s.name: s for s in settings}
+    curve = None
+    if run.monitor.exists():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a monitor file without a finished episode
+            curve = thin_curve(*monitor_curve(run.path))
+    fields = {"steps": steps, "total": run_total(run, steps), "demo_steps": demonstration_steps(run),
+              "policy": policy_label(algo, run, task), "wall_s": float(run.read_timing().get("wall_s", 0.0)),
+              "source": f"run folder {run.path.parent.parent.name}/{algo}/{run.path.name}", "curve": curve}
+    kept = {name: {k: v for k, v in score.items() if k != "final_losses"} | {
+        "to_target_s": time_to_target(run, by_name[name])} for name, score in scores.items()}
+    return write_record(results, task, algo, seed, fields, kept)
+
+
 def value_of(setting: Setting, score: dict[str, Any]) -> float:
     """The figure the target is about: success rate, median relative force error or normalised score."""
     if setting.kind == "force":
@@ -310,12 +366,12 @@ def value_of(setting: Setting, score: dict[str, Any]) -> float:
 
 
 # --- the classical references ---------------------------------------------------------------------------
-def reference(setting: Setting, log_dir: Path, episodes: int, first_seed: int) -> dict[str, Any]:
-    """The default classical controller of the setting, scored by the harness on the same seeds (cached)."""
+def reference(setting: Setting, results: Path, episodes: int, first_seed: int) -> dict[str, Any]:
+    """The default classical controller of the setting, scored by the harness on the same seeds (kept in
+    ``<results>/learning_references.yml``)."""
     from tasks.evaluate import evaluate
 
-    cache_file = Path(log_dir) / "references.yml"
-    cache = (yaml.safe_load(cache_file.read_text()) if cache_file.exists() else None) or {}
+    cache = read_references(results)
     task, params = setting.reference or (setting.task, setting.eval_params)
     key = f"{setting.name}|{task}|{json.dumps(params, sort_keys=True)}|{episodes}|{first_seed}"
     if key not in cache:
@@ -324,10 +380,7 @@ def reference(setting: Setting, log_dir: Path, episodes: int, first_seed: int) -
         cache[key] = {"policy": s["policy"], "success_rate": float(s["success_rate"]),
                       "final_loss_median": float(np.median(finals)),
                       "normalised_score": float(s["normalised_score"]) if "normalised_score" in s else None}
-        cache_file.parent.mkdir(parents=True, exist_ok=True)
-        tmp = cache_file.with_name(f".{cache_file.name}.tmp-{os.getpid()}")
-        tmp.write_text(yaml.safe_dump(cache, sort_keys=False))
-        os.replace(tmp, cache_file)
+        write_references(results, cache)
     return cache[key]
 
 
@@ -424,8 +477,9 @@ def run_total(run: Any, default: int) -> int:
         return default
 
 
-def on_disk(log_dir: Path) -> tuple[set[str], set[str], int]:
-    """(tasks, algorithms, number of seeds) of the run folders under ``log_dir``."""
+def on_disk(log_dir: Path, results: Path | None = None) -> tuple[set[str], set[str], int]:
+    """(tasks, algorithms, number of seeds) of the run folders under ``log_dir`` and of the records under
+    ``results``."""
     from tasks.run_folder import RunFolder
 
     tasks, algos, n_seeds = set(), set(), 0
@@ -435,17 +489,27 @@ def on_disk(log_dir: Path) -> tuple[set[str], set[str], int]:
             n_seeds = max(n_seeds, int(folder.name.split("_", 1)[1]) + 1)
             algos.update(run.path.parent.name for run in runs)
             tasks.update(run.read_args()["task"] for run in runs)
+    if results is not None:
+        for path in (Path(results) / RECORD_DIR).glob("*/*/seed_*.yml"):
+            if path.stem.split("_", 1)[1].isdigit():
+                n_seeds = max(n_seeds, int(path.stem.split("_", 1)[1]) + 1)
+                algos.add(path.parent.name)
+                tasks.add(path.parent.parent.name)
     return tasks, algos, n_seeds
 
 
-def status_of(log_dir: Path, task: str, algo: str, seed: int, total: int) -> tuple[str, Any]:
-    """('complete' | 'running' | 'stopped' | 'not started', run folder or None). A run is complete when it
-    holds the steps it was started for (``total`` when it records none)."""
+def status_of(log_dir: Path, task: str, algo: str, seed: int, total: int,
+              results: Path | None = None) -> tuple[str, Any]:
+    """('complete' | 'running' | 'stopped' | 'recorded' | 'not started', run folder or None). A run is
+    complete when it holds the steps it was started for (``total`` when it records none); recorded when its
+    folder is gone and ``results`` holds its record."""
     run = find_run(log_dir, task, algo, seed)
     if run is not None and checkpoint_steps(run) >= run_total(run, total):
         return "complete", run
     if _alive(job_pid(log_dir, task, algo, seed)):
         return "running", run
+    if run is None and results is not None and recorded(results, task, algo, seed):
+        return "recorded", None
     return ("stopped" if run is not None else "not started"), run
 
 
@@ -453,14 +517,17 @@ def meets(setting: Setting, value: float, median_error: float) -> bool:
     """Whether a result (one seed's, or the mean over seeds) meets the setting's target: a force error at most
     the threshold, a success rate or score at least it, and the median final error (m) at most its bound."""
     met = value <= setting.threshold if setting.kind == "force" else value >= setting.threshold - 1e-9
-    return met and (setting.max_median_error is None or median_error <= setting.max_median_error)
+    return met and (setting.max_median_error is None or np.isnan(median_error)
+                    or median_error <= setting.max_median_error)
 
 
 def verdict(setting: Setting, seeds: list[int], values: list[float], errors: list[float], n_seeds: int) -> str:
     """The table's "met" cell for the seeds done (``values`` and median final ``errors`` in m, in seed order):
     met or missed on the mean (on the worst seed where the setting asks every seed), "so far" while seeds are
     missing, and the seeds that miss when the others meet (a mean that hides a seed's miss says so)."""
-    met = meets(setting, min(values) if setting.every_seed else float(np.mean(values)), float(np.mean(errors)))
+    known = [e for e in errors if not np.isnan(e)]
+    met = meets(setting, min(values) if setting.every_seed else float(np.mean(values)),
+                float(np.mean(known)) if known else float("nan"))
     text = "met" if met else "missed"
     if len(seeds) < n_seeds:
         text += f" so far ({len(seeds)} of {n_seeds} seeds)"
@@ -473,7 +540,11 @@ def verdict(setting: Setting, seeds: list[int], values: list[float], errors: lis
 def write_report(settings: list[Setting], algos: list[str], seeds: list[int], steps: int | None, log_dir: Path,
                  results: Path, episodes: int = EPISODES, first_seed: int = FIRST_SEED, figures: bool = True,
                  score_missing: bool = True, name: str = "learning") -> Path:
-    """``<results>/<name>.md`` and one ``<name>_<setting>.png`` per setting from whatever runs exist."""
+    """``<results>/<name>.md`` and one ``<name>_<setting>.png`` per setting from whatever runs exist: each seed
+    from its run folder (recorded on the way) or, where the folder is gone, from its record. A figure is redrawn
+    only when it has every finished seed's curve (a record imported from a table has none) or does not exist."""
+    import warnings
+
     from tasks.demonstrations import iterations_done
     from tasks.report import WINDOW, band, monitor_curve
 
@@ -488,90 +559,124 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
             "classical reference | seed (thesis) | target | met | runs |",
             "|---|---|---|---|---:|---:|---:|---|---|---|---|---|---|"]
     for setting in settings:
-        ref = reference(setting, log_dir, episodes, first_seed)
+        ref = reference(setting, results, episodes, first_seed)
         ref_value = ref["final_loss_median"] if setting.kind == "force" else (
             ref["normalised_score"] if setting.kind == "score" else ref["success_rate"])
         ref_text = f"{ref['policy']}: {fmt_value(setting, ref_value)}" + (
             f", median error {ref['final_loss_median'] * 1e3:.1f} mm" if setting.max_median_error else "")
         curves: dict[str, list[Any]] = {}
+        labels: dict[str, str] = {}
+        curves_missing = False
         for algo in algos:
             total = target_steps(setting.task, algo, steps)
-            values, errors, walls, to_target, states, label_run = [], [], [], [], [], None
+            values, errors, walls, to_target, states = [], [], [], [], []
+            label_run, label_record = None, None
             done_seeds: list[int] = []
             totals: set[int] = set()
             for seed in seeds:
-                state, run = status_of(log_dir, setting.task, algo, seed, total)
+                state, run = status_of(log_dir, setting.task, algo, seed, total, results)
                 label_run = label_run or run
-                totals.add(run_total(run, total) if run is not None else total)
+                record = read_record(results, setting.task, algo, seed) if state == "recorded" else None
+                totals.add(run_total(run, total) if run is not None else int(record["total"]) if record else total)
+                curve = None
                 if run is not None and run.monitor.exists():
-                    curves.setdefault(algo, []).append(run)
-                if state != "complete":
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")  # a monitor file without a finished episode yet
+                        curve = monitor_curve(run.path)
+                elif record is not None:
+                    curve = curve_of(record)
+                if curve is not None:
+                    curves.setdefault(algo, []).append(curve)
+                if state == "complete":
+                    cache = yaml.safe_load((run.path / SCORE_FILE).read_text()) \
+                        if (run.path / SCORE_FILE).exists() else {}
+                    score = (cache or {}).get(setting.name)
+                    if score is None or score.get("steps") != checkpoint_steps(run) or \
+                            score.get("episodes") != episodes:
+                        if not score_missing:
+                            states.append(f"seed {seed} not scored")
+                            continue
+                        score = score_run(run, setting, episodes, first_seed)
+                    record = record_run(run, setting.task, algo, seed, {setting.name: score}, [setting], results)
+                elif state == "recorded":
+                    if setting.name not in record.get("scores", {}):
+                        states.append(f"seed {seed} recorded without this setting (its run folder is gone)")
+                        continue
+                else:
                     done = checkpoint_steps(run)
                     dagger = iterations_done(run.path) if run is not None and not done else 0
                     states.append(f"seed {seed} {state}" + (f" ({done:,} steps)" if done else "")
                                   + (f" (DAgger iteration {dagger} done)" if dagger else ""))
                     continue
-                cache = yaml.safe_load((run.path / SCORE_FILE).read_text()) if (run.path / SCORE_FILE).exists() \
-                    else {}
-                score = (cache or {}).get(setting.name)
-                if score is None or score.get("steps") != checkpoint_steps(run) or score.get("episodes") != episodes:
-                    if not score_missing:
-                        states.append(f"seed {seed} not scored")
-                        continue
-                    score = score_run(run, setting, episodes, first_seed)
+                label_record = label_record or record
+                score = record["scores"][setting.name]
+                curves_missing = curves_missing or curve is None
                 values.append(value_of(setting, score))
-                errors.append(score["final_loss_median"])
+                error = score.get("final_loss_median")
+                errors.append(float("nan") if error is None else float(error))
                 done_seeds.append(seed)
-                walls.append(float(run.read_timing().get("wall_s", 0.0)))
-                to_target.append(time_to_target(run, setting))
+                walls.append(record.get("wall_s"))
+                to_target.append(score.get("to_target_s"))
             done_n = len(values)
             if values:
                 per_seed = ", ".join(fmt_value(setting, v) for v in values)
                 result = (f"{fmt_value(setting, float(np.mean(values)))} ({fmt_value(setting, min(values))} - "
                           f"{fmt_value(setting, max(values))}; {per_seed})")
                 if setting.max_median_error is not None:
-                    result += f"; median error {np.mean(errors) * 1e3:.2f} mm"
+                    result += f"; median error {mean_error_text(done_seeds, errors)}"
                 met_text = verdict(setting, done_seeds, values, errors, len(seeds))
                 reached = [t for t in to_target if t is not None]
                 target_wall = "-" if setting.kind == "score" else (
                     f"{fmt_wall(float(np.mean(reached)))} ({len(reached)}/{done_n})" if reached else "not reached")
-                wall = f"{fmt_wall(float(np.mean(walls)))} per run"
+                timed = [w for w in walls if w is not None]
+                wall = f"{fmt_wall(float(np.mean(timed)))} per run" if timed else "-"
             else:
                 result, met_text, target_wall, wall = "-", "-", "-", "-"
             runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
             steps_text = " / ".join(f"{n:,}" for n in sorted(totals))
-            demo_steps = demonstration_steps(label_run)
+            # a finished seed's policy and demonstrations (a run in its DAgger phase has no demonstrations.yml yet)
+            demo_steps = int(label_record.get("demo_steps", 0)) if label_record else demonstration_steps(label_run)
             if demo_steps:
                 steps_text = f"{demo_steps:,} labelled + {steps_text} RL"
-            policy = policy_label(algo, label_run, setting.task)
+            policy = str(label_record["policy"]) if label_record else policy_label(algo, label_run, setting.task)
+            labels[algo] = policy
             rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy} | "
                         f"{steps_text} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
                         f"{setting.target_text()} | {met_text} | {runs_text} |")
-        if figures and curves:
-            _figure(setting, curves, results / f"{name}_{setting.name}.png", WINDOW, band, monitor_curve)
+        figure = results / f"{name}_{setting.name}.png"
+        if figures and curves and (not curves_missing or not figure.exists()):
+            _figure(setting, curves, labels, figure, WINDOW, band)
     results.mkdir(parents=True, exist_ok=True)
     out = results / f"{name}.md"
     out.write_text("\n".join(rows) + "\n")
     return out
 
 
-def _figure(setting: Setting, curves: dict[str, list[Any]], path: Path, window: int, band: Any,
-            monitor_curve: Any) -> None:
+def mean_error_text(seeds: list[int], errors: list[float]) -> str:
+    """The mean median final error (mm) of the seeds that have one (a record imported from a table may not),
+    naming those seeds when some lack it."""
+    known = [s for s, e in zip(seeds, errors, strict=True) if not np.isnan(e)]
+    if not known:
+        return "not kept"
+    text = f"{np.nanmean(errors) * 1e3:.2f} mm"
+    if len(known) < len(seeds):
+        text += f" (seed{'s' if len(known) > 1 else ''} {', '.join(map(str, known))}; the others' not kept)"
+    return text
+
+
+def _figure(setting: Setting, curves: dict[str, list[Any]], labels: dict[str, str], path: Path, window: int,
+            band: Any) -> None:
+    """Each algorithm's reward curves (steps, running mean) as a seed band."""
     import matplotlib
 
     matplotlib.use("Agg")
-    import warnings
-
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    for algo, runs in sorted(curves.items()):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # a monitor file without a finished episode yet
-            data = [monitor_curve(r.path) for r in runs]
+    for algo, data in sorted(curves.items()):
         x, mean, low, high = band(data)
         if len(x):
-            (line,) = ax.plot(x, mean, label=f"{policy_label(algo, runs[0], setting.task)}, {len(runs)} seeds")
+            (line,) = ax.plot(x, mean, label=f"{labels.get(algo, algo.upper())}, {len(data)} seeds")
             ax.fill_between(x, low, high, color=line.get_color(), alpha=0.25, linewidth=0)
     ax.set_xlabel("environment steps")
     ax.set_ylabel(f"episode reward (running mean of {window})")
@@ -617,16 +722,21 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
             while pending and len(running) < args.workers:
                 task, algo, seed = job = pending.pop(0)
                 total = target_steps(task, algo, args.steps)
-                state, run = status_of(args.log_dir, task, algo, seed, total)
+                state, run = status_of(args.log_dir, task, algo, seed, total, args.results)
                 if state == "running":
                     print(f"{task} {algo} seed {seed}: already running elsewhere, left to it", flush=True)
+                    continue
+                if state == "recorded":
+                    print(f"{task} {algo} seed {seed}: recorded in {record_path(args.results, task, algo, seed)}, "
+                          "skipped (delete that file to train it again)", flush=True)
                     continue
                 log = job_log(args.log_dir, task, algo, seed)
                 log.parent.mkdir(parents=True, exist_ok=True)
                 cmd = [sys.executable, str(Path(__file__).resolve()), "--worker", task, algo, str(seed),
-                       "--log-dir", str(args.log_dir), "--episodes", str(args.episodes), "--first-seed",
-                       str(args.first_seed), "--agents", str(args.agents), "--eval-freq", str(args.eval_freq),
-                       "--eval-episodes", str(args.eval_episodes), "--settings", *[s.name for s in settings]]
+                       "--log-dir", str(args.log_dir), "--results", str(args.results), "--episodes",
+                       str(args.episodes), "--first-seed", str(args.first_seed), "--agents", str(args.agents),
+                       "--eval-freq", str(args.eval_freq), "--eval-episodes", str(args.eval_episodes),
+                       "--settings", *[s.name for s in settings]]
                 if args.steps is not None:
                     cmd += ["--steps", str(args.steps)]
                 if args.hyperparams:
@@ -672,9 +782,9 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
 
 
 def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
-    """The table of this invocation's settings and of every other setting with runs on disk (so that two
-    schedulers on different settings, or a run of one setting, never drop the others' rows)."""
-    tasks, algos, n_seeds = on_disk(args.log_dir)
+    """The table of this invocation's settings and of every other setting with runs on disk or recorded (so that
+    two schedulers on different settings, a run of one setting, or a fresh clone never drop the others' rows)."""
+    tasks, algos, n_seeds = on_disk(args.log_dir, args.results)
     names = {s.name for s in settings}
     settings = [s for s in SETTINGS.values() if s.name in names or s.task in tasks]
     algos = [a for a in ("sac", "ddpg") if a in set(args.algos) | algos]
@@ -731,7 +841,7 @@ def main(argv: list[str] | None = None) -> int:
         run_job(task, algo, int(seed), args.steps, args.log_dir, [s for s in settings if s.task == task],
                 args.episodes, args.first_seed, args.agents,
                 json.loads(args.hyperparams) if args.hyperparams else None, args.eval_freq, args.eval_episodes,
-                args.rerun)
+                args.rerun, args.results)
         return 0
     if not args.report_only:
         failed = schedule(args, settings)

@@ -229,3 +229,84 @@ def test_a_task_scored_at_several_settings_is_shipped_once(bench: Path, tmp_path
         learning.run_job("position", "sac", 0, 300, bench / "logs", settings, agents=tmp_path)
     assert shipped == [tmp_path / "position" / "sac"]
     assert yaml.safe_load((tmp_path / "position" / "sac" / "score.yml").read_text())["setting"] == "position-noisy"
+
+
+def _row(table: Path, start: str) -> str:
+    return next(line for line in table.read_text().splitlines() if line.startswith(start))
+
+
+def test_a_fresh_clone_keeps_every_row_and_skips_the_recorded_runs(bench: Path, tmp_path: Path) -> None:
+    import shutil
+
+    from learning_record import thin_curve
+
+    from tasks.report import monitor_curve
+
+    proc = _learn(bench, "--report-only", "--no-figures")  # the table as the runs on disk give it
+    assert proc.returncode == 0, proc.stderr
+    for seed in (0, 1):  # each finished run is recorded: its harness scores, wall times and reward curve
+        record = yaml.safe_load((bench / "results" / "learning_runs" / "position" / "sac" / f"seed_{seed}.yml")
+                                .read_text())
+        run = next((bench / "logs" / f"seed_{seed}" / "sac").glob("MagManTask-position-v0_*"))
+        score = yaml.safe_load((run / "learning_score.yml").read_text())["position"]
+        kept = record["scores"]["position"]
+        assert kept["success_rate"] == score["success_rate"] and kept["steps"] == score["steps"] == record["steps"]
+        assert kept["final_loss_median"] == score["final_loss_median"]
+        assert record["wall_s"] == yaml.safe_load((run / "timing.yml").read_text())["wall_s"]
+        assert record["curve"] == thin_curve(*monitor_curve(run))
+    # a clone: what is committed (results, agents), no logs/; the benchmark's own command trains nothing
+    clone = tmp_path / "clone"
+    shutil.copytree(bench / "results", clone / "results")
+    proc = _learn(clone)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert proc.stdout.count("recorded in") == 2 and "skipped (delete that file to train it again)" in proc.stdout
+    assert not list((clone / "logs").glob("seed_*/sac/MagManTask-*"))
+    before = _row(bench / "results" / "learning.md", "| position, 1 ball")
+    assert _row(clone / "results" / "learning.md", "| position, 1 ball") == before
+    assert "2/2 done" in before
+
+
+def test_a_table_imported_back_into_records_gives_its_rows_again(bench: Path, tmp_path: Path) -> None:
+    import learning
+    from learning_import import import_table
+
+    table = bench / "results" / "learning.md"
+    setting = learning.SETTINGS["position"]
+    written, _ = import_table(table.read_text(), "test", tmp_path, bench / "agents", known_errors={})
+    assert written >= 2
+    out = learning.write_report([setting], ["sac"], [0, 1], 300, tmp_path / "no-logs", tmp_path, 2, figures=False,
+                                score_missing=False, name="again")
+    old, new = (_row(path, "| position, 1 ball").split(" | ") for path in (table, out))
+    assert new[:7] == old[:7] and new[8:] == old[8:]  # every cell but the result's median error
+    assert new[7].split("; median error")[0] == old[7].split("; median error")[0]  # the seeds' values
+    seed0 = yaml.safe_load((bench / "agents" / "position" / "sac" / "score.yml").read_text())["final_loss_median"]
+    assert new[7].endswith(f"median error {seed0 * 1e3:.2f} mm (seed 0; the others' not kept)")
+
+
+def test_an_error_that_was_not_kept_is_not_judged() -> None:
+    from learning import SETTINGS, mean_error_text, verdict
+
+    precise = SETTINGS["position"]
+    nan = float("nan")
+    assert verdict(precise, [0, 1], [1.0, 1.0], [0.0015, nan], 2) == "met"
+    assert verdict(precise, [0, 1], [1.0, 1.0], [0.0025, nan], 2) == "missed; seed 0 missed"
+    assert mean_error_text([0, 1, 2], [0.00039, nan, nan]) == "0.39 mm (seed 0; the others' not kept)"
+    assert mean_error_text([0, 1], [0.001, 0.002]) == "1.50 mm"
+
+
+def test_the_committed_table_is_what_the_committed_records_give(tmp_path: Path) -> None:
+    """Every learning.md row's figures (all but the runs column, which names runs in progress) come from the
+    records under benchmarks/results: a fresh clone rebuilds the same table."""
+    import shutil
+
+    import learning
+
+    results = tmp_path / "results"
+    shutil.copytree(ROOT / "benchmarks" / "results", results)
+    tasks, _, n_seeds = learning.on_disk(tmp_path / "no-logs", results)
+    settings = [s for s in learning.SETTINGS.values() if s.task in tasks]
+    out = learning.write_report(settings, ["sac", "ddpg"], list(range(max(3, n_seeds))), None, tmp_path / "no-logs",
+                                results, figures=False, score_missing=False, name="rebuilt")
+    committed, rebuilt = ([line.rsplit(" | ", 1)[0] for line in path.read_text().splitlines() if line.startswith("| ")]
+                          for path in (results / "learning.md", out))
+    assert rebuilt == committed
