@@ -52,7 +52,7 @@ def write_record(results: Path, task: str, algo: str, seed: int, fields: dict[st
     path = record_path(results, task, algo, seed)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(yaml.safe_dump(_plain(record), sort_keys=False, width=120))
+    tmp.write_text(yaml.safe_dump(_plain(record), sort_keys=False, width=120, default_flow_style=None))
     os.replace(tmp, path)
     return record
 

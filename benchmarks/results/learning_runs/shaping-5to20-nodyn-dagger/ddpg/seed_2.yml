@@ -8,18 +8,8 @@ policy: DDPG set (2x64, relation) + DAgger on planner (240 episodes)
 wall_s: 912.579
 source: run folder seed_2/ddpg/MagManTask-shaping-5to20-nodyn-dagger-v0_1
 curve:
-  steps:
-  - 200
-  - 400
-  - 600
-  - 800
-  - 1000
-  reward:
-  - -10325.17276
-  - -12421.185896
-  - -13122.643221
-  - -12731.757764
-  - -12619.720469
+  steps: [200, 400, 600, 800, 1000]
+  reward: [-10325.17276, -12421.185896, -13122.643221, -12731.757764, -12619.720469]
 scores:
   shaping-5to20-nodyn-dagger-n5:
     setting: shaping-5to20-nodyn-dagger-n5
