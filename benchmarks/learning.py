@@ -260,10 +260,8 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
     total = target_steps(task, algo, steps)
     run = find_run(log_dir, task, algo, seed)
     if run is None and results is not None and recorded(results, task, algo, seed):
-        path = record_path(results, task, algo, seed)
-        print(f"{task} {algo} seed {seed}: recorded in {path}, skipped (delete that file to train it again)",
-              flush=True)
-        return path
+        print(skip_message(results, task, algo, seed), flush=True)
+        return record_path(results, task, algo, seed)
     done = checkpoint_steps(run)
     if run is not None and done == 0 and not has_state(run.path):
         print(f"{run.path}: no complete checkpoint, starting afresh", flush=True)
@@ -331,6 +329,11 @@ def recorded(results: Path, task: str, algo: str, seed: int) -> bool:
     """Whether (task, algo, seed) is recorded complete: a final model of the steps its run was started for
     (as a run folder is complete; a record cannot be resumed to more)."""
     return is_complete(read_record(results, task, algo, seed))
+
+
+def skip_message(results: Path, task: str, algo: str, seed: int) -> str:
+    return (f"{task} {algo} seed {seed}: recorded in {record_path(results, task, algo, seed)}, skipped (delete "
+            "that file to train it again)")
 
 
 def record_run(run: Any, task: str, algo: str, seed: int, scores: dict[str, dict[str, Any]],
@@ -599,8 +602,10 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                         score = score_run(run, setting, episodes, first_seed)
                     record = record_run(run, setting.task, algo, seed, {setting.name: score}, [setting], results)
                 elif state == "recorded":
-                    if setting.name not in record.get("scores", {}):
-                        states.append(f"seed {seed} recorded without this setting (its run folder is gone)")
+                    kept = record.get("scores", {}).get(setting.name)
+                    if kept is None or (kept.get("episodes"), kept.get("first_seed")) != (episodes, first_seed):
+                        states.append(f"seed {seed} recorded without this setting's scores on these episodes "
+                                      "(its run folder is gone)")
                         continue
                 else:
                     done = checkpoint_steps(run)
@@ -727,8 +732,7 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
                     print(f"{task} {algo} seed {seed}: already running elsewhere, left to it", flush=True)
                     continue
                 if state == "recorded":
-                    print(f"{task} {algo} seed {seed}: recorded in {record_path(args.results, task, algo, seed)}, "
-                          "skipped (delete that file to train it again)", flush=True)
+                    print(skip_message(args.results, task, algo, seed), flush=True)
                     continue
                 log = job_log(args.log_dir, task, algo, seed)
                 log.parent.mkdir(parents=True, exist_ok=True)

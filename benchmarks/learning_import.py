@@ -67,6 +67,8 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
     """Write the records and references of ``table`` (``known_errors``: :data:`KNOWN_ERRORS` by default);
     returns (records written, references added)."""
     known_errors = KNOWN_ERRORS if known_errors is None else known_errors
+    header = re.search(r"on (\d+) episodes, seeds (\d+)-", table)
+    episodes, first_seed = (int(header.group(1)), int(header.group(2))) if header else (EPISODES, FIRST_SEED)
     records: dict[tuple[str, str, int], dict[str, Any]] = {}
     references = read_references(results)
     added = 0
@@ -74,7 +76,7 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
         label, task, algo, policy, steps, to_target, wall, result, ref, _, _, _, runs = (c.strip() for c in cells)
         setting, algo = setting_of(label, task), algo.lower()
         ref_task, params = setting.reference or (setting.task, setting.eval_params)
-        key = f"{setting.name}|{ref_task}|{json.dumps(params, sort_keys=True)}|{EPISODES}|{FIRST_SEED}"
+        key = f"{setting.name}|{ref_task}|{json.dumps(params, sort_keys=True)}|{episodes}|{first_seed}"
         if key not in references:
             references[key] = reference_of(setting, ref, rev)
             added += 1
@@ -93,8 +95,8 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
         for seed, value in zip(done, per_seed, strict=True):
             agent = agent_score(agents, task, algo, setting.name) if seed == 0 else None
             total = agent["steps"] if agent else max(totals)
-            score = agent or {"setting": setting.name, "steps": total, "episodes": EPISODES,
-                              "first_seed": FIRST_SEED, "params": dict(setting.eval_params),
+            score = agent or {"setting": setting.name, "steps": total, "episodes": episodes,
+                              "first_seed": first_seed, "params": dict(setting.eval_params),
                               "n_objects": setting.n_objects,
                               **{k: None for k in ("success_rate", "final_loss", "final_loss_median",
                                                    "normalised_score")},
