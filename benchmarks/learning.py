@@ -302,6 +302,7 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
 def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: int = FIRST_SEED) -> dict[str, Any]:
     """The harness's figures of the run's final model for ``setting`` (cached in the run folder)."""
     from tasks.agent import evaluate_agent
+    from tasks.run_folder import atomic_write_text
 
     steps = checkpoint_steps(run)
     key = {"setting": setting.name, "steps": steps, "episodes": episodes, "first_seed": first_seed,
@@ -319,9 +320,7 @@ def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: 
              "final_loss_median": float(np.median(finals)), "final_losses": finals,
              "normalised_score": (float(summary["normalised_score"]) if "normalised_score" in summary else None)}
     cache[setting.name] = score
-    tmp = cache_file.with_name(f".{cache_file.name}.tmp-{os.getpid()}")
-    tmp.write_text(yaml.safe_dump(cache, sort_keys=False))
-    os.replace(tmp, cache_file)
+    atomic_write_text(cache_file, yaml.safe_dump(cache, sort_keys=False))
     return score
 
 
@@ -600,7 +599,11 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                             states.append(f"seed {seed} not scored")
                             continue
                         score = score_run(run, setting, episodes, first_seed)
-                    record = record_run(run, setting.task, algo, seed, {setting.name: score}, [setting], results)
+                    record = read_record(results, setting.task, algo, seed)  # rewritten only when it lacks it
+                    kept = (record or {}).get("scores", {}).get(setting.name) or {}
+                    if any(kept.get(k) != score[k] for k in ("steps", "episodes", "first_seed")):
+                        record = record_run(run, setting.task, algo, seed, {setting.name: score}, [setting],
+                                            results)
                 elif state == "recorded":
                     kept = record.get("scores", {}).get(setting.name)
                     if kept is None or (kept.get("episodes"), kept.get("first_seed")) != (episodes, first_seed):

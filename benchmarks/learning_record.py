@@ -12,12 +12,13 @@ where there is none; the scheduler skips a recorded run (delete its record file 
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+
+from tasks.run_folder import atomic_write_text
 
 RECORD_DIR = "learning_runs"
 REFERENCES_FILE = "learning_references.yml"
@@ -30,16 +31,12 @@ def record_path(results: Path, task: str, algo: str, seed: int) -> Path:
 
 def read_record(results: Path, task: str, algo: str, seed: int) -> dict[str, Any] | None:
     """The record of (task, algo, seed), or None when there is none (or it does not parse as a mapping)."""
-    path = record_path(results, task, algo, seed)
-    if not path.exists():
-        return None
-    data = yaml.safe_load(path.read_text())
-    return data if isinstance(data, dict) else None
+    return _read_mapping(record_path(results, task, algo, seed))
 
 
 def is_complete(record: dict[str, Any] | None) -> bool:
     """Whether a record holds a final model of the steps its run was started for."""
-    return bool(record) and int(record.get("steps", 0)) >= int(record.get("total", 1 << 62))
+    return bool(record) and int(record["steps"]) >= int(record["total"])
 
 
 def write_record(results: Path, task: str, algo: str, seed: int, fields: dict[str, Any],
@@ -49,11 +46,7 @@ def write_record(results: Path, task: str, algo: str, seed: int, fields: dict[st
     old = read_record(results, task, algo, seed) or {}
     kept = old.get("scores", {}) if old.get("steps") == fields.get("steps") else {}
     record = {"task": task, "algo": algo, "seed": seed, **fields, "scores": {**kept, **scores}}
-    path = record_path(results, task, algo, seed)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(yaml.safe_dump(_plain(record), sort_keys=False, width=120, default_flow_style=None))
-    os.replace(tmp, path)
+    _write_mapping(record_path(results, task, algo, seed), record, default_flow_style=None)
     return record
 
 
@@ -75,17 +68,22 @@ def curve_of(record: dict[str, Any]) -> tuple[np.ndarray, np.ndarray] | None:
 
 
 def read_references(results: Path) -> dict[str, Any]:
-    path = Path(results) / REFERENCES_FILE
-    data = yaml.safe_load(path.read_text()) if path.exists() else None
-    return data if isinstance(data, dict) else {}
+    return _read_mapping(Path(results) / REFERENCES_FILE) or {}
 
 
 def write_references(results: Path, references: dict[str, Any]) -> None:
-    path = Path(results) / REFERENCES_FILE
+    _write_mapping(Path(results) / REFERENCES_FILE, references)
+
+
+def _read_mapping(path: Path) -> dict[str, Any] | None:
+    """The YAML mapping in ``path``; None when there is no file or it holds no mapping."""
+    data = yaml.safe_load(path.read_text()) if path.exists() else None
+    return data if isinstance(data, dict) else None
+
+
+def _write_mapping(path: Path, data: dict[str, Any], **dump: Any) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(yaml.safe_dump(_plain(references), sort_keys=False, width=120))
-    os.replace(tmp, path)
+    atomic_write_text(path, yaml.safe_dump(_plain(data), sort_keys=False, width=120, **dump))
 
 
 def _plain(value: Any) -> Any:
