@@ -1,7 +1,22 @@
-"""Behaviour pinned bit for bit: every registered id and a few parameter variants roll out a fixed, seeded
-action sequence, and the observations, rewards, end flags and ``info`` entries must equal the recorded ones
-in ``tests/data/trajectories.npz`` exactly (no tolerance: a refactor that changes a single bit of a float is
-a behaviour change, and the trajectory is deterministic on one machine and numpy version).
+"""Behaviour pinned: every registered id and a few parameter variants roll out a fixed, seeded action
+sequence, and the observations, rewards, end flags and ``info`` entries must match the recorded ones in
+``tests/data/trajectories.npz``.
+
+Flags, counts and other integers must be equal. Floats are compared to a tolerance that separates rounding from
+behaviour (issue 27): the fixture was recorded on another CPU, whose SIMD ``arctan``/``exp``/``sqrt`` differ from
+this one's in the last bits, so a bit-for-bit check fails on a fresh clone elsewhere. Each float entry must
+satisfy ``max |got - want| <= RTOL * max |want| + ATOL`` (the error scaled by the entry's own magnitude over the
+trajectory, so a value that passes through zero does not demand an impossible relative accuracy):
+
+- float64 entries (SI units: metres, m/s, newtons, rewards): ``RTOL_64 = 1e-8``. Measured (2026-12-17, an x86
+  CPU other than the recording's): this machine against the fixture, at most 0.003 of the tolerance; every
+  constant one ulp larger, at most 0.003 (float32 obs 0.13); a 1e-6 relative change of the constants, 230x the
+  tolerance and more in every perturbed case (``test_tolerance_catches_a_real_change``).
+- float32 observations: four float32 ulps of scale (``RTOL_32 = 4 * 2**-23``), the resolution they are stored at.
+
+The horizon is ``STEPS`` control steps, shorter for the polygon case (``Case.steps``): with a triangle among the
+balls, a contact decision flips under rounding after ~19 steps and the difference jumps from 1e-13 to 1e-9 of
+scale, chaos rather than behaviour.
 
 Re-record (only when a change of behaviour is intended, and say so in the commit)::
 
@@ -10,6 +25,8 @@ Re-record (only when a change of behaviour is intended, and say so in the commit
 
 from __future__ import annotations
 
+import os
+import subprocess
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -25,8 +42,12 @@ from magman_env.control import BrownianController, ForceToCurrent, GradientFlowC
 from magman_env.control.allocation import CoilForceAllocator
 from magman_env.wrappers import HistoryStack, MeasurementNoise, StartCurriculum, VariableObjects
 
-DATA = Path(__file__).resolve().parent / "data" / "trajectories.npz"
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "tests" / "data" / "trajectories.npz"
 STEPS = 30
+RTOL_64 = 1e-8
+RTOL_32 = 4.0 * 2.0**-23
+ATOL = 1e-15  # absolute floor, in the entry's SI unit, for entries that are zero throughout
 INFO_ARRAYS = ("true_positions", "true_velocities", "true_angles", "coil_forces", "active")
 INFO_SCALARS = ("time", "is_success")
 
@@ -42,6 +63,7 @@ class Case:
     wrap: Callable[[gym.Env], gym.Env] | None = None
     options: dict[str, Any] | None = None
     controller: Callable[[], Any] | None = None
+    steps: int = STEPS
 
 
 def _objects(env_id: str, n: int) -> dict[str, Any]:
@@ -63,7 +85,8 @@ def cases() -> dict[str, Case]:
                                                     "share_velocity": False, **_objects(env_id, 3)})
         out[f"{short}-variable"] = Case(env_id, _objects(env_id, 4), lambda e: VariableObjects(e, 1, 3))
     position, nodyn = "MagMan/Position-v0", {"simulate_dynamics": False}
-    out["position-polygons"] = Case(position, {"simulation_mode": "coils", "objects": ["ball10", "ball20", "triangle"]})
+    out["position-polygons"] = Case(position, {"simulation_mode": "coils", "objects": ["ball10", "ball20", "triangle"]},
+                                 steps=15)
     out["position-stack"] = Case(position, {"n_objects": 3, "share_velocity": False},
                                  lambda e: HistoryStack(MeasurementNoise(VariableObjects(e, 1, 3), std=0.001), k=2))
     out["position-at-goal"] = Case(position, {"n_objects": 2}, options={
@@ -83,7 +106,7 @@ def cases() -> dict[str, Case]:
 
 
 def rollout(case: Case, seed: int = 3) -> dict[str, np.ndarray]:
-    """The recorded quantities of one case: reset (row 0) and ``STEPS`` steps (an episode that ends is followed
+    """The recorded quantities of one case: reset (row 0) and ``case.steps`` steps (an episode that ends is followed
     by a reset with ``seed + 1``, recorded as a row)."""
     env = gym.make(case.env_id, **case.kwargs)
     if case.wrap is not None:
@@ -96,7 +119,7 @@ def rollout(case: Case, seed: int = 3) -> dict[str, np.ndarray]:
         policy.reset(env)
     rows: dict[str, list[Any]] = {"obs": [obs], "reward": [0.0], "terminated": [False], "truncated": [False]}
     infos = [info]
-    for _ in range(STEPS):
+    for _ in range(case.steps):
         action = rng.uniform(low, high).astype(np.float32) if policy is None else policy(obs)
         obs, reward, terminated, truncated, info = env.step(action)
         rows["obs"].append(obs)
@@ -135,20 +158,91 @@ def recorded(name: str) -> dict[str, np.ndarray]:
         return {k.split("|", 1)[1]: data[k] for k in data.files if k.split("|", 1)[0] == name}
 
 
+def mismatches(name: str, got: dict[str, np.ndarray], want: dict[str, np.ndarray]) -> list[str]:
+    """Each entry of the recording ``want`` (truncated to the rollout's rows) that ``got`` does not match within
+    the module's tolerance, as one line naming the entry and the scaled error; empty when all match."""
+    out: list[str] = []
+    for key, value in want.items():
+        if key not in got:
+            out.append(f"{name}: {'reward term ' + key[6:] if key.startswith('terms/') else key} is gone")
+            continue
+        new, old = np.asarray(got[key]), np.asarray(value)[: len(got[key])]
+        if key.startswith("terms/"):  # a term may now also be given at reset (row 0): compare the steps
+            keep = ~np.isnan(old)
+            new, old = new[keep], old[keep]
+        if new.shape != old.shape:
+            out.append(f"{name}: {key} has shape {new.shape}, recorded {old.shape}")
+        elif old.dtype.kind != "f":
+            if not np.array_equal(new, old):
+                out.append(f"{name}: {key} differs at {np.argwhere(new != old)[:3].tolist()}")
+        elif not np.array_equal(np.isnan(new), np.isnan(old)):
+            out.append(f"{name}: {key} has NaN where the recording has none (or the reverse)")
+        else:
+            rtol = RTOL_32 if old.dtype == np.float32 else RTOL_64
+            finite = ~np.isnan(old)
+            scale = float(np.abs(old[finite]).max()) if finite.any() else 0.0
+            err = float(np.abs(new[finite].astype(np.float64) - old[finite].astype(np.float64)).max()) \
+                if finite.any() else 0.0
+            if err > rtol * scale + ATOL:
+                out.append(f"{name}: {key} off by {err:.3g} ({err / max(scale, 1e-300):.2g} of its scale "
+                           f"{scale:.3g}; tolerance {rtol:.1g})")
+    new_keys = {k for k in got if not k.startswith("terms/")} - set(want)
+    if new_keys:
+        out.append(f"{name}: unrecorded entries {sorted(new_keys)}")
+    return out
+
+
 @pytest.mark.parametrize("name", sorted(cases()))
 def test_trajectory_is_unchanged(name: str) -> None:
     want = recorded(name)
     assert want, f"no recording for {name}: run python tests/test_regression.py --record"
-    got = rollout(cases()[name])
-    for key, value in want.items():
-        if key.startswith("terms/") and key not in got:
-            raise AssertionError(f"{name}: reward term {key[6:]} is gone")
-        if key.startswith("terms/"):  # a term may now also be given at reset (row 0): compare the steps
-            np.testing.assert_array_equal(got[key][~np.isnan(value)], value[~np.isnan(value)], err_msg=key)
-            continue
-        np.testing.assert_array_equal(got[key], value, err_msg=f"{name}: {key}")
-    new = {k for k in got if not k.startswith("terms/")} - set(want)
-    assert not new, f"{name}: unrecorded entries {new}"
+    problems = mismatches(name, rollout(cases()[name]), want)
+    assert not problems, "\n".join(problems)
+
+
+#: One case per engine and actuation: coils and forces mode with dynamics, no dynamics, polygons, coil control.
+PERTURBED_CASES = ("position-coils", "position-default", "shaping-default", "shaping-nodyn", "position-polygons",
+                   "coilforce-default", "mixing-gradient")
+
+
+def _scale_constants(monkeypatch: pytest.MonkeyPatch, factor: float) -> None:
+    """Multiply the model's field constant (coils mode and the forces-mode resistance), its gain scale, the eddy
+    damping and the no-dynamics gain by ``factor``, where each is read."""
+    from magman_env import actuation, config
+    from magman_env.engines import rigid
+    from magman_env.physics import coil_model
+
+    for module, name in ((coil_model, "FIELD_A"), (actuation, "FIELD_A"), (coil_model, "F_GAIN_SCALE"),
+                         (rigid, "C_EDDY"), (config, "KINEMATIC_GAIN")):
+        monkeypatch.setattr(module, name, getattr(module, name) * factor)
+
+
+def test_tolerance_absorbs_rounding(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Rounding-sized changes pass: every constant one ulp larger (each multiply rounds differently from then
+    on), and the rollout run with two BLAS/OpenMP threads in place of one."""
+    _scale_constants(monkeypatch, 1.0 + 2.0**-52)
+    for name in PERTURBED_CASES:
+        problems = mismatches(name, rollout(cases()[name]), recorded(name))
+        assert not problems, "\n".join(problems)
+
+
+def test_tolerance_absorbs_threads() -> None:
+    """The same rollouts in a process with 2 BLAS/OpenMP threads (the default here is whatever the machine
+    gives) match the recording."""
+    env = {**os.environ, "OMP_NUM_THREADS": "2", "OPENBLAS_NUM_THREADS": "2", "MKL_NUM_THREADS": "2"}
+    code = ("import sys; sys.path.insert(0, 'tests'); import test_regression as t; "
+            f"bad = [p for n in {PERTURBED_CASES!r} for p in t.mismatches(n, t.rollout(t.cases()[n]), t.recorded(n))];"
+            " print('\\n'.join(bad)); sys.exit(1 if bad else 0)")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+@pytest.mark.parametrize("name", PERTURBED_CASES)
+def test_tolerance_catches_a_real_change(monkeypatch: pytest.MonkeyPatch, name: str) -> None:
+    """A 1e-6 relative change of the model's constants is a behaviour change, and the comparison says so."""
+    _scale_constants(monkeypatch, 1.0 + 1e-6)
+    assert mismatches(name, rollout(cases()[name]), recorded(name)), f"{name}: a 1e-6 change went unnoticed"
 
 
 if __name__ == "__main__":
