@@ -217,3 +217,54 @@ def parse_objects(objects: Sequence[object]) -> list[Body]:
     if len(objects) == 0:
         raise ValueError("objects must hold at least one body")
     return [parse_object(o) for o in objects]
+
+
+# --- how many bodies an arena holds -------------------------------------------------------------------------
+#: Decision (issue 27): a set of bodies whose footprints exceed the arena's area is refused before anything is
+#: built (10**4 balls took gigabytes and crashed pymunk). The footprint is the least area a body takes in any
+#: packing: for balls of one size 2 sqrt(3) r^2, the hexagon around the disc, since no packing of equal discs
+#: in a convex region is denser than the hexagonal one, pi / sqrt(12) = 0.9069 (Thue; L. Fejes Toth, for n
+#: discs in a convex hexagon, which a rectangle is); for balls of several sizes only pi r^2 (small discs fill
+#: the gaps of large ones, the density can approach 1), for a polygon its area. The bound is necessary, never
+#: too strict: 205 balls of 15 mm in the 0.2 m square, where a hexagonal arrangement fits 188.
+HEX_PACKING_DENSITY = float(np.pi / np.sqrt(12.0))
+
+
+def footprint(body: Body, equal_discs: bool) -> float:
+    """The least area (m^2) ``body`` takes in a packing: a ball's disc over :data:`HEX_PACKING_DENSITY` when
+    every ball has its size (``equal_discs``), else its disc; a polygon's outline."""
+    if isinstance(body, Ball):
+        disc = float(np.pi * body.radius ** 2)
+        return disc / HEX_PACKING_DENSITY if equal_discs else disc
+    return float(shapely.Polygon(body.local_vertices).area)
+
+
+def max_count(ball: Ball, width: float, height: float) -> int:
+    """The most balls of ``ball``'s size a ``width`` x ``height`` m arena can hold by :func:`footprint`."""
+    return int(np.floor(width * height / footprint(ball, equal_discs=True) * (1.0 + 1e-12)))
+
+
+def check_room(counts: Sequence[tuple[Body, int]], width: float, height: float, what: str) -> None:
+    """``ValueError`` naming ``what`` (e.g. "parameter 'n_objects' = 1000") unless the bodies, ``counts`` of
+    each (body, count), fit the arena (m) by their footprints (:data:`HEX_PACKING_DENSITY`); runs on counts, so
+    a huge one is refused before a list of bodies is built."""
+    n = sum(int(k) for _, k in counts)
+    radii = {b.radius for b, _ in counts if isinstance(b, Ball)}
+    equal = all(isinstance(b, Ball) for b, _ in counts) and len(radii) == 1
+    area = width * height
+    if equal:
+        ball = counts[0][0]
+        assert isinstance(ball, Ball)
+        most = max_count(ball, width, height)
+        if n > most:
+            raise ValueError(
+                f"{what}: {n} balls of {2e3 * ball.radius:.4g} mm do not fit in the {width:.6g} m x {height:.6g} m "
+                f"arena; allowed: at most {most} (each takes at least 2 sqrt(3) r^2 = "
+                f"{footprint(ball, True):.4g} m^2, the densest packing of equal discs)")
+        return
+    need = sum(footprint(b, equal_discs=False) * int(k) for b, k in counts)
+    if need > area * (1.0 + 1e-12):
+        raise ValueError(
+            f"{what}: {n} bodies do not fit in the {width:.6g} m x {height:.6g} m arena: their footprints sum to "
+            f"{need:.4g} m^2, more than its {area:.4g} m^2; allowed: footprints (a ball's disc, a polygon's "
+            "outline) up to the arena's area")

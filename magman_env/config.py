@@ -29,7 +29,9 @@ def platform_defaults() -> dict[str, Any]:
     width, height: arena in m. simulation_mode: "coils" (action = currents, A) or "forces" (action =
     planar force per object, N). simulate_dynamics: False for the kinematic engine. actuators: None (MagMan
     grid), ActuatorArray(s) or (M, 2) coil positions. objects: list of bodies or names ("ball15",
-    "triangle", ...); None means ``n_objects`` 15 mm balls. position_error_mean / _std: camera error, m.
+    "triangle", ...); None means ``n_objects`` 15 mm balls. More bodies than the arena
+    holds (by their footprints, :func:`magman_env.bodies.check_room`: 205 balls of 15 mm in 0.2 m x 0.2 m)
+    raise ``ValueError`` before anything is built. position_error_mean / _std: camera error, m.
     delay: frames of loop delay (the real loop has 2). share_velocity: velocities in the observation.
     force_limit: N per axis of the forces-mode action. kinematic_gain: m/N per step without dynamics.
     kinematic_law: the displacement rule without dynamics, "model" (default: ``kinematic_gain`` x the force
@@ -129,6 +131,8 @@ CHECKS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "render_size": (lambda v: _count(v) and v >= 32, "an integer >= 32"),
     "reward_weights": (_weights, "None or a mapping term -> finite number (no NaN or inf)"),
     # task parameters (checked where a task declares them)
+    "n_red": (lambda v: _count(v) and v >= 1, "an integer >= 1 (Mixing needs both groups)"),
+    "n_blue": (lambda v: _count(v) and v >= 1, "an integer >= 1 (Mixing needs both groups)"),
     "goal_margin": (_non_negative, "a non-negative number of metres"),
     "desired_force_max": (_positive, "a positive number of newtons"),
     "start_std": (lambda v: v is None or _positive(v), "None or a positive number of metres"),

@@ -45,7 +45,7 @@ from numpy.typing import NDArray
 
 from magman_env.actuation import CoilActuation, ForceActuation
 from magman_env.actuators import ActuatorArray, parse_actuators
-from magman_env.bodies import Ball, Body, parse_objects
+from magman_env.bodies import Ball, Body, check_room, parse_object, parse_objects
 from magman_env.config import merge_config, platform_defaults
 from magman_env.engines import Engine, KinematicEngine, RigidEngine
 from magman_env.layout import ABSENT, POSITION_COLUMNS, VELOCITY_COLUMNS, ObservationLayout
@@ -64,7 +64,11 @@ FloatArray = NDArray[np.float64]
 # Decision: user-given positions may touch a wall or each other to within float rounding of values typed
 # in millimetres (0.2 - 0.0075 is not 0.1925 in binary); 1 nm is far below any physical scale here.
 PLACEMENT_TOLERANCE = 1e-9  # m
+PLACEMENT_TRIES = 10_000  # random draws per body before the start placement gives up ("too crowded")
 ACTION_KINDS = "biuf"  # numpy dtype kinds accepted as an action: bool, integers, floats (not complex)
+#: The reset options of every env; a task adds its own with ``_task_option_names``.
+PLATFORM_OPTIONS = ("min_objects", "max_objects", "starting_positions", "starting_velocities", "starting_angles")
+DEFAULT_BALL = parse_object("ball15")  # the body of ``n_objects`` (a 15 mm ball, the platform's)
 
 
 def _copy(value: Any) -> Any:
@@ -75,6 +79,27 @@ def _copy(value: Any) -> Any:
 def xy(v: NDArray[np.floating]) -> str:
     """A 2-vector for an error message, "(x, y)" with 6 significant digits (what the user typed)."""
     return f"({float(v[0]):.6g}, {float(v[1]):.6g})"
+
+
+def checked_action(action: Any, shape: tuple[int, ...]) -> FloatArray:
+    """``action`` as float64, not saturated; ``ValueError`` on a shape other than ``shape`` (also one of the
+    right size, e.g. (2, 2) for 4: which entry is which coil would be a guess), a complex or non-numeric
+    dtype, or NaN/inf (naming the first such element). Every env and every wrapper that changes the action
+    space checks its actions with this."""
+    raw = np.asarray(action)
+    if raw.dtype.kind not in ACTION_KINDS:
+        raise ValueError(f"action must be real numbers (bool, int or float), got dtype {raw.dtype}"
+                         + (" (a complex current or force has no meaning)" if raw.dtype.kind == "c" else ""))
+    if raw.shape != tuple(shape):
+        raise ValueError(f"action must have shape {tuple(shape)}, got {raw.shape}"
+                         + (" (same size: flatten it yourself if the order is right)"
+                            if raw.size == int(np.prod(shape)) else ""))
+    a = raw.astype(np.float64, copy=False)
+    finite = np.isfinite(a)
+    if not finite.all():
+        bad = int(np.flatnonzero(~finite.reshape(-1))[0])
+        raise ValueError(f"action element {bad} is {a.reshape(-1)[bad]} (NaN or inf is not a current or a force)")
+    return a
 
 
 class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -105,7 +130,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     Bodies are placed uniformly at random in the arena without overlap, at rest, unless ``reset(options=...)``
     gives ``starting_positions`` / ``starting_velocities`` ((n_active, 2) or (N, 2) arrays, m and m/s) or
     ``starting_angles`` ((n_active,) or (N,), rad; polygons only, default the sampled ones).
-    ``min_objects`` / ``max_objects`` choose a random subset of the objects; ``goals`` fixes a task's goals.
+    ``min_objects`` / ``max_objects`` choose a random subset of the objects. A task may take options of its
+    own (Position's ``goals``, CoilForce's ``desired_forces``); any option the env does not take (``goals``
+    on Shaping) raises ``ValueError`` listing the ones it does.
     Impossible user-given states raise ``ValueError`` naming the value: a ball of radius r must have
     r <= x <= width - r and r <= y <= height - r; a polygon's actual outline (shapely) at its starting
     angle must lie inside the arena; no two bodies may overlap (balls: centres closer than the sum of
@@ -148,8 +175,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.width: float = float(c["width"])
         self.height: float = float(c["height"])
         self.coils_mode = c["simulation_mode"] == "coils"
-        self.objects: list[Body] = parse_objects(
-            c["objects"] if c["objects"] is not None else ["ball15"] * c["n_objects"])
+        self.objects: list[Body] = self._parse_bodies()
         if not c["simulate_dynamics"] and not all(isinstance(o, Ball) for o in self.objects):
             raise ValueError("simulate_dynamics=False supports balls only (seed 3.2.5); remove the polygons")
         self.arrays: list[ActuatorArray] = parse_actuators(c["actuators"])
@@ -191,6 +217,18 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.set_start_distribution(c["start_centre"], c["start_std"])
 
     # --- validation of parameters and user-given states ------------------------------------------
+    def _parse_bodies(self) -> list[Body]:
+        """The ``objects`` parameter's bodies, or ``n_objects`` default balls; ``ValueError`` where they cannot
+        fit the arena together (:func:`~magman_env.bodies.check_room`), checked before the list is built."""
+        c, owner = self.config, type(self).__name__
+        if c["objects"] is None:
+            n = int(c["n_objects"])
+            check_room([(DEFAULT_BALL, n)], self.width, self.height, f"{owner}: parameter 'n_objects' = {n}")
+            return [DEFAULT_BALL] * n
+        objects = parse_objects(c["objects"])
+        check_room([(o, 1) for o in objects], self.width, self.height, f"{owner}: parameter 'objects'")
+        return objects
+
     def _check_actuators(self) -> None:
         """Every coil position and current bound finite (NaN/inf would poison every force)."""
         owner = type(self).__name__
@@ -408,7 +446,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         for i in order:
             lo, hi = bounds[i]
             body, r = w.bodies[i], float(w.radius[i])
-            for _ in range(10_000):
+            for _ in range(PLACEMENT_TRIES):
                 if isinstance(body, Ball) and self.start_std is not None:
                     p = np.clip(self.np_random.normal(self.start_centre, self.start_std), [r, r],
                                 [self.width - r, self.height - r])
@@ -427,7 +465,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 if not any(shape.intersects(q) for q in placed):
                     break
             else:
-                raise ValueError("could not place the objects without overlap: the arena is too crowded")
+                raise ValueError(f"could not place the {w.n} objects at random without overlap ({PLACEMENT_TRIES} "
+                                 "tries for one of them): the arena or the task's start region is too crowded; give "
+                                 "fewer objects or the reset option 'starting_positions'")
             pos[i], angles[i] = p, a
             placed.append(shape)
         return pos, angles
@@ -435,11 +475,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def reset(self, *, seed: int | None = None, options: Mapping[str, Any] | None = None):  # type: ignore[override]
         super().reset(seed=seed)
         options = dict(options or {})
-        known = {"min_objects", "max_objects", "goals", "starting_positions", "starting_velocities",
-                 "starting_angles"} | set(self._task_option_names())
+        known = set(PLATFORM_OPTIONS) | set(self._task_option_names())
         unknown = set(options) - known
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {sorted(known)}")
+        if unknown:  # also a task's option on a task without it (goals on Shaping): it would be ignored
+            raise ValueError(f"unknown reset option(s) {sorted(unknown)} for {type(self).__name__}; "
+                             f"valid: {sorted(known)}")
         lo = int(options.get("min_objects", self.n_total))
         hi = int(options.get("max_objects", self.n_total))
         if not 1 <= lo <= hi <= self.n_total:
@@ -449,7 +489,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         else:
             idx = np.sort(self._task_subset(int(self.np_random.integers(lo, hi + 1))))
         self._build_episode(idx)  # a fresh pymunk space: no contact cache leaks between episodes
-        pos, angles = self._task_start_placement()
+        pos, angles = self._start_placement("starting_positions" in options)
         if "starting_angles" in options:
             angles = np.where(self.world.is_ball, 0.0, self._angles_option(options["starting_angles"]))
         if "starting_positions" in options:
@@ -479,28 +519,25 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self._rerun_begin = True  # the stream opens at the first step, not at a reset that never steps
         return obs, info
 
+    def _start_placement(self, given: bool) -> tuple[FloatArray, FloatArray]:
+        """The task's start placement (m, rad); where the positions are ``given`` and random placement finds
+        no room (a dense arrangement the sampler cannot reach), zeros for the given ones to replace (angles 0
+        unless ``starting_angles`` are given). The sampler still runs first, so a seeded episode draws the same
+        numbers whether or not positions are given."""
+        try:
+            return self._task_start_placement()
+        except ValueError:
+            if not given:
+                raise
+            return np.zeros((self.world.n, 2)), np.zeros(self.world.n)
+
     def _idle_action(self) -> FloatArray:
         return np.clip(np.zeros(self.action_space.shape), self.action_space.low, self.action_space.high)
 
     # --- step --------------------------------------------------------------------------------------
     def validate_action(self, action: Any) -> FloatArray:
-        """The action as float64 saturated to the action space; ``ValueError`` on a wrong shape (also one of
-        the right size, e.g. (2, 2) for 4: which entry is which coil would be a guess), a complex or
-        non-numeric dtype, or NaN/inf."""
-        raw = np.asarray(action)
-        if raw.dtype.kind not in ACTION_KINDS:
-            raise ValueError(f"action must be real numbers (bool, int or float), got dtype {raw.dtype}"
-                             + (" (a complex current or force has no meaning)" if raw.dtype.kind == "c" else ""))
-        if raw.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got {raw.shape}"
-                             + (" (same size: flatten it yourself if the order is right)"
-                                if raw.size == self.action_space.shape[0] else ""))
-        a = raw.astype(np.float64, copy=False)
-        finite = np.isfinite(a)
-        if not finite.all():
-            bad = int(np.flatnonzero(~finite)[0])
-            raise ValueError(f"action element {bad} is {a[bad]} (NaN or inf is not a current or a force)")
-        return np.minimum(np.maximum(a, self._low), self._high)
+        """The action as float64 saturated to the action space (:func:`checked_action`, then clipped)."""
+        return np.minimum(np.maximum(checked_action(action, self.action_space.shape), self._low), self._high)
 
     def _apply(self, action: FloatArray) -> None:
         if self.coils_mode:

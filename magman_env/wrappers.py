@@ -13,6 +13,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.utils import RecordConstructorArgs
 
+from magman_env.core import checked_action
 from magman_env.layout import ABSENT, ObservationLayout, observation_layout
 
 
@@ -238,9 +239,7 @@ class CoilPatch(gym.Wrapper, RecordConstructorArgs):
         return self._observe(obs), info
 
     def step(self, action: Any):  # type: ignore[override]
-        a = np.asarray(action, dtype=np.float32)
-        if a.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        a = checked_action(action, self.action_space.shape)  # the patch's own entries named, not the grid's
         obs, reward, terminated, truncated, info = self.env.step(self.currents(a))
         info["coil_patch"] = self.patch.copy()
         return self._observe(obs), reward, terminated, truncated, info

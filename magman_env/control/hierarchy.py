@@ -34,6 +34,8 @@ Decisions (documented here, tested in tests/test_hierarchy.py):
   columns, is evaluated and fine-tuned unchanged; after a hold of 10 steps the targets are within about a
   millimetre of the positions anyway. ``info["targets"]`` always holds them ((N, 2) m, ABSENT when absent).
 * Absent objects (``VariableObjects``) are ignored: their action entries are dropped, their force is zero.
+* Actions are checked as the base env checks its own (:func:`~magman_env.core.checked_action`): a shape
+  other than (2N,), a non-numeric dtype or NaN/inf raises ``ValueError`` naming it, before any control step.
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ from numpy.typing import NDArray
 from magman_env.control.allocation import DEFAULT_EFFORT, ForceToCurrent
 from magman_env.control.pid import PIDController
 from magman_env.control.planners import loss_gradient
+from magman_env.core import checked_action
 from magman_env.layout import ABSENT, VELOCITY_COLUMNS, ObservationLayout, observation_layout
 from magman_env.physics.constants import CONTROL_PERIOD, KINEMATIC_GAIN
 from magman_env.wrappers import find_wrapper
@@ -149,7 +152,8 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
     def target_of(self, action: Any) -> FloatArray:
         """The targets (N, 2) m an action sets now: the PID's present estimate + KINEMATIC_GAIN x action."""
         assert self.pid.predicted is not None
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self.base.n_total, 2), -self.limit, self.limit)
+        a = np.clip(checked_action(action, self.action_space.shape).reshape(self.base.n_total, 2),
+                    -self.limit, self.limit)
         low, high = self._margins()
         return np.clip(self.pid.predicted + self.gain * a, low, high)
 
@@ -167,6 +171,7 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
 
     def step(self, action: Any):  # type: ignore[override]
         assert self._obs is not None, "call reset() first"
+        action = checked_action(action, self.action_space.shape)  # before any control step is taken
         obs = self._obs
         total = 0.0
         terminated = truncated = False

@@ -7,7 +7,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from magman_env.bodies import Ball, parse_object
+from magman_env.bodies import Ball, check_room, parse_object
+from magman_env.config import merge_config
 from magman_env.core import MagManEnv
 from rewards.density import UniformTarget
 from rewards.mixing import MixingReward
@@ -33,8 +34,8 @@ class MixingEnv(MagManEnv):
     No termination; truncated after 200 steps.
 
     ## Arguments
-    Every platform parameter; ``n_red``, ``n_blue`` (default 5 each; ``objects`` may instead list balls with
-    ``group`` set), ``success_fraction``.
+    Every platform parameter; ``n_red``, ``n_blue`` (integers >= 1, default 5 each, together no more than the
+    arena holds; ``objects`` may instead list balls with ``group`` set), ``success_fraction``.
     """
 
     task_columns: ClassVar[tuple[str, ...]] = ("group",)
@@ -46,10 +47,12 @@ class MixingEnv(MagManEnv):
 
     def __init__(self, render_mode: str | None = None, **config: Any) -> None:
         if config.get("objects") is None:
-            n_red, n_blue = int(config.get("n_red", 5)), int(config.get("n_blue", 5))
-            if n_red < 1 or n_blue < 1:
-                raise ValueError("Mixing needs at least one red and one blue ball (n_red, n_blue >= 1)")
-            config["objects"] = [Ball(group=0)] * n_red + [Ball(group=1)] * n_blue
+            c = merge_config(self.default_config(), config, type(self).__name__)  # n_red, n_blue >= 1, arena
+            n_red, n_blue = int(c["n_red"]), int(c["n_blue"])
+            red, blue = Ball(group=0), Ball(group=1)
+            check_room([(red, n_red), (blue, n_blue)], float(c["width"]), float(c["height"]),
+                       f"{type(self).__name__}: parameters 'n_red' + 'n_blue' = {n_red} + {n_blue}")
+            config["objects"] = [red] * n_red + [blue] * n_blue
         objects = [parse_object(o) for o in config["objects"]]
         groups = {getattr(o, "group", -1) for o in objects}
         if not all(isinstance(o, Ball) for o in objects) or not groups <= {0, 1} or len(groups) < 2:
