@@ -1,0 +1,109 @@
+"""Residual RL on a classical teacher (issue 29): the wrapper composes the teacher's action with a bounded
+residual, a zero residual is the teacher exactly, and ``ResidualPolicy`` starts at a zero residual."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from magman_env.control.registry import make_controller
+from magman_env.layout import observation_layout
+from magman_env.residual import ResidualAction
+from tasks.catalogue import TASKS
+
+RESIDUAL_TASKS = [name for name, spec in TASKS.items() if any(w == "ResidualAction" for w, _ in spec.wrappers)]
+STEPS = 12
+
+
+def _short(name: str):  # noqa: ANN202
+    return TASKS[name].make(max_episode_steps=STEPS) if "hier" not in name else TASKS[name].make()
+
+
+@pytest.mark.parametrize("name", RESIDUAL_TASKS)
+def test_env_checker(name: str) -> None:
+    check_env(_short(name), skip_render_check=True)
+
+
+@pytest.mark.parametrize("name", RESIDUAL_TASKS)
+def test_zero_residual_is_the_teacher(name: str) -> None:
+    """Stepping the residual env with 0 gives the observations and rewards of the teacher on the plain env."""
+    env = _short(name)
+    wrapper = env
+    while not isinstance(wrapper, ResidualAction):
+        wrapper = wrapper.env
+    teacher = make_controller(wrapper.teacher_name)
+    obs, _ = env.reset(seed=7)
+    # The same episode on a fresh copy of the plain env, driven by the teacher itself.
+    other = _short(name)
+    while not isinstance(other, ResidualAction):
+        other = other.env
+    other = other.env
+    o2, _ = other.reset(seed=7)
+    teacher.reset(other)
+    layout = observation_layout(env)
+    for _ in range(STEPS):
+        obs, r, term, trunc, info = env.step(np.zeros(env.action_space.shape, np.float32))
+        o2, r2, term2, trunc2, _ = other.step(teacher(o2))
+        assert r == r2 and term == term2 and trunc == trunc2
+        inner = layout.latest_frame(obs)[:, :observation_layout(other).per_object] if wrapper._per_object \
+            else np.asarray(obs)[: o2.size]
+        np.testing.assert_array_equal(np.asarray(inner, np.float32).reshape(-1), np.asarray(o2).reshape(-1))
+        if term or trunc:
+            break
+
+
+def test_residual_is_bounded_and_observed() -> None:
+    env = TASKS["shaping-residual"].make(max_episode_steps=STEPS)
+    obs, _ = env.reset(seed=3)
+    wrapper = env
+    while not isinstance(wrapper, ResidualAction):
+        wrapper = wrapper.env
+    layout = observation_layout(env)
+    t = wrapper.teacher_action
+    cols = [layout.column(c) for c in ("teacher_x", "teacher_y")]
+    np.testing.assert_allclose(layout.latest_frame(obs)[:, cols].reshape(-1),
+                               np.clip(t / env.unwrapped.action_space.high, -1, 1), atol=1e-6)
+    composed = wrapper.compose(np.ones(env.action_space.shape))
+    half = (wrapper._high - wrapper._low) / 2
+    assert np.all(composed - t <= wrapper.scale * half + 1e-12)
+    assert np.all(composed <= wrapper._high)
+
+
+@pytest.mark.parametrize("bad", [np.inf, np.nan])
+def test_non_finite_residual_is_refused(bad: float) -> None:
+    env = TASKS["shaping-residual"].make(max_episode_steps=STEPS)
+    env.reset(seed=0)
+    action = np.zeros(env.action_space.shape, np.float32)
+    action[3] = bad
+    with pytest.raises(ValueError, match="action element 3"):
+        env.step(action)
+
+
+def test_bad_scale_and_teacher() -> None:
+    base = TASKS["shaping"].make()
+    with pytest.raises(ValueError, match="scale"):
+        ResidualAction(base, scale=0.0)
+    with pytest.raises(ValueError, match="unknown controller"):
+        ResidualAction(base, teacher="nosuch")
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_residual_policy_starts_at_zero(algo: str, tmp_path) -> None:  # noqa: ANN001
+    """The deterministic action of a fresh ResidualPolicy is exactly 0 on any observation, and the model saves
+    and loads."""
+    import stable_baselines3 as sb3
+
+    import tasks.residual_policy  # noqa: F401
+
+    env = TASKS["shaping-residual"].make(max_episode_steps=STEPS)
+    cls = getattr(sb3, algo.upper())
+    model = cls("ResidualPolicy", env, learning_starts=10, buffer_size=100, seed=0,
+                policy_kwargs={"net_arch": [16, 16]})
+    obs = np.stack([env.observation_space.sample() for _ in range(5)])
+    action, _ = model.predict(obs, deterministic=True)
+    assert np.array_equal(action, np.zeros_like(action))
+    model.learn(30)
+    model.save(tmp_path / "m.zip")
+    loaded = cls.load(tmp_path / "m.zip")
+    np.testing.assert_array_equal(loaded.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0])
