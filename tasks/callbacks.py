@@ -2,13 +2,69 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
 
 RECORDING_NAME = "recording.rrd"
+
+
+def read_evaluations(path: Path) -> dict[str, np.ndarray]:
+    """The arrays of an ``evaluations.npz`` (``timesteps``, ``results``, ``ep_lengths``, maybe ``successes``);
+    a ``ValueError`` naming the file when it does not load (a truncated zip, say)."""
+    try:
+        with np.load(path) as data:
+            return {key: np.array(data[key]) for key in data.files}
+    except Exception as exc:
+        raise ValueError(f"{path} is truncated or corrupt ({type(exc).__name__}: {' '.join(str(exc).split())})"
+                         ) from None
+
+
+class RunEvalCallback(EvalCallback):
+    """SB3's ``EvalCallback`` (deterministic, silent) for a run folder that survives kills and resumes:
+
+    - the schedule is on the run's env steps, not the session's: evaluations fall at multiples of ``eval_freq``
+      steps (per env) of the whole run, so a run resumed in short sessions is still evaluated;
+    - ``evaluations`` and ``best_model`` are written atomically (a temporary file renamed over them), never in
+      place, so a kill cannot truncate them;
+    - :meth:`restore` continues the record (and best score) of earlier sessions."""
+
+    def __init__(self, eval_env: Any, evaluations: Path, best_model: Path, eval_freq: int,
+                 n_eval_episodes: int) -> None:
+        super().__init__(eval_env, n_eval_episodes=n_eval_episodes, eval_freq=eval_freq, log_path=None,
+                         best_model_save_path=None, deterministic=True, verbose=0)
+        self.evaluations_file = Path(evaluations)
+        self.best_model_file = Path(best_model)
+        # SB3 writes its record here after each evaluation; it is renamed over ``evaluations`` at once
+        self.log_path = str(self.evaluations_file.with_name(f".{self.evaluations_file.stem}.tmp-{os.getpid()}.npz"))
+
+    def restore(self, history: dict[str, np.ndarray]) -> None:
+        """Continue the record ``history`` (:func:`read_evaluations`, cut to the resumed checkpoint)."""
+        self.evaluations_timesteps = [int(t) for t in history["timesteps"]]
+        self.evaluations_results = [list(r) for r in history["results"]]
+        self.evaluations_length = [list(r) for r in history["ep_lengths"]]
+        if "successes" in history and len(history["successes"]):
+            self.evaluations_successes = [list(r) for r in history["successes"]]
+        if self.evaluations_results:
+            self.best_mean_reward = float(max(np.mean(r) for r in self.evaluations_results))
+
+    def _on_training_start(self) -> None:
+        super()._on_training_start()
+        self.n_calls = int(self.model.num_timesteps) // int(self.model.n_envs)  # the run's steps so far
+
+    def _on_step(self) -> bool:
+        evaluated, best = len(self.evaluations_timesteps), self.best_mean_reward
+        go_on = super()._on_step()
+        if len(self.evaluations_timesteps) > evaluated:
+            os.replace(self.log_path, self.evaluations_file)
+        if self.best_mean_reward > best:
+            tmp = self.best_model_file.with_name(f".{self.best_model_file.stem}.tmp-{os.getpid()}.zip")
+            self.model.save(tmp)
+            os.replace(tmp, self.best_model_file)
+        return go_on
 
 
 class RerunCallback(BaseCallback):

@@ -8,7 +8,9 @@
 ``view --agent FOLDER``.
 
 Every error is one line on stderr naming the problem (and the valid values) with exit status 2, and leaves no
-run folder behind; ``--debug`` shows the traceback instead.
+run folder behind; ``--debug`` shows the traceback instead. Ctrl-C in any command is one line
+(``<command>: interrupted``) with exit status 130; ``train`` stopped by SIGTERM saves its checkpoint and exits
+143 (by Ctrl-C, 130).
 """
 
 from __future__ import annotations
@@ -20,8 +22,13 @@ from collections.abc import Callable
 COMMANDS = ("train", "baseline", "evaluate", "sweep", "sweep-worker", "report", "view")
 
 
+#: exit status of a command stopped by Ctrl-C (128 + SIGINT, as a shell reports it)
+INTERRUPTED = 130
+
+
 def _early_threads(argv: list[str]) -> None:
-    """Give OpenMP its thread count before anything imports torch (``--threads N``, default 1)."""
+    """Give OpenMP its thread count before anything imports torch (``--threads N``, default 1); a
+    :class:`~tasks.errors.UsageError` for a negative count."""
     from tasks.threads import DEFAULT_THREADS, thread_env
 
     threads = DEFAULT_THREADS
@@ -62,11 +69,16 @@ def main(argv: list[str] | None = None) -> None:
         print(f"usage: python -m tasks.cli {{{','.join(COMMANDS)}}} ... [--debug]"
               + (f"; unknown command {argv[0]!r}" if argv else ""), file=sys.stderr)
         raise SystemExit(2)
-    _early_threads(argv[1:])
     try:
+        _early_threads(argv[1:])
         _command(argv[0])(argv[1:])
-    except (SystemExit, KeyboardInterrupt):
+    except SystemExit:
         raise
+    except KeyboardInterrupt:
+        if debug:
+            raise
+        print(f"\n{argv[0]}: interrupted", file=sys.stderr)
+        raise SystemExit(INTERRUPTED) from None
     except Exception as exc:
         if debug:
             raise

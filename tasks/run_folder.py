@@ -5,22 +5,31 @@ logs/<algo>/<TaskId>_<n>/           TaskId: the task's own id made path-safe, e.
     replay_buffer.pkl               its replay buffer (same)
     best_model.zip                  best evaluation so far
     evaluations.npz                 SB3's EvalCallback record (timesteps, results, successes)
-    0.monitor.csv                   episode rewards and lengths (SB3 Monitor; a resume appends)
+    0.monitor.csv                   episode rewards and lengths (SB3 Monitor; a resume cuts it back to
+                                    the checkpoint and appends; ``t`` counts from the run's start)
     timing.yml                      env steps and wall time, all sessions together
     recording.rrd                   Rerun: evaluation episodes and training scalars (``make view RUN=...``)
     tb/                             TensorBoard
-    checkpoints/<steps>/            model.zip, replay_buffer.pkl, vecnormalize.pkl, state.yml (written last)
+    checkpoints/<steps>/            model.zip, replay_buffer.pkl, vecnormalize.pkl, evaluations.npz (a copy),
+                                    state.yml (written last)
     <TaskId>/config.yml, args.yml   the hyperparameters and the command's arguments
     <TaskId>/vecnormalize.pkl       VecNormalize statistics (where the zoo keeps them)
+    .lock                           only while a process trains in the folder: its pid (see :class:`RunLock`)
 
 A checkpoint is written into a temporary folder and renamed into ``checkpoints/`` only when complete, so a
-kill at any moment leaves the previous checkpoint intact; ``state.yml`` records each file's size, so a
-truncated file is recognised rather than loaded.
+kill at any moment leaves the previous checkpoint intact; ``state.yml`` records each file's size and SHA-256,
+so a truncated or corrupted file is recognised rather than loaded, and the number of rows each monitor file
+had, so a resume cuts the episodes logged after the checkpoint (:meth:`RunFolder.trim_monitors`). Rotation
+keeps the newest :data:`KEEP_CHECKPOINTS` intact checkpoints, never a corrupt one in place of an intact one.
+Every file of the folder is replaced atomically (a hidden ``.<name>.tmp-<pid>`` renamed over it); one process
+at a time trains in a folder (:meth:`RunFolder.lock`), and it removes the temporary files a killed one left.
 """
 
 from __future__ import annotations
 
 import contextlib
+import fcntl
+import hashlib
 import os
 import re
 import shutil
@@ -32,10 +41,16 @@ from typing import Any
 import yaml
 
 from tasks.errors import UsageError
+from tasks.yaml_io import safe_load
 
 LOG_DIR = Path("logs")
 CHECKPOINTS = "checkpoints"
 KEEP_CHECKPOINTS = 2
+LOCK_FILE = ".lock"
+#: the two header lines of an SB3 monitor file (``#{"t_start": ...}`` and the column names)
+MONITOR_HEADER = 2
+#: SHA-256 digests already computed in this process, by (path, inode, size, mtime in ns)
+_DIGESTS: dict[tuple[str, int, int, int], str] = {}
 
 
 def env_folder_name(env_id: str) -> str:
@@ -51,15 +66,91 @@ def atomic_write_text(path: Path, text: str) -> None:
 
 
 def _link_or_copy(src: Path, dst: Path) -> None:
-    """Make ``dst`` the content of ``src`` atomically (a hard link where the file system allows)."""
+    """Make ``dst`` the content of ``src`` atomically (a hard link where the file system allows). Nothing is
+    left behind: when ``dst`` already is ``src`` (a second save at the same step) rename(2) would keep the
+    temporary link, so it is not made, and a temporary that survives the rename is removed."""
+    if dst.exists() and os.path.samefile(src, dst):
+        return
     tmp = dst.with_name(f".{dst.name}.tmp-{os.getpid()}")
     with contextlib.suppress(FileNotFoundError):
         tmp.unlink()
     try:
-        os.link(src, tmp)
-    except OSError:
-        shutil.copy2(src, tmp)
-    os.replace(tmp, dst)
+        try:
+            os.link(src, tmp)
+        except OSError:
+            shutil.copy2(src, tmp)
+        os.replace(tmp, dst)
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
+
+
+def sha256(path: Path, fresh: bool = False) -> str:
+    """The SHA-256 of the file ``path`` (hex). Computed once per process for a file whose inode, size and
+    modification time are unchanged, unless ``fresh``."""
+    st = path.stat()
+    key = (str(path), st.st_ino, st.st_size, st.st_mtime_ns)
+    if fresh or key not in _DIGESTS:
+        digest = hashlib.sha256()
+        with open(path, "rb") as fh:
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                digest.update(block)
+        _DIGESTS[key] = digest.hexdigest()
+    return _DIGESTS[key]
+
+
+def complete_lines(path: Path) -> list[str]:
+    """The lines of ``path`` that end in a newline (a kill mid-write leaves a partial last line)."""
+    lines = path.read_text().splitlines(keepends=True)
+    return lines[:-1] if lines and not lines[-1].endswith("\n") else lines
+
+
+class RunLock:
+    """The exclusive lock of a run folder (``flock`` on ``<run>/.lock``, which holds the owner's pid): one
+    process at a time trains or resumes in a folder. The lock goes with the process (a ``kill -9`` frees it);
+    the file is removed on release."""
+
+    def __init__(self, folder: Path) -> None:
+        self.path = folder / LOCK_FILE
+        self._fd: int | None = None
+
+    def acquire(self) -> RunLock:
+        """Take the lock; a :class:`UsageError` naming the process that holds it."""
+        while True:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                holder = os.read(fd, 32).decode(errors="replace").strip() or "unknown"
+                os.close(fd)
+                raise UsageError(f"{self.path.parent} is in use by process {holder} (a train or resume of it "
+                                 "is running; one process per run folder): wait for it or stop it") from None
+            try:
+                same = os.fstat(fd).st_ino == os.stat(self.path).st_ino
+            except FileNotFoundError:  # released (and removed) by its owner between our open and flock
+                same = False
+            if same:
+                break
+            os.close(fd)
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode())
+        self._fd = fd
+        return self
+
+    def release(self) -> None:
+        """Remove the lock file and free the lock (a no-op when not held)."""
+        if self._fd is None:
+            return
+        with contextlib.suppress(FileNotFoundError):
+            self.path.unlink()
+        os.close(self._fd)
+        self._fd = None
+
+    def __enter__(self) -> RunLock:
+        return self if self._fd is not None else self.acquire()
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()
 
 
 @dataclass(frozen=True)
@@ -85,14 +176,29 @@ class Checkpoint:
         path = self.path / "vecnormalize.pkl"
         return path if "vecnormalize.pkl" in self.state.get("files", {}) else None
 
-    def problem(self) -> str | None:
-        """Why this checkpoint cannot be loaded (a missing or truncated file), or None."""
+    @property
+    def evaluations(self) -> Path | None:
+        """The copy of the run's ``evaluations.npz`` as of this checkpoint (None: none was taken)."""
+        return self.path / "evaluations.npz" if "evaluations.npz" in self.state.get("files", {}) else None
+
+    @property
+    def monitor_rows(self) -> dict[str, int] | None:
+        """Episode rows of each monitor file when the checkpoint was written (None: not recorded)."""
+        rows = self.state.get("monitor_rows")
+        return {str(k): int(v) for k, v in rows.items()} if isinstance(rows, dict) else None
+
+    def problem(self, fresh: bool = False) -> str | None:
+        """Why this checkpoint cannot be loaded (a missing, truncated or corrupted file: its size or SHA-256 is
+        not the one in ``state.yml``), or None. ``fresh``: recompute every checksum (see :func:`sha256`)."""
+        digests = self.state.get("sha256") or {}
         for name, size in (self.state.get("files") or {}).items():
             path = self.path / name
             if not path.exists():
                 return f"{path} is missing"
             if path.stat().st_size != size:
                 return f"{path} is truncated or corrupt ({path.stat().st_size} of {size} bytes)"
+            if name in digests and sha256(path, fresh) != digests[name]:
+                return f"{path} is corrupt (its SHA-256 is not the one in state.yml)"
         return None
 
 
@@ -102,6 +208,7 @@ class RunFolder:
     def __init__(self, path: str | Path, name: str) -> None:
         self.path = Path(path)
         self.name = name
+        self._written: set[Path] = set()  # the checkpoints this object wrote (intact when written)
 
     def __repr__(self) -> str:
         return f"RunFolder({str(self.path)!r})"
@@ -165,6 +272,21 @@ class RunFolder:
         """Delete the folder (a new run that failed before it trained)."""
         shutil.rmtree(self.path, ignore_errors=True)
 
+    def lock(self) -> RunLock:
+        """Take the folder's exclusive lock (``with run.lock(): ...``); a :class:`UsageError` naming the pid of
+        the process that holds it."""
+        return RunLock(self.path).acquire()
+
+    def remove_temporaries(self) -> None:
+        """Remove the temporary files and folders (``.<name>.tmp-<pid>``, ``checkpoints/.tmp-*``) a killed
+        session left. Only under :meth:`lock`: then no other process is writing them."""
+        for tmp in [*self.path.glob(".*.tmp-*"), *self.meta.glob(".*.tmp-*"), *self.checkpoint_dir.glob(".tmp-*")]:
+            if tmp.is_dir():
+                shutil.rmtree(tmp, ignore_errors=True)
+            else:
+                with contextlib.suppress(FileNotFoundError):
+                    tmp.unlink()
+
     # -- the layout -----------------------------------------------------------------------------------------
     @property
     def meta(self) -> Path:
@@ -223,10 +345,52 @@ class RunFolder:
         existing = self.recordings()
         return self.path / ("recording.rrd" if not existing else f"recording-{len(existing) + 1}.rrd")
 
+    # -- monitor files --------------------------------------------------------------------------------------
+    def monitor_files(self) -> list[Path]:
+        """The SB3 monitor files (``<rank>.monitor.csv``, one per training env)."""
+        return sorted(self.path.glob("*.monitor.csv"))
+
+    def monitor_rows(self) -> dict[str, int]:
+        """Complete episode rows in each monitor file now (recorded in every checkpoint)."""
+        return {p.name: max(0, len(complete_lines(p)) - MONITOR_HEADER) for p in self.monitor_files()}
+
+    def monitor_start(self, rank: int = 0) -> float | None:
+        """The ``t_start`` (Unix time, s) in the header of monitor file ``rank``; None without one. A resumed
+        Monitor counts its ``t`` column from it, so ``t`` keeps growing across sessions."""
+        import json
+
+        path = self.path / f"{rank}.monitor.csv"
+        try:
+            with open(path) as fh:
+                first = fh.readline()
+            return float(json.loads(first[1:])["t_start"]) if first.startswith("#") else None
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    def trim_monitors(self, rows: dict[str, int] | None, steps_per_env: int) -> None:
+        """Cut every monitor file back to a checkpoint: to its recorded ``rows`` (:attr:`Checkpoint.monitor_rows`)
+        or, for a checkpoint that has none, to the episodes whose lengths add up to at most ``steps_per_env``.
+        The episodes a killed session logged after its last checkpoint (and a partial last line) go; each file
+        is rewritten atomically, and only when it changes."""
+        for path in self.monitor_files():
+            lines = path.read_text().splitlines(keepends=True)
+            head, body = lines[:MONITOR_HEADER], complete_lines(path)[MONITOR_HEADER:]
+            if rows is not None:
+                keep = body[: rows.get(path.name, 0)]
+            else:
+                keep, total = [], 0
+                for line in body:
+                    total += int(float(line.split(",")[1]))
+                    if total > steps_per_env:
+                        break
+                    keep.append(line)
+            if len(head) + len(keep) != len(lines):
+                atomic_write_text(path, "".join(head + keep))
+
     # -- metadata -------------------------------------------------------------------------------------------
     def _read_yaml(self, path: Path) -> Any:
         try:
-            return yaml.safe_load(path.read_text())
+            return safe_load(path.read_text())
         except FileNotFoundError:
             raise UsageError(f"{self.path} is not a complete run folder: {path} is missing") from None
         except yaml.YAMLError:
@@ -269,64 +433,98 @@ class RunFolder:
                 if not path.name.isdigit() or not (path / "state.yml").exists():
                     continue
                 try:
-                    state = yaml.safe_load((path / "state.yml").read_text())
+                    state = safe_load((path / "state.yml").read_text())
                 except yaml.YAMLError:
                     continue
                 if isinstance(state, dict):
                     out.append(Checkpoint(path, int(path.name), state))
         return sorted(out, key=lambda c: c.steps)
 
-    def latest_checkpoint(self) -> Checkpoint:
-        """The newest complete checkpoint; a run from before checkpoints resumes from its root files.
-        :class:`UsageError` when there is none (naming the newest one's problem)."""
-        problems = []
-        for ckpt in reversed(self.checkpoints()):
-            problem = ckpt.problem()
+    def scan_checkpoints(self, fresh: bool = False) -> tuple[list[Checkpoint], list[tuple[Checkpoint, str]]]:
+        """The intact checkpoints, oldest first, and the others with their problem (:meth:`Checkpoint.problem`;
+        ``fresh``: every checksum recomputed)."""
+        intact, broken = [], []
+        for ckpt in self.checkpoints():
+            problem = ckpt.problem(fresh)
             if problem is None:
-                return ckpt
-            problems.append(problem)
-        if not problems and self.model.exists():  # a run folder from before checkpoints
-            stats = self.vecnormalize if self.vecnormalize.exists() else None
-            return Checkpoint(self.path, -1, {"legacy": True, "model": str(self.model),
-                                              "replay_buffer": str(self.replay_buffer),
-                                              "vecnormalize": str(stats) if stats else None})
-        detail = f": {problems[0]}" if problems else f" (no {CHECKPOINTS}/ and no {self.model.name})"
+                intact.append(ckpt)
+            else:
+                broken.append((ckpt, problem))
+        return intact, broken
+
+    def latest_checkpoint(self, fresh: bool = False) -> Checkpoint:
+        """The newest intact checkpoint (a newer corrupt one is passed over); a run from before checkpoints
+        resumes from its root files. :class:`UsageError` when there is none (naming the newest one's problem)."""
+        intact, broken = self.scan_checkpoints(fresh)
+        if intact:
+            return intact[-1]
+        if not broken and self.model.exists():  # a run folder from before checkpoints
+            return self.legacy_checkpoint()
+        detail = f": {broken[-1][1]}" if broken else f" (no {CHECKPOINTS}/ and no {self.model.name})"
         raise UsageError(f"nothing to resume in {self.path}: no complete checkpoint{detail}")
 
+    def legacy_checkpoint(self) -> Checkpoint:
+        """The root files of a run folder from before checkpoints, as a checkpoint."""
+        stats = self.vecnormalize if self.vecnormalize.exists() else None
+        return Checkpoint(self.path, -1, {"legacy": True, "model": str(self.model),
+                                          "replay_buffer": str(self.replay_buffer),
+                                          "vecnormalize": str(stats) if stats else None})
+
     def save_checkpoint(self, model: Any, vecnormalize: Any, state: dict[str, Any]) -> Checkpoint:
-        """Write model, replay buffer and VecNormalize statistics as checkpoint ``model.num_timesteps``
-        (atomically: a temporary folder renamed when complete), point the zoo's root files at it, and keep
-        only the newest :data:`KEEP_CHECKPOINTS`."""
+        """Write model, replay buffer, VecNormalize statistics and a copy of ``evaluations.npz`` as checkpoint
+        ``model.num_timesteps`` (atomically: a temporary folder renamed when complete; ``state.yml`` with each
+        file's size and SHA-256 and the monitor files' row counts), point the zoo's root files at it, and keep
+        the newest :data:`KEEP_CHECKPOINTS` intact ones. A checkpoint at the same step that this object did
+        not write (a killed session's) is replaced."""
         steps = int(model.num_timesteps)
         self.checkpoint_dir.mkdir(exist_ok=True)
         final = self.checkpoint_dir / f"{steps:010d}"
-        if not (final / "state.yml").exists():
-            tmp = self.checkpoint_dir / f".tmp-{steps}-{os.getpid()}"
-            shutil.rmtree(tmp, ignore_errors=True)
-            tmp.mkdir()
-            model.save(tmp / "model.zip")
-            if hasattr(model, "save_replay_buffer") and getattr(model, "replay_buffer", None) is not None:
-                model.save_replay_buffer(tmp / "replay_buffer.pkl")
-            if vecnormalize is not None:
-                vecnormalize.save(str(tmp / "vecnormalize.pkl"))
-            files = {p.name: p.stat().st_size for p in sorted(tmp.iterdir())}
-            state = {**state, "num_timesteps": steps, "saved_at": time.time(), "files": files}
-            for p in tmp.iterdir():
-                with open(p, "rb") as fh:
-                    os.fsync(fh.fileno())
-            (tmp / "state.yml").write_text(yaml.safe_dump(state))
-            shutil.rmtree(final, ignore_errors=True)  # a partial one of a killed session
-            os.replace(tmp, final)
-        ckpt = Checkpoint(final, steps, yaml.safe_load((final / "state.yml").read_text()))
+        if final not in self._written:
+            self._write_checkpoint(final, model, vecnormalize, state)
+            self._written.add(final)
+        ckpt = Checkpoint(final, steps, safe_load((final / "state.yml").read_text()))
         _link_or_copy(ckpt.model, self.model)
         if ckpt.replay_buffer.exists():
             _link_or_copy(ckpt.replay_buffer, self.replay_buffer)
         if ckpt.vecnormalize is not None:
             self.meta.mkdir(exist_ok=True)
             _link_or_copy(ckpt.vecnormalize, self.vecnormalize)
-        for old in self.checkpoints()[:-KEEP_CHECKPOINTS]:
-            shutil.rmtree(old.path, ignore_errors=True)
+        self._rotate(ckpt)
         for tmp in self.checkpoint_dir.glob(".tmp-*"):
             if not tmp.name.endswith(f"-{os.getpid()}"):
                 shutil.rmtree(tmp, ignore_errors=True)  # left by a killed session
         return ckpt
+
+    def _write_checkpoint(self, final: Path, model: Any, vecnormalize: Any, state: dict[str, Any]) -> None:
+        steps = int(model.num_timesteps)
+        tmp = self.checkpoint_dir / f".tmp-{steps}-{os.getpid()}"
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir()
+        model.save(tmp / "model.zip")
+        if hasattr(model, "save_replay_buffer") and getattr(model, "replay_buffer", None) is not None:
+            model.save_replay_buffer(tmp / "replay_buffer.pkl")
+        if vecnormalize is not None:
+            vecnormalize.save(str(tmp / "vecnormalize.pkl"))
+        if self.evaluations.exists():
+            shutil.copy2(self.evaluations, tmp / "evaluations.npz")
+        for p in tmp.iterdir():
+            with open(p, "rb") as fh:
+                os.fsync(fh.fileno())
+        paths = sorted(tmp.iterdir())
+        state = {**state, "num_timesteps": steps, "saved_at": time.time(),
+                 "files": {p.name: p.stat().st_size for p in paths},
+                 "sha256": {p.name: sha256(p, fresh=True) for p in paths},
+                 "monitor_rows": self.monitor_rows()}
+        (tmp / "state.yml").write_text(yaml.safe_dump(state))
+        shutil.rmtree(final, ignore_errors=True)  # a partial one, or another session's at this step
+        os.replace(tmp, final)
+
+    def _rotate(self, newest: Checkpoint) -> None:
+        """Keep ``newest`` and the intact checkpoints before it, :data:`KEEP_CHECKPOINTS` in all; remove the
+        rest (older ones, corrupt ones, and any after ``newest``: a killed session's, that it replaces)."""
+        intact, _ = self.scan_checkpoints()
+        older = [c.path for c in intact if c.steps < newest.steps]
+        keep = {newest.path, *(older[-(KEEP_CHECKPOINTS - 1):] if KEEP_CHECKPOINTS > 1 else [])}
+        for ckpt in self.checkpoints():
+            if ckpt.path not in keep:
+                shutil.rmtree(ckpt.path, ignore_errors=True)

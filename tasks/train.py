@@ -3,16 +3,21 @@
 
 ``steps`` is the run's TOTAL number of env steps: a new run trains ``steps`` (default the zoo's
 ``n_timesteps``); a resumed run continues from its newest complete checkpoint until it has ``steps`` in all
-(default: the total it was started with).
+(default: the total it was started with). One process at a time trains in a run folder (it holds the folder's
+lock); a session stopped by SIGTERM or Ctrl-C saves its checkpoint and ``main`` exits 143 or 130.
 """
 
 from __future__ import annotations
 
 import contextlib
+import os
 import pickle
 import signal
+import sys
 import threading
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -192,21 +197,6 @@ def _checkpoint_callback(run: RunFolder, freq: int, stop: _Stop, state: Any):  #
     return CheckpointCallback()
 
 
-def _eval_history(run: RunFolder, callback: Any, upto: int) -> None:
-    """Continue an EvalCallback's record (and best score) from the run's ``evaluations.npz``."""
-    if not run.evaluations.exists():
-        return
-    data = np.load(run.evaluations)
-    keep = data["timesteps"] <= upto
-    callback.evaluations_timesteps = list(data["timesteps"][keep])
-    callback.evaluations_results = [list(r) for r in data["results"][keep]]
-    callback.evaluations_length = [list(r) for r in data["ep_lengths"][keep]]
-    if "successes" in data and len(data["successes"]):
-        callback.evaluations_successes = [list(r) for r in data["successes"][keep]]
-    if callback.evaluations_results:
-        callback.best_mean_reward = float(max(np.mean(r) for r in callback.evaluations_results))
-
-
 def _open_agent_and_stats(hyper: dict[str, Any], algo: str) -> tuple[Any, Any]:
     """The zoo key ``trained_agent``'s agent and its VecNormalize statistics (None when it does not
     normalise); a :class:`UsageError` when its normalisation is not the run's."""
@@ -218,8 +208,9 @@ def _open_agent_and_stats(hyper: dict[str, Any], algo: str) -> tuple[Any, Any]:
     return agent, (_read_stats(agent.vecnormalize) if agent.vecnormalize is not None else None)
 
 
-def _check_inputs(seed: int, steps: int | None, eval_freq: int, eval_episodes: int, checkpoint_freq: int) -> None:
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+def _check_inputs(seed: int | None, steps: int | None, eval_freq: int, eval_episodes: int,
+                  checkpoint_freq: int) -> None:
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED):
         raise UsageError(f"seed must be an integer from 0 to {MAX_SEED} (got {seed!r})")
     if steps is not None:
         positive_int("steps (the run's total env steps)", steps)
@@ -257,186 +248,354 @@ def _read_stats(path: Path) -> Any:
         raise UsageError(f"{path} is truncated or corrupt ({type(exc).__name__})") from None
 
 
-def train(task: str | None, algo: str | None = None, seed: int = 0, steps: int | None = None,
+def _warn(message: str) -> None:
+    """A one-line warning on stderr."""
+    print(f"warning: {' '.join(message.split())}", file=sys.stderr, flush=True)
+
+
+def _resume_checkpoint(run: RunFolder, algo: str) -> tuple[Checkpoint, Any, Any]:
+    """The newest checkpoint of ``run`` that is intact (every checksum recomputed) and loads, with its model
+    and VecNormalize statistics. Each newer one passed over (corrupt, or not loading) is named in a one-line
+    warning; a :class:`UsageError` naming the newest one's problem when none loads."""
+    intact, broken = run.scan_checkpoints(fresh=True)
+    if not intact:  # a run folder from before checkpoints, or the error naming the newest one's problem
+        ckpt = run.latest_checkpoint(fresh=True)
+        return (ckpt, *_load_checkpoint(run, algo, ckpt))
+    failed: list[tuple[int, str]] = []
+    first_error: UsageError | None = None
+    for ckpt in reversed(intact):
+        try:
+            model, stats = _load_checkpoint(run, algo, ckpt)
+        except UsageError as exc:
+            failed.append((ckpt.steps, str(exc)))
+            first_error = first_error or exc
+            continue
+        passed = sorted([(c.steps, problem) for c, problem in broken if c.steps > ckpt.steps] + failed,
+                        reverse=True)
+        for _, problem in passed:
+            _warn(f"{problem}; resuming from the previous intact checkpoint {ckpt.path}")
+        return ckpt, model, stats
+    assert first_error is not None
+    raise first_error
+
+
+def _evaluations_at(run: RunFolder, ckpt: Checkpoint | None, done: int) -> dict[str, np.ndarray] | None:
+    """The evaluation record as of the resumed checkpoint (reads only): the checkpoint's own copy, else the
+    run's ``evaluations.npz`` cut to its first ``done`` env steps; None without one. A file that does not load
+    is named in a one-line warning and passed over."""
+    from tasks.callbacks import read_evaluations
+
+    for path in (ckpt.evaluations if ckpt is not None else None, run.evaluations):
+        if path is None or not path.exists():
+            continue
+        try:
+            data = read_evaluations(path)
+        except ValueError as exc:
+            _warn(f"{exc}; " + ("its evaluations are dropped (moved to evaluations.npz.corrupt)"
+                                if path == run.evaluations else "using the run's evaluations.npz"))
+            continue
+        keep = data["timesteps"] <= done
+        return {k: v[keep] for k, v in data.items() if len(v) == len(keep)}
+    return None
+
+
+def _write_evaluations(run: RunFolder, history: dict[str, np.ndarray] | None) -> None:
+    """Make the run's ``evaluations.npz`` the record ``history`` (atomically); with no record, a corrupt file
+    is moved to ``evaluations.npz.corrupt`` and one with only evaluations after the checkpoint removed."""
+    from tasks.callbacks import read_evaluations
+
+    if history is not None and len(history["timesteps"]):
+        tmp = run.evaluations.with_name(f".evaluations.tmp-{os.getpid()}.npz")
+        np.savez(tmp, **history)
+        os.replace(tmp, run.evaluations)
+    elif run.evaluations.exists():
+        try:
+            read_evaluations(run.evaluations)
+        except ValueError:
+            os.replace(run.evaluations, run.evaluations.with_name("evaluations.npz.corrupt"))
+        else:
+            run.evaluations.unlink()
+
+
+def _continue_monitor_clock(env: Any, run: RunFolder) -> None:
+    """Count each resumed Monitor's ``t`` column from its file's ``t_start``, so ``t`` keeps growing across
+    sessions (wall time since the run started, s) instead of restarting at each resume."""
+    for rank in range(env.num_envs):
+        start = run.monitor_start(rank)
+        if start is not None:
+            env.set_attr("t_start", start, indices=[rank])
+
+
+@dataclass
+class _Session:
+    """What one training session of a run starts from: a new run, or a resume at ``done`` env steps."""
+
+    run: RunFolder
+    task: str
+    algo: str
+    seed: int
+    hyper: dict[str, Any]
+    env_overrides: dict[str, Any]
+    eval_episodes: int
+    total: int
+    args: dict[str, Any]
+    resume: bool = False
+    done: int = 0
+    model: Any = None
+    stats: Any = None
+    agent: Any = None  # the trained agent a fine-tuning run starts from
+    in_dagger: bool = False  # a resumed run that was stopped during its demonstrations
+    ckpt: Checkpoint | None = None
+    history: dict[str, np.ndarray] | None = None  # the evaluations to continue
+    segments: list[dict[str, Any]] = field(default_factory=list)
+    wall_before: float = 0.0
+
+
+def _open_resume(run: RunFolder, task: str | None, algo: str | None, seed: int | None, steps: int | None,
+                 overrides: bool) -> _Session:
+    """A resume of ``run`` (held locked) from its newest checkpoint that loads, or from its last DAgger
+    iteration; a :class:`UsageError` for a task, algorithm or seed other than the run's, any override, or
+    nothing to train. Reads only."""
+    args = run.read_args()
+    for key, given in (("task", task), ("algo", algo), ("seed", seed)):
+        if given is not None and given != args.get(key, 0):
+            raise UsageError(f"{run.path} was trained with {key} {args.get(key, 0)!r}, not {given!r} "
+                             f"(leave {key.upper()} out to resume it)")
+    if overrides:
+        raise UsageError("a resumed run keeps its hyperparameters and env parameters; give none")
+    hyper = run.read_hyper()
+    s = _Session(run, args["task"], args["algo"], int(args.get("seed", 0)), hyper,
+                 dict(args.get("env_overrides") or {}), int(args.get("eval_episodes", 5)),
+                 int(steps if steps is not None else args.get("steps", 0)), args, resume=True)
+    s.in_dagger = not run.checkpoints() and has_dagger_state(run.path)
+    if s.in_dagger:  # stopped during DAgger: the model is built as the new run built it, DAgger continues
+        from tasks.demonstrations import STATE_DIR, Demonstrations, load_state
+
+        # a state that does not load fails here, before the folder is written to
+        load_state(run.path / STATE_DIR, Demonstrations.parse(hyper["demonstrations"]), env_seed(s.seed, "demo"))
+        if hyper.get("trained_agent"):
+            s.agent, s.stats = _open_agent_and_stats(hyper, s.algo)
+    else:
+        s.ckpt, s.model, s.stats = _resume_checkpoint(run, s.algo)
+        s.done = int(s.model.num_timesteps)
+        timing = s.ckpt.state if "segments" in s.ckpt.state else run.read_timing()
+        s.segments = [seg for seg in timing.get("segments", []) if seg.get("end_step", 0) <= s.done]
+        s.wall_before = float(timing.get("wall_s", sum(seg["wall_s"] for seg in s.segments)))
+        s.history = _evaluations_at(run, s.ckpt, s.done)
+    if s.total <= s.done:
+        raise UsageError(f"{run.path} already has {s.done} env steps and STEPS is the run's total: give "
+                         f"STEPS above {s.done} to train on")
+    return s
+
+
+def _new_run(task: str | None, algo: str | None, seed: int | None, steps: int | None, eval_episodes: int,
+             hyper_overrides: dict[str, Any] | None, env_overrides: dict[str, Any] | None,
+             conf_file: Path | None, log_dir: Path) -> _Session:
+    """A new run: inputs validated (a bad env parameter or wrapper fails here, before any folder exists),
+    then its folder created."""
+    if task is None:
+        raise UsageError("give a task (or a run to resume)")
+    algo = algo or "sac"
+    seed = 0 if seed is None else seed
+    spec = get_task(task)
+    algo_class(algo)
+    hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
+    hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
+    if hyper.get("demonstrations") and normalize_kwargs(hyper.get("normalize")) is not None:
+        raise UsageError("demonstrations train the actor on raw observations: give no normalize with them")
+    agent, stats = _open_agent_and_stats(hyper, algo) if hyper.get("trained_agent") else (None, None)
+    env_overrides = dict(env_overrides or {})
+    EnvFactory(task, hyper, env_overrides).make().close()
+    total = positive_int("n_timesteps", int(steps if steps is not None else hyper["n_timesteps"]))
+    args = {"task": task, "algo": algo, "seed": seed, "steps": total, "eval_episodes": eval_episodes,
+            "env_overrides": env_overrides, "env_kwargs": {**spec.env_kwargs, **env_overrides}, "resumes": []}
+    s = _Session(RunFolder.create(log_dir, algo, task), task, algo, seed, hyper, env_overrides, eval_episodes,
+                 total, args)
+    s.agent, s.stats = agent, stats
+    return s
+
+
+def train(task: str | None, algo: str | None = None, seed: int | None = None, steps: int | None = None,
           resume: str | Path | None = None, log_dir: Path = LOG_DIR, eval_freq: int = 5000, eval_episodes: int = 5,
           progress_bar: bool = True, hyper_overrides: dict[str, Any] | None = None,
           env_overrides: dict[str, Any] | None = None, rerun: bool = True,
           checkpoint_freq: int = DEFAULT_CHECKPOINT, threads: int | None = DEFAULT_THREADS,
-          conf_file: Path | None = None) -> Path:
+          conf_file: Path | None = None, on_stop: Callable[[str], None] | None = None) -> Path:
     """Train and return the run folder's path.
 
     ``steps`` is the run's total of env steps (see the module docstring). A checkpoint (model, replay buffer,
-    VecNormalize statistics) is written atomically every ``checkpoint_freq`` env steps, at the end, on Ctrl-C
-    and on SIGTERM. ``resume`` (a run folder) continues from its newest complete checkpoint (a run stopped
-    during its demonstrations, from its last finished DAgger iteration): task and algorithm
-    come from the run (giving others is an error), the monitor file, evaluations and timing are appended to,
-    and nothing in the folder changes before the checkpoint has loaded. With ``rerun``, evaluation episodes
-    and training scalars go into the run's recording. ``threads``: torch threads (0 or None: torch's
-    default). Bad inputs raise :class:`UsageError` / ``ValueError`` and leave no run folder behind.
+    VecNormalize statistics, a copy of the evaluations) is written atomically every ``checkpoint_freq`` env
+    steps, at the end, on Ctrl-C and on SIGTERM. ``resume`` (a run folder) continues from its newest intact
+    checkpoint (a corrupt one is passed over with a warning; a run stopped during its demonstrations, from its
+    last finished DAgger iteration): task, algorithm and seed come from the run (giving others is an error);
+    the monitor file and the evaluations are cut back to the checkpoint and continued (the evaluation schedule
+    is on the run's steps), and nothing in the folder changes before the checkpoint has loaded. One process
+    at a time trains in a run folder (a second gets a :class:`UsageError` naming the first's pid). With
+    ``rerun``, evaluation episodes and training scalars go into the run's recording. ``threads``: torch
+    threads (0 or None: torch's default). ``seed``: default 0 on a new run, the run's on a resume.
+    ``on_stop`` is called with ``"SIGTERM"`` or ``"SIGINT"`` when a signal stopped the session (after its
+    checkpoint is saved). Bad inputs raise :class:`UsageError` / ``ValueError`` and leave no run folder behind.
     """
-    from stable_baselines3.common.callbacks import CallbackList, EvalCallback
-
     _check_inputs(seed, steps, eval_freq, eval_episodes, checkpoint_freq)
     set_threads(threads)
-    model: Any = None
-    stats: Any = None
-    agent: Any = None  # the trained agent a fine-tuning run starts from
-    done = 0
-    in_dagger = False  # a resumed run that was stopped during its demonstrations
+    options = {"eval_freq": eval_freq, "progress_bar": progress_bar, "rerun": rerun,
+               "checkpoint_freq": checkpoint_freq, "on_stop": on_stop}
     if resume:
         run = RunFolder.open(resume)
-        args = run.read_args()
-        for key, given in (("task", task), ("algo", algo)):
-            if given is not None and given != args[key]:
-                raise UsageError(f"{run.path} was trained with {key} {args[key]!r}, not {given!r} "
-                                 f"(leave {key.upper()} out to resume it)")
-        if hyper_overrides or env_overrides:
-            raise UsageError("a resumed run keeps its hyperparameters and env parameters; give none")
-        task, algo, seed = args["task"], args["algo"], int(args.get("seed", seed))
-        hyper = run.read_hyper()
-        env_overrides = dict(args.get("env_overrides") or {})
-        eval_episodes = int(args.get("eval_episodes", eval_episodes))
-        total = int(steps if steps is not None else args.get("steps", 0))
-        in_dagger = not run.checkpoints() and has_dagger_state(run.path)
-        if in_dagger:  # stopped during DAgger: the model is built as the new run built it, DAgger continues
-            from tasks.demonstrations import STATE_DIR, Demonstrations, load_state
+        with run.lock():
+            session = _open_resume(run, task, algo, seed, steps, bool(hyper_overrides or env_overrides))
+            return _train_session(session, **options)
+    session = _new_run(task, algo, seed, steps, eval_episodes, hyper_overrides, env_overrides, conf_file, log_dir)
+    try:
+        lock = session.run.lock()
+    except BaseException:
+        session.run.remove()
+        raise
+    with lock:
+        return _train_session(session, **options)
 
-            # a state that does not load fails here, before the folder is written to
-            load_state(run.path / STATE_DIR, Demonstrations.parse(hyper["demonstrations"]), env_seed(seed, "demo"))
-            if hyper.get("trained_agent"):
-                agent, stats = _open_agent_and_stats(hyper, algo)
-            segments, wall_before = [], 0.0
-        else:
-            ckpt = run.latest_checkpoint()
-            model, stats = _load_checkpoint(run, algo, ckpt)
-            done = int(model.num_timesteps)
-            timing = ckpt.state if "segments" in ckpt.state else run.read_timing()
-            segments = [s for s in timing.get("segments", []) if s.get("end_step", 0) <= done]
-            wall_before = float(timing.get("wall_s", sum(s["wall_s"] for s in segments)))
-        if total <= done:
-            raise UsageError(f"{run.path} already has {done} env steps and STEPS is the run's total: give "
-                             f"STEPS above {done} to train on")
-    else:
-        if task is None:
-            raise UsageError("give a task (or a run to resume)")
-        algo = algo or "sac"
-        spec = get_task(task)
-        algo_class(algo)
-        hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
-        hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
-        if hyper.get("demonstrations") and normalize_kwargs(hyper.get("normalize")) is not None:
-            raise UsageError("demonstrations train the actor on raw observations: give no normalize with them")
-        if hyper.get("trained_agent"):
-            agent, stats = _open_agent_and_stats(hyper, algo)
-        env_overrides = dict(env_overrides or {})
-        factory = EnvFactory(task, hyper, env_overrides)
-        factory.make().close()  # a bad env parameter or wrapper fails here, before any folder exists
-        total = int(steps if steps is not None else hyper["n_timesteps"])
-        positive_int("n_timesteps", total)
-        run = RunFolder.create(log_dir, algo, task)
-        segments, wall_before = [], 0.0
-        args = {"task": task, "algo": algo, "seed": seed, "steps": total, "eval_episodes": eval_episodes,
-                "env_overrides": env_overrides, "env_kwargs": {**spec.env_kwargs, **env_overrides},
-                "resumes": []}
-    spec = get_task(task)
-    factory = EnvFactory(task, hyper, env_overrides)
+
+def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool, checkpoint_freq: int,
+                   on_stop: Callable[[str], None] | None) -> Path:
+    """Build the envs and the model of session ``s``, write the run's metadata, then train (DAgger first where
+    the run has ``demonstrations``) and save; the run folder is locked by the caller."""
+    from tasks.callbacks import RunEvalCallback
+
+    run, seed, done = s.run, s.seed, s.done
+    spec = get_task(s.task)
+    factory = EnvFactory(s.task, s.hyper, s.env_overrides)
     env: Any = None
     eval_env: Any = None
 
     def discard() -> None:
-        """A new run failed before training: close its envs and (not on a resume) remove its folder."""
+        """A session failed before training: close its envs and (not on a resume) remove its folder."""
         for e in (env, eval_env):
             if e is not None:
                 with contextlib.suppress(Exception):
                     e.close()
-        if not resume:
+        if not s.resume:
             run.remove()
 
     try:
-        env = factory.normalized(factory.make_vec(env_seed(seed, "train", done), run.path, append=bool(resume)),
-                                 stats=stats)
+        if s.resume and not s.in_dagger:  # the episodes logged after the checkpoint go (the model has loaded)
+            run.trim_monitors(s.ckpt.monitor_rows if s.ckpt else None, done // factory.n_envs)
+        env = factory.normalized(factory.make_vec(env_seed(seed, "train", done), run.path, append=s.resume),
+                                 stats=s.stats)
+        if s.resume:
+            _continue_monitor_clock(env, run)
         eval_env = factory.normalized(factory.make_vec(env_seed(seed, "eval", done), None, n_envs=1),
                                       training=False)
-        if model is not None:
+        if s.model is not None:
+            model = s.model
             model.set_env(env)
             model.tensorboard_log = str(run.tb)
-        elif agent is not None:
-            model = fine_tune_model(agent, algo, hyper, env, seed, run.tb)
+        elif s.agent is not None:
+            model = fine_tune_model(s.agent, s.algo, s.hyper, env, seed, run.tb)
         else:
-            model = build_model(algo, hyper, env, seed, run.tb)
+            model = build_model(s.algo, s.hyper, env, seed, run.tb)
+        freq = max(1, min(eval_freq, s.total))
+        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, s.eval_episodes)
+        if s.history is not None:
+            eval_cb.restore(s.history)
     except BaseException:
         discard()
         raise
-    # the model is loaded: only now is the folder written to
-    if resume:
-        args["resumes"] = [*args.get("resumes", []), {"from_step": done, "steps": total, "at": time.time()}]
-        args["steps"] = total
-    run.write_meta(spec.gym_id, hyper, args)
+    # the session is ready: only now is the rest of the folder written to (and a resume recorded)
+    if s.resume:
+        run.remove_temporaries()
+        if not s.in_dagger:
+            _write_evaluations(run, s.history)
+        s.args["resumes"] = [*s.args.get("resumes", []), {"from_step": done, "steps": s.total, "at": time.time()}]
+        s.args["steps"] = s.total
+    run.write_meta(spec.gym_id, s.hyper, s.args)
     stop = _Stop()
-    if hyper.get("demonstrations") and (in_dagger or not resume):
-        try:
-            wall_before += _learn_from_demonstrations(model, factory, hyper, seed, run, stop)
-        except (Terminated, KeyboardInterrupt) as exc:  # the finished iterations are kept in the run folder
-            for e in (env, eval_env):
-                e.close()
-            print(f"\n{'terminated (SIGTERM)' if isinstance(exc, Terminated) else 'interrupted'} during the "
-                  f"demonstrations; their finished iterations are saved in {run.path} "
-                  f"(RESUME={run.path} continues them)")
-            return run.path
-        except BaseException:
-            discard()
-            raise
-    freq = max(1, min(eval_freq, total))
-    eval_cb = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=freq, log_path=str(run.path),
-                           best_model_save_path=str(run.path), deterministic=True, verbose=0)
-    if resume:
-        _eval_history(run, eval_cb, done)
+    wall_before = s.wall_before
+    try:
+        if s.hyper.get("demonstrations") and (s.in_dagger or not s.resume):
+            try:
+                wall_before += _learn_from_demonstrations(model, factory, s.hyper, seed, run, stop)
+            except (Terminated, KeyboardInterrupt) as exc:  # the finished iterations are kept in the run folder
+                for e in (env, eval_env):
+                    e.close()
+                signame = "SIGTERM" if isinstance(exc, Terminated) else "SIGINT"
+                print(f"\n{_STOPPED[signame]} during the demonstrations; their finished iterations are saved in "
+                      f"{run.path} (RESUME={run.path} continues them)")
+                if on_stop is not None:
+                    on_stop(signame)
+                return run.path
+            except BaseException:
+                discard()
+                raise
+        stopped = _learn(s, model, env, eval_env, eval_cb, factory, freq, wall_before, stop, progress_bar, rerun,
+                         checkpoint_freq)
+    finally:
+        if run.path.exists():
+            run.remove_temporaries()
+    if stopped is not None:
+        print(f"\n{_STOPPED[stopped]} after {model.num_timesteps} steps; checkpoint saved in {run.path} "
+              f"(RESUME={run.path} continues it)")
+        if on_stop is not None:
+            on_stop(stopped)
+    return run.path
+
+
+#: how a session stopped by each signal is reported
+_STOPPED = {"SIGTERM": "terminated (SIGTERM)", "SIGINT": "interrupted"}
+
+
+def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, factory: EnvFactory, freq: int,
+           wall_before: float, stop: _Stop, progress_bar: bool, rerun: bool, checkpoint_freq: int) -> str | None:
+    """The RL steps of session ``s`` up to the run's total, with the periodic evaluations, checkpoints and
+    recording, and the final save; returns the signal that stopped it (``"SIGTERM"``, ``"SIGINT"``) or None."""
+    from stable_baselines3.common.callbacks import CallbackList
+
+    run, done = s.run, s.done
     start = time.perf_counter()
 
     def save() -> None:
         wall = round(wall_before + time.perf_counter() - start, 3)
         segment = {"start_step": done, "end_step": int(model.num_timesteps),
                    "wall_s": round(time.perf_counter() - start, 3)}
-        timing = {"num_timesteps": int(model.num_timesteps), "wall_s": wall, "segments": [*segments, segment]}
-        run.save_checkpoint(model, model.get_vec_normalize_env(), {**timing, "task": task, "algo": algo})
+        timing = {"num_timesteps": int(model.num_timesteps), "wall_s": wall, "segments": [*s.segments, segment]}
+        run.save_checkpoint(model, model.get_vec_normalize_env(), {**timing, "task": s.task, "algo": s.algo})
         run.write_timing(timing)
 
     callbacks: list[Any] = [eval_cb, _checkpoint_callback(run, checkpoint_freq, stop, save)]
-    if hyper.get("actor_warmup"):
+    if s.hyper.get("actor_warmup"):
         from tasks.callbacks import ActorWarmup
 
-        callbacks.insert(0, ActorWarmup(int(hyper["actor_warmup"])))
+        callbacks.insert(0, ActorWarmup(int(s.hyper["actor_warmup"])))
     recorder = None
     if rerun:
         from tasks.callbacks import RerunCallback
 
-        recorder = RerunCallback(run.path, factory.make, freq, n_episodes=1, seed=env_seed(seed, "recorder"),
+        recorder = RerunCallback(run.path, factory.make, freq, n_episodes=1, seed=env_seed(s.seed, "recorder"),
                                  path=run.next_recording())
         callbacks.append(recorder)
-    interrupted = None
+    stopped = None
     try:
         with stop:
-            model.learn(total_timesteps=total - done, callback=CallbackList(callbacks), progress_bar=progress_bar,
-                        reset_num_timesteps=not resume, tb_log_name="run")
+            model.learn(total_timesteps=s.total - done, callback=CallbackList(callbacks),
+                        progress_bar=progress_bar, reset_num_timesteps=not s.resume, tb_log_name="run")
     except Terminated:
-        interrupted = "terminated (SIGTERM)"
+        stopped = "SIGTERM"
     except KeyboardInterrupt:
-        interrupted = "interrupted"
+        stopped = "SIGINT"
     finally:
         save()
-        if recorder is not None and interrupted:
+        if recorder is not None and stopped:
             recorder.close()
         env.close()
         eval_env.close()
-    if interrupted:
-        print(f"\n{interrupted} after {model.num_timesteps} steps; checkpoint saved in {run.path} "
-              f"(RESUME={run.path} continues it)")
-    return run.path
+    return stopped
 
 
 def parse_hyperparams(items: list[str] | None) -> dict[str, Any]:
-    """``KEY=VALUE`` pairs (values as YAML / zoo literals), like rl_zoo3's ``--hyperparams``."""
+    """``KEY=VALUE`` pairs (values as YAML 1.2 / zoo literals: ``1e-3`` is a number), like rl_zoo3's
+    ``--hyperparams``."""
     import yaml
+
+    from tasks.yaml_io import safe_load
 
     out: dict[str, Any] = {}
     for item in items or []:
@@ -444,21 +603,30 @@ def parse_hyperparams(items: list[str] | None) -> dict[str, Any]:
         if not sep or not key:
             raise UsageError(f"--hyperparams takes KEY=VALUE pairs (got {item!r})")
         try:
-            out[key] = parse_python_literal(value) if "(" in value else yaml.safe_load(value)
+            out[key] = parse_python_literal(value) if "(" in value else safe_load(value)
         except (ValueError, SyntaxError, yaml.YAMLError):
             raise UsageError(f"--hyperparams {key}: cannot read {value!r}") from None
     return out
 
 
+#: exit statuses of a session stopped by a signal (128 + the signal's number, as a shell reports it)
+EXIT_STATUS = {"SIGTERM": 128 + signal.SIGTERM, "SIGINT": 128 + signal.SIGINT}
+
+
 def main(argv: list[str] | None = None) -> None:
-    """``python -m tasks.cli train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] ...``."""
+    """``python -m tasks.cli train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] ...``.
+
+    Exit status 0 when the run reached its total; a run stopped by SIGTERM exits 143 and one stopped by Ctrl-C
+    130 (128 + the signal), each after saving its checkpoint, so a script never takes a stopped run for a
+    finished one; 2 for a bad input."""
     from tasks.catalogue import TASKS
     from tasks.configs import ALGOS
 
     parser = Parser(prog="train", description="Train an SB3 agent on a MagMan task.")
     parser.add_argument("--task", default=None, help=f"one of {', '.join(TASKS)}")
     parser.add_argument("--algo", default=None, help=f"one of {', '.join(ALGOS)} (default sac)")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=None,
+                        help="default 0; a resume takes the run's (another is an error)")
     parser.add_argument("--steps", type=int, default=None, help="the run's total env steps (also on a resume)")
     parser.add_argument("--resume", default=None, help="a run folder to continue from its newest checkpoint")
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
@@ -482,8 +650,12 @@ def main(argv: list[str] | None = None) -> None:
     overrides = parse_hyperparams(args.hyperparams)
     if args.trained_agent is not None:
         overrides["trained_agent"] = args.trained_agent
+    stops: list[str] = []
     run = train(args.task, args.algo, args.seed, args.steps, args.resume, args.log_dir, args.eval_freq,
                 rerun=not args.no_rerun, checkpoint_freq=args.checkpoint, threads=args.threads,
                 conf_file=args.conf_file, hyper_overrides=overrides or None,
-                progress_bar=not args.no_progress)
+                progress_bar=not args.no_progress, on_stop=stops.append)
     print(f"run folder: {run}")
+    if stops:
+        print(f"stopped by {stops[-1]} before the run's total: exit status {EXIT_STATUS[stops[-1]]}", flush=True)
+        raise SystemExit(EXIT_STATUS[stops[-1]])

@@ -52,11 +52,24 @@ def snapshot(folder: Path) -> dict[str, bytes]:
             for p in sorted(folder.rglob("*"))}
 
 
+def newest_checkpoint_steps(run: Path) -> int:
+    done = [int(p.parent.name) for p in (run / "checkpoints").glob("*/state.yml")]
+    return max(done, default=0)
+
+
 def test_kill_9_then_resume_loses_at_most_one_checkpoint_interval(tmp_path: Path) -> None:
+    from tasks.errors import UsageError
+
     proc = start_training(tmp_path)
     run = tmp_path / "sac" / "MagManTask-coil-v0_1"
     wait_for_checkpoint(run, 2 * INTERVAL, proc)
-    time.sleep(0.7)
+    # one process per run folder: a resume while the run trains is refused, naming the process
+    with pytest.raises(UsageError, match=f"in use by process {proc.pid}"):
+        train(None, steps=2 * INTERVAL + 50, resume=run, progress_bar=False, rerun=False)
+    deadline = time.time() + 120
+    while monitor_steps(run) <= newest_checkpoint_steps(run):  # an episode logged after the newest checkpoint
+        assert proc.poll() is None and time.time() < deadline
+        time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.communicate(timeout=60)
     finished = monitor_steps(run)  # env steps of the episodes that ended before the kill
@@ -66,7 +79,7 @@ def test_kill_9_then_resume_loses_at_most_one_checkpoint_interval(tmp_path: Path
     # the kill came after `finished` and before `finished + 100` steps (episodes of at most 100 steps), and
     # checkpoints fall on multiples of INTERVAL: the newest is at most one interval behind the kill
     assert ckpt.steps % INTERVAL == 0 and ckpt.steps >= 2 * INTERVAL
-    assert ckpt.steps + INTERVAL >= finished + 100
+    assert ckpt.steps + INTERVAL >= finished + 100 and finished > ckpt.steps
     run2 = train(None, steps=ckpt.steps + 100, resume=run, progress_bar=False, rerun=False)
     assert run2 == run
     from stable_baselines3 import SAC
@@ -76,21 +89,26 @@ def test_kill_9_then_resume_loses_at_most_one_checkpoint_interval(tmp_path: Path
     model.load_replay_buffer(folder.replay_buffer)
     assert model.replay_buffer.size() == ckpt.steps + 100  # the buffer came back with the model
     after = (run / "0.monitor.csv").read_text().splitlines()
-    assert after[: len(before)] == before and len(after) > len(before)  # appended, nothing rewritten
+    kept = 2 + ckpt.monitor_rows["0.monitor.csv"]  # the header and the episodes up to the checkpoint
+    assert after[:kept] == before[:kept] and len(after) > kept  # the killed session's later episodes are cut
+    assert monitor_steps(run) <= ckpt.steps + 100  # the monitor file counts no step twice
+    t = np.genfromtxt(run / "0.monitor.csv", delimiter=",", skip_header=2, usecols=(2,), ndmin=1)
+    assert np.all(np.diff(t) >= 0)  # its clock goes on across the resume
     timing = folder.read_timing()
     assert timing["num_timesteps"] == ckpt.steps + 100 and len(timing["segments"]) == 2
     assert [c.steps for c in folder.checkpoints()][-1] == ckpt.steps + 100
+    assert not [p for p in run.rglob("*") if ".tmp-" in p.name] and not (run / ".lock").exists()
 
 
-def test_sigterm_saves_a_checkpoint(tmp_path: Path) -> None:
+def test_sigterm_saves_a_checkpoint_and_exits_143(tmp_path: Path) -> None:
     proc = start_training(tmp_path)
     run = tmp_path / "sac" / "MagManTask-coil-v0_1"
     wait_for_checkpoint(run, INTERVAL, proc)
     time.sleep(0.5)
     proc.send_signal(signal.SIGTERM)
     out, _ = proc.communicate(timeout=120)
-    assert proc.returncode == 0, out[-2000:]
-    assert "terminated (SIGTERM)" in out
+    assert proc.returncode == 128 + signal.SIGTERM, out[-2000:]  # a stopped run is not a finished one
+    assert "terminated (SIGTERM)" in out and "exit status 143" in out and "Traceback" not in out
     folder = RunFolder.open(run)
     steps = folder.read_timing()["num_timesteps"]
     assert steps > INTERVAL and folder.latest_checkpoint().steps == steps  # saved at the signal, not before

@@ -179,7 +179,7 @@ def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
         time.sleep(0.5)  # two finished episodes: 400 steps in
     proc.send_signal(signal.SIGINT)
     out, _ = proc.communicate(timeout=120)
-    assert proc.returncode == 0, out[-2000:]
+    assert proc.returncode == 130, out[-2000:]  # 128 + SIGINT: stopped, not finished
     run = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1"
     assert "interrupted after" in out
     assert (run / "MagManTask-shaping-nodyn-v0.zip").exists() and (run / "replay_buffer.pkl").exists()
