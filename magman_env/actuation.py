@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from magman_env.actuators import ActuatorArray
+from magman_env.physics import kernels
 from magman_env.physics.coil_model import coil_drive, coil_interaction, field_gain, field_magnitude_gradient
 from magman_env.physics.constants import FIELD_A, GRAVITY, VIRTUAL_COIL_DISTANCE
 from magman_env.world import World
@@ -53,10 +54,28 @@ class CoilActuation:
         self._gain = np.zeros(len(self._coils))
         self._cg2: FloatArray | None = None
         self._no_torque = np.zeros(world.n)
+        # Compiled path (physics.kernels): drive() writes into these buffers and returns the same Drive.
+        self._kernels = kernels.kernels() if self._fused and kernels.compiled() else None
+        if self._kernels is not None:
+            nb = len(world.c)
+            self._buf_force, self._buf_fz = np.zeros((nb, 2)), np.zeros(nb)
+            self._buf_normal, self._buf_grad = np.zeros(nb), np.zeros((nb, 2))
+            self._ball_weight = self._weight if world.all_balls else np.zeros(nb)
+            self._scratch = np.zeros((self._kernels.SCRATCH_ROWS, nb))
+            self._buf_drive = Drive(self._buf_force, self._no_torque, self._buf_normal, self._buf_grad)
+
+    @property
+    def compiled(self) -> bool:
+        """True when :meth:`drive` runs the compiled kernel (and reuses its arrays from call to call)."""
+        return self._kernels is not None
 
     def set_action(self, currents: FloatArray) -> None:
         """Currents (M,) in amperes, already saturated to each coil's range."""
-        self.currents = np.split(currents, self.split)
+        self.currents = np.split(currents, self.split) if len(self.split) else [currents]
+        if self._kernels is not None:
+            self._gain = np.empty(len(self._coils))
+            self._kernels.field_gain(np.ascontiguousarray(currents, dtype=np.float64), self._gain)
+            return
         self._gain = field_gain(currents)
         self._cg2 = self.world.c[:, None] * (self._gain * self._gain)[None, :] if self._fused else None
 
@@ -79,6 +98,8 @@ class CoilActuation:
         """(n, 2) planar coil force on each body, N (no resistances)."""
         w = self.world
         mag = w.magnetic_positions(positions, angles)
+        if self._kernels is not None:
+            return w.gather(self._compiled_force(mag).copy())
         if self._fused:
             return w.gather(coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)[0])
         force = sum(a.force_function(mag, a.positions, i, w.c, w.d, False).force
@@ -93,13 +114,35 @@ class CoilActuation:
         if not self._fused:
             return self.magnetic_force(positions, angles), np.zeros(w.n)
         mag = w.magnetic_positions(positions, angles)
-        force, fz, _ = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)
+        if self._kernels is not None:
+            force, fz = self._compiled_force(mag).copy(), self._buf_fz
+        else:
+            force, fz, _ = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)
         return w.gather(force), w.gather(np.abs(fz) / w.d)
 
+    def _compiled_force(self, mag: FloatArray) -> FloatArray:
+        """Planar force (B, 2) N (and F_z into its buffer) by the compiled kernel, without the field; the
+        returned array is the drive's buffer, overwritten by the next call."""
+        w = self.world
+        self._kernels.coil_drive(mag, self._coils, self._gain, w.c, w.d, self._ball_weight, False, self._buf_force,
+                                 self._buf_fz, self._buf_normal, self._buf_grad, self._scratch)
+        return self._buf_force
+
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
-        """Forces of all coils on all bodies at this configuration."""
+        """Forces of all coils on all bodies at this configuration.
+
+        On the compiled path (:attr:`compiled`) of a world of free balls the Drive and its arrays are the
+        same objects at every call, overwritten by the next one: copy what must outlive it.
+        """
         w = self.world
         mag = w.magnetic_positions(positions, angles)
+        if self._kernels is not None:
+            self._kernels.coil_drive(mag, self._coils, self._gain, w.c, w.d, self._ball_weight, self.with_eddy,
+                                     self._buf_force, self._buf_fz, self._buf_normal, self._buf_grad,
+                                     self._scratch)
+            if w.all_balls:
+                return self._buf_drive
+            return self._assemble(angles, self._buf_force, self._buf_fz, self._buf_grad)
         if self._fused:
             force, fz, grad_or_none = coil_drive(mag, self._coils, self._gain, w.c, w.d, self.with_eddy,
                                                  self._cg2)

@@ -24,6 +24,10 @@ more than half the smallest radius in a sub-step (model.md 6: bodies cannot pass
 coil stiffness over the mass, stays below it.
 
 State moves in and out of pymunk through ``pymunk.batch``; nothing loops in Python over bodies.
+
+Two implementations of the same arithmetic: the compiled kernels of :mod:`magman_env.physics.kernels`
+(default; every per-body array of a sub-step in buffers the engine owns, written in place) and the numpy
+code of :meth:`RigidEngine._advance` (``MAGMAN_KERNELS=numpy``), which tests/test_kernels.py compares them to.
 """
 
 from __future__ import annotations
@@ -37,6 +41,7 @@ import pymunk.batch as pb
 from magman_env.actuation import Actuation, CoilActuation, Drive
 from magman_env.bodies import Ball
 from magman_env.engines.base import Engine
+from magman_env.physics import kernels
 from magman_env.physics.constants import (
     BALL_FRICTION,
     BALL_RESTITUTION,
@@ -133,6 +138,9 @@ class RigidEngine(Engine):
         self._state_cols = tuple(self._col[f] for f in (pb.BodyFields.POSITION, pb.BodyFields.ANGLE,
                                                         pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY))
         self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
+        self._kernels = kernels.kernels() if kernels.compiled() else None
+        if self._kernels is not None:
+            self._init_compiled()
 
     # --- construction ------------------------------------------------------------------------------
     def _add_walls(self) -> None:
@@ -202,12 +210,31 @@ class RigidEngine(Engine):
         self._out.set_float_buf(self._motion.reshape(-1))
         pb.set_space_bodies(self.space, _MOTION, self._out)
 
+    def _init_compiled(self) -> None:
+        """Buffers of the compiled path (physics.kernels): one set per engine, reused by every sub-step."""
+        n = self.world.n
+        self._body = np.ascontiguousarray(np.stack(
+            [self._inv_mass, self._inv_moment, self._rolling, self._casing, self._eddy_rate], axis=1))
+        self._k_cols = np.array(self._state_cols, dtype=np.intp)
+        self._k_vcol = self._mcol[pb.BodyFields.VELOCITY]
+        self._k_wcol = self._mcol[pb.BodyFields.ANGULAR_VELOCITY]
+        self._out.set_float_buf(self._motion.reshape(-1))  # pymunk reads our array in place
+        self._k_state = [np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2)), np.zeros(n)]  # x, angle, v, omega
+        self._k_mid = [np.zeros((n, 2)), np.zeros(n)]
+        self._k_out = [np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2)), np.zeros(n)]  # v_end, w_end, v_avg, w_avg
+        self._k_vw = [np.zeros((n, 2)), np.zeros(n)]  # carried end velocities
+        self._k_gprev = np.zeros((n, 2))
+
     # --- dynamics ----------------------------------------------------------------------------------
     def substeps_for(self, duration: float, force: np.ndarray) -> int:
         """Sub-steps needed so no body travels more than ``max_travel`` in one (at least duration / dt)."""
         base = max(1, round(duration / self.dt))
-        speed = np.sqrt((self.velocities**2).sum(axis=1)) + np.sqrt((force**2).sum(axis=1)) * self._inv_mass * duration
-        travel = float(speed.max()) * duration / base
+        if self._kernels is not None:
+            fastest = self._kernels.fastest_reach(self.velocities, force, self._inv_mass, duration)
+        else:
+            fastest = float((np.sqrt((self.velocities**2).sum(axis=1))
+                             + np.sqrt((force**2).sum(axis=1)) * self._inv_mass * duration).max())
+        travel = fastest * duration / base
         extra = math.ceil(travel / self.max_travel) if travel > self.max_travel else 1
         return base * min(extra, max(1, self.max_substeps // base))
 
@@ -239,6 +266,12 @@ class RigidEngine(Engine):
         # grad|B| at the previous sub-step's midpoint, while the currents (so the field) are unchanged
         same_field = moves and self._gain_prev is not None and np.array_equal(self._gain_prev, actuation.gain)
         g_prev = self._g_prev if same_field and self._dt_prev == dt else None
+        if self._kernels is not None:
+            g_prev = self._substeps_compiled(actuation, n, dt, moves, g_prev)
+            if moves:
+                self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, dt
+            self.time += duration
+            return start_force
         balls = self._all_balls  # no angles or spins to carry
         for _ in range(n):
             if not moves:
@@ -263,6 +296,47 @@ class RigidEngine(Engine):
             self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, dt
         self.time += duration
         return start_force
+
+    def _substeps_compiled(self, actuation: Actuation, n: int, dt: float, moves: bool,
+                           g_prev: np.ndarray | None) -> np.ndarray | None:
+        """The sub-step loop of :meth:`step` on the compiled kernels: the same scheme and arithmetic as the
+        numpy loop, with every per-body array in buffers owned by the engine. Returns grad|B| at the last
+        sub-step's midpoint (a new array) in coils mode, else None."""
+        k = self._kernels
+        pos, ang, vel, omg = self._k_state
+        mid, mid_ang = self._k_mid
+        v_end, w_end, v_avg, w_avg = self._k_out
+        v, w = self._k_vw
+        np.copyto(pos, self.positions)
+        np.copyto(ang, self.angles)
+        np.copyto(v, self.velocities)
+        np.copyto(w, self.angular_velocities)
+        use_prev = g_prev is not None
+        if use_prev:
+            np.copyto(self._k_gprev, g_prev)
+        rows, stride, count = self._rows, self._stride, self._n_rows * self._stride
+        for _ in range(n):
+            if moves:
+                k.midpoint(pos, ang, v, w, 0.5 * dt, mid, mid_ang)
+                drive = actuation.drive(mid, ang if self._all_balls else mid_ang)
+            else:
+                drive = actuation.drive(pos, ang)
+            k.advance(v, w, drive.force, drive.torque, drive.normal, drive.grad_b, self._k_gprev, use_prev, dt,
+                      self._body, self.with_eddy, v_end, w_end, v_avg, w_avg)
+            if moves:
+                np.copyto(self._k_gprev, drive.grad_b)
+                use_prev = True
+            k.scatter_motion(self._motion, rows, self._k_vcol, self._k_wcol, v_avg, w_avg)
+            pb.set_space_bodies(self.space, _MOTION, self._out)
+            self.space.step(dt)
+            self._buf.clear()
+            pb.get_space_bodies(self.space, _STATE, self._buf)
+            rec = np.frombuffer(self._buf.float_buf(), dtype=np.float64, count=count)
+            k.gather_state(rec, stride, rows, self._k_cols, v_end, w_end, v_avg, w_avg, pos, ang, vel, omg, v, w)
+        self.positions, self.angles = pos.copy(), ang.copy()
+        self.velocities = v.copy()
+        self.angular_velocities = w.copy() if not self._all_balls else self.angular_velocities
+        return self._k_gprev.copy() if moves else None
 
     def _advance(self, v: np.ndarray, w: np.ndarray, drive: Drive, dt: float, g_prev: np.ndarray | None = None
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -1,7 +1,9 @@
 """The identified coil model of MagMan as vectorised pure functions (model.md 1-3).
 
 Shapes: N balls, M coils. Positions in metres, currents in amperes, forces in newtons, fields in tesla.
-Nothing here loops in Python over balls or coils.
+Nothing here loops in Python over balls or coils. :func:`coil_interaction` and :func:`coil_drive` run the
+compiled kernels of :mod:`magman_env.physics.kernels` unless the numpy path is selected (``MAGMAN_KERNELS``);
+the numpy code below is that path and the reference the compiled one is tested against.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from magman_env.physics import kernels
 from magman_env.physics.constants import (
     F_GAIN_LINEAR,
     F_GAIN_QUADRATIC,
@@ -75,6 +78,8 @@ def coil_interaction(
         with_field: also compute B and dB/dx (needed by eddy damping).
     """
     f = field_gain(currents)
+    if kernels.compiled():
+        return _coil_interaction_compiled(balls, coils, f, c, d, with_field)
     dx = balls[:, 0:1] - coils[None, :, 0]
     dy = balls[:, 1:2] - coils[None, :, 1]
     s = dx * dx + dy * dy + (d * d)[:, None]
@@ -142,6 +147,8 @@ def coil_drive(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatA
     ``cg2`` optionally gives the (N, M) products c_n f_m^2 (fixed over a control step).
     ``grad`` is None when ``with_field`` is False.
     """
+    if kernels.compiled():
+        return _coil_drive_compiled(balls, coils, gain, c, d, with_field)
     # Every (N, M) quantity comes from matrix products with the coils' (x, y, 1) (numpy's per-call overhead
     # is the cost at these sizes): s = |p|^2 + d^2 + |c|^2 - 2 p . c; sums of k_m (1, x_m, y_m) as k @ C1.
     c1 = np.empty((coils.shape[0], 3))
@@ -183,3 +190,31 @@ def coil_drive(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatA
     norm = np.sqrt(bx * bx + by * by + bz * bz)
     grad = jtb / np.where(norm > 0.0, norm, np.inf)[:, None]
     return force, force_z, grad
+
+
+def _f64(a: NDArray[np.floating]) -> FloatArray:
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _coil_interaction_compiled(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatArray,
+                               d: FloatArray, with_field: bool) -> CoilInteraction:
+    """:func:`coil_interaction` by the compiled kernel, with the field gains ``gain`` given."""
+    balls, c, d = _f64(balls), _f64(c), _f64(d)
+    n = balls.shape[0]
+    force, fz = np.empty((n, 2)), np.empty(n)
+    field, jac = np.empty((n, 3)), np.empty((n, 3, 2))
+    kernels.kernels().coil_interaction(balls, _f64(coils), _f64(gain), c, d, force, fz, field, jac)
+    return CoilInteraction(force, fz, field, jac) if with_field else CoilInteraction(force, fz)
+
+
+def _coil_drive_compiled(balls: FloatArray, coils: FloatArray, gain: FloatArray, c: FloatArray, d: FloatArray,
+                         with_field: bool) -> tuple[FloatArray, FloatArray, FloatArray | None]:
+    """:func:`coil_drive` by the compiled kernel (new arrays; the engine's hot path passes its own)."""
+    balls, c, d = _f64(balls), _f64(c), _f64(d)
+    n = balls.shape[0]
+    force, fz, normal = np.empty((n, 2)), np.empty(n), np.empty(n)
+    grad = np.empty((n, 2))
+    k = kernels.kernels()
+    k.coil_drive(balls, _f64(coils), _f64(gain), c, d, np.zeros(n), with_field, force, fz, normal, grad,
+                 np.empty((k.SCRATCH_ROWS, n)))
+    return force, fz, grad if with_field else None
