@@ -24,6 +24,7 @@ import yaml
 
 from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
 from tasks.errors import Parser, UsageError
+from tasks.yaml_io import safe_load
 
 AGENT_FILES = ("model.zip", "config.yml", "args.yml")
 DEFAULT_FIRST_SEED = 1000  # the held-out seeds (tasks.train.HELD_OUT_SEEDS): no training env saw them
@@ -111,20 +112,21 @@ class Agent:
 
 def _read_yaml(path: Path) -> Any:
     try:
-        return yaml.safe_load(path.read_text())
+        return safe_load(path.read_text())
     except yaml.YAMLError:
         raise UsageError(f"{path} is corrupt (not YAML)") from None
 
 
 def parse_params(items: list[str] | None) -> dict[str, Any]:
-    """``key=value`` env parameters (``PARAMS=`` / ``--param``), values read with ``yaml.safe_load``."""
+    """``key=value`` env parameters (``PARAMS=`` / ``--param``), each value read as YAML with YAML 1.2's numbers
+    (:func:`tasks.yaml_io.safe_load`: ``7e-4`` is the float 0.0007, not the string "7e-4")."""
     out: dict[str, Any] = {}
     for item in items or []:
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
             raise UsageError(f"PARAMS takes key=value pairs, e.g. position_error_std=0.0007 delay=2 (got {item!r})")
         try:
-            out[key.strip()] = yaml.safe_load(value)
+            out[key.strip()] = safe_load(value)
         except yaml.YAMLError:
             raise UsageError(f"PARAMS {key}: cannot read {value!r} (YAML)") from None
     return out

@@ -27,7 +27,8 @@ statistics gathered on the expert's states would not be the RL run's.
 
 A run folder keeps the DAgger state after every iteration (``dagger/``: that iteration's labelled pairs, then
 ``state.pt`` with the actor, its optimiser, the batch and env generators and the history, written last and
-atomically). A SIGTERM stops DAgger at the next episode's end; a resumed run continues from the last finished
+atomically). A SIGTERM stops DAgger at the next env step or regression minibatch (within a fraction of a
+second, not at the end of the iteration's ``grad_steps``); a resumed run continues from the last finished
 iteration and ends with the actor an uninterrupted run would have (the iteration in progress is redone from
 the same generator states).
 """
@@ -160,6 +161,29 @@ def load_state(state_dir: Path, demo: Demonstrations, env_seed: int) -> tuple[di
     return state, observations, labels
 
 
+def _regress(model: Any, opt: Any, x: Any, y: Any, rng: np.random.Generator, demo: Demonstrations,
+             check_stop: Callable[[], None]) -> Any:
+    """``demo.grad_steps`` Adam steps of the actor's mean squared error to the labels ``y`` on the observations
+    ``x`` (minibatches of ``demo.batch_size`` drawn with ``rng``); returns the last minibatch's loss.
+    ``check_stop`` runs before every minibatch (a regression takes up to minutes: a SIGTERM acts at once)."""
+    import torch as th
+
+    policy = model.policy
+    policy.set_training_mode(True)
+    loss = th.zeros(())
+    try:
+        for _ in range(demo.grad_steps):
+            check_stop()
+            batch = th.as_tensor(rng.integers(0, len(x), demo.batch_size), device=policy.device)
+            loss = ((_deterministic_action(model, x[batch]) - y[batch]) ** 2).mean()
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+    finally:
+        policy.set_training_mode(False)
+    return loss
+
+
 def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrations, env_seed: int,
                    log: Callable[[str], None] | None = print, state_dir: Path | None = None,
                    stop: Callable[[], bool] | None = None) -> dict[str, Any]:
@@ -169,8 +193,9 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
     (s, all sessions together) and each iteration's env steps, regression loss and mean return.
 
     With ``state_dir`` the state is saved there after every iteration, and continued from when it exists
-    (``model`` must then be the run's model as built, before any iteration). ``stop`` is asked at every
-    episode's end; when it answers True, :class:`tasks.errors.Terminated` is raised."""
+    (``model`` must then be the run's model as built, before any iteration). ``stop`` is asked before every
+    episode, env step and regression minibatch; when it answers True, :class:`tasks.errors.Terminated` is
+    raised (the iteration in progress is dropped: the state saved is the last finished iteration's)."""
     import torch as th
 
     from tasks.evaluate import make_controller
@@ -203,18 +228,23 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
             log(f"DAgger: continuing after iteration {first_it}/{demo.iterations} "
                 f"({len(observations)} labelled steps)")
     start = time.perf_counter()
+
+    def check_stop() -> None:
+        if stop is not None and stop():
+            raise Terminated
+
     try:
         for it in range(first_it, demo.iterations):
             returns = []
             n_before = len(observations)
             for _ in range(demo.episodes):
-                if stop is not None and stop():
-                    raise Terminated
+                check_stop()
                 first = not observations  # the run's first episode: seeded, and the expert checked
                 obs, _ = env.reset(seed=env_seed if first else None)
                 _check(expert, demo.expert, env, obs, first)
                 total, done = 0.0, False
                 while not done:
+                    check_stop()
                     label = np.asarray(expert(obs), dtype=np.float32)
                     observations.append(np.array(obs, dtype=np.float32))
                     labels.append(np.clip(policy.scale_action(label), -LABEL_CLIP, LABEL_CLIP))
@@ -225,15 +255,7 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
                 returns.append(total)
             x = th.as_tensor(np.stack(observations), device=policy.device)
             y = th.as_tensor(np.stack(labels), device=policy.device)
-            policy.set_training_mode(True)
-            loss = th.zeros(())
-            for _ in range(demo.grad_steps):
-                batch = th.as_tensor(rng.integers(0, len(x), demo.batch_size), device=policy.device)
-                loss = ((_deterministic_action(model, x[batch]) - y[batch]) ** 2).mean()
-                opt.zero_grad()
-                loss.backward()
-                opt.step()
-            policy.set_training_mode(False)
+            loss = _regress(model, opt, x, y, rng, demo, check_stop)
             history.append({"iteration": it, "env_steps": len(observations), "loss": float(loss.detach()),
                             "mean_return": float(np.mean(returns))})
             if state_dir is not None:

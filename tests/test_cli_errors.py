@@ -111,3 +111,21 @@ def test_debug_shows_the_traceback_and_a_real_process_exits_2(tmp_path: Path) ->
     done = subprocess.run([*cmd, "--debug"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert done.returncode != 0 and "Traceback" in done.stderr
     no_runs(tmp_path)
+
+
+def test_env_params_and_agent_records_read_exponent_numbers_as_numbers(tmp_path: Path) -> None:
+    """``--param position_error_std=7e-4`` (``PARAMS=``) and a hand-written agent record's ``7e-4`` are the
+    float 0.0007 (YAML 1.2), not the string "7e-4" that PyYAML's YAML 1.1 gave and the env refused."""
+    from tasks.agent import Agent, parse_params
+
+    params = parse_params(["position_error_std=7e-4", "delay=2", "objects=[ball20]"])
+    assert params == {"position_error_std": 7e-4, "delay": 2, "objects": ["ball20"]}
+    agent = Agent.open(ROOT / "benchmarks" / "agents" / "position" / "sac")
+    assert agent.factory(None, parse_params(["position_error_std=7e-4"])).env_overrides["position_error_std"] == 7e-4
+    folder = tmp_path / "agent"
+    folder.mkdir()
+    (folder / "model.zip").write_bytes(b"")
+    (folder / "config.yml").write_text("MagManTask/position-v0: {policy: MlpPolicy, learning_rate: 3e-4}\n")
+    (folder / "args.yml").write_text("task: position\nalgo: sac\nenv_overrides: {position_error_std: 7e-4}\n")
+    hand = Agent.open(folder)
+    assert hand.env_overrides == {"position_error_std": 7e-4} and hand.hyper["learning_rate"] == 3e-4

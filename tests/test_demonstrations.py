@@ -226,3 +226,86 @@ def test_a_dagger_state_of_other_settings_is_refused(tmp_path: Path) -> None:
     with pytest.raises(UsageError, match="state of another DAgger") as info:
         pretrain_actor(None, get_task("shaping-nodyn").make, demo, 30_000, state_dir=tmp_path)
     assert "\n" not in str(info.value)
+
+
+def test_a_stop_during_the_regression_acts_at_the_next_minibatch(tmp_path: Path,
+                                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    """A stop asked during iteration 1's regression raises ``Terminated`` before the next minibatch (not after
+    the iteration's ``grad_steps``) and keeps iteration 0 in the state (continuing from it is the same as after
+    a stop at an episode's end: test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor)."""
+    from stable_baselines3 import SAC
+
+    import tasks.demonstrations as demonstrations
+    from tasks.catalogue import get_task
+    from tasks.errors import Terminated
+
+    make = get_task("shaping-nodyn").make
+    demo = demonstrations.Demonstrations(expert="planner", iterations=2, episodes=1, grad_steps=30, batch_size=16)
+
+    minibatches: list[int] = []
+    act = demonstrations._deterministic_action
+
+    def counted(m: Any, obs: Any) -> Any:
+        minibatches.append(len(obs))
+        return act(m, obs)
+
+    monkeypatch.setattr(demonstrations, "_deterministic_action", counted)
+    model = SAC("MlpPolicy", make(), policy_kwargs={"net_arch": [16]}, seed=0)
+    with pytest.raises(Terminated):
+        demonstrations.pretrain_actor(model, make, demo, 30_000, log=None,
+                                      state_dir=tmp_path / demonstrations.STATE_DIR,
+                                      stop=lambda: len(minibatches) > demo.grad_steps + 5)
+    assert len(minibatches) == demo.grad_steps + 6  # stopped at the next minibatch of iteration 1
+    assert demonstrations.iterations_done(tmp_path) == 1  # the finished iteration is kept
+
+
+#: a run whose only DAgger iteration regresses for hours; the script says when its regression has begun
+_ENDLESS_REGRESSION = """
+import sys
+import tasks.demonstrations as d
+from tasks.train import train
+
+act = d._deterministic_action
+def announce(model, obs):
+    if not announce.said:
+        announce.said = True
+        print("regressing", flush=True)
+    return act(model, obs)
+announce.said = False
+d._deterministic_action = announce
+demo = {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 10**8, "batch_size": 16}
+train("shaping-nodyn", "sac", seed=0, steps=10, log_dir=sys.argv[1], eval_freq=1000, eval_episodes=1,
+      progress_bar=False, rerun=False, hyper_overrides={"learning_starts": 1000, "batch_size": 16,
+      "buffer_size": 2000, "policy_kwargs": {"net_arch": [16]}, "demonstrations": demo})
+"""
+
+
+def test_sigterm_during_the_regression_stops_the_run_within_seconds(tmp_path: Path) -> None:
+    """A real process: a SIGTERM during DAgger's regression ends the run within a few seconds (it took the
+    rest of the iteration's ``grad_steps`` before, 42 s on a default setting), saying where its state is."""
+    import signal
+    import subprocess
+    import time
+
+    root = Path(__file__).resolve().parent.parent
+    proc = subprocess.Popen([sys.executable, "-c", _ENDLESS_REGRESSION, str(tmp_path)], cwd=root,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        lines = []
+        assert proc.stdout is not None
+        for line in proc.stdout:  # ends at EOF should the script fail before its regression
+            lines.append(line)
+            if line.strip() == "regressing":
+                break
+        assert lines and lines[-1].strip() == "regressing", "".join(lines)
+        proc.send_signal(signal.SIGTERM)
+        start = time.monotonic()
+        out, _ = proc.communicate(timeout=15)
+        waited = time.monotonic() - start
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert waited < 5, f"the run took {waited:.1f} s to stop after SIGTERM"
+    assert "terminated (SIGTERM) during the demonstrations" in out, out
+    assert not list(tmp_path.rglob("*.zip"))  # no model: the only iteration had not finished

@@ -9,7 +9,6 @@ import os
 import signal
 import socket
 import subprocess
-import sys
 import time
 import urllib.request
 from pathlib import Path
@@ -24,6 +23,7 @@ pytest.importorskip("websocket")
 
 from magman_env.palette import STEEL, WALL  # noqa: E402
 from magman_env.rerun_view import record_episode  # noqa: E402
+from tasks.view import viewer_command, viewer_env  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS = ROOT / "test-artifacts"
@@ -72,10 +72,9 @@ def test_served_web_viewer_shows_the_recording(tmp_path: Path) -> None:
     record_episode(env, lambda obs: np.zeros(env.action_space.shape, np.float32), path, seed=0,
                    options={"starting_positions": LOWER_LEFT})
     web, grpc = free_port(), free_port()
-    rerun = Path(sys.executable).with_name("rerun")
-    server = subprocess.Popen([str(rerun), "--serve-web", "--bind", "127.0.0.1", "--web-viewer-port", str(web),
-                               "--port", str(grpc), str(path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                              start_new_session=True)  # the wrapper script starts the real binary as a child
+    # the command and environment `make view-web` runs: the binary itself on 127.0.0.1, analytics off
+    server = subprocess.Popen(viewer_command([str(path)], web=True, web_port=web, grpc_port=grpc), env=viewer_env(),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     browser = None
     try:
         deadline = time.time() + 30
