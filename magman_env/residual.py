@@ -12,7 +12,9 @@ scaled to [-1, 1] by the action bounds (``observe_teacher=True``): per object as
 policies see it per object), else appended as an action block of the layout.
 
 The residual is in units of the action's half-range: ``scale=0.25`` in forces mode (+-0.2 N) lets the agent move
-each force by at most 0.05 N from the teacher's.
+each force by at most 0.05 N from the teacher's. ``residual_cost`` c > 0 subtracts c x mean(r^2) from every
+reward (``info["reward_terms"]["residual"]`` holds the unweighted mean(r^2)): a pull toward the teacher that the
+critic sees, so the actor leaves the teacher only where the critic expects more than it costs.
 """
 
 from __future__ import annotations
@@ -39,16 +41,21 @@ class ResidualAction(gym.Wrapper, RecordConstructorArgs):
         teacher: a controller name of :data:`magman_env.control.registry.CONTROLLERS` acting on ``env``.
         scale: the residual's bound as a fraction of the action's half-range, in (0, 1].
         observe_teacher: whether the observation also holds the teacher's action (scaled to [-1, 1]).
+        residual_cost: reward subtracted per unit of mean(r^2) (reward units per step; 0: none).
     """
 
     def __init__(self, env: gym.Env, teacher: str = "gradient", scale: float = 0.25,
-                 observe_teacher: bool = True) -> None:
-        RecordConstructorArgs.__init__(self, teacher=teacher, scale=scale, observe_teacher=observe_teacher)
+                 observe_teacher: bool = True, residual_cost: float = 0.0) -> None:
+        RecordConstructorArgs.__init__(self, teacher=teacher, scale=scale, observe_teacher=observe_teacher,
+                                       residual_cost=residual_cost)
         gym.Wrapper.__init__(self, env)
         if not isinstance(env.action_space, gym.spaces.Box) or not isinstance(env.observation_space, gym.spaces.Box):
             raise ValueError("ResidualAction needs Box action and observation spaces")
         if not (isinstance(scale, int | float) and 0.0 < float(scale) <= 1.0):
             raise ValueError(f"ResidualAction scale must be in (0, 1], got {scale!r}")
+        if not (isinstance(residual_cost, int | float) and np.isfinite(residual_cost) and residual_cost >= 0):
+            raise ValueError(f"ResidualAction residual_cost must be a finite number >= 0, got {residual_cost!r}")
+        self.residual_cost = float(residual_cost)
         self.teacher_name = teacher
         self.teacher = make_controller(teacher)
         self.scale = float(scale)
@@ -89,6 +96,7 @@ class ResidualAction(gym.Wrapper, RecordConstructorArgs):
     def compose(self, residual: Any) -> np.ndarray:
         """The env's action for the agent's ``residual`` (checked: shape, finite), saturated to the bounds."""
         r = np.clip(checked_action(residual, self._shape), -1.0, 1.0)
+        self._last_cost = float(np.mean(r * r))
         return np.clip(self._teacher_action + self.scale * self._half * r, self._low, self._high)
 
     def _observe(self, obs: np.ndarray) -> np.ndarray:
@@ -110,5 +118,8 @@ class ResidualAction(gym.Wrapper, RecordConstructorArgs):
     def step(self, action: Any):  # type: ignore[override]
         composed = self.compose(action)
         obs, reward, terminated, truncated, info = self.env.step(composed.astype(self.env.action_space.dtype))
-        info = {**info, "teacher_action": self._teacher_action.copy()}
+        terms = {**info.get("reward_terms", {}), "residual": self._last_cost}
+        info = {**info, "teacher_action": self._teacher_action.copy(), "reward_terms": terms}
+        if self.residual_cost:
+            reward = float(reward) - self.residual_cost * self._last_cost
         return self._observe(obs), reward, terminated, truncated, info

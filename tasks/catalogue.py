@@ -17,11 +17,10 @@ import gymnasium as gym
 import magman_env  # noqa: F401  (registers the ids)
 from magman_env.control.hierarchy import HierarchicalAction
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL
-from magman_env.residual import ResidualAction
 from magman_env.wrappers import CoilPatch, HistoryStack, StartCurriculum, VariableObjects
 
 WRAPPERS = {"HistoryStack": HistoryStack, "StartCurriculum": StartCurriculum, "VariableObjects": VariableObjects,
-            "HierarchicalAction": HierarchicalAction, "CoilPatch": CoilPatch, "ResidualAction": ResidualAction}
+            "HierarchicalAction": HierarchicalAction, "CoilPatch": CoilPatch}
 
 
 @dataclass(frozen=True)
@@ -86,10 +85,6 @@ HIER_DECISIONS = 100
 def _hier(**kwargs: Any) -> dict[str, Any]:
     return {"simulation_mode": "coils", "max_episode_steps": HIER_HOLD * HIER_DECISIONS, **kwargs}
 
-
-#: Decision (issue 29): a residual recipe's residual spans a quarter of the action's half-range (0.05 N of the
-#: +-0.2 N forces): enough to correct the teacher's force, too little to undo it while the critic is young.
-RESIDUAL_SCALE = 0.25
 
 HIER_WRAPPERS: tuple[tuple[str, dict[str, Any]], ...] = (("HierarchicalAction", {"hold": HIER_HOLD}),)
 
@@ -169,13 +164,6 @@ TASKS: dict[str, TaskSpec] = {
                              description="5 + 5 balls, no dynamics"),
     "mixing-20-nodyn": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False, "n_red": 10, "n_blue": 10},
                                 metric="mixing", description="10 + 10 balls, no dynamics"),
-    # Residual RL on the classical teacher (issue 29, magman_env/residual.py): the action is the teacher's plus a
-    # learned residual of at most RESIDUAL_SCALE of the action's half-range; a zero residual is the teacher.
-    "shaping-residual": TaskSpec("MagMan/Shaping-v0", {}, (("ResidualAction", {"teacher": "gradient",
-                                                                              "scale": RESIDUAL_SCALE}),),
-                                 metric="density",
-                                 description="shaping (10 balls, forces-mode dynamics); the gradient controller's "
-                                             "force plus a learned residual (+-0.05 N), teacher in the observation"),
     "brownian": TaskSpec("MagMan/Brownian-v0", {}, metric="ergodic", description="5 balls"),
     "brownian-coverage": TaskSpec("MagMan/Brownian-v0", {"observe_coverage": True,
                                                          "reward_weights": dict(BROWNIAN_COVERAGE_WEIGHTS)},

@@ -35,6 +35,7 @@ from tasks.configs import (
 from tasks.demonstrations import has_state as has_dagger_state
 from tasks.envs import EnvFactory, normalize_kwargs, zoo_wrappers
 from tasks.errors import Parser, Terminated, UsageError, positive_int
+from tasks.recipes import RECIPES, recipe_conf_file
 from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, env_folder_name
 from tasks.threads import DEFAULT_THREADS, set_threads
 
@@ -43,7 +44,7 @@ __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_fol
 
 #: env steps between checkpoints (``CHECKPOINT=`` / ``--checkpoint``; 0: only at the end and on a signal)
 DEFAULT_CHECKPOINT = 10_000
-UNSUPPORTED = ("callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
+UNSUPPORTED = ("vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
 #: the zoo's keys that are not the algorithm's arguments (``policy_kwargs`` is; the unsupported ones are refused)
 ZOO_ONLY = ZOO_KEYS - {"policy_kwargs", *UNSUPPORTED}
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
@@ -390,15 +391,23 @@ def _open_resume(run: RunFolder, task: str | None, algo: str | None, seed: int |
 
 def _new_run(task: str | None, algo: str | None, seed: int | None, steps: int | None, eval_episodes: int,
              hyper_overrides: dict[str, Any] | None, env_overrides: dict[str, Any] | None,
-             conf_file: Path | None, log_dir: Path) -> _Session:
+             conf_file: Path | None, log_dir: Path, recipe: str | None = None) -> _Session:
     """A new run: inputs validated (a bad env parameter or wrapper fails here, before any folder exists),
-    then its folder created."""
+    then its folder created. ``recipe`` (default: the task's, :mod:`tasks.recipes`) picks the zoo file unless
+    ``conf_file`` is given."""
     if task is None:
         raise UsageError("give a task (or a run to resume)")
     algo = algo or "sac"
     seed = 0 if seed is None else seed
     spec = get_task(task)
     algo_class(algo)
+    if conf_file is None:
+        chosen, conf_file = recipe_conf_file(task, algo, recipe)
+        recipe = chosen.name
+        print(f"training {task} with recipe {recipe!r} ({chosen.description}); {algo}, seed {seed}; "
+              f"hyperparameters from {_shown(conf_file)}", flush=True)
+    elif recipe is not None:
+        raise UsageError("give a recipe or a conf file, not both")
     hyper = {**task_hyperparams(algo, task, conf_file), **(hyper_overrides or {})}
     hyper = validate_hyperparams(algo, hyper, f"the hyperparameters of {task}")
     if hyper.get("demonstrations") and normalize_kwargs(hyper.get("normalize")) is not None:
@@ -407,7 +416,7 @@ def _new_run(task: str | None, algo: str | None, seed: int | None, steps: int | 
     env_overrides = dict(env_overrides or {})
     EnvFactory(task, hyper, env_overrides).make().close()
     total = positive_int("n_timesteps", int(steps if steps is not None else hyper["n_timesteps"]))
-    args = {"task": task, "algo": algo, "seed": seed, "steps": total, "eval_episodes": eval_episodes,
+    args = {"task": task, "algo": algo, "recipe": recipe, "seed": seed, "steps": total, "eval_episodes": eval_episodes,
             "env_overrides": env_overrides, "env_kwargs": {**spec.env_kwargs, **env_overrides}, "resumes": []}
     s = _Session(RunFolder.create(log_dir, algo, task), task, algo, seed, hyper, env_overrides, eval_episodes,
                  total, args)
@@ -420,7 +429,8 @@ def train(task: str | None, algo: str | None = None, seed: int | None = None, st
           progress_bar: bool = True, hyper_overrides: dict[str, Any] | None = None,
           env_overrides: dict[str, Any] | None = None, rerun: bool = True,
           checkpoint_freq: int = DEFAULT_CHECKPOINT, threads: int | None = DEFAULT_THREADS,
-          conf_file: Path | None = None, on_stop: Callable[[str], None] | None = None) -> Path:
+          conf_file: Path | None = None, on_stop: Callable[[str], None] | None = None,
+          recipe: str | None = None) -> Path:
     """Train and return the run folder's path.
 
     ``steps`` is the run's total of env steps (see the module docstring). A checkpoint (model, replay buffer,
@@ -445,7 +455,10 @@ def train(task: str | None, algo: str | None = None, seed: int | None = None, st
         with run.lock():
             session = _open_resume(run, task, algo, seed, steps, bool(hyper_overrides or env_overrides))
             return _train_session(session, **options)
-    session = _new_run(task, algo, seed, steps, eval_episodes, hyper_overrides, env_overrides, conf_file, log_dir)
+    if resume and recipe is not None:
+        raise UsageError("a resume continues the run's own recipe: give no recipe with it")
+    session = _new_run(task, algo, seed, steps, eval_episodes, hyper_overrides, env_overrides, conf_file, log_dir,
+                       recipe)
     try:
         lock = session.run.lock()
     except BaseException:
@@ -560,10 +573,11 @@ def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, facto
         run.save_checkpoint(model, model.get_vec_normalize_env(), {**timing, "task": s.task, "algo": s.algo})
         run.write_timing(timing)
 
-    callbacks: list[Any] = [eval_cb, _checkpoint_callback(run, checkpoint_freq, stop, save)]
-    if s.hyper.get("actor_warmup"):
-        from tasks.callbacks import ActorWarmup
+    from tasks.callbacks import ActorWarmup, zoo_callbacks
 
+    callbacks: list[Any] = [*zoo_callbacks(s.hyper.get("callback")), eval_cb,
+                            _checkpoint_callback(run, checkpoint_freq, stop, save)]
+    if s.hyper.get("actor_warmup"):
         callbacks.insert(0, ActorWarmup(int(s.hyper["actor_warmup"])))
     recorder = None
     if rerun:
@@ -588,6 +602,33 @@ def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, facto
         env.close()
         eval_env.close()
     return stopped
+
+
+def _shown(path: Path) -> str:
+    """``path`` relative to the working directory where it is inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd()))
+    except ValueError:
+        return str(path)
+
+
+def final_scores(run: Path, episodes: int = 20, first_seed: int = 1000) -> str:
+    """One line: the final model's score on the held-out episodes ``first_seed`` ... (the learning table's) and
+    the task's classical controller's on the same episodes."""
+    from tasks.agent import evaluate_agent
+    from tasks.evaluate import default_controller, evaluate
+
+    seeds = range(first_seed, first_seed + episodes)
+    agent = evaluate_agent(run, episodes=episodes, first_seed=first_seed)
+    task = agent["task"]
+    teacher = evaluate(task, seeds=seeds)
+    key = "normalised_score" if "normalised_score" in agent else "success_rate"
+
+    def show(summary: dict[str, Any]) -> str:
+        return f"{summary[key]:.3f}" if key == "normalised_score" else f"{summary[key]:.0%} success"
+
+    return (f"held-out score ({episodes} episodes, seeds {first_seed}-{first_seed + episodes - 1}): agent "
+            f"{show(agent)}, classical {default_controller(get_task(task))} {show(teacher)} ({key})")
 
 
 def parse_hyperparams(items: list[str] | None) -> dict[str, Any]:
@@ -634,7 +675,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--checkpoint", type=int, default=DEFAULT_CHECKPOINT,
                         help="env steps between checkpoints (0: only at the end)")
     parser.add_argument("--threads", type=int, default=DEFAULT_THREADS, help="torch threads (0: torch's default)")
-    parser.add_argument("--conf-file", type=Path, default=None, help="a zoo YAML file instead of zoo_configs/")
+    parser.add_argument("--recipe", default=None,
+                        help=f"how to learn the task: one of {', '.join(RECIPES)} (default: the task's own)")
+    parser.add_argument("--conf-file", type=Path, default=None, help="a zoo YAML file instead of the recipe's")
+    parser.add_argument("--no-final-eval", action="store_true",
+                        help="skip the held-out score of the final model (and the teacher's) at the end")
     parser.add_argument("--hyperparams", nargs="*", default=None, metavar="KEY=VALUE")
     parser.add_argument("--trained-agent", "-i", default=None,
                         help="fine-tune this agent (agent or run folder) instead of a fresh model")
@@ -654,8 +699,10 @@ def main(argv: list[str] | None = None) -> None:
     run = train(args.task, args.algo, args.seed, args.steps, args.resume, args.log_dir, args.eval_freq,
                 rerun=not args.no_rerun, checkpoint_freq=args.checkpoint, threads=args.threads,
                 conf_file=args.conf_file, hyper_overrides=overrides or None,
-                progress_bar=not args.no_progress, on_stop=stops.append)
+                progress_bar=not args.no_progress, on_stop=stops.append, recipe=args.recipe)
     print(f"run folder: {run}")
+    if not stops and not args.no_final_eval:
+        print(final_scores(run), flush=True)
     if stops:
         print(f"stopped by {stops[-1]} before the run's total: exit status {EXIT_STATUS[stops[-1]]}", flush=True)
         raise SystemExit(EXIT_STATUS[stops[-1]])

@@ -11,13 +11,25 @@ from magman_env.control.registry import make_controller
 from magman_env.layout import observation_layout
 from magman_env.residual import ResidualAction
 from tasks.catalogue import TASKS
+from tasks.configs import load_hyperparams
+from tasks.envs import EnvFactory
+from tasks.recipes import RECIPES
 
-RESIDUAL_TASKS = [name for name, spec in TASKS.items() if any(w == "ResidualAction" for w, _ in spec.wrappers)]
+RESIDUAL = RECIPES["residual"]
+#: every (task, algo) the residual recipe has an entry for
+RESIDUAL_TASKS = sorted({name for algo in ("sac", "ddpg") for name in TASKS if RESIDUAL.has(name, algo)})
 STEPS = 12
 
 
 def _short(name: str):  # noqa: ANN202
-    return TASKS[name].make(max_episode_steps=STEPS) if "hier" not in name else TASKS[name].make()
+    """The task's env under the residual recipe (its zoo env_wrapper), episodes cut to STEPS where they can be."""
+    hyper = load_hyperparams("sac", (TASKS[name].gym_id,), RESIDUAL.conf_file("sac"))
+    extra = {} if "hier" in name else {"max_episode_steps": STEPS}
+    return EnvFactory(name, hyper).make(**extra)
+
+
+def test_the_recipe_has_shaping() -> None:
+    assert "shaping" in RESIDUAL_TASKS
 
 
 @pytest.mark.parametrize("name", RESIDUAL_TASKS)
@@ -54,7 +66,7 @@ def test_zero_residual_is_the_teacher(name: str) -> None:
 
 
 def test_residual_is_bounded_and_observed() -> None:
-    env = TASKS["shaping-residual"].make(max_episode_steps=STEPS)
+    env = _short("shaping")
     obs, _ = env.reset(seed=3)
     wrapper = env
     while not isinstance(wrapper, ResidualAction):
@@ -72,7 +84,7 @@ def test_residual_is_bounded_and_observed() -> None:
 
 @pytest.mark.parametrize("bad", [np.inf, np.nan])
 def test_non_finite_residual_is_refused(bad: float) -> None:
-    env = TASKS["shaping-residual"].make(max_episode_steps=STEPS)
+    env = _short("shaping")
     env.reset(seed=0)
     action = np.zeros(env.action_space.shape, np.float32)
     action[3] = bad
@@ -96,7 +108,7 @@ def test_residual_policy_starts_at_zero(algo: str, tmp_path) -> None:  # noqa: A
 
     import tasks.residual_policy  # noqa: F401
 
-    env = TASKS["shaping-residual"].make(max_episode_steps=STEPS)
+    env = _short("shaping")
     cls = getattr(sb3, algo.upper())
     model = cls("ResidualPolicy", env, learning_starts=10, buffer_size=100, seed=0,
                 policy_kwargs={"net_arch": [16, 16]})

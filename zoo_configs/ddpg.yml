@@ -319,11 +319,3 @@ MagManTask/mixing-4to20-nodyn-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
   learning_starts: 1000
   n_timesteps: 1000
-
-# --- Residual RL on the classical teacher (issue 29): see sac.yml. DDPG's exploration noise is in residual units.
-MagManTask/shaping-residual-v0: &ddpg-residual
-  <<: *ddpg-shaping
-  policy: "ResidualPolicy"
-  actor_warmup: 5000
-  normalize: "dict(norm_obs=True, norm_reward=False)"
-  n_timesteps: !!float 1e5

@@ -311,15 +311,3 @@ MagManTask/mixing-4to20-nodyn-dagger-v0:
   demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
   learning_starts: 1000
   n_timesteps: 1000
-
-# --- Residual RL on the classical teacher (issue 29; magman_env/residual.py, tasks/residual_policy.py): the
-# actor starts at a zero residual (the teacher exactly); the critics learn the teacher's value for the first
-# actor_warmup steps while the actor is held; the entropy weight starts at 0.01, not 1 (a near-deterministic
-# start: SAC's auto entropy starting at 1.0 is the first suspect of the fine-tuning collapse).
-MagManTask/shaping-residual-v0: &sac-residual
-  <<: *sac-shaping
-  policy: "ResidualPolicy"
-  ent_coef: "auto_0.01"
-  actor_warmup: 5000
-  normalize: "dict(norm_obs=True, norm_reward=False)"
-  n_timesteps: !!float 1e5

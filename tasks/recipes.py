@@ -1,0 +1,81 @@
+"""Recipes: how a task is learned, beside the catalogue's tasks (what is solved).
+
+A recipe is a set of zoo files, one per algorithm, in the RL Baselines3 Zoo's format and keyed by the task's
+registered id (``MagManTask/<task>-v0``), so ``python -m rl_zoo3.train --env MagManTask/shaping-v0 --conf-file
+zoo_configs/recipes/residual/sac.yml --gym-packages tasks.catalogue`` trains the same thing as ``make train
+TASK=shaping RECIPE=residual``. A recipe holds every key of the entries it has (algorithm, policy, the zoo's
+``env_wrapper`` for a teacher, ``actor_warmup``, budget); the ``scratch`` recipe is the plain
+``zoo_configs/<algo>.yml`` every task has.
+
+Each task has a default recipe (:data:`DEFAULT_RECIPES`, else ``scratch``): the best one measured for it, what
+``make train TASK=<task>`` trains.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from tasks.configs import CONFIG_DIR
+from tasks.errors import UsageError
+
+RECIPE_DIR = CONFIG_DIR / "recipes"
+SCRATCH = "scratch"
+
+
+@dataclass(frozen=True)
+class Recipe:
+    """One way of learning: ``name``, a one-line ``description``, and its zoo files."""
+
+    name: str
+    description: str
+
+    def conf_file(self, algo: str) -> Path:
+        """The zoo file of this recipe for ``algo`` (may not exist: the recipe has no entry for it)."""
+        return CONFIG_DIR / f"{algo}.yml" if self.name == SCRATCH else RECIPE_DIR / self.name / f"{algo}.yml"
+
+    def has(self, task: str, algo: str) -> bool:
+        """Whether this recipe has an entry for ``task`` under ``algo``."""
+        from tasks.catalogue import get_task
+        from tasks.configs import read_zoo_file
+
+        if self.name == SCRATCH:
+            return True
+        path = self.conf_file(algo)
+        return path.is_file() and get_task(task).gym_id in read_zoo_file(path)
+
+
+RECIPES: dict[str, Recipe] = {r.name: r for r in [
+    Recipe(SCRATCH, "SB3 from scratch: the task's entry in zoo_configs/<algo>.yml"),
+    Recipe("residual", "residual RL: the task's classical teacher plus a learned residual that starts at zero "
+                       "(ResidualAction, ResidualPolicy), critics warmed up on the teacher first"),
+]}
+
+#: The recipe ``make train TASK=<task>`` trains when none is given (the best measured; see the learning table).
+DEFAULT_RECIPES: dict[str, str] = {"shaping": "residual"}
+
+
+def get_recipe(name: str) -> Recipe:
+    """The recipe called ``name``; :class:`UsageError` listing the valid ones otherwise."""
+    if name not in RECIPES:
+        raise UsageError(f"unknown recipe {name!r}; valid recipes: {', '.join(RECIPES)}")
+    return RECIPES[name]
+
+
+def default_recipe(task: str) -> str:
+    """The name of ``task``'s default recipe."""
+    return DEFAULT_RECIPES.get(task, SCRATCH)
+
+
+def recipe_conf_file(task: str, algo: str, recipe: str | None = None) -> tuple[Recipe, Path]:
+    """The recipe (``recipe`` or the task's default) and its zoo file for ``algo``; a :class:`UsageError`
+    naming the recipes that have ``task`` when the chosen one has no entry for it."""
+    chosen = get_recipe(recipe if recipe is not None else default_recipe(task))
+    if not chosen.has(task, algo):
+        if recipe is None:  # the default recipe lacks this algorithm: the plain zoo entry
+            chosen = RECIPES[SCRATCH]
+        else:
+            valid = [r.name for r in RECIPES.values() if r.has(task, algo)]
+            raise UsageError(f"recipe {recipe!r} has no {algo} entry for task {task!r}; recipes for it: "
+                             f"{', '.join(valid)}")
+    return chosen, chosen.conf_file(algo)

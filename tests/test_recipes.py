@@ -1,0 +1,83 @@
+"""Recipes (how a task is learned) beside the tasks (what is solved): every recipe entry is a valid zoo entry
+for a catalogue task, builds an env that passes Gymnasium's checker, trains through ``make train``'s code and
+through ``rl_zoo3.train`` with the recipe's file, and a bad recipe name is one line."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from tasks.catalogue import TASKS, task_of_gym_id
+from tasks.configs import ALGOS, load_hyperparams, read_zoo_file
+from tasks.envs import EnvFactory
+from tasks.errors import UsageError
+from tasks.recipes import DEFAULT_RECIPES, RECIPES, SCRATCH, get_recipe, recipe_conf_file
+
+ROOT = Path(__file__).resolve().parent.parent
+ENTRIES = [(recipe.name, algo, gym_id) for recipe in RECIPES.values() if recipe.name != SCRATCH
+           for algo in ALGOS if recipe.conf_file(algo).is_file() for gym_id in read_zoo_file(recipe.conf_file(algo))]
+#: tiny budgets: a smoke run, not a result
+SMOKE = {"n_timesteps": 60, "learning_starts": 20, "batch_size": 16,
+         "callback": [{"tasks.callbacks.ActorWarmup": {"steps": 30}}],
+         "policy_kwargs": "dict(net_arch=[16, 16])"}
+
+
+def test_every_recipe_has_entries() -> None:
+    named = {name for name, _, _ in ENTRIES}
+    assert named == set(RECIPES) - {SCRATCH}
+
+
+@pytest.mark.parametrize(("recipe", "algo", "gym_id"), ENTRIES)
+def test_entry_is_a_valid_task_entry(recipe: str, algo: str, gym_id: str) -> None:
+    spec = task_of_gym_id(gym_id)
+    assert spec is not None, f"{recipe}/{algo}.yml: {gym_id} is not a catalogue task"
+    hyper = load_hyperparams(algo, gym_id, get_recipe(recipe).conf_file(algo))
+    env = EnvFactory(spec.name, hyper).make(max_episode_steps=8)
+    check_env(env, skip_render_check=True)
+
+
+def test_default_recipes_exist_and_have_the_task() -> None:
+    for task, recipe in DEFAULT_RECIPES.items():
+        assert task in TASKS and get_recipe(recipe).has(task, "sac")
+
+
+def test_bad_recipes_are_one_line() -> None:
+    with pytest.raises(UsageError, match="unknown recipe 'nosuch'; valid recipes: scratch"):
+        recipe_conf_file("shaping", "sac", "nosuch")
+    with pytest.raises(UsageError, match="recipe 'residual' has no sac entry for task 'position'"):
+        recipe_conf_file("position", "sac", "residual")
+    assert recipe_conf_file("position", "sac")[0].name == SCRATCH  # no default recipe: the plain zoo entry
+
+
+@pytest.mark.parametrize(("recipe", "algo", "gym_id"), ENTRIES)
+def test_smoke_training_and_evaluation(recipe: str, algo: str, gym_id: str, tmp_path: Path) -> None:
+    from tasks.agent import evaluate_agent
+    from tasks.train import train
+
+    spec = task_of_gym_id(gym_id)
+    run = train(spec.name, algo, seed=0, log_dir=tmp_path, eval_freq=60, eval_episodes=1, progress_bar=False,
+                rerun=False, checkpoint_freq=0, threads=1, hyper_overrides=SMOKE, recipe=recipe,
+                env_overrides={"max_episode_steps": 20} if "hier" not in spec.name else None)
+    args = (run / spec.gym_id.replace("/", "-") / "args.yml").read_text()
+    assert f"recipe: {recipe}" in args
+    summary = evaluate_agent(run, episodes=1, first_seed=2000)
+    assert summary["episodes"] == 1
+
+
+def test_rl_zoo_trains_a_task_with_a_recipe_file(tmp_path: Path) -> None:
+    """``python -m rl_zoo3.train --env MagManTask/shaping-v0 --conf-file zoo_configs/recipes/residual/sac.yml``
+    (the budget cut through the zoo's own --hyperparams / -n)."""
+    pytest.importorskip("rl_zoo3")
+    conf = RECIPES["residual"].conf_file("sac")
+    cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "sac", "--env", "MagManTask/shaping-v0",
+           "--gym-packages", "tasks.catalogue", "tasks.residual_policy", "--conf-file", str(conf),
+           "-f", str(tmp_path), "--eval-freq", "-1", "-n", "40", "--hyperparams", "learning_starts:20",
+           "batch_size:16", "policy_kwargs:dict(net_arch=[16, 16])"]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
+                          env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"})
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert next(tmp_path.glob("sac/MagManTask-shaping-v0_1/*.zip"))

@@ -1,0 +1,30 @@
+# Recipe "residual" (issue 29; tasks/recipes.py): the task's classical teacher plus a learned residual.
+# RL Baselines3 Zoo format, keyed by the task's id; `make train TASK=<task> RECIPE=residual` and
+# `python -m rl_zoo3.train --env MagManTask/<task>-v0 --conf-file zoo_configs/recipes/residual/sac.yml
+#  --gym-packages tasks.catalogue` read the same entry.
+# - env_wrapper: magman_env.residual.ResidualAction runs the teacher inside the env: the action is the teacher's
+#   plus scale x half-range x r, r in [-1, 1]; residual_cost c subtracts c x mean(r^2) from each reward.
+# - policy ResidualPolicy (tasks/residual_policy.py): the actor starts at r = 0 (the teacher exactly), SAC's
+#   std at 0.3 of the residual range.
+# - callback ActorWarmup (tasks/callbacks.py): the actor is held at the teacher while the critics learn its
+#   value (the zoo key `callback`, so rl_zoo3.train runs it too).
+# - ent_coef auto from 0.01, not SB3's 1.0 (a near-deterministic start).
+# - normalize obs and reward: the shaping reward is about -16 per step, its returns about -3,000.
+MagManTask/shaping-v0:
+  n_timesteps: !!float 1e5
+  policy: "ResidualPolicy"
+  learning_rate: !!float 3e-4
+  buffer_size: 300000
+  batch_size: 256
+  learning_starts: 1000
+  gamma: 0.99
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 1
+  ent_coef: "auto_0.01"
+  callback:
+    - tasks.callbacks.ActorWarmup: {steps: 10000}
+  normalize: "dict(norm_obs=True, norm_reward=True)"
+  policy_kwargs: "dict(net_arch=[256, 256])"
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.25, residual_cost: 2.0}
