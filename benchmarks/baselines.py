@@ -7,7 +7,6 @@ setting or controller contains one of the TEXTs, printed and not saved).
 
 from __future__ import annotations
 
-import argparse
 import timeit
 from typing import Any
 
@@ -20,6 +19,7 @@ from magman_env.control.coverage import path_correlation
 from magman_env.physics.constants import BALL_15MM, CURRENT_MAX
 from rewards.coverage import proximity
 from tasks.catalogue import get_task
+from tasks.errors import Parser
 from tasks.evaluate import build_env, evaluate, make_controller
 
 # (task, env overrides, coils mode through the allocator, setting, controller (None: the task's default))
@@ -34,6 +34,7 @@ SETTINGS: list[tuple[str, dict[str, Any], bool, str, str | None]] = [
     ("shaping-20-nodyn", {}, False, "20 balls, no dynamics", None),
     ("mixing-nodyn", {}, False, "5 + 5, no dynamics", None),
     ("mixing", {}, False, "5 + 5, dynamics", None),
+    ("mixing", {}, False, "5 + 5, dynamics, planned arrangement", "arrangement"),
     ("brownian", {}, False, "5 balls, 20 s", None),
     ("shaping-hier", {}, False, "10 balls, dynamics, coils mode, planner -> PID -> allocator (hold 10)", None),
     ("brownian", {}, False, "5 balls, 20 s, spectral multiscale coverage", "smc"),
@@ -96,17 +97,39 @@ def independence_rows(seeds: range) -> list[str]:
     return rows
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__)
+INDEPENDENCE = "independence"  # the --only TEXT that selects the Brownian path-independence table
+
+
+def row_text(task: str, label: str, controller: str | None) -> str:
+    """What ``--only`` TEXTs are matched against: the row's task, setting and controller."""
+    return f"{task} {label} {controller or ''}"
+
+
+def check_only(parser: Parser, only: list[str]) -> None:
+    """A one-line error (exit status 2) for an ``--only`` TEXT that selects nothing, listing the valid names."""
+    for text in only:
+        if INDEPENDENCE in text or any(text in row_text(t, lab, c) for t, _, _, lab, c in SETTINGS):
+            continue
+        names = sorted({t for t, *_ in SETTINGS} | {c for *_, c in SETTINGS if c} | {INDEPENDENCE})
+        parser.error(f"--only {text!r} matches no row (any part of a task, setting or controller); valid "
+                     f"names: {', '.join(names)}")
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = Parser(prog="baselines.py", description=__doc__)
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--first-seed", type=int, default=0)
-    parser.add_argument("--only", nargs="*", default=None, metavar="TEXT")
-    args = parser.parse_args()
+    parser.add_argument("--only", nargs="+", default=None, metavar="TEXT")
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes must be an integer >= 1 (got {args.episodes})")
+    if args.only is not None:
+        check_only(parser, args.only)
     seeds = range(args.first_seed, args.first_seed + args.episodes)
     rows = ["| task | setting | controller | success | final loss (mean +- std) | time to success [s] | "
             "normalised score | steps/s |", "|---|---|---|---:|---:|---:|---:|---:|"]
     for task, overrides, coils, label, controller in SETTINGS:
-        if args.only is not None and not any(t in f"{task} {label} {controller or ''}" for t in args.only):
+        if args.only is not None and not any(t in row_text(task, label, controller) for t in args.only):
             continue
         s = evaluate(task, controller, seeds=seeds, via_allocator=coils, **overrides)
         tts = f"{s['time_to_success_s']:.2f}" if s["time_to_success_s"] is not None else "-"
@@ -115,7 +138,7 @@ def main() -> None:
                     f"{s['final_loss_std']:.2g} | {tts} | {score} | {s['steps_per_s']:,.0f} |")
         print(rows[-1], flush=True)
     if args.only is not None:
-        if any("independence" in t for t in args.only):
+        if any(INDEPENDENCE in t for t in args.only):
             independence_rows(seeds)
         return
     rows += [""] + independence_rows(seeds)

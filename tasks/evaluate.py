@@ -19,26 +19,13 @@ import gymnasium as gym
 import numpy as np
 from scipy.optimize import minimize
 
-from magman_env.control import BrownianController, ForceToCurrent, GradientFlowController, PIDController
-from magman_env.control.allocation import CoilForceAllocator
-from magman_env.control.coverage import SpectralCoverageController
-from magman_env.control.hierarchy import GradientFlowPlanner
+from magman_env.control import ForceToCurrent
+from magman_env.control.registry import CONTROLLERS, make_controller
 from rewards.density import density_loss_and_grad
 from rewards.mixing import mixing_loss_and_grad
 from tasks.catalogue import TaskSpec, get_task
 from tasks.envs import ModelPolicy
 
-CONTROLLERS: dict[str, Callable[[], Any]] = {
-    "pid": PIDController,
-    "gradient": GradientFlowController,
-    "waypoints": BrownianController,
-    "allocator": CoilForceAllocator,
-    # a planner: its action is a displacement (0.025 m/N x a), for the no-dynamics and the hierarchical tasks
-    "planner": GradientFlowPlanner,
-    "smc": SpectralCoverageController,
-    # SMC with an Ornstein-Uhlenbeck heading perturbation per ball (less alike paths, a little less coverage)
-    "smc-wander": functools.partial(SpectralCoverageController, wander=1.0, wander_time=0.5),
-}
 DEFAULT_CONTROLLER = {"MagMan/Position-v0": "pid", "MagMan/Shaping-v0": "gradient", "MagMan/Mixing-v0": "gradient",
                       "MagMan/Brownian-v0": "smc", "MagMan/CoilForce-v0": "allocator"}
 
@@ -60,12 +47,6 @@ class EpisodeResult:
     time_to_success: float | None
     steps: int
     wall_s: float
-
-
-def make_controller(name: str) -> Any:
-    if name not in CONTROLLERS:
-        raise ValueError(f"unknown controller {name!r}; valid: {', '.join(CONTROLLERS)}")
-    return CONTROLLERS[name]()
 
 
 def evaluate_run(run: str | Path, seeds: range = range(5), params: dict[str, Any] | None = None) -> dict[str, Any]:

@@ -12,11 +12,13 @@ from magman_env.control.allocation import CoilForceAllocator
 from magman_env.control.coverage import SpectralCoverageController
 from magman_env.control.hierarchy import GradientFlowPlanner
 from magman_env.control.pid import PIDController
-from magman_env.control.planners import BrownianController, GradientFlowController
+from magman_env.control.planners import ArrangementController, BrownianController, GradientFlowController
 
 CONTROLLERS: dict[str, Callable[[], Any]] = {
     "pid": PIDController,
     "gradient": GradientFlowController,
+    # mixing: a planned arrangement of both colours, each ball sent to a place of its own (issue 27)
+    "arrangement": ArrangementController,
     "waypoints": BrownianController,
     "allocator": CoilForceAllocator,
     # a planner: its action is a displacement (0.025 m/N x a), for the no-dynamics and the hierarchical tasks
