@@ -450,13 +450,13 @@ def train(task: str | None, algo: str | None = None, seed: int | None = None, st
     set_threads(threads)
     options = {"eval_freq": eval_freq, "progress_bar": progress_bar, "rerun": rerun,
                "checkpoint_freq": checkpoint_freq, "on_stop": on_stop}
+    if resume and recipe is not None:
+        raise UsageError("a resume continues the run's own recipe: give no recipe with it")
     if resume:
         run = RunFolder.open(resume)
         with run.lock():
             session = _open_resume(run, task, algo, seed, steps, bool(hyper_overrides or env_overrides))
             return _train_session(session, **options)
-    if resume and recipe is not None:
-        raise UsageError("a resume continues the run's own recipe: give no recipe with it")
     session = _new_run(task, algo, seed, steps, eval_episodes, hyper_overrides, env_overrides, conf_file, log_dir,
                        recipe)
     try:

@@ -20,7 +20,10 @@ scale, chaos rather than behaviour.
 
 Re-record (only when a change of behaviour is intended, and say so in the commit)::
 
-    .venv/bin/python tests/test_regression.py --record
+    .venv/bin/python tests/test_regression.py --record [CASE ...]    # every case, or only those named
+
+Re-recorded on purpose: position-polygons and position-variable (2026-12-17, issue 27), whose goals are now
+redrawn where two lay closer than the balls' radii together.
 """
 
 from __future__ import annotations
@@ -146,11 +149,20 @@ def rollout(case: Case, seed: int = 3) -> dict[str, np.ndarray]:
     return out
 
 
-def record() -> None:
+def record(names: list[str] | None = None) -> None:
+    """Record every case, or only ``names`` (the other cases' recordings kept as they are)."""
     DATA.parent.mkdir(exist_ok=True)
-    arrays = {f"{name}|{k}": v for name, case in cases().items() for k, v in rollout(case).items()}
+    chosen = {n: c for n, c in cases().items() if not names or n in names}
+    unknown = set(names or ()) - set(cases())
+    if unknown:
+        raise SystemExit(f"no such case(s) {sorted(unknown)}; cases: {', '.join(sorted(cases()))}")
+    arrays: dict[str, np.ndarray] = {}
+    if names and DATA.exists():
+        with np.load(DATA) as data:
+            arrays = {k: data[k] for k in data.files if k.split("|", 1)[0] not in chosen}
+    arrays.update({f"{name}|{k}": v for name, case in chosen.items() for k, v in rollout(case).items()})
     np.savez_compressed(DATA, **arrays)
-    print(f"wrote {DATA} ({DATA.stat().st_size} bytes, {len(cases())} cases)")
+    print(f"wrote {DATA} ({DATA.stat().st_size} bytes, {len(chosen)} of {len(cases())} cases recorded)")
 
 
 def recorded(name: str) -> dict[str, np.ndarray]:
@@ -247,6 +259,6 @@ def test_tolerance_catches_a_real_change(monkeypatch: pytest.MonkeyPatch, name: 
 
 if __name__ == "__main__":
     if "--record" in sys.argv:
-        record()
+        record(sys.argv[sys.argv.index("--record") + 1:])
     else:
         print(__doc__)

@@ -10,6 +10,10 @@ import numpy as np
 from magman_env.core import MagManEnv
 from rewards.position import PositionReward, balls_done
 
+#: Decision (issue 27): goals of different balls are at least their two radii apart, so every pair can rest on
+#: its goals (seed 4.2 draws them uniformly; 3.5 % of 5-ball episodes had two goals under 5 mm apart, which no
+#: controller can finish: two 15 mm balls cannot both be within 5 mm of them). Redraws per goal, then it stays.
+GOAL_TRIES = 100
 
 class PositionEnv(MagManEnv):
     """Position control: move every ball to its goal and stop there.
@@ -26,7 +30,8 @@ class PositionEnv(MagManEnv):
     ## Start and goals
     Balls placed at random without overlap, at rest; goals uniform in the arena at least ``goal_margin`` m
     from the walls, and never closer to a wall than the body's centre can come (a ball's radius, see
-    :meth:`MagManEnv.wall_margin`). ``reset(options={"goals": (N, 2)})`` fixes them; a goal the body cannot
+    :meth:`MagManEnv.wall_margin`), and two balls' goals at least their radii together apart (redrawn, see
+    ``GOAL_TRIES``). ``reset(options={"goals": (N, 2)})`` fixes them; a goal the body cannot
     reach (outside the arena, or within that margin of a wall) raises ``ValueError``. A ``goal_margin`` of
     half the arena's smaller side or more leaves no room for goals and raises ``ValueError``.
 
@@ -65,6 +70,19 @@ class PositionEnv(MagManEnv):
         else:
             m = self._goal_margins[self.active_idx][:, None]
             self.goals = self.np_random.uniform(m, self._upper - m, size=(len(self.active_idx), 2))
+            self._separate_goals(m)
+
+    def _separate_goals(self, margins: np.ndarray) -> None:
+        """Redraw each goal closer to an earlier one than the two bodies' radii together (they could not both
+        rest on them), up to GOAL_TRIES times; a goal with no such room after that stays. One ball, or goals
+        already apart, draw nothing more (the same episodes as before)."""
+        radius = self.world.radius  # the episode's bodies, in active_idx order
+        for i in range(1, len(self.goals)):
+            for _ in range(GOAL_TRIES):
+                gap = np.hypot(*(self.goals[:i] - self.goals[i]).T)
+                if np.all(gap >= radius[:i] + radius[i]):
+                    break
+                self.goals[i] = self.np_random.uniform(margins[i], self._upper - margins[i])
 
     def _task_update(self) -> None:
         """Which balls are done: within 5 mm of their goal and slower than 1 cm/s."""
