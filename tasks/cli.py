@@ -5,7 +5,8 @@
 ``evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000] [--param key=value ...]
 [--n-objects 5,10,15]``,
 ``sweep --spec SPEC``, ``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]`` or
-``view --agent FOLDER``.
+``view --agent FOLDER``; ``tasks [--full]`` and ``recipes`` print the catalogues as tables, ``readme [--write]``
+checks (exit status 1 when stale) or regenerates the README's generated tables (:mod:`tasks.tables`).
 
 Every error is one line on stderr naming the problem (and the valid values) with exit status 2, and leaves no
 run folder behind; ``--debug`` shows the traceback instead. Ctrl-C in any command is one line
@@ -19,7 +20,7 @@ import os
 import sys
 from collections.abc import Callable
 
-COMMANDS = ("train", "baseline", "evaluate", "sweep", "sweep-worker", "report", "view")
+COMMANDS = ("train", "baseline", "evaluate", "sweep", "sweep-worker", "report", "view", "tasks", "recipes", "readme")
 
 
 #: exit status of a command stopped by Ctrl-C (128 + SIGINT, as a shell reports it)
@@ -56,6 +57,12 @@ def _command(name: str) -> Callable[[list[str]], None]:
         from tasks.sweep import worker_main as main
     elif name == "report":
         from tasks.report import main
+    elif name == "tasks":
+        from tasks.tables import tasks_main as main
+    elif name == "recipes":
+        from tasks.tables import recipes_main as main
+    elif name == "readme":
+        from tasks.tables import readme_main as main
     else:
         from tasks.view import main
     return main
