@@ -1,5 +1,5 @@
 # Recipe "residual" for DDPG: see sac.yml beside it. Exploration noise in residual units.
-MagManTask/shaping-v0:
+MagManTask/shaping-v0: &ddpg-residual
   n_timesteps: !!float 1e5
   policy: "ResidualPolicy"
   learning_rate: !!float 1e-3
@@ -15,6 +15,16 @@ MagManTask/shaping-v0:
   callback:
     - tasks.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
-  policy_kwargs: "dict(net_arch=[400, 300])"
+  policy_kwargs: "dict(net_arch=[64, 64])"
   env_wrapper:
-    - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.25, residual_cost: 2.0}
+    - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.1, residual_cost: 2.0}
+
+# Mixing 5 + 5 (forces-mode dynamics, and without dynamics) on the planned arrangement (ArrangementController).
+MagManTask/mixing-v0:
+  <<: *ddpg-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}
+MagManTask/mixing-nodyn-v0:
+  <<: *ddpg-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}

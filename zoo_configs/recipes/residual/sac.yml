@@ -10,7 +10,7 @@
 #   value (the zoo key `callback`, so rl_zoo3.train runs it too).
 # - ent_coef auto from 0.01, not SB3's 1.0 (a near-deterministic start).
 # - normalize obs and reward: the shaping reward is about -16 per step, its returns about -3,000.
-MagManTask/shaping-v0:
+MagManTask/shaping-v0: &sac-residual
   n_timesteps: !!float 1e5
   policy: "ResidualPolicy"
   learning_rate: !!float 3e-4
@@ -25,6 +25,16 @@ MagManTask/shaping-v0:
   callback:
     - tasks.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
-  policy_kwargs: "dict(net_arch=[256, 256])"
+  policy_kwargs: "dict(net_arch=[64, 64])"
   env_wrapper:
-    - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.25, residual_cost: 2.0}
+    - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.1, residual_cost: 2.0}
+
+# Mixing 5 + 5 (forces-mode dynamics, and without dynamics) on the planned arrangement (ArrangementController).
+MagManTask/mixing-v0:
+  <<: *sac-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}
+MagManTask/mixing-nodyn-v0:
+  <<: *sac-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}
