@@ -16,7 +16,7 @@ EPISODES ?= 20
 COILS ?=
 SWEEP ?= zoo_configs/sweeps/position-arch.yml
 WORKERS ?= 1
-STORAGE ?=
+STORAGE ?= $(MAGMAN_STORAGE)
 STUDY ?=
 RUNS ?=
 RUN ?=
@@ -57,12 +57,13 @@ bench: $(STAMP)
 	$(PY) benchmarks/recorder_cost.py
 	$(PY) benchmarks/train_speed.py
 
-# STEPS is the run's total of env steps (a resume trains until the run has STEPS); a resume takes TASK and ALGO
-# from the run, so they are passed only when given on the command line.
+# STEPS is the run's total of env steps (a resume trains until the run has STEPS); a resume takes TASK, ALGO and
+# SEED from the run, so they are passed only when given on the command line.
 given = $(filter command line environment,$(origin $(1)))
 train: $(STAMP)
 	$(PY) -m tasks.cli train $(if $(or $(call given,TASK),$(if $(RESUME),,new)),--task $(TASK)) \
-		$(if $(or $(call given,ALGO),$(if $(RESUME),,new)),--algo $(ALGO)) --seed $(SEED) \
+		$(if $(or $(call given,ALGO),$(if $(RESUME),,new)),--algo $(ALGO)) \
+		$(if $(or $(call given,SEED),$(if $(RESUME),,new)),--seed $(SEED)) \
 		$(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME)) \
 		$(if $(CHECKPOINT),--checkpoint $(CHECKPOINT)) $(if $(THREADS),--threads $(THREADS)) \
 		$(if $(TRAINED_AGENT),--trained-agent $(TRAINED_AGENT))
@@ -77,17 +78,21 @@ evaluate: $(STAMP)
 		--first-seed $(FIRST_SEED) $(if $(PARAMS),--param $(PARAMS)) $(if $(N_OBJECTS),--n-objects $(N_OBJECTS))
 
 # The learning benchmark (benchmarks/learning.py): TASKS are setting names (default all), runs under
-# logs/learning/, resumable; the table is benchmarks/results/learning.md. WORKERS defaults to 2 here.
+# logs/learning/, resumable; the table is benchmarks/results/learning.md. WORKERS defaults to 2 here. STEPS (>= 1)
+# trains to STEPS instead of each setting's budget: such runs are scored but neither recorded nor shipped.
 learn: $(STAMP)
 	$(PY) benchmarks/learning.py $(if $(TASKS),--settings $(TASKS)) --algos $(ALGOS) --seeds $(SEEDS) \
 		--workers $(if $(call given,WORKERS),$(WORKERS),2) $(if $(STEPS),--steps $(STEPS))
 
+# STORAGE (a database URL, password included; default the environment's MAGMAN_STORAGE) reaches sweep and report
+# through the environment as MAGMAN_STORAGE, never on the command line make prints.
+sweep report: export MAGMAN_STORAGE = $(STORAGE)
 sweep: $(STAMP)
 	$(PY) -m tasks.cli sweep --spec $(SWEEP) --workers $(WORKERS) $(if $(filter command line,$(origin TASK)),--task $(TASK)) \
-		$(if $(STORAGE),--storage $(STORAGE)) $(if $(THREADS),--threads $(THREADS))
+		$(if $(THREADS),--threads $(THREADS))
 
 report: $(STAMP)
-	$(PY) -m tasks.cli report $(if $(STUDY),--study $(STUDY)) $(if $(RUNS),--runs $(RUNS)) $(if $(STORAGE),--storage $(STORAGE))
+	$(PY) -m tasks.cli report $(if $(STUDY),--study $(STUDY)) $(if $(RUNS),--runs $(RUNS))
 
 view: $(STAMP)
 	@test -n "$(RUN)$(AGENT)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1 | AGENT=benchmarks/agents/position/sac" >&2 && exit 2)

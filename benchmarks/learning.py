@@ -28,6 +28,18 @@ table (partial: unfinished runs are listed as running / stopped / not started) f
   would land there (:func:`tasks.train.env_seed`).
 - **Shipped agents.** When the seed-0 run of a setting is complete and scored, its final model (not the best
   seed's), VecNormalize statistics, config and score are copied to ``benchmarks/agents/<task>/<algo>/``.
+- **Budget.** A setting's budget is its zoo ``n_timesteps`` (``--hyperparams '{"n_timesteps": N}'`` in tests).
+  ``--steps N`` (``make learn STEPS=N``, N >= 1) trains to N instead; a run trained to anything but the budget is
+  scored in its folder but neither recorded nor shipped, and the table lists it as not counted. A record holds
+  the budget it was trained to, so a short run never passes for the setting's result.
+- **Bad records.** A record that does not read (empty, truncated, not YAML, a missing or mistyped field) is one
+  line on stderr naming the file: the table lists that seed as "corrupt record" and goes on (``--report-only``
+  exits 0), the scheduler leaves that run alone and exits 1. A corrupt ``learning_references.yml`` is one line
+  and exit status 2.
+- **Processes.** Each worker gets SIGTERM when the scheduler dies, even by ``kill -9`` (Linux's parent-death
+  signal; elsewhere the worker polls its parent), and saves a checkpoint as on any SIGTERM. A worker's
+  ``<task>.pid`` holds its pid and start time; one whose process is gone (or is another process by now) is
+  removed as stale. After SIGTERM (Ctrl-C) the scheduler stops its workers and exits 143 (130).
 - **References.** The classical controller of each setting (PID, allocator, gradient flow) is scored by the
   same harness on the same seeds (kept in ``benchmarks/results/learning_references.yml``).
 """
@@ -56,6 +68,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from learning_record import (  # noqa: E402
     RECORD_DIR,
+    RecordError,
+    budget_of,
     curve_of,
     is_complete,
     read_record,
@@ -67,6 +81,7 @@ from learning_record import (  # noqa: E402
 )
 
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
+from tasks.yaml_io import safe_load  # noqa: E402
 
 LOG_DIR = ROOT / "logs" / "learning"
 RESULTS = ROOT / "benchmarks" / "results"
@@ -76,6 +91,8 @@ EPISODES = 20
 EVAL_FREQ = 5000
 EVAL_EPISODES = 10
 SCORE_FILE = "learning_score.yml"
+SCHEDULER_ENV = "MAGMAN_LEARN_SCHEDULER"  # a worker's scheduler pid: the worker dies with it
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 @dataclass(frozen=True)
@@ -219,10 +236,21 @@ def job_pid(log_dir: Path, task: str, algo: str, seed: int) -> Path:
     return seed_dir(log_dir, seed) / algo / f"{task}.pid"
 
 
-def target_steps(task: str, algo: str, steps: int | None) -> int:
+def setting_budget(task: str, algo: str, hyper: dict[str, Any] | None = None) -> int:
+    """The env steps a run of (task, algo) is trained to for the table: the zoo's ``n_timesteps``, or
+    ``hyper``'s (the ``--hyperparams`` of tests)."""
     from tasks.configs import task_hyperparams
 
-    return int(steps if steps is not None else task_hyperparams(algo, task, None)["n_timesteps"])
+    if hyper and "n_timesteps" in hyper:
+        return int(hyper["n_timesteps"])
+    return int(task_hyperparams(algo, task, None)["n_timesteps"])
+
+
+def target_steps(task: str, algo: str, steps: int | None, hyper: dict[str, Any] | None = None) -> int:
+    """The env steps to train (task, algo) to: ``steps`` (an integer >= 1) when given, else the budget."""
+    from tasks.errors import positive_int
+
+    return positive_int("steps (STEPS)", steps) if steps is not None else setting_budget(task, algo, hyper)
 
 
 def checkpoint_steps(run: Any) -> int:
@@ -237,13 +265,70 @@ def checkpoint_steps(run: Any) -> int:
         return 0
 
 
-def _alive(pid_file: Path) -> bool:
+def _proc_stat(pid: int) -> tuple[str, str] | None:
+    """(state, start time in clock ticks since boot) of process ``pid`` from /proc; None where unknown."""
     try:
-        pid = int(pid_file.read_text().split()[0])
-        os.kill(pid, 0)
-    except (OSError, ValueError, IndexError):
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        return fields[0], fields[19]
+    except (OSError, IndexError):
+        return None
+
+
+def _start_time(pid: int) -> str | None:
+    """The start time of process ``pid`` (clock ticks since boot, from /proc), None where unknown."""
+    stat = _proc_stat(pid)
+    return stat[1] if stat else None
+
+
+def write_pid(pid_file: Path, pid: int) -> None:
+    """``<pid> <start time>``: the start time tells the worker from a later process that got its pid."""
+    start = _start_time(pid)
+    pid_file.write_text(f"{pid} {start}\n" if start else f"{pid}\n")
+
+
+def _alive(pid_file: Path) -> bool:
+    """Whether the worker of ``pid_file`` is running. A stale file (no such process, a zombie nobody reaped,
+    another process by now, or unreadable) is removed."""
+    try:
+        fields = pid_file.read_text().split()
+    except FileNotFoundError:
         return False
-    return True
+    except OSError:
+        fields = []
+    try:
+        pid = int(fields[0])
+        os.kill(pid, 0)
+        stat = _proc_stat(pid)
+        alive = stat is None or (stat[0] not in ("Z", "X") and (len(fields) < 2 or stat[1] == fields[1]))
+    except PermissionError:  # a process of another user: not our worker
+        alive = False
+    except (OSError, ValueError, IndexError):
+        alive = False
+    if not alive:
+        pid_file.unlink(missing_ok=True)
+    return alive
+
+
+def die_with_scheduler(scheduler: int) -> None:
+    """Make this worker get SIGTERM (and save, as on any SIGTERM) when the scheduler ``scheduler`` that started
+    it dies, however it dies: Linux's parent-death signal, elsewhere a thread polling the parent pid. Exits 143
+    at once when the scheduler is already gone."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+    else:  # pragma: no cover - not Linux
+        import threading
+
+        def watch() -> None:
+            while os.getppid() == scheduler:
+                time.sleep(1.0)
+            os.kill(os.getpid(), signal.SIGTERM)
+
+        threading.Thread(target=watch, daemon=True).start()
+    if os.getppid() != scheduler:
+        print(f"the scheduler (pid {scheduler}) is gone: not starting", flush=True)
+        raise SystemExit(143)
 
 
 # --- one worker: train (or resume, or skip), score, ship ---------------------------------------------------
@@ -251,15 +336,17 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
             episodes: int = EPISODES, first_seed: int = FIRST_SEED, agents: Path | None = AGENTS,
             hyper_overrides: dict[str, Any] | None = None, eval_freq: int = EVAL_FREQ,
             eval_episodes: int = EVAL_EPISODES, rerun: bool = False, results: Path | None = None) -> Path:
-    """Train (task, algo, seed) to ``steps`` (resuming or skipping what exists), score its final model for each
-    setting of that task, record it under ``results`` (none when None) and ship the seed-0 model. Returns the run
-    folder (the record, for a recorded run whose folder is gone: it is not trained again)."""
+    """Train (task, algo, seed) to ``steps`` (default: the setting's budget; resuming or skipping what exists),
+    score its final model for each setting of that task and, when it was trained to the budget, record it
+    under ``results`` (none when None) and ship the seed-0 model. Returns the run folder (the record, for a
+    recorded run whose folder is gone: it is not trained again)."""
     from tasks.demonstrations import has_state
     from tasks.train import train
 
-    total = target_steps(task, algo, steps)
+    budget = setting_budget(task, algo, hyper_overrides)
+    total = target_steps(task, algo, steps, hyper_overrides)
     run = find_run(log_dir, task, algo, seed)
-    if run is None and results is not None and recorded(results, task, algo, seed):
+    if run is None and results is not None and recorded(results, task, algo, seed, budget):
         print(skip_message(results, task, algo, seed), flush=True)
         return record_path(results, task, algo, seed)
     done = checkpoint_steps(run)
@@ -283,6 +370,11 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
     if checkpoint_steps(run) < total:  # stopped by a signal: resumed next time
         return Path(path)
     scores = {setting.name: score_run(run, setting, episodes, first_seed) for setting in settings}
+    trained = run_total(run, total)
+    if trained != budget:
+        print(f"{run.path}: trained to {trained:,} env steps, not the setting's budget of {budget:,}: scored "
+              "in its folder, not recorded nor shipped", flush=True)
+        return Path(path)
     if results is not None:
         record_run(run, task, algo, seed, scores, settings, results)
     own = [scores[s.name] for s in settings if s.task == task]
@@ -293,7 +385,7 @@ def run_job(task: str, algo: str, seed: int, steps: int | None, log_dir: Path, s
         from tasks.agent import ship
 
         dest = Path(agents) / task / algo
-        if not (dest / "score.yml").exists() or yaml.safe_load((dest / "score.yml").read_text()) != own[-1]:
+        if _read_cache(dest / "score.yml") != own[-1]:
             ship(run, dest, own[-1])
             print(f"shipped {dest}", flush=True)
     return Path(path)
@@ -308,8 +400,7 @@ def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: 
     key = {"setting": setting.name, "steps": steps, "episodes": episodes, "first_seed": first_seed,
            "params": dict(setting.eval_params), "n_objects": setting.n_objects}
     cache_file = run.path / SCORE_FILE
-    cache = yaml.safe_load(cache_file.read_text()) if cache_file.exists() else None
-    cache = cache if isinstance(cache, dict) else {}
+    cache = _read_cache(cache_file)
     hit = cache.get(setting.name)
     if hit and all(hit.get(k) == v for k, v in key.items()):
         return hit
@@ -324,10 +415,20 @@ def score_run(run: Any, setting: Setting, episodes: int = EPISODES, first_seed: 
     return score
 
 
-def recorded(results: Path, task: str, algo: str, seed: int) -> bool:
-    """Whether (task, algo, seed) is recorded complete: a final model of the steps its run was started for
-    (as a run folder is complete; a record cannot be resumed to more)."""
-    return is_complete(read_record(results, task, algo, seed))
+def _read_cache(path: Path) -> dict[str, Any]:
+    """A YAML mapping the benchmark keeps for itself (scores cache, a shipped score): {} when the file is missing
+    or does not read (it is then computed again)."""
+    try:
+        data = safe_load(path.read_text()) if path.exists() else None
+    except (yaml.YAMLError, UnicodeDecodeError):
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
+def recorded(results: Path, task: str, algo: str, seed: int, budget: int) -> bool:
+    """Whether (task, algo, seed) is recorded complete at ``budget`` (the setting's): a final model of the steps
+    its run was trained to, and that is the budget. :class:`RecordError` for a corrupt record."""
+    return is_complete(read_record(results, task, algo, seed), budget)
 
 
 def skip_message(results: Path, task: str, algo: str, seed: int) -> str:
@@ -350,7 +451,8 @@ def record_run(run: Any, task: str, algo: str, seed: int, scores: dict[str, dict
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # a monitor file without a finished episode
             curve = thin_curve(*monitor_curve(run.path))
-    fields = {"steps": steps, "total": run_total(run, steps), "demo_steps": demonstration_steps(run),
+    fields = {"steps": steps, "total": run_total(run, steps), "budget": run_total(run, steps),
+              "demo_steps": demonstration_steps(run),
               "policy": policy_label(algo, run, task), "wall_s": float(run.read_timing().get("wall_s", 0.0)),
               "source": f"run folder {run.path.parent.parent.name}/{algo}/{run.path.name}", "curve": curve}
     kept = {name: {k: v for k, v in score.items() if k != "final_losses"} | {
@@ -468,7 +570,7 @@ def demonstration_steps(run: Any) -> int:
     path = None if run is None else run.path / "demonstrations.yml"
     if path is None or not path.exists():
         return 0
-    return int((yaml.safe_load(path.read_text()) or {}).get("env_steps", 0))
+    return int((safe_load(path.read_text()) or {}).get("env_steps", 0))
 
 
 def run_total(run: Any, default: int) -> int:
@@ -500,18 +602,26 @@ def on_disk(log_dir: Path, results: Path | None = None) -> tuple[set[str], set[s
     return tasks, algos, n_seeds
 
 
-def status_of(log_dir: Path, task: str, algo: str, seed: int, total: int,
+def status_of(log_dir: Path, task: str, algo: str, seed: int, budget: int,
               results: Path | None = None) -> tuple[str, Any]:
-    """('complete' | 'running' | 'stopped' | 'recorded' | 'not started', run folder or None). A run is
-    complete when it holds the steps it was started for (``total`` when it records none); recorded when its
-    folder is gone and ``results`` holds its record."""
+    """('complete' | 'running' | 'stopped' | 'recorded' | 'off budget' | 'recorded off budget' | 'not started',
+    run folder or None). A run is complete when it holds the steps it was trained for and that is the setting's
+    ``budget`` (else 'off budget': not the setting's result); recorded when its folder is gone (or off budget)
+    and ``results`` holds its record at the budget. A stale pid file is removed; a corrupt record is a
+    :class:`RecordError`."""
     run = find_run(log_dir, task, algo, seed)
-    if run is not None and checkpoint_steps(run) >= run_total(run, total):
+    finished = run is not None and checkpoint_steps(run) >= run_total(run, budget)
+    if finished and run_total(run, budget) == budget:
         return "complete", run
     if _alive(job_pid(log_dir, task, algo, seed)):
         return "running", run
-    if run is None and results is not None and recorded(results, task, algo, seed):
+    record = read_record(results, task, algo, seed) if results is not None and (run is None or finished) else None
+    if is_complete(record, budget):
         return "recorded", None
+    if finished:
+        return "off budget", run
+    if run is None and record is not None:
+        return "recorded off budget", None
     return ("stopped" if run is not None else "not started"), run
 
 
@@ -539,12 +649,14 @@ def verdict(setting: Setting, seeds: list[int], values: list[float], errors: lis
     return text
 
 
-def write_report(settings: list[Setting], algos: list[str], seeds: list[int], steps: int | None, log_dir: Path,
+def write_report(settings: list[Setting], algos: list[str], seeds: list[int], budget: int | None, log_dir: Path,
                  results: Path, episodes: int = EPISODES, first_seed: int = FIRST_SEED, figures: bool = True,
                  score_missing: bool = True, name: str = "learning") -> Path:
     """``<results>/<name>.md`` and one ``<name>_<setting>.png`` per setting from whatever runs exist: each seed
-    from its run folder (recorded on the way) or, where the folder is gone, from its record. A figure is redrawn
-    only when it has every finished seed's curve (a record imported from a table has none) or does not exist."""
+    from its run folder (recorded on the way) or, where the folder is gone, from its record. Only runs trained to
+    the setting's budget (``budget``, default the zoo's ``n_timesteps``) count; others are listed as not
+    counted, a corrupt record as such (one line on stderr naming it). A figure is redrawn only when it has every
+    finished seed's curve (a record imported from a table has none) or does not exist."""
     import warnings
 
     from tasks.demonstrations import iterations_done
@@ -570,16 +682,28 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
         labels: dict[str, str] = {}
         curves_missing = False
         for algo in algos:
-            total = target_steps(setting.task, algo, steps)
+            total = setting_budget(setting.task, algo, None) if budget is None else int(budget)
             values, errors, walls, to_target, states = [], [], [], [], []
             label_run, label_record = None, None
             done_seeds: list[int] = []
-            totals: set[int] = set()
             for seed in seeds:
-                state, run = status_of(log_dir, setting.task, algo, seed, total, results)
+                try:
+                    state, run = status_of(log_dir, setting.task, algo, seed, total, results)
+                except RecordError as exc:
+                    print(f"warning: {exc}", file=sys.stderr, flush=True)
+                    states.append(f"seed {seed} corrupt record ({record_path(results, setting.task, algo, seed)})")
+                    continue
+                if state == "off budget":
+                    states.append(f"seed {seed} trained to {run_total(run, total):,} steps, not the budget of "
+                                  f"{total:,}: not counted")
+                    continue
+                if state == "recorded off budget":
+                    other = budget_of(read_record(results, setting.task, algo, seed) or {"total": 0})
+                    states.append(f"seed {seed} recorded at {other:,} steps, not the budget of {total:,}: "
+                                  "not counted")
+                    continue
                 label_run = label_run or run
                 record = read_record(results, setting.task, algo, seed) if state == "recorded" else None
-                totals.add(run_total(run, total) if run is not None else int(record["total"]) if record else total)
                 curve = None
                 if run is not None and run.monitor.exists():
                     with warnings.catch_warnings():
@@ -590,16 +714,17 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
                 if curve is not None:
                     curves.setdefault(algo, []).append(curve)
                 if state == "complete":
-                    cache = yaml.safe_load((run.path / SCORE_FILE).read_text()) \
-                        if (run.path / SCORE_FILE).exists() else {}
-                    score = (cache or {}).get(setting.name)
+                    score = _read_cache(run.path / SCORE_FILE).get(setting.name)
                     if score is None or score.get("steps") != checkpoint_steps(run) or \
                             score.get("episodes") != episodes:
                         if not score_missing:
                             states.append(f"seed {seed} not scored")
                             continue
                         score = score_run(run, setting, episodes, first_seed)
-                    record = read_record(results, setting.task, algo, seed)  # rewritten only when it lacks it
+                    try:
+                        record = read_record(results, setting.task, algo, seed)  # rewritten only when it lacks it
+                    except RecordError:  # the complete run folder writes it again
+                        record = None
                     kept = (record or {}).get("scores", {}).get(setting.name) or {}
                     if any(kept.get(k) != score[k] for k in ("steps", "episodes", "first_seed")):
                         record = record_run(run, setting.task, algo, seed, {setting.name: score}, [setting],
@@ -641,7 +766,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], st
             else:
                 result, met_text, target_wall, wall = "-", "-", "-", "-"
             runs_text = f"{done_n}/{len(seeds)} done" + (f"; {'; '.join(states)}" if states else "")
-            steps_text = " / ".join(f"{n:,}" for n in sorted(totals))
+            steps_text = f"{total:,}"
             # a finished seed's policy and demonstrations (a run in its DAgger phase has no demonstrations.yml yet)
             demo_steps = int(label_record.get("demo_steps", 0)) if label_record else demonstration_steps(label_run)
             if demo_steps:
@@ -712,25 +837,33 @@ def jobs_for(settings: list[Setting], algos: list[str], seeds: list[int]) -> lis
 
 def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
     """Run every job in a subprocess, at most ``args.workers`` at once; the report after each one ends.
-    Returns the number of failed jobs. SIGTERM / Ctrl-C stop the workers (they save a checkpoint)."""
+    Returns the exit status: 0, 1 when a job failed (or has a corrupt record, left alone), 143 after SIGTERM and
+    130 after Ctrl-C, which stop the workers (they save a checkpoint) first. The workers die with the
+    scheduler (:func:`die_with_scheduler`)."""
     seeds = list(range(args.seeds))
     pending = [j for j in jobs_for(settings, args.algos, seeds)]
     running: dict[tuple[str, str, int], subprocess.Popen] = {}
     failed: list[str] = []
-    stop = {"now": False}
+    stop: dict[str, int] = {}
 
     def _stop(signum: int, frame: Any) -> None:
-        stop["now"] = True
+        stop["signal"] = signum
 
-    signal.signal(signal.SIGTERM, _stop)
+    previous = signal.signal(signal.SIGTERM, _stop)
     env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
-           "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+           "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
+           SCHEDULER_ENV: str(os.getpid())}
     try:
-        while (pending or running) and not stop["now"]:
-            while pending and len(running) < args.workers:
+        while (pending or running) and not stop:
+            while pending and len(running) < args.workers and not stop:
                 task, algo, seed = job = pending.pop(0)
-                total = target_steps(task, algo, args.steps)
-                state, run = status_of(args.log_dir, task, algo, seed, total, args.results)
+                budget = setting_budget(task, algo, args.hyper)
+                try:
+                    state, run = status_of(args.log_dir, task, algo, seed, budget, args.results)
+                except RecordError as exc:
+                    print(f"{task} {algo} seed {seed}: left alone: {exc}", file=sys.stderr, flush=True)
+                    failed.append(f"{task} {algo} seed {seed} (corrupt record)")
+                    continue
                 if state == "running":
                     print(f"{task} {algo} seed {seed}: already running elsewhere, left to it", flush=True)
                     continue
@@ -754,7 +887,7 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
                     fh.write(f"\n--- {time.strftime('%Y-%m-%d %H:%M:%S')} {task} {algo} seed {seed} ---\n")
                     fh.flush()
                     proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
-                job_pid(args.log_dir, task, algo, seed).write_text(str(proc.pid))
+                write_pid(job_pid(args.log_dir, task, algo, seed), proc.pid)
                 running[job] = proc
                 print(f"started {task} {algo} seed {seed} (pid {proc.pid}, log {log})", flush=True)
             time.sleep(args.poll)
@@ -768,9 +901,10 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
                     failed.append(f"{task} {algo} seed {seed} (exit {proc.returncode}, "
                                   f"see {job_log(args.log_dir, *job)})")
                 print(f"finished {task} {algo} seed {seed} (exit {proc.returncode})", flush=True)
-                report(args, settings)
+                if not stop:
+                    report(args, settings)
     except KeyboardInterrupt:
-        stop["now"] = True
+        stop["signal"] = signal.SIGINT
     finally:
         for proc in running.values():
             if proc.poll() is None:
@@ -781,11 +915,13 @@ def schedule(args: argparse.Namespace, settings: list[Setting]) -> int:
             except subprocess.TimeoutExpired:
                 proc.kill()
             job_pid(args.log_dir, *job).unlink(missing_ok=True)
-    if stop["now"]:
-        print("stopped; run the same command again to resume", flush=True)
+        signal.signal(signal.SIGTERM, previous)
     for line in failed:
         print(f"failed: {line}", file=sys.stderr)
-    return len(failed)
+    if stop:
+        print(f"stopped by {signal.Signals(stop['signal']).name}; run the same command again to resume", flush=True)
+        return 128 + int(stop["signal"])
+    return 1 if failed else 0
 
 
 def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
@@ -795,7 +931,7 @@ def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
     names = {s.name for s in settings}
     settings = [s for s in SETTINGS.values() if s.name in names or s.task in tasks]
     algos = [a for a in ("sac", "ddpg") if a in set(args.algos) | algos]
-    out = write_report(settings, algos, list(range(max(args.seeds, n_seeds))), args.steps, args.log_dir, args.results,
+    out = write_report(settings, algos, list(range(max(args.seeds, n_seeds))), args.budget, args.log_dir, args.results,
                        args.episodes, args.first_seed, figures=not args.no_figures,
                        score_missing=not args.no_score, name=args.name)
     print(f"table: {out}", flush=True)
@@ -803,8 +939,12 @@ def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
 
 
 def parse(argv: list[str] | None) -> tuple[argparse.Namespace, list[Setting]]:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    """The command line (errors: one line, exit status 2); ``args.hyper`` is ``--hyperparams`` parsed and
+    ``args.budget`` its ``n_timesteps`` (None: each setting's zoo budget)."""
+    from tasks.errors import Parser
+
+    parser = Parser(prog="learning.py", description=__doc__.split("\n\n")[0],
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--settings", nargs="*", default=None, help=f"default all: {', '.join(SETTINGS)}")
     parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"])
     parser.add_argument("--seeds", type=int, default=3, help="seeds 0 .. N-1")
@@ -831,6 +971,10 @@ def parse(argv: list[str] | None) -> tuple[argparse.Namespace, list[Setting]]:
         parser.error(f"unknown setting(s) {unknown}; valid: {', '.join(SETTINGS)}")
     if args.episodes < 1 or args.seeds < 1 or args.workers < 1:
         parser.error("--episodes, --seeds and --workers must be >= 1")
+    if args.steps is not None and args.steps < 1:
+        parser.error(f"--steps (STEPS) is every run's total of env steps, an integer >= 1 (got {args.steps})")
+    args.hyper = _hyper_arg(parser, args.hyperparams)
+    args.budget = args.hyper.get("n_timesteps") if args.hyper else None
     from tasks.configs import ALGOS
 
     bad = [a for a in args.algos if a not in ALGOS]
@@ -841,21 +985,43 @@ def parse(argv: list[str] | None) -> tuple[argparse.Namespace, list[Setting]]:
     return args, settings
 
 
+def _hyper_arg(parser: argparse.ArgumentParser, text: str | None) -> dict[str, Any] | None:
+    """``--hyperparams``: a JSON mapping whose ``n_timesteps``, when given, is an integer >= 1."""
+    if text is None:
+        return None
+    try:
+        hyper = json.loads(text)
+    except json.JSONDecodeError as exc:
+        parser.error(f"--hyperparams is not JSON: {exc}")
+    if not isinstance(hyper, dict):
+        parser.error(f"--hyperparams must be a JSON mapping (got {text!r})")
+    steps = hyper.get("n_timesteps", 1)
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        parser.error(f"--hyperparams n_timesteps must be an integer >= 1 (got {steps!r})")
+    return hyper
+
+
 def main(argv: list[str] | None = None) -> int:
+    """The scheduler (exit status: :func:`schedule`'s), ``--report-only``, or one worker (``--worker``). A
+    corrupt references file is one line and exit status 2."""
     args, settings = parse(argv)
-    if args.worker:
-        task, algo, seed = args.worker
-        run_job(task, algo, int(seed), args.steps, args.log_dir, [s for s in settings if s.task == task],
-                args.episodes, args.first_seed, args.agents,
-                json.loads(args.hyperparams) if args.hyperparams else None, args.eval_freq, args.eval_episodes,
-                args.rerun, args.results)
-        return 0
-    if not args.report_only:
-        failed = schedule(args, settings)
-    else:
-        failed = 0
-    report(args, settings)
-    return 1 if failed else 0
+    try:
+        if args.worker:
+            scheduler = os.environ.get(SCHEDULER_ENV)
+            if scheduler:
+                die_with_scheduler(int(scheduler))
+            task, algo, seed = args.worker
+            run_job(task, algo, int(seed), args.steps, args.log_dir, [s for s in settings if s.task == task],
+                    args.episodes, args.first_seed, args.agents, args.hyper, args.eval_freq, args.eval_episodes,
+                    args.rerun, args.results)
+            return 0
+        code = schedule(args, settings) if not args.report_only else 0
+        if code < 128:  # not after a signal: the report (it may score) waits for the next run
+            report(args, settings)
+        return code
+    except RecordError as exc:
+        print(f"learning.py: error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ turns each finished seed of each row of that table back into a record, and each 
 - a record has no reward curve, so a figure with such a seed is left as it was committed.
 
 Run: ``.venv/bin/python benchmarks/learning_import.py [--rev 3b09794]``. It refuses to overwrite a record that
-exists (a record from a run folder is better than one from a table).
+exists (a record from a run folder is better than one from a table), a corrupt one included (one line naming it:
+restore it with git, or delete it to import it again).
 """
 
 from __future__ import annotations
@@ -31,7 +32,15 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from learning import AGENTS, EPISODES, FIRST_SEED, RESULTS, ROOT, SETTINGS, Setting  # noqa: E402
-from learning_record import read_record, read_references, write_record, write_references  # noqa: E402
+from learning_record import (  # noqa: E402
+    RecordError,
+    read_record,
+    read_references,
+    write_record,
+    write_references,
+)
+
+from tasks.yaml_io import safe_load  # noqa: E402
 
 #: (setting, algo, seed) -> median final error (m) of seeds whose per-seed error the table did not print:
 #: position SAC seeds 1, 2 (session 21's closing note: "median final error 1.62, 2.49, 2.36 mm").
@@ -107,7 +116,7 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
             score = {k: v for k, v in score.items() if k != "final_losses"} | {
                 "to_target_s": None if setting.kind == "score" else target_s}
             entry = records.setdefault((task, algo, seed), {
-                "fields": {"steps": total, "total": total,
+                "fields": {"steps": total, "total": total, "budget": total,
                            "demo_steps": int(labelled.group(1).replace(",", "")) if labelled else 0,
                            "policy": policy, "wall_s": parse_wall(wall),
                            "source": f"benchmarks/results/learning.md at {rev} (run folder not kept: values at "
@@ -118,7 +127,12 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
             entry["scores"][setting.name] = score
     written = 0
     for (task, algo, seed), entry in records.items():
-        if read_record(results, task, algo, seed) is not None:
+        try:
+            exists = read_record(results, task, algo, seed) is not None
+        except RecordError as exc:
+            print(f"{task} {algo} seed {seed}: left as it is: {exc}", file=sys.stderr)
+            continue
+        if exists:
             print(f"{task} {algo} seed {seed}: recorded already, left as it is")
             continue
         write_record(results, task, algo, seed, entry["fields"], entry["scores"])
@@ -128,9 +142,13 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
 
 
 def agent_score(agents: Path, task: str, algo: str, setting: str) -> dict[str, Any] | None:
+    """The shipped agent's score when it is of ``setting`` (None when there is none or it does not read)."""
     path = agents / task / algo / "score.yml"
-    score = yaml.safe_load(path.read_text()) if path.exists() else None
-    return dict(score) if score and score.get("setting") == setting else None
+    try:
+        score = safe_load(path.read_text()) if path.exists() else None
+    except yaml.YAMLError:
+        return None
+    return dict(score) if isinstance(score, dict) and score.get("setting") == setting else None
 
 
 def reference_of(setting: Setting, cell: str, rev: str) -> dict[str, Any]:
@@ -152,7 +170,11 @@ def main() -> int:
     args = parser.parse_args()
     table = subprocess.run(["git", "show", f"{args.rev}:benchmarks/results/learning.md"], cwd=ROOT, check=True,
                            capture_output=True, text=True).stdout
-    written, added = import_table(table, args.rev, args.results, args.agents)
+    try:
+        written, added = import_table(table, args.rev, args.results, args.agents)
+    except RecordError as exc:  # the references file
+        print(f"learning_import.py: error: {exc}", file=sys.stderr)
+        return 2
     print(f"{written} records and {added} references written from learning.md at {args.rev}")
     return 0
 

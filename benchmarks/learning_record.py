@@ -8,6 +8,12 @@ fresh clone rewrote ``learning.md`` with every earlier row "not started". Now ea
 wall time, wall time to the target, env steps, policy label and its reward curve (running mean, at most
 :data:`CURVE_POINTS` points). The report reads a run folder where there is one (and records it), and the record
 where there is none; the scheduler skips a recorded run (delete its record file to train it again).
+
+A record holds the ``budget`` (env steps) its run was trained to, and counts as a setting's result only where
+that is the setting's budget (:func:`is_complete`); records without the field (written before it) have their
+``total`` as budget. Every record is checked as it is read (:func:`check_record`): an empty, truncated or
+non-YAML file, or a field of the wrong type, is a :class:`RecordError` naming the file, never a traceback or a
+silent "not started".
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ import numpy as np
 import yaml
 
 from tasks.run_folder import atomic_write_text
+from tasks.yaml_io import safe_load
 
 RECORD_DIR = "learning_runs"
 REFERENCES_FILE = "learning_references.yml"
@@ -29,21 +36,92 @@ def record_path(results: Path, task: str, algo: str, seed: int) -> Path:
     return Path(results) / RECORD_DIR / task / algo / f"seed_{seed}.yml"
 
 
+class RecordError(ValueError):
+    """A record (or the references file) that cannot be used: one line naming the file and what is wrong."""
+
+
 def read_record(results: Path, task: str, algo: str, seed: int) -> dict[str, Any] | None:
-    """The record of (task, algo, seed), or None when there is none (or it does not parse as a mapping)."""
-    return _read_mapping(record_path(results, task, algo, seed))
+    """The record of (task, algo, seed), checked (:func:`check_record`); None when there is no file,
+    :class:`RecordError` when there is one that is not a valid record (an empty file included)."""
+    path = record_path(results, task, algo, seed)
+    return None if not path.exists() else check_record(_read_mapping(path), path)
 
 
-def is_complete(record: dict[str, Any] | None) -> bool:
-    """Whether a record holds a final model of the steps its run was started for."""
-    return bool(record) and int(record["steps"]) >= int(record["total"])
+def budget_of(record: dict[str, Any]) -> int:
+    """The env steps the record's run was trained to (``total`` for records written before ``budget``)."""
+    return int(record.get("budget", record["total"]))
+
+
+def is_complete(record: dict[str, Any] | None, budget: int | None = None) -> bool:
+    """Whether a record holds a final model of the steps its run was trained for, and (``budget`` given) whether
+    that is ``budget``: a run trained to another budget is not that budget's result."""
+    if not record or int(record["steps"]) < int(record["total"]):
+        return False
+    return budget is None or budget_of(record) == int(budget)
+
+
+def _count(value: Any, minimum: int) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
+
+
+def _number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _number_or_none(value: Any) -> bool:
+    return value is None or _number(value)
+
+
+SCORE_NUMBERS = ("success_rate", "final_loss", "final_loss_median", "normalised_score", "to_target_s")
+
+
+def _problem(record: dict[str, Any]) -> str | None:
+    """What is wrong with a parsed record (None when nothing is)."""
+    for key in ("steps", "total", "scores"):
+        if key not in record:
+            return f"missing {key!r}"
+    for key, minimum in (("steps", 1), ("total", 1), ("budget", 1), ("demo_steps", 0)):
+        if key in record and not _count(record[key], minimum):
+            return f"{key} must be an integer >= {minimum} (got {record[key]!r})"
+    if not _number_or_none(record.get("wall_s")):
+        return f"wall_s must be a number (got {record['wall_s']!r})"
+    if not isinstance(record.get("policy", ""), str):
+        return f"policy must be a text (got {record['policy']!r})"
+    scores = record.get("scores")
+    if not isinstance(scores, dict) or not all(isinstance(v, dict) for v in scores.values()):
+        return f"scores must map setting names to scores (got {scores!r})"[:200]
+    for name, score in scores.items():
+        bad = [k for k in SCORE_NUMBERS if not _number_or_none(score.get(k))]
+        if bad or not _count(score.get("steps"), 1):
+            return f"the score of {name} has a bad {bad[0] if bad else 'steps'} value"
+    curve = record.get("curve")
+    if curve is not None:
+        if not isinstance(curve, dict) or not all(isinstance(curve.get(k), list) for k in ("steps", "reward")) \
+                or len(curve["steps"]) != len(curve["reward"]) \
+                or not all(_number(v) for v in curve["steps"] + curve["reward"]):
+            return "curve must hold lists steps and reward of numbers, of one length"
+    return None
+
+
+def check_record(record: Any, path: Path) -> dict[str, Any]:
+    """``record`` when it is a valid record, else :class:`RecordError` naming ``path``."""
+    problem = _problem(record) if isinstance(record, dict) else (
+        "the file is empty" if record is None else f"not a mapping (a {type(record).__name__})")
+    if problem:
+        raise RecordError(f"{path}: corrupt learning record: {problem} (restore it with git, or delete it to "
+                          "train the run again)")
+    return record
 
 
 def write_record(results: Path, task: str, algo: str, seed: int, fields: dict[str, Any],
                  scores: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """Write (atomically) the record of a run: ``fields`` replace the old ones, ``scores`` (setting name ->
-    score) are merged into the old scores of the same final model (a record of other steps is replaced)."""
-    old = read_record(results, task, algo, seed) or {}
+    score) are merged into the old scores of the same final model (a record of other steps, or a corrupt one,
+    is replaced)."""
+    try:
+        old = read_record(results, task, algo, seed) or {}
+    except RecordError:
+        old = {}
     kept = old.get("scores", {}) if old.get("steps") == fields.get("steps") else {}
     record = {"task": task, "algo": algo, "seed": seed, **fields, "scores": {**kept, **scores}}
     _write_mapping(record_path(results, task, algo, seed), record, default_flow_style=None)
@@ -68,17 +146,29 @@ def curve_of(record: dict[str, Any]) -> tuple[np.ndarray, np.ndarray] | None:
 
 
 def read_references(results: Path) -> dict[str, Any]:
-    return _read_mapping(Path(results) / REFERENCES_FILE) or {}
+    """The classical references ({} when there is no file); :class:`RecordError` when the file is not a
+    mapping."""
+    path = Path(results) / REFERENCES_FILE
+    if not path.exists():
+        return {}
+    data = _read_mapping(path)
+    if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
+        raise RecordError(f"{path}: corrupt references file: not a mapping of keys to scores (restore it with git, "
+                          "or delete it to score the classical controllers again)")
+    return data
 
 
 def write_references(results: Path, references: dict[str, Any]) -> None:
     _write_mapping(Path(results) / REFERENCES_FILE, references)
 
 
-def _read_mapping(path: Path) -> dict[str, Any] | None:
-    """The YAML mapping in ``path``; None when there is no file or it holds no mapping."""
-    data = yaml.safe_load(path.read_text()) if path.exists() else None
-    return data if isinstance(data, dict) else None
+def _read_mapping(path: Path) -> Any:
+    """The YAML in ``path`` (:mod:`tasks.yaml_io`); :class:`RecordError` naming it when it is not YAML."""
+    try:
+        return safe_load(path.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise RecordError(f"{path}: not valid YAML ({' '.join(str(exc).split())[:160]}) (restore it with git, or "
+                          "delete it)") from None
 
 
 def _write_mapping(path: Path, data: dict[str, Any], **dump: Any) -> None:

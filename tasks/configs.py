@@ -6,10 +6,14 @@ from __future__ import annotations
 
 import ast
 import inspect
+import math
+import re
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from tasks.yaml_io import safe_load
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "zoo_configs"
 ALGOS = ("sac", "ddpg")
@@ -18,6 +22,22 @@ ZOO_KEYS = {"n_timesteps", "policy", "policy_kwargs", "env_wrapper", "normalize"
             "n_envs", "frame_stack", "callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs",
             "trained_agent", "actor_warmup", "demonstrations"}
 ACTIVATIONS = {"nn.ReLU", "nn.Tanh", "nn.ELU", "nn.LeakyReLU", "nn.SiLU", "nn.GELU"}
+#: numeric hyperparameters: (an integer?, lowest, highest, lowest allowed) - the values SB3 accepts
+NUMBERS: dict[str, tuple[bool, float, float, bool]] = {
+    "learning_rate": (False, 0.0, math.inf, False),
+    "batch_size": (True, 1, math.inf, True),
+    "buffer_size": (True, 1, math.inf, True),
+    "learning_starts": (True, 0, math.inf, True),
+    "tau": (False, 0.0, 1.0, False),
+    "gamma": (False, 0.0, 1.0, True),
+    "train_freq": (True, 1, math.inf, True),
+    "gradient_steps": (True, -1, math.inf, True),  # -1: as many gradient steps as env steps
+    "target_update_interval": (True, 1, math.inf, True),
+    "n_timesteps": (True, 1, math.inf, True),
+    "actor_warmup": (True, 0, math.inf, True),
+    "noise_std": (False, 0.0, math.inf, True),
+    "n_envs": (True, 1, math.inf, True),
+}
 
 
 def parse_python_literal(text: str) -> Any:
@@ -48,7 +68,8 @@ def algo_class(algo: str) -> type:
         raise ValueError(f"unknown algorithm {algo!r}; valid: {', '.join(ALGOS)}")
     import stable_baselines3
 
-    import tasks.set_policy  # noqa: F401  (adds "SetPolicy" to the algorithms' policy_aliases)
+    import tasks.residual_policy  # noqa: F401  (adds "ResidualPolicy" to the algorithms' policy_aliases)
+    import tasks.set_policy  # noqa: F401  (adds "SetPolicy" likewise)
 
     return getattr(stable_baselines3, algo.upper())
 
@@ -108,19 +129,58 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
                                                        [x for vs in arch.values() for x in vs]))):
             raise ValueError(f"policy_kwargs net_arch in {where} must be a list of positive layer sizes, "
                              f"got {arch!r}")
-    for key in ("learning_starts", "batch_size", "buffer_size", "n_timesteps", "actor_warmup"):
-        if key in params and not (isinstance(params[key], int | float) and params[key] >= (
-                0 if key in ("learning_starts", "actor_warmup") else 1)):
-            raise ValueError(f"{key} in {where} must be a positive number, got {params[key]!r}")
+    for key, value in params.items():
+        check_value(key, value, where)
     return params
 
 
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def number_rule_text(name: str) -> str:
+    """The values a numeric hyperparameter takes, in words: "an integer >= 1", "a number in (0, 1]"."""
+    integer, low, high, low_in = NUMBERS[name]
+    if high == math.inf:
+        return f"{'an integer' if integer else 'a number'} {'>=' if low_in else '>'} {low:g}"
+    return f"a number in {'[' if low_in else '('}{low:g}, {high:g}]"
+
+
+def number_ok(name: str, value: Any) -> bool:
+    """Whether ``value`` is a valid value of the numeric hyperparameter ``name`` (see :data:`NUMBERS`)."""
+    integer, low, high, low_in = NUMBERS[name]
+    return _is_number(value) and (not integer or int(value) == value) and (
+        value >= low if low_in else value > low) and value <= high
+
+
+def check_value(name: str, value: Any, where: str = "hyperparameters") -> None:
+    """``ValueError`` (one line naming ``name``, ``where`` and the valid values) unless ``value`` has the type
+    and range SB3 needs for ``name``: the bounds of :data:`NUMBERS`, ``train_freq`` an integer >= 1 or
+    ``[n, "step" | "episode"]``, ``ent_coef`` a number > 0 or ``"auto"`` / ``"auto_<initial>"``,
+    ``target_entropy`` a number or ``"auto"``. Other names are not checked here."""
+    if name == "train_freq" and isinstance(value, list | tuple):
+        ok = len(value) == 2 and number_ok(name, value[0]) and value[1] in ("step", "episode")
+        if not ok:
+            raise ValueError(f"train_freq in {where} must be an integer >= 1 or [n, 'step' | 'episode'], "
+                             f"got {value!r}")
+    elif name in NUMBERS:
+        if not number_ok(name, value):
+            raise ValueError(f"{name} in {where} must be {number_rule_text(name)}, got {value!r}")
+    elif name == "ent_coef":
+        auto = isinstance(value, str) and re.fullmatch(r"auto(_[0-9.eE+-]+)?", value) is not None
+        if not auto and not (_is_number(value) and value > 0):
+            raise ValueError(f"ent_coef in {where} must be a number > 0, 'auto' or 'auto_<initial value>', "
+                             f"got {value!r}")
+    elif name == "target_entropy" and value != "auto" and not _is_number(value):
+        raise ValueError(f"target_entropy in {where} must be a number or 'auto', got {value!r}")
+
+
 def read_yaml(path: str | Path, missing: str, error: type[Exception] = ValueError) -> Any:
-    """The safe-loaded contents of a YAML file; ``error(missing)`` when it does not exist, ``error`` naming
-    the file and the parser's message (one line) when it is not YAML."""
+    """The safe-loaded contents of a YAML file (:mod:`tasks.yaml_io`: ``1e-3`` is a number); ``error(missing)``
+    when it does not exist, ``error`` naming the file and the parser's message (one line) when it is not YAML."""
     try:
         with open(path) as fh:
-            return yaml.safe_load(fh)
+            return safe_load(fh)
     except FileNotFoundError:
         raise error(missing) from None
     except yaml.YAMLError as exc:

@@ -22,15 +22,21 @@ Spec (YAML)::
     #   batch_size: {type: categorical, choices: [64, 128, 256]}
 
 Storage: a local SQLite file ``logs/sweeps/<study>/study.db`` by default, or any SQLAlchemy URL (PostgreSQL for
-many machines). A worker runs a grid point only after claiming it in a claims table beside the study
+many machines), given as ``--storage`` or in the environment as ``MAGMAN_STORAGE`` (``make sweep STORAGE=...``
+passes it so, and workers get it so: a password stays off printed and ``ps`` command lines). A worker runs a
+grid point only after claiming it in a claims table beside the study
 (:mod:`tasks.claims`), so two workers never run the same point. Workers send heartbeats: a killed worker's
 trial goes stale and is marked FAIL by the next worker that looks; its point is released and run again (up to
-3 failures a point); sampled trials are retried by Optuna's ``RetryFailedTrialCallback``.
+3 failures a point); sampled trials are retried by Optuna's ``RetryHeartbeatStaleTrialCallback``.
 
-The spec is checked before the first trial (types and ranges of the search space, hyperparameter names against
-the algorithm, step counts, seeds, a study name that is a plain name). A failed trial counts toward
-``n_trials``, and a study stops after ``max_failures`` (default 3) failed trials in a row, showing the first
-trial's error. Each worker process uses ``threads`` torch threads (default 1).
+The spec is read with :mod:`tasks.yaml_io` (``1e-3`` is a number) and checked before the first trial: the types
+and ranges of the search space, hyperparameter names against the algorithm, every value a trial can get (each
+grid point, each categorical choice, both ends of a range) against the hyperparameter's type and bounds
+(:func:`tasks.configs.check_value`: a learning rate > 0, an integer batch size, ...), step counts, seeds, a
+study name that is a plain name. A failed trial is one line on stderr (``trial N {params} failed: ...``, no
+traceback) and counts toward ``n_trials``; a study stops after ``max_failures`` (default 3) failed trials in a
+row, showing the first trial's error, and a sweep that ends with no complete trial exits with status 2 and one
+line summing up the trials' errors. Each worker process uses ``threads`` torch threads (default 1).
 """
 
 from __future__ import annotations
@@ -51,15 +57,30 @@ import numpy as np
 import optuna
 import yaml
 from optuna.exceptions import ExperimentalWarning
-from optuna.storages import RDBStorage, RetryFailedTrialCallback, fail_stale_trials
+from optuna.storages import RDBStorage, fail_stale_trials
 from optuna.trial import TrialState
 
 from tasks.catalogue import get_task
 from tasks.claims import Claims
-from tasks.configs import algo_class, allowed_hyperparams, read_yaml, validate_hyperparams
+from tasks.configs import (
+    NUMBERS,
+    algo_class,
+    allowed_hyperparams,
+    check_value,
+    number_ok,
+    number_rule_text,
+    read_yaml,
+    validate_hyperparams,
+)
 from tasks.errors import Parser, UsageError, one_line
 from tasks.threads import DEFAULT_THREADS, set_threads, thread_env
 from tasks.train import LOG_DIR, train
+from tasks.yaml_io import load_file
+
+try:  # optuna >= 4.9; RetryFailedTrialCallback is deprecated there
+    from optuna.storages import RetryHeartbeatStaleTrialCallback as RetryCallback
+except ImportError:  # pragma: no cover - older optuna
+    from optuna.storages import RetryFailedTrialCallback as RetryCallback
 
 warnings.filterwarnings("ignore", category=ExperimentalWarning)  # heartbeats and stale-trial retries
 SPEC_KEYS = {"study", "task", "n_timesteps", "seeds", "eval_episodes", "hyperparams", "grid", "algo", "sampler",
@@ -73,6 +94,12 @@ MAX_FAILURES = 3
 HEARTBEAT_S = int(os.environ.get("MAGMAN_SWEEP_HEARTBEAT", "5"))  # s between a worker's heartbeats
 GRACE_S = int(os.environ.get("MAGMAN_SWEEP_GRACE", "15"))  # s without a heartbeat before a trial is stale
 MAX_RETRY = 3
+STORAGE_ENV = "MAGMAN_STORAGE"  # the storage URL when --storage is not given
+
+
+def env_storage() -> str | None:
+    """The storage URL of the environment (``MAGMAN_STORAGE``), None when unset or empty."""
+    return os.environ.get(STORAGE_ENV) or None
 
 
 def _number(where: str, value: Any, kind: str) -> float:
@@ -103,6 +130,8 @@ def check_search_space(space: Any, algo: str, where: str) -> None:
         if kind == "categorical":
             if not isinstance(dist.get("choices"), list) or not dist["choices"]:
                 raise UsageError(f"{at}: choices must be a non-empty list")
+            for choice in dist["choices"]:
+                _check_value(name, choice, at)
             continue
         for key in ("low", "high"):
             if key not in dist:
@@ -114,6 +143,25 @@ def check_search_space(space: Any, algo: str, where: str) -> None:
             raise UsageError(f"{at}: a log range needs low > 0 (got {dist['low']})")
         if not isinstance(dist.get("log", False), bool):
             raise UsageError(f"{at}: log must be true or false")
+        _check_range(name, kind, dist, at)
+
+
+def _check_value(name: str, value: Any, at: str) -> None:
+    try:
+        check_value(name, value, at)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def _check_range(name: str, kind: str, dist: dict[str, Any], at: str) -> None:
+    """Both ends of a float / int range are values ``name`` takes; an integer hyperparameter needs type int."""
+    if name not in NUMBERS:
+        return
+    if NUMBERS[name][0] and kind == "float":
+        raise UsageError(f"{at}: {name} is an integer: give type int (got type float)")
+    for key in ("low", "high"):
+        if not number_ok(name, dist[key]):
+            raise UsageError(f"{at}.{key}: {name} must be {number_rule_text(name)} (got {dist[key]!r})")
 
 
 def check_study_name(name: Any, where: str = "") -> str:
@@ -175,8 +223,7 @@ def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
         algo = spec.get("algo", "sac")
         algo_class(algo)
         check_search_space(spec["search_space"], algo, where)
-        points = [{name: (dist["choices"][0] if dist["type"] == "categorical" else dist["low"])
-                   for name, dist in spec["search_space"].items()}]
+        points = search_points(spec["search_space"])
     for point in points:  # every trial's hyperparameters are valid for its algorithm
         params = {k: decode(k, v) for k, v in point.items()}
         algo = params.pop("algo", spec.get("algo", "sac"))
@@ -187,9 +234,21 @@ def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
     return spec
 
 
+def search_points(space: dict[str, Any]) -> list[dict[str, Any]]:
+    """Trial points that between them hold every value a checked search space can give: the first choice and
+    low end of each entry, then each other choice and each high end in turn."""
+    first = {name: (dist["choices"][0] if dist["type"] == "categorical" else dist["low"])
+             for name, dist in space.items()}
+    points = [first]
+    for name, dist in space.items():
+        others = dist["choices"][1:] if dist["type"] == "categorical" else [dist["high"]]
+        points += [{**first, name: value} for value in others]
+    return points
+
+
 def load_spec(path: str | Path) -> dict[str, Any]:
     """Read (safe YAML) and validate a sweep spec; :class:`UsageError` naming the problem."""
-    spec = read_yaml(path, f"no sweep spec {str(path)!r}", UsageError)
+    spec = read_yaml(path, f"no sweep spec {str(path)!r}", UsageError)  # tasks.yaml_io: 1e-3 is a number
     return validate_spec(spec, f"{path}: ")
 
 
@@ -204,13 +263,19 @@ def trial_hyper(spec: dict[str, Any], params: dict[str, Any]) -> dict[str, Any]:
 
 
 def encode(value: Any) -> Any:
-    """Optuna's categorical choices must be scalars: a list like [64, 64] becomes "64-64"."""
+    """Optuna's categorical choices must be scalars: a list of layer sizes like [64, 64] becomes "64-64", any
+    other list its JSON text (``train_freq: [1, "episode"]`` -> '[1, "episode"]')."""
     if isinstance(value, list | tuple):
-        return "-".join(str(v) for v in value)
+        if all(isinstance(v, int) and not isinstance(v, bool) for v in value):
+            return "-".join(str(v) for v in value)
+        return json.dumps(list(value))
     return value
 
 
 def decode(name: str, value: Any) -> Any:
+    """The value :func:`encode` made a scalar of."""
+    if isinstance(value, str) and value.startswith("["):
+        return json.loads(value)
     if name == "net_arch" and isinstance(value, str):
         return [int(v) for v in value.split("-")]
     return value
@@ -265,7 +330,7 @@ def storage_for(spec: dict[str, Any], url: str | None, log_dir: Path) -> RDBStor
 
             callback: Any = release
         else:
-            callback = RetryFailedTrialCallback(max_retry=MAX_RETRY)
+            callback = RetryCallback(max_retry=MAX_RETRY)
         engine_kwargs: dict[str, Any] | None = None
         if url.startswith("postgresql"):
             engine_kwargs = {"pool_pre_ping": True, "connect_args": {"connect_timeout": 10}}
@@ -278,9 +343,10 @@ def storage_for(spec: dict[str, Any], url: str | None, log_dir: Path) -> RDBStor
 
 
 def load_study_checked(name: str, storage: str | None, log_dir: Path) -> optuna.Study:
-    """The study ``name`` (default storage: ``logs/sweeps/<name>/study.db``); :class:`UsageError` listing
-    the studies there are when it does not exist. Creates nothing."""
+    """The study ``name`` in ``storage`` (default: ``MAGMAN_STORAGE``, else ``logs/sweeps/<name>/study.db``);
+    :class:`UsageError` listing the studies there are when it does not exist. Creates nothing."""
     check_study_name(name)
+    storage = storage or env_storage()
     if storage is None:
         db = log_dir / "sweeps" / name / "study.db"
         if not db.exists():
@@ -346,7 +412,9 @@ def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = N
         except optuna.TrialPruned:
             raise
         except Exception as exc:
-            trial.set_user_attr("error", one_line(exc))  # shown when the study stops on failures
+            error = one_line(exc)
+            trial.set_user_attr("error", error)  # shown when the study stops on failures
+            print(f"trial {trial.number} {trial.params} failed: {error}", file=sys.stderr, flush=True)
             raise
 
     def run_trial(trial: optuna.Trial) -> float:
@@ -366,7 +434,7 @@ def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = N
                         eval_freq=int(spec.get("eval_freq", max(1, int(spec["n_timesteps"]) // 4))),
                         eval_episodes=int(spec["eval_episodes"]), progress_bar=False, hyper_overrides=hyper,
                         threads=threads)
-            timing = yaml.safe_load((run / "timing.yml").read_text())
+            timing = load_file(run / "timing.yml")
             steps += timing["num_timesteps"]
             wall += timing["wall_s"]
             scores.append(final_score(run))
@@ -381,6 +449,17 @@ def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = N
         return float(np.mean(scores))
 
     return objective
+
+
+def optimize_one(study: optuna.Study, objective: Any) -> None:
+    """Run one trial. A failure is the objective's one line on stderr: Optuna's own warning of it, which
+    carries the traceback, is kept quiet for the trial's length."""
+    level = optuna.logging.get_verbosity()
+    optuna.logging.set_verbosity(max(level, optuna.logging.ERROR))
+    try:
+        study.optimize(objective, n_trials=1, catch=(Exception,))
+    finally:
+        optuna.logging.set_verbosity(level)
 
 
 def count(study: optuna.Study, *states: TrialState) -> int:
@@ -450,7 +529,7 @@ def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: 
         if not claims.claim(point_key(point)):
             continue  # another worker was faster
         study.sampler = optuna.samplers.PartialFixedSampler(point, base_sampler)
-        study.optimize(objective_for(spec, log_dir, claims, point, threads), n_trials=1, catch=(Exception,))
+        optimize_one(study, objective_for(spec, log_dir, claims, point, threads))
         last = study.get_trials(deepcopy=False)[-1]
         if last.state == TrialState.FAIL and last.user_attrs.get("grid_point") == point_key(point):
             claims.release(point_key(point))  # an error, not a crash: free the point for another try
@@ -475,7 +554,7 @@ def work(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float
                 return
             time.sleep(poll_s)
             continue
-        study.optimize(objective, n_trials=1, catch=(Exception,))
+        optimize_one(study, objective)
 
 
 def _exit_reason(code: int) -> str:
@@ -506,11 +585,12 @@ def launch(spec_path: str, workers: int, url: str | None, log_dir: Path, task: s
     if workers <= 1:
         work(spec, storage, log_dir, threads=threads)
         return study
-    url = storage.url
-    cmd = [sys.executable, "-m", "tasks.cli", "sweep-worker", "--spec", str(spec_path), "--storage", str(url),
-           "--log-dir", str(log_dir), "--threads", str(threads)]
-    # each worker gets its threads before torch is imported in it (no OpenMP spinning against each other)
-    env = {**{k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}, **thread_env(threads)}
+    cmd = [sys.executable, "-m", "tasks.cli", "sweep-worker", "--spec", str(spec_path), "--log-dir", str(log_dir),
+           "--threads", str(threads)]
+    # each worker gets its threads before torch is imported in it (no OpenMP spinning against each other), and
+    # the storage URL in its environment (a password is not shown by ps)
+    env = {**{k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}, **thread_env(threads),
+           STORAGE_ENV: str(storage.url)}
     procs = [subprocess.Popen(cmd, env={**env, "MAGMAN_WORKER": str(k)}) for k in range(workers)]
     codes = [p.wait() for p in procs]
     if any(codes):
@@ -529,29 +609,46 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--spec", required=True)
     parser.add_argument("--task", default=None, help="run the spec on this task instead of its own")
     parser.add_argument("--workers", type=int, default=1)
-    parser.add_argument("--storage", default=None, help="SQLAlchemy URL; default SQLite under logs/sweeps/")
+    parser.add_argument("--storage", default=None, help=f"SQLAlchemy URL (or ${STORAGE_ENV}); default SQLite under "
+                        "logs/sweeps/")
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
     parser.add_argument("--threads", type=int, default=DEFAULT_THREADS, help="torch threads per worker")
     args = parser.parse_args(argv)
     if args.workers < 1:
         parser.error(f"--workers (WORKERS=) must be an integer >= 1 (got {args.workers})")
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    study = launch(args.spec, args.workers, args.storage, args.log_dir, args.task, args.threads)
+    study = launch(args.spec, args.workers, args.storage or env_storage(), args.log_dir, args.task, args.threads)
     done = study.get_trials(states=(TrialState.COMPLETE,))
-    print(f"study {study.study_name}: {len(done)} complete trials")
+    failed = failed_with_error(study)
+    if not done and failed:
+        raise UsageError(all_failed_summary(study.study_name, failed))
+    print(f"study {study.study_name}: {len(done)} complete trials" + (f", {len(failed)} failed" if failed else ""))
     for t in sorted(done, key=lambda t: -(t.value or 0)):
         print(f"  {t.user_attrs.get('label', '')} {t.params} score {t.value:.3f}")
+
+
+def all_failed_summary(name: str, failed: list[optuna.trial.FrozenTrial]) -> str:
+    """One line for a study none of whose trials completed: how many failed, and each distinct error with the
+    trials that had it (the first error first)."""
+    by_error: dict[str, list[int]] = {}
+    for t in sorted(failed, key=lambda t: t.number):
+        by_error.setdefault(t.user_attrs["error"], []).append(t.number)
+    parts = [f"trial{'s' if len(n) > 1 else ''} {', '.join(map(str, n))}: {e}" for e, n in by_error.items()]
+    return f"study {name}: no trial completed, {len(failed)} failed ({'; '.join(parts)})"
 
 
 def worker_main(argv: list[str] | None = None) -> None:
     """One sweep worker (started by :func:`launch`, or by hand on another machine)."""
     parser = Parser(prog="sweep-worker", description="One sweep worker.")
     parser.add_argument("--spec", required=True)
-    parser.add_argument("--storage", required=True)
+    parser.add_argument("--storage", default=None, help=f"SQLAlchemy URL (default ${STORAGE_ENV})")
     parser.add_argument("--log-dir", type=Path, default=LOG_DIR)
     parser.add_argument("--threads", type=int, default=DEFAULT_THREADS)
     args = parser.parse_args(argv)
+    url = args.storage or env_storage()
+    if url is None:
+        parser.error(f"give --storage URL (or set {STORAGE_ENV}): the study's storage")
     set_threads(args.threads)
     spec = load_spec(args.spec)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    work(spec, storage_for(spec, args.storage, args.log_dir), args.log_dir, threads=args.threads)
+    work(spec, storage_for(spec, url, args.log_dir), args.log_dir, threads=args.threads)

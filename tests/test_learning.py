@@ -19,14 +19,16 @@ from tasks.catalogue import get_task  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))  # benchmarks/learning.py, imported by the unit tests below
-TINY = '{"learning_starts": 100, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}}'
+TINY = '{"learning_starts": 100, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}'
 
 
-def _learn(base: Path, *extra: str) -> subprocess.CompletedProcess:
+def _learn(base: Path, *extra: str, budget: int = 300) -> subprocess.CompletedProcess:
+    """The benchmark on ``base``; the setting's budget is ``budget`` env steps (the hyperparameters' n_timesteps)."""
     cmd = [sys.executable, str(ROOT / "benchmarks" / "learning.py"), "--settings", "position", "--algos", "sac",
-           "--seeds", "2", "--workers", "2", "--steps", "300", "--episodes", "2", "--eval-freq", "200",
+           "--seeds", "2", "--workers", "2", "--episodes", "2", "--eval-freq", "200",
            "--eval-episodes", "1", "--log-dir", str(base / "logs"), "--results", str(base / "results"),
-           "--agents", str(base / "agents"), "--poll", "0.5", "--hyperparams", TINY, *extra]
+           "--agents", str(base / "agents"), "--poll", "0.5", "--hyperparams", TINY + f', "n_timesteps": {budget}}}',
+           *extra]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=ROOT)
 
 
@@ -89,13 +91,20 @@ def test_a_complete_run_is_skipped_and_the_report_is_partial_without_runs(bench:
     assert "2/2 done" in row
 
 
-def test_resume_continues_an_incomplete_run(bench: Path) -> None:
-    proc = _learn(bench, "--steps", "400", "--settings", "position")
+def test_resume_continues_an_incomplete_run(bench: Path, tmp_path: Path) -> None:
+    """A budget raised to 400: each 300-step run resumes to 400, is scored and recorded at 400 (on a copy)."""
+    import shutil
+
+    base = tmp_path / "bench"
+    shutil.copytree(bench, base)
+    proc = _learn(base, "--settings", "position", budget=400)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    log = (bench / "logs" / "seed_1" / "sac" / "position.log").read_text()
+    log = (base / "logs" / "seed_1" / "sac" / "position.log").read_text()
     assert "resuming from 300 to 400 env steps" in log
-    run = next((bench / "logs" / "seed_1" / "sac").glob("MagManTask-position-v0_*"))
+    run = next((base / "logs" / "seed_1" / "sac").glob("MagManTask-position-v0_*"))
     assert yaml.safe_load((run / "learning_score.yml").read_text())["position"]["steps"] == 400
+    record = yaml.safe_load((base / "results" / "learning_runs" / "position" / "sac" / "seed_1.yml").read_text())
+    assert (record["steps"], record["budget"]) == (400, 400)
 
 
 def test_cli_evaluate_prints_the_harness_lines(bench: Path, capsys: pytest.CaptureFixture) -> None:
@@ -226,9 +235,23 @@ def test_a_task_scored_at_several_settings_is_shipped_once(bench: Path, tmp_path
     real_ship = tasks.agent.ship
     monkeypatch.setattr(tasks.agent, "ship", lambda run, dest, score: shipped.append(real_ship(run, dest, score)))
     for _ in range(2):  # the complete run is skipped; the second pass finds the agent shipped and leaves it
-        learning.run_job("position", "sac", 0, 300, bench / "logs", settings, agents=tmp_path)
+        learning.run_job("position", "sac", 0, None, bench / "logs", settings, agents=tmp_path,
+                         hyper_overrides={"n_timesteps": 300})
     assert shipped == [tmp_path / "position" / "sac"]
     assert yaml.safe_load((tmp_path / "position" / "sac" / "score.yml").read_text())["setting"] == "position-noisy"
+
+
+def test_a_run_trained_to_another_budget_is_neither_recorded_nor_shipped(bench: Path, tmp_path: Path,
+                                                                        capsys: pytest.CaptureFixture) -> None:
+    """STEPS=300 where the setting's budget is 400: the run is scored in its folder, but no record says it is the
+    setting's result and no agent ships (issue 27)."""
+    import learning
+
+    learning.run_job("position", "sac", 0, 300, bench / "logs", [learning.SETTINGS["position"]], episodes=2,
+                     agents=tmp_path / "agents", hyper_overrides={"n_timesteps": 400}, results=tmp_path / "results")
+    assert "trained to 300 env steps, not the setting's budget of 400: scored in its folder, not recorded nor " \
+           "shipped" in capsys.readouterr().out
+    assert not (tmp_path / "results").exists() and not (tmp_path / "agents").exists()
 
 
 def _row(table: Path, start: str) -> str:

@@ -151,17 +151,22 @@ def test_each_bad_grid_spec_is_refused(tmp_path: Path, change: dict, match: str)
     assert not (tmp_path / "sweeps").exists()
 
 
-def test_a_sampled_sweep_whose_trials_fail_stops_by_itself(tmp_path: Path) -> None:
-    """Valid names and ranges, but every trial fails (a learning rate SB3 cannot use): the study stops after
-    three failed trials in a row, with the first trial's error, and the failures count toward n_trials."""
-    spec = {**SAMPLED, "search_space": {"learning_rate": {"type": "categorical", "choices": ["fast"]}}}
+def _failing_train(*args: object, **kwargs: object) -> Path:
+    raise RuntimeError("the simulator broke")
+
+
+def test_a_sampled_sweep_whose_trials_fail_stops_by_itself(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A valid spec, but every trial fails as it runs: the study stops after three failed trials in a row, with
+    the first trial's error, and the failures count toward n_trials."""
+    import tasks.sweep
+
+    monkeypatch.setattr(tasks.sweep, "train", _failing_train)
     path = tmp_path / "failing.yml"
-    path.write_text(yaml.safe_dump(spec))
-    with pytest.raises(ValueError, match="3 trials in a row failed.*trial 0"):
+    path.write_text(yaml.safe_dump(SAMPLED))
+    with pytest.raises(ValueError, match="3 trials in a row failed.*trial 0.*the simulator broke"):
         launch(str(path), 1, None, tmp_path)
     study = optuna.load_study(study_name="s", storage=f"sqlite:///{tmp_path / 'sweeps' / 's' / 'study.db'}")
     assert len(study.get_trials(states=(TrialState.FAIL,))) == 3
-    assert not list((tmp_path / "sweeps" / "s").rglob("args.yml"))  # no run folders of failed set-ups
     from tasks.sweep import failed_with_error, work
 
     spec = load_spec(path)
@@ -190,3 +195,106 @@ def test_sampled_search_with_pruning(tmp_path: Path) -> None:
     assert len(finished) == 3
     assert all(1e-4 <= t.params["learning_rate"] <= 1e-2 and t.params["batch_size"] in (8, 16) for t in finished)
     assert isinstance(study.pruner, optuna.pruners.MedianPruner)
+
+
+# --- issue 27: numbers as numbers, every value checked, a sweep with no complete trial fails ---------------------
+SAMPLED_TEXT = """study: s
+task: shaping-nodyn
+algo: sac
+n_timesteps: 40
+seeds: [0]
+eval_episodes: 1
+n_trials: 2
+hyperparams: {learning_starts: 20, batch_size: 8, buffer_size: 500, learning_rate: 1e-3}
+search_space:
+  %s
+"""
+
+
+def test_yaml_numbers_without_a_dot_are_numbers(tmp_path: Path) -> None:
+    from tasks.configs import read_yaml
+
+    path = tmp_path / "spec.yml"
+    path.write_text(SAMPLED_TEXT % "tau: {type: float, low: 5e-3, high: 2E-2}")
+    spec = load_spec(path)
+    assert spec["hyperparams"]["learning_rate"] == 1e-3
+    assert spec["search_space"]["tau"] == {"type": "float", "low": 5e-3, "high": 2e-2}
+    assert read_yaml(path, "missing")["hyperparams"]["learning_rate"] == 1e-3
+
+
+@pytest.mark.parametrize("entry, match", [
+    ("learning_rate: {type: float, low: -1.0, high: -0.5}", r"learning_rate.low: learning_rate must be a number > 0"),
+    ("learning_rate: {type: float, low: 0, high: 1e-3}", r"learning_rate.low: learning_rate must be a number > 0"),
+    ("tau: {type: float, low: 0.5, high: 2.0}", r"tau.high: tau must be a number in \(0, 1\]"),
+    ("batch_size: {type: float, low: 8, high: 64}", "batch_size is an integer: give type int"),
+    ("batch_size: {type: int, low: 8.5, high: 64}", "batch_size.low must be an integer"),
+    ("learning_rate: {type: categorical, choices: [1e-3, fast]}", "learning_rate in .* number > 0, got 'fast'"),
+    ("gamma: {type: categorical, choices: [0.99, 1.5]}", r"gamma in .* must be a number in \[0, 1\], got 1.5"),
+    ("batch_size: {type: categorical, choices: [8, 0]}", "batch_size in .* must be an integer >= 1, got 0"),
+])
+def test_every_value_a_trial_can_get_is_checked_with_the_spec(tmp_path: Path, entry: str, match: str) -> None:
+    path = tmp_path / "bad.yml"
+    path.write_text(SAMPLED_TEXT % entry)
+    with pytest.raises(ValueError, match=match):
+        launch(str(path), 1, None, tmp_path)
+    assert not (tmp_path / "sweeps").exists()
+
+
+@pytest.mark.parametrize("change, match", [
+    ({"hyperparams": {**TINY, "learning_rate": "fast"}}, "learning_rate in .* must be a number > 0, got 'fast'"),
+    ({"grid": {"algo": ["sac"], "learning_rate": [1e-3, -1.0]}}, "learning_rate in .* must be a number > 0"),
+    ({"grid": {"algo": ["sac"], "train_freq": [[1, "epsiode"]]}}, r"train_freq in .* 'step' \| 'episode'"),
+])
+def test_each_fixed_value_and_grid_value_is_checked(tmp_path: Path, change: dict, match: str) -> None:
+    path = tmp_path / "bad.yml"
+    path.write_text(yaml.safe_dump({**GRID, **change}))
+    with pytest.raises(ValueError, match=match):
+        launch(str(path), 1, None, tmp_path)
+
+
+def test_a_sweep_with_no_complete_trial_fails_in_one_line_per_trial(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                                    capfd: pytest.CaptureFixture) -> None:
+    """Every trial fails as it runs (fewer than max_failures): one line per trial, no traceback, and the command
+    exits 2 with one line summing up the errors rather than 0 with "0 complete trials"."""
+    import tasks.sweep
+    from tasks.cli import main
+
+    monkeypatch.setattr(tasks.sweep, "train", _failing_train)
+    path = tmp_path / "failing.yml"
+    path.write_text(yaml.safe_dump({**SAMPLED, "n_trials": 2}))
+    with pytest.raises(SystemExit) as exit_info:
+        main(["sweep", "--spec", str(path), "--log-dir", str(tmp_path)])
+    assert exit_info.value.code == 2
+    out, err = capfd.readouterr()
+    assert "Traceback" not in out + err and "complete trials" not in out
+    lines = [line for line in err.splitlines() if line.strip() and "Warning" not in line]
+    assert [line.split(" {")[0] for line in lines[:2]] == ["trial 0", "trial 1"]
+    assert all(line.endswith("failed: RuntimeError: the simulator broke") for line in lines[:2])
+    assert lines[2:] == ["sweep: error: study s: no trial completed, 2 failed (trials 0, 1: RuntimeError: the "
+                         "simulator broke)"]
+
+
+def test_the_storage_url_can_come_from_the_environment(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                       capfd: pytest.CaptureFixture) -> None:
+    """``MAGMAN_STORAGE`` (how ``make sweep STORAGE=...`` passes it, off the printed command line) is the storage of
+    ``sweep``, ``sweep-worker`` and the report's study lookup when no --storage is given."""
+    import tasks.sweep
+    from tasks.cli import main
+    from tasks.sweep import load_study_checked
+
+    monkeypatch.setattr(tasks.sweep, "train", _failing_train)
+    url = f"sqlite:///{tmp_path / 'elsewhere.db'}"
+    monkeypatch.setenv("MAGMAN_STORAGE", url)
+    path = tmp_path / "failing.yml"
+    path.write_text(yaml.safe_dump({**SAMPLED, "n_trials": 1}))
+    with pytest.raises(SystemExit):  # its one trial failed
+        main(["sweep", "--spec", str(path), "--log-dir", str(tmp_path)])
+    assert optuna.get_all_study_names(url) == ["s"] and not (tmp_path / "sweeps" / "s" / "study.db").exists()
+    path.write_text(yaml.safe_dump({**SAMPLED, "n_trials": 2}))
+    main(["sweep-worker", "--spec", str(path), "--log-dir", str(tmp_path)])  # one more trial, in the same study
+    assert len(optuna.load_study(study_name="s", storage=url).trials) == 2
+    assert load_study_checked("s", None, tmp_path).study_name == "s"
+    monkeypatch.delenv("MAGMAN_STORAGE")
+    with pytest.raises(SystemExit) as exit_info:
+        main(["sweep-worker", "--spec", str(path), "--log-dir", str(tmp_path)])
+    assert exit_info.value.code == 2 and "give --storage URL (or set MAGMAN_STORAGE)" in capfd.readouterr().err

@@ -1,0 +1,166 @@
+"""Residual RL against its teacher (issue 29): train the ``residual`` recipe on each task, algorithm and seed,
+score each final model on the held-out episodes (seeds 1000-1019, deterministic policy) beside its teacher and
+the task's default classical controller on the same episodes, and write the table.
+
+    .venv/bin/python benchmarks/residual.py --run shaping sac 0       # one run (resumes an unfinished one)
+    .venv/bin/python benchmarks/residual.py --queue shaping:sac:0 mixing:sac:0 ...   # several, one after another
+    .venv/bin/python benchmarks/residual.py --report                 # the table from the records
+
+A finished run leaves a record ``benchmarks/results/residual_runs/<task>-<algo>-<seed>.yml`` (committed), so a
+fresh clone keeps every row and ``--run`` skips recorded seeds. Runs live under ``logs/residual/``. The shipped
+agent of each row is seed 0, declared here in advance; seeds 1000-1019 are never used for training, periodic
+evaluation (the run's own callback seeds) or any choice of the recipe (piloted on seeds 2000+).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from tasks.agent import evaluate_agent
+from tasks.catalogue import get_task
+from tasks.configs import load_hyperparams
+from tasks.evaluate import default_controller, evaluate
+from tasks.recipes import RECIPES
+from tasks.run_folder import RunFolder, atomic_write_text
+from tasks.yaml_io import load_file
+
+ROOT = Path(__file__).resolve().parent.parent
+RECIPE = "residual"
+LOG_DIR = ROOT / "logs" / "residual"
+RECORDS = ROOT / "benchmarks" / "results" / "residual_runs"
+TABLE = ROOT / "benchmarks" / "results" / "residual.md"
+EPISODES, FIRST_SEED = 20, 1000
+#: decision (issue 29): each run's budget, in env steps: 30k here (the issue allows 100k and 60 min); the actor
+#: is held at the teacher for its first 10k (the recipe's ActorWarmup)
+STEPS = 30_000
+#: the issue's targets (normalised score, every seed) for the tasks the recipe has
+TARGETS = {"shaping": 0.97, "mixing": 0.85, "mixing-nodyn": 0.88}
+SEEDS = (0, 1, 2)
+
+
+def teacher_of(task: str, algo: str) -> str:
+    """The controller the recipe's ResidualAction runs for ``task``."""
+    hyper = load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo))
+    for item in hyper.get("env_wrapper") or []:
+        path, kwargs = next(iter(item.items())) if isinstance(item, dict) else (item, {})
+        if str(path).endswith("ResidualAction"):
+            return str((kwargs or {}).get("teacher", "gradient"))
+    raise ValueError(f"{task}: the {RECIPE} recipe's {algo} entry has no ResidualAction")
+
+
+def record_path(task: str, algo: str, seed: int) -> Path:
+    return RECORDS / f"{task}-{algo}-{seed}.yml"
+
+
+def _run_folder(task: str, algo: str, seed: int) -> RunFolder | None:
+    runs = RunFolder.find(LOG_DIR / f"{task}-{algo}-{seed}", algo, task)
+    return runs[-1] if runs else None
+
+
+def _score(summary: dict[str, Any]) -> float:
+    return round(float(summary["normalised_score"]), 4)
+
+
+def run_one(task: str, algo: str, seed: int, steps: int = STEPS) -> dict[str, Any]:
+    """Train (or resume) one run to ``steps``, score it and its teachers, write and return its record."""
+    from tasks.train import train
+
+    if record_path(task, algo, seed).exists():
+        print(f"{task} {algo} seed {seed}: recorded, skipped", flush=True)
+        return load_file(record_path(task, algo, seed))
+    run = _run_folder(task, algo, seed)
+    start = time.perf_counter()
+    common = {"steps": steps, "progress_bar": False, "rerun": False}
+    if run is None:
+        path = train(task, algo, seed, log_dir=LOG_DIR / f"{task}-{algo}-{seed}", recipe=RECIPE, **common)
+    else:
+        path = train(None, resume=run.path, **common)
+    run = RunFolder.open(path)
+    timing = run.read_timing()
+    if int(timing.get("num_timesteps", 0)) < steps:
+        raise SystemExit(f"{task} {algo} seed {seed}: stopped at {timing.get('num_timesteps')} of {steps} steps")
+    seeds = range(FIRST_SEED, FIRST_SEED + EPISODES)
+    agent = evaluate_agent(run.path, episodes=EPISODES, first_seed=FIRST_SEED)
+    teacher = teacher_of(task, algo)
+    classical = default_controller(get_task(task))
+    with np.load(run.evaluations) as ev:
+        curve = {"timesteps": [int(t) for t in ev["timesteps"]],
+                 "mean_return": [round(float(r), 2) for r in ev["results"].mean(axis=1)]}
+    record = {"task": task, "algo": algo, "seed": seed, "recipe": RECIPE, "steps": steps,
+              "wall_s": round(float(timing.get("wall_s", time.perf_counter() - start)), 1),
+              "episodes": f"{EPISODES} (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1})",
+              "score": _score(agent), "teacher": teacher,
+              "teacher_score": _score(evaluate(task, controller=teacher, seeds=seeds)),
+              "classical": classical,
+              "classical_score": _score(evaluate(task, controller=classical, seeds=seeds)),
+              "episode_scores": [round(float((e["initial_loss"] - e["final_loss"])
+                                             / (e["initial_loss"] - agent["l_opt"])), 4)
+                                 for e in agent["episodes_detail"]],
+              "curve": curve}
+    RECORDS.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(record_path(task, algo, seed), yaml.safe_dump(record, sort_keys=False, width=120))
+    print(f"{task} {algo} seed {seed}: {record['score']} (teacher {teacher} {record['teacher_score']}, "
+          f"{classical} {record['classical_score']}) in {record['wall_s'] / 60:.1f} min", flush=True)
+    return record
+
+
+def _records() -> list[dict[str, Any]]:
+    return [load_file(p) for p in sorted(RECORDS.glob("*.yml"))] if RECORDS.is_dir() else []
+
+
+def report() -> str:
+    """The table: one row per task and algorithm, every recorded seed."""
+    rows = ["| task | algorithm | seeds | score, mean (min - max; per seed) | teacher (same episodes) | "
+            "task's classical | target | met | wall per run |", "|---|---|---|---|---|---|---|---|---|"]
+    by: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for r in _records():
+        by.setdefault((r["task"], r["algo"]), []).append(r)
+    for (task, algo), rs in sorted(by.items()):
+        rs.sort(key=lambda r: r["seed"])
+        s = [r["score"] for r in rs]
+        target = TARGETS.get(task)
+        met = "-" if target is None else ("met, every seed" if min(s) >= target else
+                                          ("met on the mean" if np.mean(s) >= target else "**missed**"))
+        beat = sum(r["score"] > r["teacher_score"] for r in rs)
+        rows.append(f"| {task} | {algo} | {', '.join(str(r['seed']) for r in rs)} | **{np.mean(s):.3f}** "
+                    f"({min(s):.3f} - {max(s):.3f}; {', '.join(f'{x:.3f}' for x in s)}) | "
+                    f"{rs[0]['teacher']} {rs[0]['teacher_score']:.3f} (above it: {beat} of {len(rs)}) | "
+                    f"{rs[0]['classical']} {rs[0]['classical_score']:.3f} | "
+                    f"{'-' if target is None else f'>= {target}'} | {met} | "
+                    f"{np.mean([r['wall_s'] for r in rs]) / 60:.1f} min |")
+    head = (f"# Residual RL against its teacher (issue 29)\n\nRecipe `{RECIPE}` (zoo_configs/recipes/{RECIPE}/), "
+            f"{STEPS:,} env steps per run, the actor held at the teacher for the first 10,000. Each final model "
+            f"scored on {EPISODES} held-out episodes (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1}, "
+            "deterministic) beside its teacher and the task's default classical controller on the same "
+            "episodes. Normalised score (1 = the optimum). Wall time on this 2-core machine, one thread, "
+            "another run (and other work) on the other core. Written by `benchmarks/residual.py --report`.\n\n")
+    return head + "\n".join(rows) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--run", nargs=3, metavar=("TASK", "ALGO", "SEED"))
+    parser.add_argument("--queue", nargs="+", metavar="TASK:ALGO:SEED")
+    parser.add_argument("--steps", type=int, default=STEPS)
+    parser.add_argument("--report", action="store_true")
+    args = parser.parse_args(argv)
+    if args.steps < 1:
+        parser.error("--steps must be >= 1")
+    jobs = [tuple(args.run)] if args.run else [tuple(j.split(":")) for j in args.queue or []]
+    for task, algo, seed in jobs:
+        run_one(task, algo, int(seed), args.steps)
+        TABLE.write_text(report())
+    if args.report or jobs:
+        TABLE.write_text(report())
+        print(TABLE.read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
