@@ -119,3 +119,46 @@ def test_residual_policy_starts_at_zero(algo: str, tmp_path) -> None:  # noqa: A
     model.save(tmp_path / "m.zip")
     loaded = cls.load(tmp_path / "m.zip")
     np.testing.assert_array_equal(loaded.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0])
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_teacher_pull_is_the_gradient_of_its_term(algo: str) -> None:
+    """The actor update's extra gradient is exactly that of teacher_pull x mean(r^2) (r = tanh(mean) for SAC,
+    the output for DDPG), and nothing is added outside a gradient pass."""
+    import stable_baselines3 as sb3
+    import torch as th
+
+    import tasks.residual_policy  # noqa: F401
+
+    env = _short("shaping")
+    weight = 0.7
+    model = getattr(sb3, algo.upper())("ResidualPolicy", env, buffer_size=100, seed=0,
+                                       policy_kwargs={"net_arch": [8], "teacher_pull": weight})
+    actor = model.policy.actor
+    with th.no_grad():  # move off the zero start so the pull is not zero
+        for p in actor.parameters():
+            p.add_(0.3 * th.randn_like(p))
+    obs = th.as_tensor(np.stack([env.observation_space.sample() for _ in range(4)]))
+
+    def grads(pull: float, loss_of) -> list[th.Tensor]:  # noqa: ANN001
+        actor.teacher_pull = pull
+        actor.zero_grad()
+        th.manual_seed(0)  # SAC's log-probability samples an action: the same one both times
+        loss_of().backward()
+        return [p.grad.clone() for p in actor.parameters() if p.grad is not None]
+
+    if algo == "sac":
+        def residual() -> th.Tensor:
+            return th.tanh(actor.get_action_dist_params(obs)[0])
+        base = lambda: actor.action_log_prob(obs)[1].sum()  # noqa: E731
+    else:
+        def residual() -> th.Tensor:
+            return actor(obs)
+        base = lambda: actor(obs).sum()  # noqa: E731
+    with_pull = grads(weight, base)
+    manual = grads(0.0, lambda: base() + weight * (residual() ** 2).mean())
+    for a, b in zip(with_pull, manual, strict=True):
+        th.testing.assert_close(a, b)
+    with th.no_grad():
+        actor.teacher_pull = weight
+        assert not actor(obs).requires_grad

@@ -15,7 +15,7 @@ MagManTask/shaping-v0: &ddpg-residual
   callback:
     - tasks.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], teacher_pull=1.0)"
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.1, residual_cost: 2.0}
 

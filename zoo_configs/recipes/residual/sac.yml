@@ -5,7 +5,8 @@
 # - env_wrapper: magman_env.residual.ResidualAction runs the teacher inside the env: the action is the teacher's
 #   plus scale x half-range x r, r in [-1, 1]; residual_cost c subtracts c x mean(r^2) from each reward.
 # - policy ResidualPolicy (tasks/residual_policy.py): the actor starts at r = 0 (the teacher exactly), SAC's
-#   std at 0.3 of the residual range.
+#   std at 0.3 of the residual range; teacher_pull 1.0 adds 1.0 x mean(r^2) to the actor's loss (TD3+BC's pull
+#   toward the teacher; without it SAC pilots on seed 2000 fell 30 % in return within 5k steps of the warm-up).
 # - callback ActorWarmup (tasks/callbacks.py): the actor is held at the teacher while the critics learn its
 #   value (the zoo key `callback`, so rl_zoo3.train runs it too).
 # - ent_coef auto from 0.01, not SB3's 1.0 (a near-deterministic start).
@@ -25,7 +26,7 @@ MagManTask/shaping-v0: &sac-residual
   callback:
     - tasks.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], teacher_pull=1.0)"
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.1, residual_cost: 2.0}
 
