@@ -6,6 +6,8 @@ PIP := $(VENV)/bin/pip
 STAMP := $(VENV)/.installed
 TASK ?= position
 ALGO ?= sac
+# RECIPE: how the task is learned (tasks/recipes.py; default: the task's own, e.g. shaping -> residual)
+RECIPE ?=
 SEED ?= 0
 STEPS ?=
 RESUME ?=
@@ -31,7 +33,7 @@ SEEDS ?= 3
 WEB_PORT ?= 9090
 GRPC_PORT ?= 9877
 
-.PHONY: install test lint bench train baseline evaluate learn sweep report view view-web clean
+.PHONY: install test lint bench train baseline evaluate learn sweep report view view-web clean tasks recipes readme
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -66,7 +68,18 @@ train: $(STAMP)
 		$(if $(or $(call given,SEED),$(if $(RESUME),,new)),--seed $(SEED)) \
 		$(if $(STEPS),--steps $(STEPS)) $(if $(RESUME),--resume $(RESUME)) \
 		$(if $(CHECKPOINT),--checkpoint $(CHECKPOINT)) $(if $(THREADS),--threads $(THREADS)) \
-		$(if $(TRAINED_AGENT),--trained-agent $(TRAINED_AGENT))
+		$(if $(TRAINED_AGENT),--trained-agent $(TRAINED_AGENT)) $(if $(RECIPE),--recipe $(RECIPE))
+
+# The catalogues as tables: tasks (what is solved) and recipes (how it is learned); readme regenerates the
+# README's generated tables from them.
+tasks: $(STAMP)
+	$(PY) -m tasks.cli tasks
+
+recipes: $(STAMP)
+	$(PY) -m tasks.cli recipes
+
+readme: $(STAMP)
+	$(PY) -m tasks.cli readme --write
 
 baseline: $(STAMP)
 	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) --first-seed $(FIRST_SEED) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)

@@ -1,6 +1,6 @@
 # Recipe "residual" for DDPG: see sac.yml beside it. Exploration noise in residual units.
 MagManTask/shaping-v0: &ddpg-residual
-  n_timesteps: !!float 1e5
+  n_timesteps: !!float 3e4
   policy: "ResidualPolicy"
   learning_rate: !!float 1e-3
   buffer_size: 300000

@@ -12,7 +12,7 @@
 # - ent_coef auto from 0.01, not SB3's 1.0 (a near-deterministic start).
 # - normalize obs and reward: the shaping reward is about -16 per step, its returns about -3,000.
 MagManTask/shaping-v0: &sac-residual
-  n_timesteps: !!float 1e5
+  n_timesteps: !!float 3e4
   policy: "ResidualPolicy"
   learning_rate: !!float 3e-4
   buffer_size: 300000
