@@ -42,6 +42,8 @@ STEPS = 30_000
 #: the issue's targets (normalised score, every seed) for the tasks the recipe has
 TARGETS = {"shaping": 0.97, "mixing": 0.85, "mixing-nodyn": 0.88}
 SEEDS = (0, 1, 2)
+#: env steps the recipe holds the actor at the teacher (its ActorWarmup callback)
+WARMUP = 10_000
 
 
 def teacher_of(task: str, algo: str) -> str:
@@ -143,6 +145,39 @@ def report() -> str:
     return head + "\n".join(rows) + "\n"
 
 
+def figure(task: str) -> Path | None:
+    """``benchmarks/results/residual_<task>.png``: each recorded run's periodic evaluation (mean return of its
+    callback episodes) against the teacher's line, the mean of the evaluations while the actor was held at a
+    zero residual (the teacher exactly, the recipe's warm-up)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rs = [r for r in _records() if r["task"] == task]
+    if not rs:
+        return None
+    fig, ax = plt.subplots(figsize=(7, 4))
+    held = []
+    for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
+        t, ret = np.asarray(r["curve"]["timesteps"]), np.asarray(r["curve"]["mean_return"])
+        ax.plot(t, ret, marker="o", ms=3, label=f"{r['algo']} seed {r['seed']}: {r['score']:.3f} held out")
+        held += list(ret[t <= WARMUP])
+    if held:
+        ax.axhline(float(np.mean(held)), color="k", ls="--",
+                   label=f"teacher ({rs[0]['teacher']}; {rs[0]['teacher_score']:.3f} held out)")
+    ax.axvline(WARMUP, color="grey", lw=0.8)
+    ax.set_xlabel("env steps")
+    ax.set_ylabel("mean return, periodic evaluation")
+    ax.set_title(f"{task}: residual recipe against its teacher")
+    ax.legend(fontsize=7)
+    out = TABLE.parent / f"residual_{task}.png"
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--run", nargs=3, metavar=("TASK", "ALGO", "SEED"))
@@ -158,6 +193,8 @@ def main(argv: list[str] | None = None) -> int:
         TABLE.write_text(report())
     if args.report or jobs:
         TABLE.write_text(report())
+        for task in sorted({r["task"] for r in _records()}):
+            figure(task)
         print(TABLE.read_text())
     return 0
 

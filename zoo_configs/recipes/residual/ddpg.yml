@@ -1,8 +1,11 @@
 # Recipe "residual" for DDPG: see sac.yml beside it. Exploration noise in residual units.
+# Decision (pilot on seed 2000): learning rate 3e-4 and teacher_pull 10. With DDPG's 1e-3 and a pull of 1 (the
+# SAC recipe's), seed 0's periodic evaluations fell from -3,580 to -5,800 within 15k steps of the warm-up (kept
+# in the ablation of benchmarks/results/residual.md); with these, the pilot stayed at the teacher's -3,330.
 MagManTask/shaping-v0: &ddpg-residual
   n_timesteps: !!float 3e4
   policy: "ResidualPolicy"
-  learning_rate: !!float 1e-3
+  learning_rate: !!float 3e-4
   buffer_size: 300000
   batch_size: 256
   learning_starts: 1000
@@ -15,7 +18,7 @@ MagManTask/shaping-v0: &ddpg-residual
   callback:
     - tasks.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
-  policy_kwargs: "dict(net_arch=[64, 64], teacher_pull=1.0)"
+  policy_kwargs: "dict(net_arch=[64, 64], teacher_pull=10.0)"
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: gradient, scale: 0.1, residual_cost: 2.0}
 
