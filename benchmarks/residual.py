@@ -142,7 +142,27 @@ def report() -> str:
             "deterministic) beside its teacher and the task's default classical controller on the same "
             "episodes. Normalised score (1 = the optimum). Wall time on this 2-core machine, one thread, "
             "another run (and other work) on the other core. Written by `benchmarks/residual.py --report`.\n\n")
-    return head + "\n".join(rows) + "\n"
+    return head + "\n".join(rows) + "\n" + ablation()
+
+
+def ablation() -> str:
+    """The pilots and first attempts (``residual_ablation.yml``): what each part of the recipe did."""
+    path = TABLE.parent / "residual_ablation.yml"
+    if not path.exists():
+        return ""
+    rows = ["", "## What each part did (pilots on seed 2000, and DDPG's first seed 0; callback episodes)", "",
+            "| run | task | algorithm | variant | teacher (held actor) | worst after the warm-up | verdict |",
+            "|---|---|---|---|---:|---:|---|"]
+    for r in load_file(path):
+        t, ret = np.asarray(r["timesteps"]), np.asarray(r["mean_return"])
+        warm = WARMUP if r["run"] != "first" else 5_000
+        before, after = ret[t <= warm], ret[t > warm]
+        if not len(after):
+            continue
+        drop = (after.min() - before.mean()) / abs(before.mean())
+        rows.append(f"| {r['run']} | {r['task']} | {r['algo']} | {r['variant']} | {before.mean():,.0f} | "
+                    f"{after.min():,.0f} | {'fell ' + format(-drop, '.0%') if drop < -0.05 else 'held'} |")
+    return "\n".join(rows) + "\n"
 
 
 def figure(task: str) -> Path | None:
