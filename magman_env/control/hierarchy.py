@@ -233,3 +233,38 @@ class GradientFlowPlanner:
         action = np.zeros((self.base.n_total, 2))
         action[idx] = np.clip(step * scale[:, None] / self.gain, -self.limit, self.limit)
         return action.reshape(-1).astype(np.float32)
+
+
+class ArrangementPlanner:
+    """The planned arrangement of :class:`~magman_env.control.planners.ArrangementController` as a *planner*:
+    on the first decision each ball is given its place (the arrangement, the symmetry and the assignment with
+    the least travel); every decision then asks each ball to move toward its place, at most ``max_step`` m
+    (default the action's reach, KINEMATIC_GAIN x force_limit = 5 mm), as a displacement through the gain. For
+    :class:`HierarchicalAction` (mixing-hier) and the no-dynamics envs, where the action is a displacement."""
+
+    def __init__(self, max_step: float | None = None) -> None:
+        self.max_step = max_step
+
+    def reset(self, env: gym.Env) -> None:
+        from magman_env.control.planners import ArrangementController
+
+        base = env.unwrapped
+        self.base = base
+        self.layout = observation_layout(env)
+        self.gain = float(base.config["kinematic_gain"])
+        self.limit = float(base.config["force_limit"])
+        self.step_max = self.max_step if self.max_step is not None else self.gain * self.limit
+        self.arrangement = ArrangementController()
+        self.arrangement.base = base  # plan() reads the env's scene, radii and arena only
+        self.places: NDArray[np.float64] | None = None
+
+    def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
+        pos = self.layout.positions(obs)
+        idx = self.base.active_idx
+        if self.places is None:
+            self.places = self.arrangement.plan(np.asarray(pos[idx], dtype=np.float64))
+        step = self.places - pos[idx]
+        scale = np.minimum(1.0, self.step_max / np.maximum(np.hypot(step[:, 0], step[:, 1]), 1e-12))
+        action = np.zeros((self.base.n_total, 2))
+        action[idx] = np.clip(step * scale[:, None] / self.gain, -self.limit, self.limit)
+        return action.reshape(-1).astype(np.float32)

@@ -10,7 +10,7 @@ from typing import Any
 
 from magman_env.control.allocation import CoilForceAllocator
 from magman_env.control.coverage import SpectralCoverageController
-from magman_env.control.hierarchy import GradientFlowPlanner
+from magman_env.control.hierarchy import ArrangementPlanner, GradientFlowPlanner
 from magman_env.control.pid import PIDController
 from magman_env.control.planners import ArrangementController, BrownianController, GradientFlowController
 
@@ -23,6 +23,8 @@ CONTROLLERS: dict[str, Callable[[], Any]] = {
     "allocator": CoilForceAllocator,
     # a planner: its action is a displacement (0.025 m/N x a), for the no-dynamics and the hierarchical tasks
     "planner": GradientFlowPlanner,
+    # the planned arrangement as a planner (a displacement toward each ball's place): mixing-hier, mixing-nodyn
+    "arrangement-planner": ArrangementPlanner,
     "smc": SpectralCoverageController,
     # SMC with an Ornstein-Uhlenbeck heading perturbation per ball (less alike paths, a little less coverage)
     "smc-wander": functools.partial(SpectralCoverageController, wander=1.0, wander_time=0.5),

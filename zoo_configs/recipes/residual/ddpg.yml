@@ -31,3 +31,13 @@ MagManTask/mixing-nodyn-v0:
   <<: *ddpg-residual
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}
+# Through the planner hierarchy (coils mode, dynamics; one step = one decision held 10 control steps): shaping on
+# the gradient-flow planner, mixing on the planned arrangement as a planner (ArrangementPlanner).
+MagManTask/shaping-hier-v0:
+  <<: *ddpg-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: planner, scale: 0.1, residual_cost: 2.0}
+MagManTask/mixing-hier-v0:
+  <<: *ddpg-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement-planner, scale: 0.1, residual_cost: 2.0}
