@@ -36,7 +36,7 @@ def test_entry_is_a_valid_task_entry(recipe: str, algo: str, gym_id: str) -> Non
     spec = task_of_gym_id(gym_id)
     assert spec is not None, f"{recipe}/{algo}.yml: {gym_id} is not a catalogue task"
     hyper = load_hyperparams(algo, gym_id, get_recipe(recipe).conf_file(algo))
-    env = EnvFactory(spec.name, hyper).make(max_episode_steps=8)
+    env = EnvFactory(spec.name, hyper).make(**({} if "hier" in spec.name else {"max_episode_steps": 8}))
     check_env(env, skip_render_check=True)
 
 
