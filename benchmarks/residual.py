@@ -40,7 +40,8 @@ EPISODES, FIRST_SEED = 20, 1000
 #: is held at the teacher for its first 10k (the recipe's ActorWarmup)
 STEPS = 30_000
 #: the issue's targets (normalised score, every seed) for the tasks the recipe has
-TARGETS = {"shaping": 0.97, "mixing": 0.85, "mixing-nodyn": 0.88, "shaping-hier": 0.95, "mixing-hier": 0.80}
+TARGETS = {"shaping": 0.97, "mixing": 0.85, "mixing-nodyn": 0.88, "shaping-hier": 0.95, "shaping-hier-real": 0.93,
+           "mixing-hier": 0.80}
 SEEDS = (0, 1, 2)
 #: env steps the recipe holds the actor at the teacher (its ActorWarmup callback)
 WARMUP = 10_000
