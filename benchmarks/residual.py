@@ -119,8 +119,8 @@ def _records() -> list[dict[str, Any]]:
 
 def report() -> str:
     """The table: one row per task and algorithm, every recorded seed."""
-    rows = ["| task | algorithm | seeds | score, mean (min - max; per seed) | teacher (same episodes) | "
-            "task's classical | target | met | wall per run |", "|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| task | algorithm | seeds | env steps | score, mean (min - max; per seed) | teacher (same episodes) | "
+            "task's classical | target | met | wall per run |", "|---|---|---|---:|---|---|---|---|---|---|"]
     by: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in _records():
         by.setdefault((r["task"], r["algo"]), []).append(r)
@@ -131,14 +131,16 @@ def report() -> str:
         met = "-" if target is None else ("met, every seed" if min(s) >= target else
                                           ("met on the mean" if np.mean(s) >= target else "**missed**"))
         beat = sum(r["score"] > r["teacher_score"] for r in rs)
-        rows.append(f"| {task} | {algo} | {', '.join(str(r['seed']) for r in rs)} | **{np.mean(s):.3f}** "
+        rows.append(f"| {task} | {algo} | {', '.join(str(r['seed']) for r in rs)} | "
+                    f"{', '.join(sorted({format(int(r['steps']), ',') for r in rs}))} | **{np.mean(s):.3f}** "
                     f"({min(s):.3f} - {max(s):.3f}; {', '.join(f'{x:.3f}' for x in s)}) | "
                     f"{rs[0]['teacher']} {rs[0]['teacher_score']:.3f} (above it: {beat} of {len(rs)}) | "
                     f"{rs[0]['classical']} {rs[0]['classical_score']:.3f} | "
                     f"{'-' if target is None else f'>= {target}'} | {met} | "
                     f"{np.mean([r['wall_s'] for r in rs]) / 60:.1f} min |")
     head = (f"# Residual RL against its teacher (issue 29)\n\nRecipe `{RECIPE}` (zoo_configs/recipes/{RECIPE}/), "
-            f"{STEPS:,} env steps per run, the actor held at the teacher for the first 10,000. Each final model "
+            f"{STEPS:,} env steps per run (decisions on the hierarchy, 20,000 there for time), "
+            "the actor held at the teacher for the first 10,000. Each final model "
             f"scored on {EPISODES} held-out episodes (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1}, "
             "deterministic) beside its teacher and the task's default classical controller on the same "
             "episodes. Normalised score (1 = the optimum). Wall time on this 2-core machine, one thread, "
