@@ -81,6 +81,7 @@ from learning_record import (  # noqa: E402
 )
 
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
+from tasks.configs import algo_name  # noqa: E402
 from tasks.yaml_io import safe_load  # noqa: E402
 
 LOG_DIR = ROOT / "logs" / "learning"
@@ -550,7 +551,7 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     kwargs = parse_python_literal(kwargs) if isinstance(kwargs, str) else kwargs
     kwargs = kwargs if isinstance(kwargs, dict) else {}
     net = kwargs.get("net_arch")
-    label = arch_label(algo, net if isinstance(net, list) else None)
+    label = arch_label(algo, net if isinstance(net, list | dict) else None)
     taught = ""
     if hyper.get("demonstrations"):
         from tasks.demonstrations import Demonstrations
@@ -560,9 +561,9 @@ def policy_label(algo: str, run: Any, task: str) -> str:
     if arch_hyper.get("policy") != "SetPolicy":
         return label + taught
     pooling = kwargs.get("pooling", "meanmax")
-    arch = label[len(algo) + 1:].strip("()")  # "2x64", or "" without a net_arch
+    arch = label[len(algo_name(algo)) + 1:].strip("()")  # "2x64", or "" without a net_arch
     inside = ", ".join(part for part in (arch, "" if pooling == "meanmax" else pooling) if part)
-    return f"{algo.upper()} set" + (f" ({inside})" if inside else "") + taught
+    return f"{algo_name(algo)} set" + (f" ({inside})" if inside else "") + taught
 
 
 def demonstration_steps(run: Any) -> int:
@@ -773,7 +774,7 @@ def write_report(settings: list[Setting], algos: list[str], seeds: list[int], bu
                 steps_text = f"{demo_steps:,} labelled + {steps_text} RL"
             policy = str(label_record["policy"]) if label_record else policy_label(algo, label_run, setting.task)
             labels[algo] = policy
-            rows.append(f"| {setting.label} | {setting.task} | {algo.upper()} | {policy} | "
+            rows.append(f"| {setting.label} | {setting.task} | {algo_name(algo)} | {policy} | "
                         f"{steps_text} | {target_wall} | {wall} | {result} | {ref_text} | {setting.seed_result} | "
                         f"{setting.target_text()} | {met_text} | {runs_text} |")
         figure = results / f"{name}_{setting.name}.png"
@@ -809,7 +810,7 @@ def _figure(setting: Setting, curves: dict[str, list[Any]], labels: dict[str, st
     for algo, data in sorted(curves.items()):
         x, mean, low, high = band(data)
         if len(x):
-            (line,) = ax.plot(x, mean, label=f"{labels.get(algo, algo.upper())}, {len(data)} seeds")
+            (line,) = ax.plot(x, mean, label=f"{labels.get(algo, algo_name(algo))}, {len(data)} seeds")
             ax.fill_between(x, low, high, color=line.get_color(), alpha=0.25, linewidth=0)
     ax.set_xlabel("environment steps")
     ax.set_ylabel(f"episode reward (running mean of {window})")
@@ -930,7 +931,9 @@ def report(args: argparse.Namespace, settings: list[Setting]) -> Path:
     tasks, algos, n_seeds = on_disk(args.log_dir, args.results)
     names = {s.name for s in settings}
     settings = [s for s in SETTINGS.values() if s.name in names or s.task in tasks]
-    algos = [a for a in ("sac", "ddpg") if a in set(args.algos) | algos]
+    from tasks.configs import ALGOS
+
+    algos = [a for a in ALGOS if a in set(args.algos) | algos]
     out = write_report(settings, algos, list(range(max(args.seeds, n_seeds))), args.budget, args.log_dir, args.results,
                        args.episodes, args.first_seed, figures=not args.no_figures,
                        score_missing=not args.no_score, name=args.name)
@@ -946,7 +949,8 @@ def parse(argv: list[str] | None) -> tuple[argparse.Namespace, list[Setting]]:
     parser = Parser(prog="learning.py", description=__doc__.split("\n\n")[0],
                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--settings", nargs="*", default=None, help=f"default all: {', '.join(SETTINGS)}")
-    parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"])
+    parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"],
+                        help="default sac ddpg; any of sac, ddpg, tqc, crossq")
     parser.add_argument("--seeds", type=int, default=3, help="seeds 0 .. N-1")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--steps", type=int, default=None, help="every run's total env steps (default: zoo's)")

@@ -96,12 +96,12 @@ class Agent:
         return factory
 
     def load_model(self) -> Any:
-        from tasks.configs import algo_class
+        from tasks.configs import algo_class, algo_name
 
         try:
             return algo_class(self.algo).load(self.model_path, device="cpu")
         except Exception as exc:
-            raise UsageError(f"{self.model_path} does not load as a {self.algo.upper()} model "
+            raise UsageError(f"{self.model_path} does not load as a {algo_name(self.algo)} model "
                              f"({' '.join(str(exc).split())})") from None
 
     def policy(self, model: Any = None) -> ModelPolicy:

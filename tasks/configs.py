@@ -16,7 +16,15 @@ import yaml
 from tasks.yaml_io import safe_load
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "zoo_configs"
-ALGOS = ("sac", "ddpg")
+#: the algorithms: SB3's SAC and DDPG, sb3-contrib's TQC and CrossQ (issue 31)
+ALGOS = ("sac", "ddpg", "tqc", "crossq")
+#: their names in tables, labels and messages
+ALGO_NAMES = {"sac": "SAC", "ddpg": "DDPG", "tqc": "TQC", "crossq": "CrossQ"}
+#: the algorithms the project's own policies (SetPolicy, ResidualPolicy) are registered for
+CUSTOM_POLICY_ALGOS = ("sac", "ddpg")
+CUSTOM_POLICIES = ("SetPolicy", "ResidualPolicy")
+#: the sb3-contrib algorithms, by name
+CONTRIB = {"tqc": "TQC", "crossq": "CrossQ"}
 #: keys the zoo handles itself rather than passing to the algorithm
 ZOO_KEYS = {"n_timesteps", "policy", "policy_kwargs", "env_wrapper", "normalize", "noise_type", "noise_std",
             "n_envs", "frame_stack", "callback", "vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs",
@@ -37,6 +45,17 @@ NUMBERS: dict[str, tuple[bool, float, float, bool]] = {
     "actor_warmup": (True, 0, math.inf, True),
     "noise_std": (False, 0.0, math.inf, True),
     "n_envs": (True, 1, math.inf, True),
+    "n_steps": (True, 1, math.inf, True),  # n-step returns
+    "top_quantiles_to_drop_per_net": (True, 0, math.inf, True),  # TQC (below n_quantiles: validate_hyperparams)
+    "policy_delay": (True, 1, math.inf, True),  # CrossQ: critic steps per actor step
+}
+#: numeric ``policy_kwargs`` keys, as :data:`NUMBERS`
+POLICY_NUMBERS: dict[str, tuple[bool, float, float, bool]] = {
+    "n_quantiles": (True, 1, math.inf, True),  # TQC
+    "n_critics": (True, 1, math.inf, True),
+    "batch_norm_momentum": (False, 0.0, 1.0, False),  # CrossQ's batch renorm
+    "batch_norm_eps": (False, 0.0, math.inf, False),
+    "renorm_warmup_steps": (True, 0, math.inf, True),
 }
 
 
@@ -62,16 +81,39 @@ def parse_python_literal(text: str) -> Any:
     return conv(ast.parse(text, mode="eval").body)
 
 
+def algo_name(algo: str) -> str:
+    """``algo`` as tables and messages write it: "SAC", "DDPG", "TQC", "CrossQ"."""
+    return ALGO_NAMES.get(algo, algo.upper())
+
+
 def algo_class(algo: str) -> type:
-    """The SB3 class of ``algo`` (``ValueError`` listing the valid ones)."""
+    """The SB3 (SAC, DDPG) or sb3-contrib (TQC, CrossQ) class of ``algo`` (``ValueError`` listing the valid
+    ones)."""
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; valid: {', '.join(ALGOS)}")
-    import stable_baselines3
-
-    import tasks.residual_policy  # noqa: F401  (adds "ResidualPolicy" to the algorithms' policy_aliases)
+    import tasks.residual_policy  # noqa: F401  (adds "ResidualPolicy" to SAC's and TD3's policy_aliases)
     import tasks.set_policy  # noqa: F401  (adds "SetPolicy" likewise)
 
+    if algo in CONTRIB:
+        import sb3_contrib
+
+        return getattr(sb3_contrib, CONTRIB[algo])
+    import stable_baselines3
+
     return getattr(stable_baselines3, algo.upper())
+
+
+def check_policy(algo: str, policy: Any, where: str = "hyperparameters") -> None:
+    """``ValueError`` (one line) unless ``policy`` is one of ``algo``'s policy names (or a class)."""
+    if not isinstance(policy, str):
+        return
+    cls = algo_class(algo)
+    if policy in cls.policy_aliases:
+        return
+    if policy in CUSTOM_POLICIES:
+        raise ValueError(f"policy {policy!r} in {where} is built for {', '.join(CUSTOM_POLICY_ALGOS)} only, not "
+                         f"{algo}; valid for {algo}: {', '.join(sorted(cls.policy_aliases))}")
+    raise ValueError(f"unknown policy {policy!r} for {algo} in {where}; valid: {', '.join(sorted(cls.policy_aliases))}")
 
 
 def allowed_hyperparams(algo: str) -> set[str]:
@@ -99,6 +141,12 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
     if unknown:
         raise ValueError(f"unknown hyperparameter(s) {unknown} for {algo} in {where}; valid: {sorted(allowed)}")
     params = dict(params)
+    if "policy" in params:
+        check_policy(algo, params["policy"], where)
+    if algo == "crossq" and params.get("demonstrations"):
+        # DAgger regresses the actor outside SB3's train/eval switching; CrossQ's actor batch-renormalises
+        raise ValueError(f"demonstrations in {where} are for sac, ddpg and tqc (CrossQ's batch-renormalised "
+                         "actor is not regressed by DAgger)")
     demos = params.get("demonstrations")
     if isinstance(demos, str):
         demos = params["demonstrations"] = parse_python_literal(demos)
@@ -129,6 +177,15 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
                                                        [x for vs in arch.values() for x in vs]))):
             raise ValueError(f"policy_kwargs net_arch in {where} must be a list of positive layer sizes, "
                              f"got {arch!r}")
+        for key, value in kwargs.items():
+            if key in POLICY_NUMBERS and not number_ok(key, value):
+                raise ValueError(f"policy_kwargs {key} in {where} must be {number_rule_text(key)}, got {value!r}")
+    if algo == "tqc":  # SB3 keeps n_critics x (n_quantiles - drop) target quantiles: at least one
+        n_quantiles = int((kwargs or {}).get("n_quantiles", 25))
+        drop = params.get("top_quantiles_to_drop_per_net", 2)
+        if _is_number(drop) and drop >= n_quantiles:
+            raise ValueError(f"top_quantiles_to_drop_per_net in {where} must be below n_quantiles "
+                             f"({n_quantiles}), got {drop!r}")
     for key, value in params.items():
         check_value(key, value, where)
     return params
@@ -140,7 +197,7 @@ def _is_number(value: Any) -> bool:
 
 def number_rule_text(name: str) -> str:
     """The values a numeric hyperparameter takes, in words: "an integer >= 1", "a number in (0, 1]"."""
-    integer, low, high, low_in = NUMBERS[name]
+    integer, low, high, low_in = {**NUMBERS, **POLICY_NUMBERS}[name]
     if high == math.inf:
         return f"{'an integer' if integer else 'a number'} {'>=' if low_in else '>'} {low:g}"
     return f"a number in {'[' if low_in else '('}{low:g}, {high:g}]"
@@ -148,7 +205,7 @@ def number_rule_text(name: str) -> str:
 
 def number_ok(name: str, value: Any) -> bool:
     """Whether ``value`` is a valid value of the numeric hyperparameter ``name`` (see :data:`NUMBERS`)."""
-    integer, low, high, low_in = NUMBERS[name]
+    integer, low, high, low_in = {**NUMBERS, **POLICY_NUMBERS}[name]
     return _is_number(value) and (not integer or int(value) == value) and (
         value >= low if low_in else value > low) and value <= high
 
@@ -214,7 +271,29 @@ def task_hyperparams(algo: str, task: str, path: Path | None = None) -> dict[str
     from tasks.catalogue import get_task
 
     spec = get_task(task)
+    if path is None and not has_task_entry(algo, task):
+        raise ValueError(no_entry_text(algo, task))
     return load_hyperparams(algo, (spec.gym_id, spec.env_id), path)
+
+
+def no_entry_text(algo: str, task: str) -> str:
+    """The one line for a task :func:`has_task_entry` says ``algo`` does not train."""
+    from tasks.catalogue import get_task
+
+    return (f"{CONFIG_DIR.name}/{algo}.yml has no entry for task {task!r} ({get_task(task).gym_id}): its "
+            f"{CONFIG_DIR.name}/sac.yml entry is a set-policy, DAgger or fine-tuning one, which are for "
+            f"{', '.join(CUSTOM_POLICY_ALGOS)}; train it with one of those, or give a conf file")
+
+
+def has_task_entry(algo: str, task: str) -> bool:
+    """Whether ``zoo_configs/<algo>.yml`` trains catalogue ``task``: it has the task's own entry, or
+    ``zoo_configs/sac.yml`` has none either (the base env's entry is the task's). A task with its own SAC entry
+    but none for ``algo`` (TQC and CrossQ have no set-policy, DAgger or fine-tuning entries) is not trained
+    from its base env's MLP entry in its place."""
+    from tasks.catalogue import get_task
+
+    gym_id = get_task(task).gym_id
+    return gym_id in read_zoo_file(CONFIG_DIR / f"{algo}.yml") or gym_id not in read_zoo_file(CONFIG_DIR / "sac.yml")
 
 
 def resolve_policy_kwargs(kwargs: dict[str, Any]) -> dict[str, Any]:

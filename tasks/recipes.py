@@ -40,7 +40,9 @@ class Recipe:
         from tasks.configs import read_zoo_file
 
         if self.name == SCRATCH:
-            return True
+            from tasks.configs import has_task_entry
+
+            return has_task_entry(algo, task)
         path = self.conf_file(algo)
         return path.is_file() and get_task(task).gym_id in read_zoo_file(path)
 
@@ -72,8 +74,12 @@ def recipe_conf_file(task: str, algo: str, recipe: str | None = None) -> tuple[R
     naming the recipes that have ``task`` when the chosen one has no entry for it."""
     chosen = get_recipe(recipe if recipe is not None else default_recipe(task))
     if not chosen.has(task, algo):
-        if recipe is None:  # the default recipe lacks this algorithm: the plain zoo entry
+        if recipe is None and RECIPES[SCRATCH].has(task, algo):  # the default lacks this algorithm: the zoo's
             chosen = RECIPES[SCRATCH]
+        elif recipe is None or recipe == SCRATCH:
+            from tasks.configs import no_entry_text
+
+            raise UsageError(no_entry_text(algo, task))
         else:
             valid = [r.name for r in RECIPES.values() if r.has(task, algo)]
             raise UsageError(f"recipe {recipe!r} has no {algo} entry for task {task!r}; recipes for it: "

@@ -10,7 +10,7 @@ Spec (YAML)::
     eval_episodes: 5
     hyperparams: {learning_starts: 1000}     # fixed overrides of zoo_configs/<algo>.yml
     grid:                         # either a grid ...
-      algo: [sac, ddpg]
+      algo: [sac, ddpg]           # any of sac, ddpg, tqc, crossq (tasks.configs.ALGOS)
       net_arch: [[32, 64, 32], [256, 256, 256]]
     # ... or a sampler:
     # algo: sac
@@ -288,13 +288,19 @@ def grid_points(spec: dict[str, Any]) -> list[dict[str, Any]]:
             for combo in itertools.product(*(grid[n] for n in names))]
 
 
-def arch_label(algo: str, net_arch: list[int] | None) -> str:
-    """The source's run names: "SAC (3x256)", "DDPG (32-64-32)"."""
+def arch_label(algo: str, net_arch: list[int] | dict[str, list[int]] | None) -> str:
+    """The source's run names: "SAC (3x256)", "DDPG (32-64-32)"; separate actor and critic networks as
+    "CrossQ (pi 2x256, qf 2x1024)"."""
+    from tasks.configs import algo_name
+
+    def layers(arch: list[int]) -> str:
+        return f"{len(arch)}x{arch[0]}" if len(set(arch)) == 1 else "-".join(map(str, arch))
+
     if not net_arch:
-        return algo.upper()
-    if len(set(net_arch)) == 1:
-        return f"{algo.upper()} ({len(net_arch)}x{net_arch[0]})"
-    return f"{algo.upper()} ({'-'.join(map(str, net_arch))})"
+        return algo_name(algo)
+    if isinstance(net_arch, dict):
+        return f"{algo_name(algo)} ({', '.join(f'{k} {layers(v)}' for k, v in net_arch.items() if v)})"
+    return f"{algo_name(algo)} ({layers(net_arch)})"
 
 
 def storage_url(spec: dict[str, Any], url: str | None, log_dir: Path) -> str:

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from tasks.catalogue import TASKS, TaskSpec
-from tasks.configs import ALGOS, parse_python_literal, read_zoo_file
+from tasks.configs import ALGOS, algo_name, parse_python_literal, read_zoo_file
 from tasks.errors import Parser, UsageError
 from tasks.recipes import RECIPES, SCRATCH, Recipe, default_recipe, recipe_conf_file
 from tasks.run_folder import atomic_write_text
@@ -214,7 +214,7 @@ def task_row(name: str, full: bool = False, agents_dir: Path = AGENTS_DIR, runs_
     if ddpg is not None and ddpg != sac:
         steps += f" (DDPG {ddpg.text()})"
     wall = recorded_wall(name, "sac", recipe.name, runs_dir)
-    shipped = [f"{algo.upper()} {score_text(spec.metric, s, short=True)}" for algo in ALGOS
+    shipped = [f"{algo_name(algo)} {score_text(spec.metric, s, short=True)}" for algo in ALGOS
                if (s := shipped_score(name, algo, agents_dir)) is not None]
     return [f"`{name}`", spec.description if full else short_description(spec.description), recipe.name, steps,
             wall.text(sac.steps if sac else None) if wall else "-", "; ".join(shipped) or "-"]
@@ -235,8 +235,10 @@ def recipe_row(recipe: Recipe) -> list[str]:
     per_algo = []
     for algo in ALGOS:
         names = [t for t in TASKS if recipe.has(t, algo)]
-        per_algo.append(f"every task ({len(names)})" if len(names) == len(TASKS)
-                        else ", ".join(f"`{t}`" for t in names) or "-")
+        others = [t for t in TASKS if t not in names]
+        per_algo.append(f"every task ({len(names)})" if not others
+                        else f"every task but {', '.join(f'`{t}`' for t in others)} ({len(names)})"
+                        if len(names) > len(TASKS) / 2 else ", ".join(f"`{t}`" for t in names) or "-")
     default_text = (f"{len(defaults)} tasks (every other)" if recipe.name == SCRATCH
                     else ", ".join(f"`{t}`" for t in defaults) or "-")
     return [f"`{recipe.name}`", recipe.description, default_text, *per_algo]
@@ -244,7 +246,7 @@ def recipe_row(recipe: Recipe) -> list[str]:
 
 def recipes_table() -> str:
     """Every recipe of :data:`tasks.recipes.RECIPES` (see :func:`recipe_row`)."""
-    headers = ("recipe", "description", "default of", *(f"{a.upper()} entries" for a in ALGOS))
+    headers = ("recipe", "description", "default of", *(f"{algo_name(a)} entries" for a in ALGOS))
     return markdown_table(headers, (recipe_row(r) for r in RECIPES.values()))
 
 
@@ -311,7 +313,7 @@ def main_job_text() -> str:
         took = "not yet timed on this machine"
     budget_text = steps.text() if steps is not None else "the zoo's default number of"
     return (f"`make train` trains the default task, `{task}` ({short_description(TASKS[task].description)}), "
-            f"with {algo.upper()} and the task's default recipe, `{recipe.name}` ({recipe.description}): "
+            f"with {algo_name(algo)} and the task's default recipe, `{recipe.name}` ({recipe.description}): "
             f"{budget_text} env steps, {took}.")
 
 

@@ -27,6 +27,7 @@ from tasks.catalogue import get_task
 from tasks.configs import (
     ZOO_KEYS,
     algo_class,
+    algo_name,
     parse_python_literal,
     resolve_policy_kwargs,
     task_hyperparams,
@@ -114,8 +115,8 @@ def open_trained_agent(path: str | Path, algo: str) -> Any:
         path = Path(__file__).resolve().parent.parent / path
     agent = Agent.open(path)
     if agent.algo != algo:
-        raise UsageError(f"trained_agent {str(path)!r} is a {agent.algo.upper()} agent; this run is "
-                         f"{algo.upper()}")
+        raise UsageError(f"trained_agent {str(path)!r} is a {algo_name(agent.algo)} agent; this run is "
+                         f"{algo_name(algo)}")
     return agent
 
 
@@ -227,7 +228,7 @@ def _load_checkpoint(run: RunFolder, algo: str, ckpt: Checkpoint) -> tuple[Any, 
     try:
         model = cls.load(ckpt.model, device="auto")
     except Exception as exc:  # a zip that is not a model of this algorithm, or truncated
-        raise UsageError(f"{ckpt.model} does not load as a {algo.upper()} model ({' '.join(str(exc).split())})"
+        raise UsageError(f"{ckpt.model} does not load as a {algo_name(algo)} model ({' '.join(str(exc).split())})"
                          ) from None
     if ckpt.replay_buffer.exists():
         try:

@@ -1,0 +1,115 @@
+# RL Baselines3 Zoo format (keyed by env id); used by `make train ALGO=crossq` and by
+# `python -m rl_zoo3.train --algo crossq --env MagManTask/<task>-v0 --gym-packages tasks.catalogue`.
+# CrossQ (sb3-contrib; Bhatt et al., ICLR 2024): SAC without target networks, batch renormalisation in actor and
+# critics (current and next state-action pairs through the critic in one joint batch), wider critics; published
+# at update-to-data 1 where REDQ / DroQ use 20.
+# One entry per base env (anchored), then one per catalogue task that zoo_configs/sac.yml has an RL entry for.
+# Decisions (issue 31):
+# - CrossQ's published defaults, which are sb3-contrib's and RL Zoo's crossq.yml (its BipedalWalker entry):
+#   lr 1e-3, UTD 1 (train_freq 1, gradient_steps 1), the actor updated every 3rd critic step (policy_delay 3),
+#   actor [256, 256] and critics [1024, 1024] (RL Zoo's MuJoCo entries use 2048), Adam betas (0.5, 0.999) and
+#   batch renorm momentum 0.01 with 100k warm-up steps (the policy's defaults, not repeated here).
+#   No tau / target_update_interval: CrossQ has no target network (the keys are refused).
+# - The rest as SAC's entry (buffer 300k, batch 256, gamma 0.99, 1000 random steps) so rows compare.
+# - No set-policy, DAgger or fine-tuning entries: SetPolicy and ResidualPolicy are built for SAC / TD3 / DDPG
+#   only, and DAgger regresses the actor in training mode, which batch renorm does not allow for
+#   (tasks/configs.py refuses `demonstrations` for crossq); a task without an entry here falls back to its
+#   base env's (an MLP from scratch).
+MagMan/Position-v0: &crossq-position
+  n_timesteps: !!float 1e5
+  policy: "MlpPolicy"
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  batch_size: 256
+  learning_starts: 1000
+  gamma: 0.99
+  train_freq: 1
+  gradient_steps: 1
+  policy_delay: 3
+  policy_kwargs: "dict(net_arch=dict(pi=[256, 256], qf=[1024, 1024]))"
+
+MagMan/CoilForce-v0: &crossq-coil
+  <<: *crossq-position
+
+MagMan/Shaping-v0: &crossq-shaping
+  <<: *crossq-position
+
+MagMan/Mixing-v0: &crossq-mixing
+  <<: *crossq-position
+
+MagMan/Brownian-v0: &crossq-brownian
+  <<: *crossq-position
+
+# The catalogue's tasks: the same overrides as zoo_configs/sac.yml (see its comments for why).
+MagManTask/position-v0:
+  <<: *crossq-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+MagManTask/position-precise-v0:
+  <<: *crossq-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+MagManTask/position-delay-v0:
+  <<: *crossq-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+  n_timesteps: !!float 1.5e5
+MagManTask/position-novel-v0:
+  <<: *crossq-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+  n_timesteps: !!float 1.5e5
+MagManTask/position-real-v0:
+  <<: *crossq-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+  n_timesteps: !!float 1.5e5
+MagManTask/position-2-v0:
+  <<: *crossq-position
+MagManTask/position-5-v0:
+  <<: *crossq-position
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+  learning_starts: 2000
+  n_timesteps: !!float 3e5
+MagManTask/coil-v0:
+  <<: *crossq-coil
+# A contextual bandit: gamma 0, as SAC's entry.
+MagManTask/coil-arena-v0:
+  <<: *crossq-coil
+  gamma: 0.0
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+MagManTask/coil-arena-full-v0:
+  <<: *crossq-coil
+  gamma: 0.0
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+MagManTask/shaping-v0:
+  <<: *crossq-shaping
+  n_timesteps: !!float 3e5
+MagManTask/shaping-nodyn-v0:
+  <<: *crossq-shaping
+  n_timesteps: !!float 3e5
+MagManTask/shaping-20-nodyn-v0:
+  <<: *crossq-shaping
+  learning_starts: 2000
+  n_timesteps: !!float 3e5
+MagManTask/shaping-variable-v0:
+  <<: *crossq-shaping
+  learning_starts: 2000
+MagManTask/mixing-v0:
+  <<: *crossq-mixing
+MagManTask/mixing-nodyn-v0:
+  <<: *crossq-mixing
+  n_timesteps: !!float 3e5
+MagManTask/mixing-20-nodyn-v0:
+  <<: *crossq-mixing
+  learning_starts: 2000
+MagManTask/brownian-v0:
+  <<: *crossq-brownian
+MagManTask/brownian-coverage-v0:
+  <<: *crossq-brownian
+  normalize: "dict(norm_obs=True, norm_reward=False)"
+  gamma: 0.95
+MagManTask/shaping-hier-v0:
+  <<: *crossq-shaping
+  n_timesteps: !!float 5e4
+MagManTask/shaping-hier-real-v0:
+  <<: *crossq-shaping
+  n_timesteps: !!float 5e4
+MagManTask/mixing-hier-v0:
+  <<: *crossq-mixing
+  n_timesteps: !!float 5e4
