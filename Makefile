@@ -5,6 +5,7 @@ PY := $(VENV)/bin/python
 PIP := $(VENV)/bin/pip
 STAMP := $(VENV)/.installed
 TASK ?= position
+# ALGO: sac, ddpg, tqc or crossq (tasks/configs.py ALGOS; zoo_configs/<algo>.yml)
 ALGO ?= sac
 # RECIPE: how the task is learned (tasks/recipes.py; default: the task's own, e.g. shaping -> residual)
 RECIPE ?=
@@ -28,6 +29,7 @@ FIRST_SEED ?= 1000
 N_OBJECTS ?=
 PARAMS ?=
 TASKS ?=
+# ALGOS: the learning benchmark's algorithms, any of sac ddpg tqc crossq
 ALGOS ?= sac ddpg
 SEEDS ?= 3
 WEB_PORT ?= 9090

@@ -1,6 +1,7 @@
-"""The learning benchmark (issue 14): train every setting of the seed's chapter 4 with SAC and DDPG over several
-seeds, score each final model with the evaluation harness on held-out episodes, and write the table
-``benchmarks/results/learning.md`` with one curve figure per setting (``learning_<setting>.png``).
+"""The learning benchmark (issue 14): train every setting of the seed's chapter 4 with SAC and DDPG (or TQC and
+CrossQ, ``--algos``) over several seeds, score each final model with the evaluation harness on held-out
+episodes, and write the table ``benchmarks/results/learning.md`` with one curve figure per setting
+(``learning_<setting>.png``).
 
 Run: ``make learn [TASKS="position coil-arena"] [ALGOS="sac ddpg"] [SEEDS=3] [WORKERS=2] [STEPS=N]``, or
 ``.venv/bin/python benchmarks/learning.py --settings ... --seeds 3 --workers 2``; ``--report-only`` writes the
