@@ -1,14 +1,19 @@
-"""What a set policy costs against the flat MLP (issue 12): parameters and the time of one gradient update.
+"""What a policy update costs (issues 12, 31): parameters, FLOPs and time of one gradient update, and its
+ratio to the machine's compute bound.
 
-Run: ``.venv/bin/python benchmarks/policy_cost.py [--updates 200] [--tasks shaping-nodyn position-5]``. For each
-task and algorithm, the zoo's flat MLP and ``policy: "SetPolicy"`` (the zoo's set widths, [64, 64]; pooling
-"meanmax" and "relation") are built
-on the task's env, their buffers filled with 600 env steps, and ``model.train`` timed over ``--updates``
-gradient steps (batch 256, one torch thread). Prints a Markdown table, saved to
-``benchmarks/results/policy_cost.md``. Run it on a quiet machine: a training run on the other core slows every
-row alike.
+Run: ``.venv/bin/python benchmarks/policy_cost.py [--updates 200] [--tasks shaping-nodyn position-5]
+[--algos sac ddpg tqc crossq]``. For each task and algorithm, the zoo's flat MLP and (SAC, DDPG)
+``policy: "SetPolicy"`` (the zoo's set widths, [64, 64]; pooling "meanmax" and "relation") are built on the
+task's env, their buffers filled with 600 env steps, and ``model.train`` timed over ``--updates`` gradient
+steps (batch 256, one torch thread). The FLOPs of one update are counted by ``torch.utils.flop_counter`` (the
+matrix products of forward and backward passes, actor and critics; elementwise ops not counted) over
+:data:`FLOP_STEPS` updates and averaged, so an actor updated every 2nd or 3rd step (TD3's and CrossQ's
+``policy_delay``) counts at its share. The matmul rate is the best of float32 ``n x n`` products (n = 256, 512,
+1024) on one thread, measured in the same process; the compute bound of a row is its FLOPs at that rate, and
+"x bound" its measured time over that bound (1 would be the matmuls alone at the machine's rate). Prints a
+Markdown table, saved to ``benchmarks/results/policy_cost.md`` (``--no-save``: print only). Run it on a quiet
+machine: a training run on the other core slows every row alike.
 """
-
 from __future__ import annotations
 
 import argparse
@@ -29,10 +34,40 @@ from tasks.train import build_model  # noqa: E402
 
 FILL_STEPS = 600
 SET_ARCH = [64, 64]
+#: gradient steps the FLOPs are counted over (a multiple of policy delays 1, 2 and 3)
+FLOP_STEPS = 6
+MATMUL_SIZES = (256, 512, 1024)
 
 
 def parameters(module) -> int:  # type: ignore[no-untyped-def]
     return sum(p.numel() for p in module.parameters())
+
+
+def matmul_rate(sizes: tuple[int, ...] = MATMUL_SIZES, seconds: float = 0.5) -> float:
+    """The machine's float32 matrix-product rate on the current torch threads (FLOP/s): the best over ``n x n``
+    products of ``sizes``, each repeated for about ``seconds``."""
+    import torch as th
+
+    best = 0.0
+    for n in sizes:
+        a, b = th.randn(n, n), th.randn(n, n)
+        th.mm(a, b)  # warm-up
+        reps, start = 0, time.perf_counter()
+        while (elapsed := time.perf_counter() - start) < seconds or reps < 3:
+            th.mm(a, b)
+            reps += 1
+        best = max(best, 2 * n**3 * reps / elapsed)
+    return best
+
+
+def update_flops(model, batch_size: int, steps: int = FLOP_STEPS) -> float:  # type: ignore[no-untyped-def]
+    """The FLOPs of one gradient update of ``model`` (mean over ``steps``), as ``torch.utils.flop_counter``
+    counts them."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    with FlopCounterMode(display=False) as counter:
+        model.train(gradient_steps=steps, batch_size=batch_size)
+    return counter.get_total_flops() / steps
 
 
 def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "meanmax") -> dict[str, float]:
@@ -44,34 +79,52 @@ def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "mea
         hyper.update(policy="SetPolicy", policy_kwargs={"net_arch": SET_ARCH, "pooling": pooling})
     model = build_model(algo, validate_hyperparams(algo, hyper), env, seed=0, tb_dir=None)
     model.learn(FILL_STEPS)
+    flops = update_flops(model, int(hyper["batch_size"]))
     start = time.perf_counter()
     model.train(gradient_steps=updates, batch_size=int(hyper["batch_size"]))
     ms = (time.perf_counter() - start) / updates * 1e3
     critic = model.critic if hasattr(model, "critic") else model.policy.critic
-    return {"actor": parameters(model.actor), "critic": parameters(critic), "ms": ms}
+    return {"actor": parameters(model.actor), "critic": parameters(critic), "ms": ms, "flops": flops}
 
 
 def main() -> None:
+    from tasks.configs import ALGOS, CUSTOM_POLICY_ALGOS, algo_name
+    from tasks.sweep import arch_label
+
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--updates", type=int, default=200)
     parser.add_argument("--tasks", nargs="*", default=["shaping-nodyn"])
-    parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"])
+    parser.add_argument("--algos", nargs="*", default=["sac", "ddpg"], choices=ALGOS)
+    parser.add_argument("--no-save", action="store_true", help="print the table, do not write it")
     args = parser.parse_args()
     set_threads(1)
-    rows = ["| task | algorithm | policy | actor parameters | critic parameters (all Q nets) | ms per update "
-            "(batch 256) | updates/s |", "|---|---|---|---:|---:|---:|---:|"]
+    rate = matmul_rate()
+    rows = [f"Matmul rate here: {rate / 1e9:.1f} GFLOP/s (float32, one thread, best of n x n products, n = "
+            f"{', '.join(map(str, MATMUL_SIZES))}); compute bound = FLOPs per update at that rate.", "",
+            "| task | algorithm | policy | actor parameters | critic parameters (all Q nets) | MFLOP per update | "
+            "ms per update (batch 256) | updates/s | compute bound (ms) | x bound |",
+            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    print(rows[0], flush=True)
     for task in args.tasks:
         for algo in args.algos:
-            for policy, pooling in (("MlpPolicy", ""), ("SetPolicy", "meanmax"), ("SetPolicy", "relation")):
+            policies = [("MlpPolicy", "")]
+            if algo in CUSTOM_POLICY_ALGOS:  # the set policy is built for SAC and DDPG (TD3) only
+                policies += [("SetPolicy", "meanmax"), ("SetPolicy", "relation")]
+            for policy, pooling in policies:
                 r = measure(task, algo, policy, args.updates, pooling or "meanmax")
                 mlp = task_hyperparams(algo, task, None)["policy_kwargs"]["net_arch"]
                 arch = SET_ARCH if policy == "SetPolicy" else mlp
-                name = f"{policy} {arch}" + (f", {pooling}" if pooling else "")
-                rows.append(f"| {task} | {algo.upper()} | {name} | {r['actor']:,} | {r['critic']:,} | "
-                            f"{r['ms']:.1f} | {1e3 / r['ms']:.0f} |")
+                shown = arch if isinstance(arch, list) else arch_label(algo, arch)[len(algo_name(algo)) + 1:]
+                name = f"{policy} {shown}" + (f", {pooling}" if pooling else "")
+                bound_ms = r["flops"] / rate * 1e3
+                rows.append(f"| {task} | {algo_name(algo)} | {name} | {r['actor']:,} | {r['critic']:,} | "
+                            f"{r['flops'] / 1e6:,.1f} | {r['ms']:.1f} | {1e3 / r['ms']:.0f} | {bound_ms:.2f} | "
+                            f"{r['ms'] / bound_ms:.1f} |")
                 print(rows[-1], flush=True)
-    save_table(rows, "policy_cost")
-
+    if args.no_save:
+        print("\n" + "\n".join(rows))
+    else:
+        save_table(rows, "policy_cost")
 
 if __name__ == "__main__":
     main()

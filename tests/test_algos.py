@@ -183,3 +183,27 @@ def test_a_task_with_no_entry_is_not_trained_from_its_base_env(algo: str, tmp_pa
     with pytest.raises(ValueError, match="has no entry for task 'shaping-hier-ft'"):
         task_hyperparams(algo, "shaping-hier-ft")
     assert RECIPES[SCRATCH].has("shaping", algo) and not RECIPES[SCRATCH].has("shaping-nodyn-dagger", algo)
+
+
+def test_policy_cost_counts_the_flops_of_an_update() -> None:
+    """benchmarks/policy_cost.py: an update's FLOPs grow with the networks, and the matmul rate is measured."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from tasks.catalogue import get_task
+    from tasks.train import build_model
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        import policy_cost
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    assert policy_cost.matmul_rate(sizes=(64,), seconds=0.01) > 1e7
+    flops = []
+    for width in (16, 64):
+        hyper = {**task_hyperparams("crossq", "position"), **SMOKE["crossq"], "normalize": False,
+                 "policy_kwargs": {"net_arch": {"pi": [16], "qf": [width]}}}
+        env = DummyVecEnv([lambda: get_task("position").make()])
+        model = build_model("crossq", validate_hyperparams("crossq", hyper), env, seed=0, tb_dir=None)
+        model.learn(40)
+        flops.append(policy_cost.update_flops(model, 16, steps=3))
+    assert 0 < flops[0] < flops[1]
