@@ -145,7 +145,34 @@ def report() -> str:
             "deterministic) beside its teacher and the task's default classical controller on the same "
             "episodes. Normalised score (1 = the optimum). Wall time on this 2-core machine, one thread, "
             "another run (and other work) on the other core. Written by `benchmarks/residual.py --report`.\n\n")
-    return head + "\n".join(rows) + "\n" + ablation()
+    return head + "\n".join(rows) + "\n" + best_section() + ablation()
+
+
+#: the strongest classical controller known per task (issue 29's comparison), scored by ``--best-classical``
+BEST_CLASSICAL = {"shaping": "arrangement", "mixing": "arrangement", "mixing-nodyn": "arrangement",
+                  "shaping-hier": "arrangement-planner", "shaping-hier-real": "arrangement-planner",
+                  "mixing-hier": "arrangement-planner"}
+BEST_FILE = TABLE.parent / "residual_best_classical.yml"
+
+
+def best_classical(tasks: list[str]) -> None:
+    """Score :data:`BEST_CLASSICAL` on the table's held-out episodes and keep them in ``BEST_FILE``."""
+    data = load_file(BEST_FILE) if BEST_FILE.exists() else {}
+    seeds = range(FIRST_SEED, FIRST_SEED + EPISODES)
+    for task in tasks:
+        name = BEST_CLASSICAL[task]
+        data[task] = {"controller": name, "score": _score(evaluate(task, controller=name, seeds=seeds))}
+        print(f"{task}: {name} {data[task]['score']}", flush=True)
+    atomic_write_text(BEST_FILE, yaml.safe_dump(data, sort_keys=True))
+
+
+def best_section() -> str:
+    if not BEST_FILE.exists():
+        return ""
+    rows = ["", "## The strongest classical controller on the same episodes", "",
+            "| task | controller | normalised score |", "|---|---|---:|"]
+    rows += [f"| {task} | {v['controller']} | {v['score']:.3f} |" for task, v in sorted(load_file(BEST_FILE).items())]
+    return "\n".join(rows) + "\n"
 
 
 def ablation() -> str:
@@ -207,14 +234,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--queue", nargs="+", metavar="TASK:ALGO:SEED")
     parser.add_argument("--steps", type=int, default=STEPS)
     parser.add_argument("--report", action="store_true")
+    parser.add_argument("--best-classical", nargs="+", metavar="TASK", choices=sorted(BEST_CLASSICAL))
     args = parser.parse_args(argv)
     if args.steps < 1:
         parser.error("--steps must be >= 1")
+    if args.best_classical:
+        best_classical(args.best_classical)
     jobs = [tuple(args.run)] if args.run else [tuple(j.split(":")) for j in args.queue or []]
     for task, algo, seed in jobs:
         run_one(task, algo, int(seed), args.steps)
         TABLE.write_text(report())
-    if args.report or jobs:
+    if args.report or jobs or args.best_classical:
         TABLE.write_text(report())
         for task in sorted({r["task"] for r in _records()}):
             figure(task)

@@ -1,0 +1,6 @@
+mixing:
+  controller: arrangement
+  score: 0.8798
+shaping:
+  controller: arrangement
+  score: 0.9988
