@@ -195,24 +195,14 @@ CALLBACK_PACKAGES = ("tasks.callbacks.", "stable_baselines3.common.callbacks.")
 
 
 def zoo_callbacks(spec: Any) -> list[Any]:
-    """The zoo's ``callback`` key: a dotted class path, or a list of paths / {path: kwargs}, built as rl_zoo3
-    builds them; classes from :data:`CALLBACK_PACKAGES` only. ``ValueError`` (one line) for anything else."""
-    import importlib
+    """The zoo's ``callback`` key, built as rl_zoo3 builds it; classes from :data:`CALLBACK_PACKAGES` only.
+    ``ValueError`` (one line) for anything else."""
+    from tasks.envs import zoo_classes
 
-    if not spec:
-        return []
     out = []
-    for item in spec if isinstance(spec, list) else [spec]:
-        path, kwargs = next(iter(item.items())) if isinstance(item, dict) else (item, {})
-        if not str(path).startswith(CALLBACK_PACKAGES):
-            raise ValueError(f"callback {path!r}: only classes from {', '.join(CALLBACK_PACKAGES)} are allowed")
-        module, _, name = str(path).rpartition(".")
+    for cls, kwargs in zoo_classes(spec, "callback", CALLBACK_PACKAGES):
         try:
-            cls = getattr(importlib.import_module(module), name)
-        except (ImportError, AttributeError):
-            raise ValueError(f"callback {path!r}: no such class") from None
-        try:
-            out.append(cls(**dict(kwargs or {})))
+            out.append(cls(**kwargs))
         except TypeError as exc:
-            raise ValueError(f"callback {path!r}: {exc}") from None
+            raise ValueError(f"callback {cls.__name__}: {exc}") from None
     return out

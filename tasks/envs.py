@@ -25,24 +25,28 @@ from tasks.configs import parse_python_literal
 WRAPPER_PACKAGES = ("magman_env.", "gymnasium.", "stable_baselines3.", "sb3_contrib.")
 
 
-def zoo_wrappers(spec: Any) -> list[tuple[type, dict[str, Any]]]:
-    """The zoo's ``env_wrapper``: a dotted path, or a list of paths / {path: kwargs}; classes from
-    magman_env, gymnasium, stable_baselines3 or sb3_contrib only."""
+def zoo_classes(spec: Any, key: str, packages: tuple[str, ...]) -> list[tuple[type, dict[str, Any]]]:
+    """A zoo key naming classes (``env_wrapper``, ``callback``): a dotted path, or a list of paths / {path:
+    kwargs}, as rl_zoo3 reads them; classes from ``packages`` only (``ValueError`` in one line otherwise)."""
     if not spec:
         return []
-    items = spec if isinstance(spec, list) else [spec]
     out = []
-    for item in items:
+    for item in spec if isinstance(spec, list) else [spec]:
         path, kwargs = (next(iter(item.items())) if isinstance(item, dict) else (item, {}))
-        if not str(path).startswith(WRAPPER_PACKAGES):
-            raise ValueError(f"env_wrapper {path!r}: only classes from {', '.join(WRAPPER_PACKAGES)} are allowed")
+        if not str(path).startswith(packages):
+            raise ValueError(f"{key} {path!r}: only classes from {', '.join(packages)} are allowed")
         module, _, name = str(path).rpartition(".")
         try:
             cls = getattr(importlib.import_module(module), name)
         except (ImportError, AttributeError):
-            raise ValueError(f"env_wrapper {path!r}: no such class") from None
+            raise ValueError(f"{key} {path!r}: no such class") from None
         out.append((cls, dict(kwargs or {})))
     return out
+
+
+def zoo_wrappers(spec: Any) -> list[tuple[type, dict[str, Any]]]:
+    """The zoo's ``env_wrapper``: classes from magman_env, gymnasium, stable_baselines3 or sb3_contrib only."""
+    return zoo_classes(spec, "env_wrapper", WRAPPER_PACKAGES)
 
 
 def normalize_kwargs(value: Any) -> dict[str, Any] | None:

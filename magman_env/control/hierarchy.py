@@ -199,6 +199,16 @@ class HierarchicalAction(gym.Wrapper, RecordConstructorArgs):
         return self._observation(obs, first=False), reward_out, terminated, truncated, info
 
 
+def displacement_action(step: NDArray[np.float64], base: Any, step_max: float, gain: float,
+                        limit: float) -> NDArray[np.float32]:
+    """The planner action (2 n_total,) asking the active balls to move by ``step`` (n_active, 2) m, each move
+    shortened to at most ``step_max`` m, through ``gain`` m/N and clipped to +-``limit`` N; absent balls 0."""
+    scale = np.minimum(1.0, step_max / np.maximum(np.hypot(step[:, 0], step[:, 1]), 1e-12))
+    action = np.zeros((base.n_total, 2))
+    action[base.active_idx] = np.clip(step * scale[:, None] / gain, -limit, limit)
+    return action.reshape(-1).astype(np.float32)
+
+
 class GradientFlowPlanner:
     """Gradient flow on the task's loss as a *planner*: on an env whose action is a displacement per object
     through KINEMATIC_GAIN (the no-dynamics env in forces mode, or :class:`HierarchicalAction`), each decision
@@ -228,34 +238,22 @@ class GradientFlowPlanner:
         g = self.grad(pos[idx])
         if self.eta is None:
             self.eta = self.step_max / max(float(np.hypot(g[:, 0], g[:, 1]).max()), 1e-12)
-        step = -self.eta * g
-        scale = np.minimum(1.0, self.step_max / np.maximum(np.hypot(step[:, 0], step[:, 1]), 1e-12))
-        action = np.zeros((self.base.n_total, 2))
-        action[idx] = np.clip(step * scale[:, None] / self.gain, -self.limit, self.limit)
-        return action.reshape(-1).astype(np.float32)
+        return displacement_action(-self.eta * g, self.base, self.step_max, self.gain, self.limit)
 
 
-class ArrangementPlanner:
+class ArrangementPlanner(GradientFlowPlanner):
     """The planned arrangement of :class:`~magman_env.control.planners.ArrangementController` as a *planner*:
     on the first decision each ball is given its place (the arrangement, the symmetry and the assignment with
     the least travel); every decision then asks each ball to move toward its place, at most ``max_step`` m
     (default the action's reach, KINEMATIC_GAIN x force_limit = 5 mm), as a displacement through the gain. For
     :class:`HierarchicalAction` (mixing-hier) and the no-dynamics envs, where the action is a displacement."""
 
-    def __init__(self, max_step: float | None = None) -> None:
-        self.max_step = max_step
-
     def reset(self, env: gym.Env) -> None:
         from magman_env.control.planners import ArrangementController
 
-        base = env.unwrapped
-        self.base = base
-        self.layout = observation_layout(env)
-        self.gain = float(base.config["kinematic_gain"])
-        self.limit = float(base.config["force_limit"])
-        self.step_max = self.max_step if self.max_step is not None else self.gain * self.limit
+        super().reset(env)  # layout, gain, limit, step_max (the gradient it also reads goes unused)
         self.arrangement = ArrangementController()
-        self.arrangement.base = base  # plan() reads the env's scene, radii and arena only
+        self.arrangement.base = self.base  # plan() reads the env's scene, radii and arena only
         self.places: NDArray[np.float64] | None = None
 
     def __call__(self, obs: NDArray[np.floating]) -> NDArray[np.float32]:
@@ -263,8 +261,4 @@ class ArrangementPlanner:
         idx = self.base.active_idx
         if self.places is None:
             self.places = self.arrangement.plan(np.asarray(pos[idx], dtype=np.float64))
-        step = self.places - pos[idx]
-        scale = np.minimum(1.0, self.step_max / np.maximum(np.hypot(step[:, 0], step[:, 1]), 1e-12))
-        action = np.zeros((self.base.n_total, 2))
-        action[idx] = np.clip(step * scale[:, None] / self.gain, -self.limit, self.limit)
-        return action.reshape(-1).astype(np.float32)
+        return displacement_action(self.places - pos[idx], self.base, self.step_max, self.gain, self.limit)
