@@ -26,7 +26,7 @@ def test_a_row_lists_every_seed_and_the_target(tmp_path: Path, monkeypatch) -> N
     bench = _bench()
     monkeypatch.setattr(bench, "RECORDS", tmp_path)
     for seed, score in ((0, 0.98), (1, 0.96)):
-        rec = {"task": "shaping", "algo": "sac", "seed": seed, "score": score, "teacher": "gradient",
+        rec = {"task": "shaping", "algo": "sac", "seed": seed, "steps": 30000, "score": score, "teacher": "gradient",
                "teacher_score": 0.97, "classical": "gradient", "classical_score": 0.97, "wall_s": 60.0,
                "curve": {"timesteps": [5000], "mean_return": [-1.0]}}
         (tmp_path / f"shaping-sac-{seed}.yml").write_text(yaml.safe_dump(rec))
