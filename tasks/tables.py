@@ -229,6 +229,12 @@ def tasks_table(full: bool = False) -> str:
     return markdown_table(TASK_HEADERS, (task_row(name, full) for name in TASKS))
 
 
+def tasks_brief() -> str:
+    """The README's tasks table: name, default recipe and budget only (``make tasks`` prints descriptions, wall
+    times and shipped scores)."""
+    return markdown_table(("task", "default recipe"), ([f"`{name}`", default_recipe(name)] for name in TASKS))
+
+
 def recipe_row(recipe: Recipe) -> list[str]:
     """One row of the recipes table: name, description, the tasks it is the default of, its tasks per algo."""
     defaults = [t for t in TASKS if default_recipe(t) == recipe.name]
@@ -268,7 +274,7 @@ def agent_rows(agents_dir: Path = AGENTS_DIR, references: Path = REFERENCES,
             score = shipped_score(name, algo, agents_dir)
             if score is None:
                 continue
-            text = score_text(spec.metric, score)
+            text = score_text(spec.metric, score, short=True)
             extra = [f"{k}={v}" for k, v in (score.get("params") or {}).items()]
             if score.get("n_objects"):
                 extra.append(f"{score['n_objects']} objects")
@@ -280,14 +286,15 @@ def agent_rows(agents_dir: Path = AGENTS_DIR, references: Path = REFERENCES,
             if labelled:
                 steps += f" + {fmt_steps(labelled)} labelled (DAgger)"
             rows.append([f"`{name}/{algo}`", steps, text,
-                         f"{teacher.get('policy', '?')}: {score_text(spec.metric, teacher)}" if teacher else "-"])
+                         f"{teacher.get('policy', '?')} {score_text(spec.metric, teacher, short=True)}" if teacher
+                         else "-"])
     return rows
 
 
 def agents_table() -> str:
-    """The shipped agents (see :func:`agent_rows`)."""
-    return markdown_table(("agent (`benchmarks/agents/`)", "env steps", "score (seed 0, seeds 1000-1019)",
-                           "classical teacher (same episodes)"), agent_rows())
+    """The shipped agents (see :func:`agent_rows`; the env steps are in the learning table)."""
+    return markdown_table(("agent (`benchmarks/agents/`)", "score (seed 0, seeds 1000-1019)",
+                           "classical teacher (same episodes)"), ([r[0], r[2], r[3]] for r in agent_rows()))
 
 
 def makefile_default(variable: str, fallback: str, makefile: Path = MAKEFILE) -> str:
@@ -318,7 +325,7 @@ def main_job_text() -> str:
 
 
 #: the README's generated blocks, by marker name
-BLOCKS: dict[str, Callable[[], str]] = {"main": main_job_text, "tasks": tasks_table, "recipes": recipes_table,
+BLOCKS: dict[str, Callable[[], str]] = {"main": main_job_text, "tasks": tasks_brief, "recipes": recipes_table,
                                         "agents": agents_table}
 
 
