@@ -274,7 +274,7 @@ def agent_rows(agents_dir: Path = AGENTS_DIR, references: Path = REFERENCES,
             score = shipped_score(name, algo, agents_dir)
             if score is None:
                 continue
-            text = score_text(spec.metric, score, short=True)
+            text = score_text(spec.metric, score)
             extra = [f"{k}={v}" for k, v in (score.get("params") or {}).items()]
             if score.get("n_objects"):
                 extra.append(f"{score['n_objects']} objects")
@@ -286,8 +286,7 @@ def agent_rows(agents_dir: Path = AGENTS_DIR, references: Path = REFERENCES,
             if labelled:
                 steps += f" + {fmt_steps(labelled)} labelled (DAgger)"
             rows.append([f"`{name}/{algo}`", steps, text,
-                         f"{teacher.get('policy', '?')} {score_text(spec.metric, teacher, short=True)}" if teacher
-                         else "-"])
+                         f"{teacher.get('policy', '?')}: {score_text(spec.metric, teacher)}" if teacher else "-"])
     return rows
 
 
