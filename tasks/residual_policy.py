@@ -83,8 +83,31 @@ def _zero(layer: th.nn.Module) -> None:
             p.zero_()
 
 
-class ResidualSACPolicy(SACPolicy):
+class _PulledActor:
+    """``make_actor`` of a policy whose actor class (``actor_class``) carries the policy's ``teacher_pull``."""
+
+    actor_class: type
+    teacher_pull: float
+
+    def make_actor(self, features_extractor: Any = None) -> Any:
+        actor_kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)  # type: ignore[attr-defined]
+        actor = self.actor_class(**actor_kwargs).to(self.device)  # type: ignore[attr-defined]
+        actor.teacher_pull = self.teacher_pull
+        return actor
+
+
+def _with_keywords(cls: type, base: type, **defaults: Any) -> None:
+    """Give ``cls.__init__`` the signature of ``base.__init__`` plus keyword-only ``defaults``, so the zoo
+    validation (:mod:`tasks.configs`) sees every valid policy key."""
+    params = [*inspect.signature(base.__init__).parameters.values(),
+              *(inspect.Parameter(k, inspect.Parameter.KEYWORD_ONLY, default=v) for k, v in defaults.items())]
+    cls.__init__.__signature__ = inspect.signature(base.__init__).replace(parameters=params)  # type: ignore[attr-defined]
+
+
+class ResidualSACPolicy(_PulledActor, SACPolicy):
     """SAC's ``MlpPolicy`` with the actor's mean layer zeroed and log-std started at log(``residual_std``)."""
+
+    actor_class = PulledSACActor
 
     def __init__(self, *args: Any, residual_std: float = RESIDUAL_STD, teacher_pull: float = TEACHER_PULL,
                  **kwargs: Any) -> None:
@@ -92,11 +115,6 @@ class ResidualSACPolicy(SACPolicy):
         self.teacher_pull = _check_pull(teacher_pull)
         super().__init__(*args, **kwargs)
 
-    def make_actor(self, features_extractor: Any = None) -> SACActor:
-        actor_kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)
-        actor = PulledSACActor(**actor_kwargs).to(self.device)
-        actor.teacher_pull = self.teacher_pull
-        return actor
 
     def _build(self, lr_schedule: Any) -> None:
         super()._build(lr_schedule)
@@ -110,26 +128,19 @@ class ResidualSACPolicy(SACPolicy):
                 "teacher_pull": self.teacher_pull}
 
 
-# SACPolicy's own signature plus residual_std, so the zoo validation (tasks.configs) sees every valid key.
-ResidualSACPolicy.__init__.__signature__ = inspect.signature(SACPolicy.__init__).replace(  # type: ignore[attr-defined]
-    parameters=[*inspect.signature(SACPolicy.__init__).parameters.values(),
-                inspect.Parameter("residual_std", inspect.Parameter.KEYWORD_ONLY, default=RESIDUAL_STD),
-                inspect.Parameter("teacher_pull", inspect.Parameter.KEYWORD_ONLY, default=TEACHER_PULL)])
+_with_keywords(ResidualSACPolicy, SACPolicy, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL)
 
 
-class ResidualTD3Policy(TD3Policy):
+class ResidualTD3Policy(_PulledActor, TD3Policy):
     """TD3's / DDPG's ``MlpPolicy`` with the actor's last linear layer zeroed (and the target actor with it) and
     the actor pulled toward a zero residual by ``teacher_pull``."""
+
+    actor_class = PulledTD3Actor
 
     def __init__(self, *args: Any, teacher_pull: float = TEACHER_PULL, **kwargs: Any) -> None:
         self.teacher_pull = _check_pull(teacher_pull)
         super().__init__(*args, **kwargs)
 
-    def make_actor(self, features_extractor: Any = None) -> TD3Actor:
-        actor_kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)
-        actor = PulledTD3Actor(**actor_kwargs).to(self.device)
-        actor.teacher_pull = self.teacher_pull
-        return actor
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         return {**super()._get_constructor_parameters(), "teacher_pull": self.teacher_pull}
@@ -141,9 +152,7 @@ class ResidualTD3Policy(TD3Policy):
         self.actor_target.load_state_dict(self.actor.state_dict())
 
 
-ResidualTD3Policy.__init__.__signature__ = inspect.signature(TD3Policy.__init__).replace(  # type: ignore[attr-defined]
-    parameters=[*inspect.signature(TD3Policy.__init__).parameters.values(),
-                inspect.Parameter("teacher_pull", inspect.Parameter.KEYWORD_ONLY, default=TEACHER_PULL)])
+_with_keywords(ResidualTD3Policy, TD3Policy, teacher_pull=TEACHER_PULL)
 
 
 def _check_pull(value: float) -> float:
