@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -30,14 +31,19 @@ class RunEvalCallback(EvalCallback):
       steps (per env) of the whole run, so a run resumed in short sessions is still evaluated;
     - ``evaluations`` and ``best_model`` are written atomically (a temporary file renamed over them), never in
       place, so a kill cannot truncate them;
-    - :meth:`restore` continues the record (and best score) of earlier sessions."""
+    - :meth:`restore` continues the record (and best score) of earlier sessions;
+    - ``scorer`` (optional): a function of the model giving one normalised score per episode (shaping and
+      mixing: :func:`tasks.train.score_episodes`), run after each evaluation and kept as ``scores`` (one row per
+      evaluation) in ``evaluations.npz``: the curve the no-collapse criterion reads, on the task's own scale."""
 
     def __init__(self, eval_env: Any, evaluations: Path, best_model: Path, eval_freq: int,
-                 n_eval_episodes: int) -> None:
+                 n_eval_episodes: int, scorer: Callable[[Any], list[float]] | None = None) -> None:
         super().__init__(eval_env, n_eval_episodes=n_eval_episodes, eval_freq=eval_freq, log_path=None,
                          best_model_save_path=None, deterministic=True, verbose=0)
         self.evaluations_file = Path(evaluations)
         self.best_model_file = Path(best_model)
+        self.scorer = scorer
+        self.evaluations_scores: list[list[float]] = []
         # SB3 writes its record here after each evaluation; it is renamed over ``evaluations`` at once
         self.log_path = str(self.evaluations_file.with_name(f".{self.evaluations_file.stem}.tmp-{os.getpid()}.npz"))
 
@@ -48,6 +54,8 @@ class RunEvalCallback(EvalCallback):
         self.evaluations_length = [list(r) for r in history["ep_lengths"]]
         if "successes" in history and len(history["successes"]):
             self.evaluations_successes = [list(r) for r in history["successes"]]
+        if "scores" in history and len(history["scores"]) == len(self.evaluations_timesteps):
+            self.evaluations_scores = [list(r) for r in history["scores"]]
         if self.evaluations_results:
             self.best_mean_reward = float(max(np.mean(r) for r in self.evaluations_results))
 
@@ -59,6 +67,12 @@ class RunEvalCallback(EvalCallback):
         evaluated, best = len(self.evaluations_timesteps), self.best_mean_reward
         go_on = super()._on_step()
         if len(self.evaluations_timesteps) > evaluated:
+            if self.scorer is not None:
+                self.evaluations_scores.append([float(x) for x in self.scorer(self.model)])
+                if len(self.evaluations_scores) == len(self.evaluations_timesteps):  # a record that has them all
+                    with np.load(self.log_path) as data:
+                        arrays = {key: np.array(data[key]) for key in data.files}
+                    np.savez(self.log_path, **arrays, scores=np.array(self.evaluations_scores))
             os.replace(self.log_path, self.evaluations_file)
         if self.best_mean_reward > best:
             tmp = self.best_model_file.with_name(f".{self.best_model_file.stem}.tmp-{os.getpid()}.zip")

@@ -10,6 +10,7 @@ lock); a session stopped by SIGTERM or Ctrl-C saves its checkpoint and ``main`` 
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import pickle
 import signal
@@ -55,7 +56,20 @@ MAX_SEED = 2**31 - 1
 HELD_OUT_SEEDS = range(1000, 2000)
 #: offsets of the env seed streams from the run's seed: training env, periodic evaluation (EvalCallback),
 #: the Rerun recorder's episodes, the expert's demonstrations (zoo key ``demonstrations``)
-SEED_OFFSETS = {"train": 0, "eval": 10_000, "recorder": 20_000, "demo": 30_000}
+SEED_OFFSETS = {"train": 0, "eval": 10_000, "recorder": 20_000, "demo": 30_000, "score": 40_000}
+#: the envs whose periodic evaluations also record the normalised score (:func:`score_episodes`)
+SCORED_ENVS = ("MagMan/Shaping-v0", "MagMan/Mixing-v0")
+
+
+def score_episodes(task: str, seeds: range, make_env: Callable[[], Any], model: Any) -> list[float]:
+    """The normalised score of each episode of ``model`` (deterministic, the live VecNormalize statistics) on
+    ``make_env`` envs of ``task`` reset with ``seeds``: the harness's (:func:`tasks.evaluate.evaluate`) per
+    episode, (L0 - L_final) / (L0 - L_opt)."""
+    from tasks.evaluate import evaluate
+
+    summary = evaluate(task, model=model, seeds=seeds, make_env=make_env)
+    l_opt = summary["l_opt"]
+    return [(e["initial_loss"] - e["final_loss"]) / (e["initial_loss"] - l_opt) for e in summary["episodes_detail"]]
 
 
 def env_seed(seed: int, stream: str, done: int = 0) -> int:
@@ -508,7 +522,11 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
         else:
             model = build_model(s.algo, s.hyper, env, seed, run.tb)
         freq = max(1, min(eval_freq, s.total))
-        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, s.eval_episodes)
+        scorer = None
+        if spec.env_id in SCORED_ENVS:
+            score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + s.eval_episodes)
+            scorer = functools.partial(score_episodes, s.task, score_seeds, factory.make)
+        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, s.eval_episodes, scorer)
         if s.history is not None:
             eval_cb.restore(s.history)
     except BaseException:
