@@ -72,7 +72,7 @@ def _score(summary: dict[str, Any]) -> float:
 
 def run_one(task: str, algo: str, seed: int, steps: int = STEPS) -> dict[str, Any]:
     """Train (or resume) one run to ``steps``, score it and its teachers, write and return its record."""
-    from tasks.train import train
+    from tasks.train import env_seed, train
 
     if record_path(task, algo, seed).exists():
         print(f"{task} {algo} seed {seed}: recorded, skipped", flush=True)
@@ -95,6 +95,12 @@ def run_one(task: str, algo: str, seed: int, steps: int = STEPS) -> dict[str, An
     with np.load(run.evaluations) as ev:
         curve = {"timesteps": [int(t) for t in ev["timesteps"]],
                  "mean_return": [round(float(r), 2) for r in ev["results"].mean(axis=1)]}
+        if "scores" in ev.files:  # the normalised score of each periodic evaluation (callback seeds)
+            curve["mean_score"] = [round(float(x), 4) for x in ev["scores"].mean(axis=1)]
+            n = int(ev["scores"].shape[1])
+            score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + n)
+            curve["score_seeds"] = f"{score_seeds.start}-{score_seeds.stop - 1}"
+            curve["teacher_score"] = _score(evaluate(task, controller=teacher_of(task, algo), seeds=score_seeds))
     record = {"task": task, "algo": algo, "seed": seed, "recipe": RECIPE, "steps": steps,
               "wall_s": round(float(timing.get("wall_s", time.perf_counter() - start)), 1),
               "episodes": f"{EPISODES} (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1})",
