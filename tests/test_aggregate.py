@@ -1,0 +1,43 @@
+"""The aggregates over seeds (tasks/aggregate.py) against direct computations."""
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from tasks.aggregate import iqm, iqm_interval, probability_of_improvement
+
+
+def test_iqm_is_the_scipy_trimmed_mean_of_the_middle_half():
+    values = np.random.default_rng(3).normal(size=40)
+    assert iqm(values) == pytest.approx(stats.trim_mean(values, 0.25))
+
+
+def test_interval_brackets_the_point_and_is_reproducible():
+    values = np.random.default_rng(4).uniform(size=10)
+    point, low, high = iqm_interval(values)
+    assert low <= point <= high and high - low > 0
+    assert iqm_interval(values) == (point, low, high)
+    assert iqm_interval([0.7]) == (0.7, 0.7, 0.7)
+
+
+def test_probability_of_improvement_counts_pairs_and_ties_half():
+    x, y = np.array([1.0, 2.0, 3.0]), np.array([2.0, 2.0])
+    # pairs (x_i, y_j): 1<2 twice, 2=2 twice (half each), 3>2 twice -> (0 + 1 + 2) / 6
+    assert probability_of_improvement(x, y)[0] == pytest.approx(0.5)
+    a, b = np.random.default_rng(5).uniform(size=(4, 3)), np.random.default_rng(6).uniform(size=(5, 3))
+    assert probability_of_improvement(a, b)[0] + probability_of_improvement(b, a)[0] == pytest.approx(1.0)
+
+
+def test_bad_scores_are_one_line_errors():
+    with pytest.raises(ValueError, match="finite"):
+        iqm([0.5, float("nan")])
+    with pytest.raises(ValueError, match="same tasks"):
+        probability_of_improvement(np.zeros((2, 2)), np.zeros((2, 3)))
+
+
+def test_the_bootstrap_leaves_numpy_global_generator_alone():
+    np.random.seed(11)  # noqa: NPY002
+    want = np.random.random()  # noqa: NPY002
+    np.random.seed(11)  # noqa: NPY002
+    iqm_interval([0.1, 0.5, 0.9])
+    assert np.random.random() == want  # noqa: NPY002
