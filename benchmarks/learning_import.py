@@ -1,5 +1,5 @@
-"""Rebuild the learning benchmark's records (:mod:`learning_record`) from a committed ``learning.md``, for runs whose
-folders are gone.
+"""Rebuild the learning benchmark's records (:mod:`tasks.learning.records`) from a committed ``learning.md``, for runs
+whose folders are gone.
 
 Until the record existed, the table was the only trace of a run once ``logs/`` went (a fresh clone). This script
 turns each finished seed of each row of that table back into a record, and each row's classical reference into
@@ -29,18 +29,21 @@ from typing import Any
 
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from learning import AGENTS, EPISODES, FIRST_SEED, RESULTS, ROOT, SETTINGS, Setting  # noqa: E402
-from learning_record import (  # noqa: E402
+from tasks.agent import agent_dir
+from tasks.learning.matrix import Row as Setting
+from tasks.learning.matrix import load_matrix
+from tasks.learning.records import (
     RecordError,
     read_record,
     read_references,
     write_record,
     write_references,
 )
+from tasks.learning.runner import AGENTS, EPISODES, FIRST_SEED, RESULTS, ROOT
+from tasks.legacy import split_legacy
+from tasks.yaml_io import safe_load
 
-from tasks.yaml_io import safe_load  # noqa: E402
+SETTINGS = load_matrix()
 
 #: (setting, algo, seed) -> median final error (m) of seeds whose per-seed error the table did not print:
 #: position SAC seeds 1, 2 (session 21's closing note: "median final error 1.62, 2.49, 2.36 mm").
@@ -61,7 +64,7 @@ def parse_wall(text: str) -> float | None:
 
 def setting_of(label: str, task: str) -> Setting:
     for setting in SETTINGS.values():
-        if setting.label == label and setting.task == task:
+        if setting.label == label and setting.task in (task, split_legacy(task)[0]):
             return setting
     raise SystemExit(f"no setting with label {label!r} and task {task!r}")
 
@@ -84,6 +87,7 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
     for cells in rows_of(table):
         label, task, algo, policy, steps, to_target, wall, result, ref, _, _, _, runs = (c.strip() for c in cells)
         setting, algo = setting_of(label, task), algo.lower()
+        task, recipe = setting.task, setting.recipe
         ref_task, params = setting.reference or (setting.task, setting.eval_params)
         key = f"{setting.name}|{ref_task}|{json.dumps(params, sort_keys=True)}|{episodes}|{first_seed}"
         if key not in references:
@@ -102,7 +106,7 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
         reached = re.match(r"(.+) \((\d+)/(\d+)\)", to_target)
         target_s = parse_wall(reached.group(1)) if reached and reached.group(2) == reached.group(3) else None
         for seed, value in zip(done, per_seed, strict=True):
-            agent = agent_score(agents, task, algo, setting.name) if seed == 0 else None
+            agent = agent_score(agents, task, recipe, algo, setting.name) if seed == 0 else None
             total = agent["steps"] if agent else max(totals)
             score = agent or {"setting": setting.name, "steps": total, "episodes": episodes,
                               "first_seed": first_seed, "params": dict(setting.eval_params),
@@ -115,7 +119,7 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
                 score["final_loss_median"] = known_errors[(setting.name, algo, seed)]
             score = {k: v for k, v in score.items() if k != "final_losses"} | {
                 "to_target_s": None if setting.kind == "score" else target_s}
-            entry = records.setdefault((task, algo, seed), {
+            entry = records.setdefault((task, recipe, algo, seed), {
                 "fields": {"steps": total, "total": total, "budget": total,
                            "demo_steps": int(labelled.group(1).replace(",", "")) if labelled else 0,
                            "policy": policy, "wall_s": parse_wall(wall),
@@ -126,24 +130,24 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
                 "scores": {}})
             entry["scores"][setting.name] = score
     written = 0
-    for (task, algo, seed), entry in records.items():
+    for (task, recipe, algo, seed), entry in records.items():
         try:
-            exists = read_record(results, task, algo, seed) is not None
+            exists = read_record(results, task, recipe, algo, seed) is not None
         except RecordError as exc:
             print(f"{task} {algo} seed {seed}: left as it is: {exc}", file=sys.stderr)
             continue
         if exists:
             print(f"{task} {algo} seed {seed}: recorded already, left as it is")
             continue
-        write_record(results, task, algo, seed, entry["fields"], entry["scores"])
+        write_record(results, task, recipe, algo, seed, entry["fields"], entry["scores"])
         written += 1
     write_references(results, references)
     return written, added
 
 
-def agent_score(agents: Path, task: str, algo: str, setting: str) -> dict[str, Any] | None:
+def agent_score(agents: Path, task: str, recipe: str, algo: str, setting: str) -> dict[str, Any] | None:
     """The shipped agent's score when it is of ``setting`` (None when there is none or it does not read)."""
-    path = agents / task / algo / "score.yml"
+    path = agent_dir(task, recipe, algo, agents) / "score.yml"
     try:
         score = safe_load(path.read_text()) if path.exists() else None
     except yaml.YAMLError:

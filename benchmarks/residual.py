@@ -114,9 +114,37 @@ def run_one(task: str, algo: str, seed: int, steps: int = STEPS) -> dict[str, An
               "curve": curve}
     RECORDS.mkdir(parents=True, exist_ok=True)
     atomic_write_text(record_path(task, algo, seed), yaml.safe_dump(record, sort_keys=False, width=120))
+    ship_agent(record)
     print(f"{task} {algo} seed {seed}: {record['score']} (teacher {teacher} {record['teacher_score']}, "
           f"{classical} {record['classical_score']}) in {record['wall_s'] / 60:.1f} min", flush=True)
     return record
+
+
+#: the run of each task and algorithm that is shipped (declared before any was run)
+SHIPPED_SEED = 0
+
+
+def ship_agent(record: dict[str, Any], log_dirs: tuple[Path, ...] = ()) -> Path | None:
+    """Copy the seed-0 run of ``record`` to ``benchmarks/agents/<task>/residual/<algo>/`` with its held-out
+    score and its teacher's on the same episodes (``score.yml``); None when the record is not seed 0 or its run
+    folder is not here (searched in :data:`LOG_DIR`, then ``log_dirs``)."""
+    from tasks.agent import agent_dir, ship
+
+    task, algo, seed = record["task"], record["algo"], int(record["seed"])
+    if seed != SHIPPED_SEED:
+        return None
+    for log_dir in (LOG_DIR, *log_dirs):
+        runs = RunFolder.find(Path(log_dir) / f"{task}-{algo}-{seed}", algo, task)
+        if runs:
+            break
+    else:
+        return None
+    first, count = FIRST_SEED, EPISODES
+    score = {"task": task, "recipe": RECIPE, "algo": algo, "seed": seed, "steps": int(record["steps"]),
+             "episodes": count, "first_seed": first, "normalised_score": record["score"],
+             "teacher": {"policy": record["teacher"], "normalised_score": record["teacher_score"]},
+             "classical": {"policy": record["classical"], "normalised_score": record["classical_score"]}}
+    return ship(runs[-1].path, agent_dir(task, RECIPE, algo), score)
 
 
 def _records() -> list[dict[str, Any]]:
@@ -240,12 +268,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--queue", nargs="+", metavar="TASK:ALGO:SEED")
     parser.add_argument("--steps", type=int, default=STEPS)
     parser.add_argument("--report", action="store_true")
+    parser.add_argument("--ship", nargs="*", type=Path, metavar="LOG_DIR",
+                        help="ship every recorded seed-0 run found under logs/residual (and these folders)")
     parser.add_argument("--best-classical", nargs="+", metavar="TASK", choices=sorted(BEST_CLASSICAL))
     args = parser.parse_args(argv)
     if args.steps < 1:
         parser.error("--steps must be >= 1")
     if args.best_classical:
         best_classical(args.best_classical)
+    if args.ship is not None:
+        for record in _records():
+            if (dest := ship_agent(record, tuple(args.ship))) is not None:
+                print(f"shipped {dest}")
     jobs = [tuple(args.run)] if args.run else [tuple(j.split(":")) for j in args.queue or []]
     for task, algo, seed in jobs:
         run_one(task, algo, int(seed), args.steps)

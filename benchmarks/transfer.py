@@ -1,10 +1,10 @@
 """Transfer (issue 13): planners trained without dynamics, scored unchanged on the full dynamics.
 
 Run: ``.venv/bin/python benchmarks/transfer.py [--episodes 20] [--first-seed 1000] [--algos sac ddpg]``. Every
-shipped no-dynamics agent (``benchmarks/agents/<task>/<algo>``, the learning benchmark's seed-0 model) is scored
-by the harness on its own task and, unchanged, on the hierarchical tasks built on it (coils mode with dynamics:
-planner -> PID -> allocator, ``tasks.catalogue.HIER_WRAPPERS``), next to the gradient-flow planner through the
-same hierarchy. A missing agent is listed as not shipped. Prints a Markdown table, saved to
+shipped no-dynamics agent (``benchmarks/agents/<task>/<recipe>/<algo>``, the learning benchmark's seed-0 model) is
+scored by the harness on its own task and, unchanged, on the hierarchical tasks built on it (coils mode with
+dynamics: planner -> PID -> allocator, ``tasks.catalogue.HIER_WRAPPERS``), next to the gradient-flow planner
+through the same hierarchy. A missing agent is listed as not shipped. Prints a Markdown table, saved to
 ``benchmarks/results/transfer.md``.
 """
 
@@ -20,27 +20,29 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from table import save_table  # noqa: E402
 
-from tasks.agent import evaluate_agent  # noqa: E402
+from tasks.agent import (
+    agent_dir,  # noqa: E402
+    evaluate_agent,  # noqa: E402
+)
 from tasks.catalogue import get_task  # noqa: E402
 from tasks.evaluate import default_controller, evaluate  # noqa: E402
 from tasks.threads import set_threads  # noqa: E402
 
-AGENTS = Path(__file__).resolve().parent / "agents"
-
-#: (the no-dynamics task the planner is trained on, the hierarchical task, issue 13's target normalised score)
+#: (the no-dynamics task the planner is trained on / its recipe, the hierarchical task, issue 13's target
+#: normalised score)
 TRANSFERS: tuple[tuple[str, str, float], ...] = (
-    ("shaping-nodyn", "shaping-hier", 0.85),
-    ("shaping-nodyn", "shaping-hier-real", 0.75),
-    ("mixing-nodyn", "mixing-hier", 0.65),
+    ("shaping-nodyn/scratch", "shaping-hier", 0.85),
+    ("shaping-nodyn/scratch", "shaping-hier-real", 0.75),
+    ("mixing-nodyn/scratch", "mixing-hier", 0.65),
     # the relation set policy taught by DAgger on the gradient planner (tasks/demonstrations.py)
-    ("shaping-nodyn-dagger", "shaping-hier", 0.85),
-    ("shaping-nodyn-dagger", "shaping-hier-real", 0.75),
-    ("mixing-nodyn-dagger", "mixing-hier", 0.65),
-    ("mixing-nodyn-dagger-pairs", "mixing-hier", 0.65),
+    ("shaping-nodyn/dagger", "shaping-hier", 0.85),
+    ("shaping-nodyn/dagger", "shaping-hier-real", 0.75),
+    ("mixing-nodyn/dagger", "mixing-hier", 0.65),
+    ("mixing-nodyn/dagger-pairs", "mixing-hier", 0.65),
     # one policy taught over a range of counts (VariableObjects), here at the hierarchical task's count
-    ("shaping-5to20-nodyn-dagger", "shaping-hier", 0.85),
-    ("shaping-5to20-nodyn-dagger", "shaping-hier-real", 0.75),
-    ("mixing-4to20-nodyn-dagger", "mixing-hier", 0.65),
+    ("shaping-5to20-nodyn/dagger", "shaping-hier", 0.85),
+    ("shaping-5to20-nodyn/dagger", "shaping-hier-real", 0.75),
+    ("mixing-4to20-nodyn/dagger-pairs", "mixing-hier", 0.65),
 )
 
 
@@ -60,7 +62,7 @@ def own_score(folder: Path, episodes: int, first_seed: int, n_objects: int | Non
 def variable_count(source: str, task: str) -> int | None:
     """The count ``source``'s agent is scored at on its own task: ``task``'s object count when ``source`` draws
     its count per episode (a :class:`~magman_env.wrappers.VariableObjects` task), else None (its own)."""
-    if not any(name == "VariableObjects" for name, _ in get_task(source).wrappers):
+    if not any(name == "VariableObjects" for name, _ in get_task(source.split("/")[0]).wrappers):
         return None
     env = get_task(task).make()
     try:
@@ -89,7 +91,7 @@ def main() -> None:
             references[task] = float(ref["normalised_score"])
         count = variable_count(source, task)
         for algo in args.algos:
-            folder = AGENTS / source / algo
+            folder = agent_dir(*source.split("/"), algo)
             if not folder.is_dir():
                 rows.append(f"| {source} | {algo.upper()} | not shipped | {task}: - | {target:g} | - | "
                             f"{references[task]:.3f} |")

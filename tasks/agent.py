@@ -1,7 +1,7 @@
 """Trained agents as folders, the RL Zoo's way: score one with the evaluation harness (``make evaluate``), record
 one of its episodes in Rerun (``make view AGENT=...``), and ship a run's final model as one.
 
-An agent folder (``benchmarks/agents/<task>/<algo>/``) holds
+An agent folder (``benchmarks/agents/<task>/<recipe>/<algo>/``, :func:`agent_dir`) holds
 
     model.zip           the SB3 model (the run's final model, not its best one), its optimizers' moments
                         dropped to halve the size: for evaluation (continue training from the run folder)
@@ -24,9 +24,17 @@ import yaml
 
 from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
 from tasks.errors import Parser, UsageError
+from tasks.legacy import split_legacy
 from tasks.yaml_io import safe_load
 
 AGENT_FILES = ("model.zip", "config.yml", "args.yml")
+#: where the shipped agents live: ``<task>/<recipe>/<algo>/`` (:func:`agent_dir`)
+AGENTS_DIR = Path(__file__).resolve().parent.parent / "benchmarks" / "agents"
+
+
+def agent_dir(task: str, recipe: str, algo: str, root: Path = AGENTS_DIR) -> Path:
+    """The folder of the shipped agent of ``task`` learned with ``recipe`` and ``algo`` (seed 0)."""
+    return Path(root) / task / recipe / algo
 DEFAULT_FIRST_SEED = 1000  # the held-out seeds (tasks.train.HELD_OUT_SEEDS): no training env saw them
 DEFAULT_EPISODES = 20
 
@@ -44,13 +52,23 @@ class Agent:
     env_overrides: dict[str, Any] = field(default_factory=dict)
     args: dict[str, Any] = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        # a folder of an old method-task (tasks.legacy) is its task of today, with its recipe
+        self.task, recipe = split_legacy(self.task, self.args.get("recipe"))
+        self.args = {**self.args, "task": self.task, "recipe": recipe or self.args.get("recipe") or "scratch"}
+
+    @property
+    def recipe(self) -> str:
+        """The recipe the agent was trained with (``scratch`` for runs older than recipes)."""
+        return str(self.args["recipe"])
+
     @classmethod
     def open(cls, path: str | Path) -> Agent:
         """An agent folder or a run folder; a :class:`UsageError` naming what is missing."""
         path = Path(path)
         if not path.is_dir():
             raise UsageError(f"no agent folder {str(path)!r} (an agent folder such as "
-                             "benchmarks/agents/position/sac, or a run folder under logs/)")
+                             "benchmarks/agents/position/scratch/sac, or a run folder under logs/)")
         if (path / "model.zip").exists() or (path / "args.yml").exists():
             missing = [name for name in AGENT_FILES if not (path / name).exists()]
             if missing:
@@ -287,7 +305,8 @@ def main(argv: list[str] | None = None) -> None:
     """``python -m tasks.cli evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000]
     [--param key=value ...] [--n-objects 5,10,15]``."""
     parser = Parser(prog="evaluate", description="Score a trained agent (agent or run folder) with the harness.")
-    parser.add_argument("--agent", required=True, help="an agent folder (benchmarks/agents/<task>/<algo>) or run")
+    parser.add_argument("--agent", required=True,
+                        help="an agent folder (benchmarks/agents/<task>/<recipe>/<algo>) or run")
     parser.add_argument("--task", default=None, help="the task to score on (default the agent's own)")
     parser.add_argument("--episodes", type=int, default=DEFAULT_EPISODES)
     parser.add_argument("--first-seed", type=int, default=DEFAULT_FIRST_SEED,

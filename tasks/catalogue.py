@@ -106,8 +106,8 @@ def _pos(**weights: float) -> dict[str, Any]:
     return {"reward_weights": {**POSITION_REWARD_WEIGHTS, **weights}}
 
 
-#: (env parameters, wrappers) of the variable-count setups, shared by the RL and the DAgger set-policy tasks:
-#: no dynamics, each episode a random count of the slots present (VariableObjects).
+#: (env parameters, wrappers) of the variable-count tasks: no dynamics, each episode a random count of the slots
+#: present (VariableObjects).
 _SHAPING_5TO20 = ({"simulate_dynamics": False, "n_objects": 20}, (("VariableObjects", {"min_objects": 5}),))
 _SHAPING_5TO15 = ({"simulate_dynamics": False, "n_objects": 15}, (("VariableObjects", {"min_objects": 5}),))
 _MIXING_4TO20 = ({"simulate_dynamics": False, "n_red": 10, "n_blue": 10}, (("VariableObjects", {"min_objects": 4}),))
@@ -175,77 +175,33 @@ TASKS: dict[str, TaskSpec] = {
     "shaping-hier": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
                              description="10 balls, dynamics, coils mode; the action a target displacement "
                                          "(0.025 m/N x a) held 10 steps, PID + allocator; 100 decisions"),
-    "shaping-hier-ft": TaskSpec("MagMan/Shaping-v0", _hier(),
-                                (("HierarchicalAction", {"hold": HIER_HOLD, "reward": "mean"}),), metric="density",
-                                description="shaping-hier, training from the shipped shaping-nodyn agent "
-                                            "(zoo key trained_agent): the planner fine-tuned on the dynamics; "
-                                            "reward the mean over the held steps (the no-dynamics env's scale)"),
+    "shaping-hier-mean": TaskSpec("MagMan/Shaping-v0", _hier(),
+                                  (("HierarchicalAction", {"hold": HIER_HOLD, "reward": "mean"}),),
+                                  metric="density",
+                                  description="shaping-hier with the reward the mean over the held steps (the "
+                                              "no-dynamics env's per-step scale, so an agent trained there keeps "
+                                              "its critic's scale: the finetune recipe)"),
+    "shaping-20-hier": TaskSpec("MagMan/Shaping-v0", _hier(n_objects=20), HIER_WRAPPERS, metric="density",
+                                description="20 balls, dynamics, coils mode, through the hierarchy as "
+                                            "shaping-hier"),
     "shaping-hier-real": TaskSpec("MagMan/Shaping-v0", _hier(delay=LOOP_DELAY_FRAMES_REAL,
                                                               position_error_std=POSITION_NOISE_STD_REAL),
                                   HIER_WRAPPERS, metric="density",
                                   description="shaping-hier with 40 ms delay and 0.7 mm camera noise"),
     "mixing-hier": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
                             description="5 + 5 balls, dynamics, coils mode, through the hierarchy as shaping-hier"),
-    # Learned from the gradient planner (tasks/demonstrations.py, zoo key demonstrations): DAgger, relation pool.
-    **{f"shaping-nodyn{suffix}": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                          description=f"10 balls, no dynamics (shaping-nodyn); {policy} taught by "
-                                                      "DAgger on the gradient planner")
-       for suffix, policy in (("-dagger", "the relation set policy"), ("-dagger-mlp", "the flat MLP"),
-                              ("-dagger-meanmax", "the mean/max set policy"))},
-    "position-1to5-dagger": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
-                                     (("VariableObjects", {"min_objects": 1}),), metric="distance",
-                                     description="1-5 balls present of 5 slots; distance weight -10; the mean/max "
-                                                 "set policy taught by DAgger on the PID"),
-    "mixing-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
-                                    description="5 + 5 balls, no dynamics (mixing-nodyn); the relation set policy "
-                                                "taught by DAgger on the gradient planner"),
-    "mixing-nodyn-dagger-pairs": TaskSpec("MagMan/Mixing-v0", {"simulate_dynamics": False}, metric="mixing",
-                                          description="mixing-nodyn-dagger with the two-layer pair messages "
-                                                      "(pooling='pairs': a message can tell whether two balls' "
-                                                      "groups match)"),
-    "shaping-hier-dagger": TaskSpec("MagMan/Shaping-v0", _hier(), HIER_WRAPPERS, metric="density",
-                                    description="shaping-hier, the shipped shaping-nodyn-dagger planner taught "
-                                                "again by DAgger through the hierarchy (zoo keys trained_agent "
-                                                "and demonstrations)"),
-    "mixing-hier-dagger": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
-                                   description="mixing-hier, the shipped mixing-nodyn-dagger planner taught again "
-                                               "by DAgger through the hierarchy"),
-    "mixing-hier-dagger-pairs": TaskSpec("MagMan/Mixing-v0", _hier(), HIER_WRAPPERS, metric="mixing",
-                                         description="mixing-hier-dagger from the shipped mixing-nodyn-dagger-pairs "
-                                                     "planner (pair messages, the mixing architecture of issue 12)"),
-    # One DAgger policy over a range of counts (issue 12): VariableObjects draws each episode's count.
-    "shaping-nodyn-dagger-half": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                          description="shaping-nodyn-dagger with half its DAgger budget (6 "
-                                                      "iterations, 24,000 labelled steps): issue 12's sample "
-                                                      "efficiency against the flat MLP's 48,000"),
-    "shaping-5to20-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO20, metric="density",
-                                           description="5-20 balls present of 20, no dynamics; the relation "
-                                                       "set policy taught by DAgger on the gradient planner"),
-    "shaping-5to15-nodyn-dagger": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO15, metric="density",
-                                           description="5-15 balls present of 15, no dynamics; as "
-                                                       "shaping-5to20-nodyn-dagger, scored at 20 (never seen) "
-                                                       "with PARAMS=\"n_objects=20\""),
-    "mixing-4to20-nodyn-dagger": TaskSpec("MagMan/Mixing-v0", *_MIXING_4TO20, metric="mixing",
-                                          description="4-20 balls present of 20, half of them red, no dynamics; "
-                                                      "the pair-message set policy taught by DAgger on the "
-                                                      "gradient planner"),
-    # Object-set policies (issue 12, tasks/set_policy.py): one policy trained over a range of counts.
-    "position-1to5-set": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
-                                  (("VariableObjects", {"min_objects": 1}),), metric="distance",
-                                  description="1-5 balls present of 5 slots; distance weight -10; set policy"),
-    "shaping-nodyn-set": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                  description="10 balls, no dynamics (shaping-nodyn); set policy"),
-    "shaping-nodyn-set-relation": TaskSpec("MagMan/Shaping-v0", {"simulate_dynamics": False}, metric="density",
-                                           description="10 balls, no dynamics (shaping-nodyn); set policy with "
-                                                       "the relation pool (neighbours' relative positions)"),
-    "shaping-5to20-nodyn-set": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO20, metric="density",
-                                        description="5-20 balls present of 20, no dynamics; set policy"),
-    "shaping-5to15-nodyn-set": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO15, metric="density",
-                                        description="5-15 balls present of 15, no dynamics; set policy, "
-                                                    "scored at 20 with --param n_objects=20"),
-    "mixing-4to20-nodyn-set": TaskSpec("MagMan/Mixing-v0", *_MIXING_4TO20, metric="mixing",
-                                       description="4-20 balls present of 20, half of them red, no "
-                                                   "dynamics; set policy"),
+    # Variable counts (issue 12): each episode a random count of the slots present (VariableObjects); the set
+    # policies (recipes set, dagger, dagger-meanmax, dagger-pairs) train one policy for all of them.
+    "position-1to5": TaskSpec("MagMan/Position-v0", {**_pos(), "n_objects": 5},
+                              (("VariableObjects", {"min_objects": 1}),), metric="distance",
+                              description="1-5 balls present of 5 slots; distance weight -10"),
+    "shaping-5to20-nodyn": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO20, metric="density",
+                                    description="5-20 balls present of 20, no dynamics"),
+    "shaping-5to15-nodyn": TaskSpec("MagMan/Shaping-v0", *_SHAPING_5TO15, metric="density",
+                                    description="5-15 balls present of 15, no dynamics (scored at 20, never seen, "
+                                                "with PARAMS=\"n_objects=20\")"),
+    "mixing-4to20-nodyn": TaskSpec("MagMan/Mixing-v0", *_MIXING_4TO20, metric="mixing",
+                                   description="4-20 balls present of 20, half of them red, no dynamics"),
 }
 
 
@@ -268,7 +224,12 @@ def task_of_gym_id(gym_id: str) -> TaskSpec | None:
 
 
 def get_task(name: str) -> TaskSpec:
-    """The task called ``name``; ``ValueError`` listing the valid names otherwise."""
+    """The task called ``name``; ``ValueError`` listing the valid names otherwise. An old method-task name
+    (:data:`tasks.legacy.LEGACY_TASKS`, read from old run folders and records) gives its task's spec."""
+    from tasks.legacy import LEGACY_TASKS
+
+    if name in LEGACY_TASKS:
+        return TASKS[LEGACY_TASKS[name][0]]
     if name not in TASKS:
         raise ValueError(f"unknown task {name!r}; valid tasks: {', '.join(sorted(TASKS))}")
     return TASKS[name]

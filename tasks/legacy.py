@@ -3,14 +3,15 @@ learning a task is now that task with a recipe. Old run folders, learning record
 one keep loading: :func:`split_legacy` gives the task and recipe they mean.
 
 The map is data, not code that guesses: every entry's env (parameters, wrappers) is its task's exactly
-(``tests/test_recipes.py`` checks it against the envs the old names built).
+(``tests/test_recipes.py`` checks it against the old catalogue's specs, kept in
+``tests/data/legacy_task_specs.json``).
 """
 
 from __future__ import annotations
 
 #: old name -> (task, recipe)
 LEGACY_TASKS: dict[str, tuple[str, str]] = {
-    "shaping-hier-ft": ("shaping-hier", "finetune"),
+    "shaping-hier-ft": ("shaping-hier-mean", "finetune"),
     "shaping-nodyn-dagger": ("shaping-nodyn", "dagger"),
     "shaping-nodyn-dagger-mlp": ("shaping-nodyn", "dagger-mlp"),
     "shaping-nodyn-dagger-meanmax": ("shaping-nodyn", "dagger-meanmax"),

@@ -51,10 +51,32 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
     Recipe(SCRATCH, "SB3 from scratch: the task's entry in zoo_configs/<algo>.yml"),
     Recipe("residual", "residual RL: the task's classical teacher plus a learned residual that starts at zero "
                        "(ResidualAction, ResidualPolicy), critics warmed up on the teacher first"),
+    Recipe("dagger", "imitation: the relation set policy's actor taught by DAgger on the task's classical "
+                     "planner, no RL update (zoo key demonstrations); on the hierarchy, the shipped no-dynamics "
+                     "dagger agent taught again through it (trained_agent)"),
+    Recipe("dagger-mlp", "dagger with the flat MLP actor"),
+    Recipe("dagger-meanmax", "dagger with the mean/max-pooling set policy"),
+    Recipe("dagger-pairs", "dagger with two-layer pair messages (pooling='pairs': a message can tell whether two "
+                           "balls' groups match)"),
+    Recipe("dagger-half", "dagger with half its budget (6 iterations, 24,000 labelled steps)"),
+    Recipe("set", "SB3 from scratch with the object-set policy (mean/max pooling, any number of objects; "
+                  "tasks/set_policy.py)"),
+    Recipe("set-relation", "set with the relation pool (each object also pools its neighbours' relative "
+                           "positions)"),
+    Recipe("finetune", "RL from a shipped agent (zoo key trained_agent), its actor held while the critics learn "
+                       "its value first (actor_warmup)"),
+    Recipe("her", "goal-conditioned: the position task as a goal env (magman_env.goal.GoalPosition) with SB3's "
+                  "HerReplayBuffer"),
 ]}
 
-#: The recipe ``make train TASK=<task>`` trains when none is given (the best measured; see the learning table).
-DEFAULT_RECIPES: dict[str, str] = {"shaping": "residual"}
+#: The recipe ``make train TASK=<task>`` trains when none is given: the best measured for the task (the learning
+#: table and benchmarks/results/residual.md, held-out seeds 1000-1019), scratch where nothing beat it.
+DEFAULT_RECIPES: dict[str, str] = {
+    "shaping": "residual", "mixing": "residual", "mixing-nodyn": "residual", "shaping-hier": "residual",
+    "shaping-hier-real": "residual", "mixing-hier": "residual", "shaping-nodyn": "dagger",
+    "position-1to5": "dagger-meanmax", "shaping-5to20-nodyn": "dagger", "shaping-5to15-nodyn": "dagger",
+    "mixing-4to20-nodyn": "dagger-pairs",
+}
 
 
 def get_recipe(name: str) -> Recipe:

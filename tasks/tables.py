@@ -3,8 +3,8 @@
 ``tasks``: every task of :data:`tasks.catalogue.TASKS` with a one-line description, its default recipe
 (:mod:`tasks.recipes`), the budget (the recipe's zoo ``n_timesteps``, env steps; plus DAgger where the entry
 has ``demonstrations``), the wall time per run measured here (the learning benchmark's records,
-``benchmarks/results/learning_runs/<task>/<algo>/seed_<k>.yml``, where one ran that recipe) and the shipped
-agents' scores (``benchmarks/agents/<task>/<algo>/score.yml``, seed 0, held-out episodes).
+``benchmarks/results/learning_runs/<task>/<recipe>/<algo>/seed_<k>.yml`` and the residual records) and the shipped
+agents' scores (``benchmarks/agents/<task>/<recipe>/<algo>/score.yml``, seed 0, held-out episodes).
 ``recipes``: every recipe with its description and the tasks it has an entry for, per algorithm.
 ``readme [--write]``: the README's generated blocks, each between ``<!-- tables:<name> -->`` and
 ``<!-- /tables:<name> -->``; without ``--write`` it names the stale ones (exit status 1), with it rewrites them.
@@ -26,6 +26,7 @@ from typing import Any
 from tasks.catalogue import TASKS, TaskSpec
 from tasks.configs import ALGOS, algo_name, parse_python_literal, read_zoo_file
 from tasks.errors import Parser, UsageError
+from tasks.legacy import LEGACY_TASKS, split_legacy
 from tasks.recipes import RECIPES, SCRATCH, Recipe, default_recipe, recipe_conf_file
 from tasks.run_folder import atomic_write_text
 from tasks.yaml_io import load_file
@@ -149,21 +150,44 @@ class Wall:
         return fmt_wall(self.seconds) + at
 
 
+def run_records(task: str, recipe: str, algo: str, runs_dir: Path = RUNS_DIR,
+                residual_dir: Path | None = None) -> list[dict[str, Any]]:
+    """The recorded runs of ``task`` learned with ``recipe`` and ``algo``: the learning benchmark's
+    (``<runs_dir>/<task>/<recipe>/<algo>/seed_<k>.yml``, or the layout before recipes,
+    ``<runs_dir>/<task or old method-task>/<algo>/``, read through :mod:`tasks.legacy`) and, for the residual
+    recipe, ``benchmarks/results/residual_runs/<task>-<algo>-<seed>.yml``."""
+    paths = sorted((runs_dir / task / recipe / algo).glob("seed_*.yml"))
+    names = [task] + [old for old, new in LEGACY_TASKS.items() if new == (task, recipe)]
+    paths += [p for name in names for p in sorted((runs_dir / name / algo).glob("seed_*.yml"))]
+    if recipe == "residual":
+        residual_dir = RESULTS_DIR / "residual_runs" if residual_dir is None else residual_dir
+        paths += sorted(residual_dir.glob(f"{task}-{algo}-*.yml"))
+    out = []
+    for path in paths:
+        record = read_record(path)
+        if not isinstance(record, dict):
+            continue
+        name, own = split_legacy(str(record.get("task", task)), record.get("recipe"))
+        if name == task and (own or SCRATCH) == recipe:
+            out.append(record)
+    return out
+
+
 def recorded_wall(task: str, algo: str, recipe: str = SCRATCH, runs_dir: Path = RUNS_DIR) -> Wall | None:
-    """The learning benchmark's wall time per run of ``task`` with ``algo`` and ``recipe`` (records without a
-    ``recipe`` key predate recipes: the task's own zoo entry, ``scratch``); None without a record."""
-    records = [read_record(p) for p in sorted((runs_dir / task / algo).glob("seed_*.yml"))]
-    records = [r for r in records if isinstance(r, dict) and r.get("recipe", SCRATCH) == recipe
-               and isinstance(r.get("wall_s"), int | float)]
+    """The mean wall time per run of ``task`` with ``algo`` and ``recipe`` over its records
+    (:func:`run_records`; records without a ``recipe`` key predate recipes: ``scratch``); None without one."""
+    records = [r for r in run_records(task, recipe, algo, runs_dir) if isinstance(r.get("wall_s"), int | float)]
     if not records:
         return None
     steps = int(records[0].get("total") or records[0].get("steps") or 0)
     return Wall(statistics.fmean(float(r["wall_s"]) for r in records), steps, len(records))
 
 
-def shipped_score(task: str, algo: str, agents_dir: Path = AGENTS_DIR) -> dict[str, Any] | None:
-    """The shipped agent's ``score.yml`` (seed 0, held-out episodes), or None when none is shipped."""
-    path = agents_dir / task / algo / "score.yml"
+def shipped_score(task: str, algo: str, recipe: str = SCRATCH, agents_dir: Path = AGENTS_DIR
+                  ) -> dict[str, Any] | None:
+    """The shipped agent's ``score.yml`` (``<agents_dir>/<task>/<recipe>/<algo>/``: seed 0, held-out
+    episodes), or None when none is shipped."""
+    path = agents_dir / task / recipe / algo / "score.yml"
     if not path.is_file():
         return None
     score = read_record(path)
@@ -171,8 +195,11 @@ def shipped_score(task: str, algo: str, agents_dir: Path = AGENTS_DIR) -> dict[s
 
 
 def teacher_score(score: dict[str, Any], references: Path = REFERENCES) -> dict[str, Any] | None:
-    """The classical controller's score on the same setting and episodes as ``score`` (the learning
-    benchmark's ``learning_references.yml``, keyed ``setting|task|params|episodes|first_seed``), or None."""
+    """The classical controller's score on the same setting and episodes as ``score``: its own ``teacher``
+    entry where it has one (the residual recipe's agents), else the learning benchmark's
+    ``learning_references.yml`` (keyed ``setting|task|params|episodes|first_seed``); None without either."""
+    if isinstance(score.get("teacher"), dict):
+        return score["teacher"]
     if not references.is_file():
         return None
     cache = read_record(references) or {}
@@ -205,8 +232,17 @@ def score_text(metric: str, score: dict[str, Any], short: bool = False) -> str:
 
 
 # --- the tables ---------------------------------------------------------------------------------------------
+def shipped_text(task: str, recipe: str, agents_dir: Path = AGENTS_DIR) -> str:
+    """``SAC 0.976; DDPG 0.977``: the shipped agents of ``task`` learned with ``recipe``, ``-`` without one."""
+    metric = TASKS[task].metric
+    shipped = [f"{algo_name(algo)} {score_text(metric, s, short=True)}" for algo in ALGOS
+               if (s := shipped_score(task, algo, recipe, agents_dir)) is not None]
+    return "; ".join(shipped) or "-"
+
+
 def task_row(name: str, full: bool = False, agents_dir: Path = AGENTS_DIR, runs_dir: Path = RUNS_DIR) -> list[str]:
-    """One row of the tasks table: name, description, default recipe, SAC budget, wall per run, shipped."""
+    """One row of the tasks table: name, description, default recipe, its SAC budget, wall per run and shipped
+    agents."""
     spec = TASKS[name]
     recipe, sac = budget(name, "sac")
     steps = sac.text() if sac is not None else "-"
@@ -214,14 +250,12 @@ def task_row(name: str, full: bool = False, agents_dir: Path = AGENTS_DIR, runs_
     if ddpg is not None and ddpg != sac:
         steps += f" (DDPG {ddpg.text()})"
     wall = recorded_wall(name, "sac", recipe.name, runs_dir)
-    shipped = [f"{algo_name(algo)} {score_text(spec.metric, s, short=True)}" for algo in ALGOS
-               if (s := shipped_score(name, algo, agents_dir)) is not None]
     return [f"`{name}`", spec.description if full else short_description(spec.description), recipe.name, steps,
-            wall.text(sac.steps if sac else None) if wall else "-", "; ".join(shipped) or "-"]
+            wall.text(sac.steps if sac else None) if wall else "-", shipped_text(name, recipe.name, agents_dir)]
 
 
 TASK_HEADERS = ("task", "description", "default recipe", "budget (SAC env steps)", "wall per run here (SAC)",
-                "shipped agent (seed 0)")
+                "shipped agent of the default recipe (seed 0)")
 
 
 def tasks_table(full: bool = False) -> str:
@@ -230,63 +264,75 @@ def tasks_table(full: bool = False) -> str:
 
 
 def tasks_brief() -> str:
-    """The README's tasks table: name, default recipe and budget only (``make tasks`` prints descriptions, wall
-    times and shipped scores)."""
-    return markdown_table(("task", "default recipe"), ([f"`{name}`", default_recipe(name)] for name in TASKS))
+    """The README's tasks table: name, default recipe and its shipped agents' scores (``make tasks`` prints
+    descriptions, budgets and wall times)."""
+    return markdown_table(("task", "default recipe", "shipped (seed 0, held out)"),
+                          ([f"`{name}`", default_recipe(name), shipped_text(name, default_recipe(name))]
+                           for name in TASKS))
 
 
-def recipe_row(recipe: Recipe) -> list[str]:
-    """One row of the recipes table: name, description, the tasks it is the default of, its tasks per algo."""
+def recipe_row(recipe: Recipe, agents_dir: Path = AGENTS_DIR, runs_dir: Path = RUNS_DIR) -> list[str]:
+    """One row of the recipes table: name, description, the tasks it is the default of, the tasks it has (SAC /
+    DDPG entries), its shipped agents and its recorded wall time per SAC run (range over tasks)."""
     defaults = [t for t in TASKS if default_recipe(t) == recipe.name]
-    per_algo = []
-    for algo in ALGOS:
-        names = [t for t in TASKS if recipe.has(t, algo)]
-        others = [t for t in TASKS if t not in names]
-        per_algo.append(f"every task ({len(names)})" if not others
-                        else f"every task but {', '.join(f'`{t}`' for t in others)} ({len(names)})"
-                        if len(names) > len(TASKS) / 2 else ", ".join(f"`{t}`" for t in names) or "-")
     default_text = (f"{len(defaults)} tasks (every other)" if recipe.name == SCRATCH
                     else ", ".join(f"`{t}`" for t in defaults) or "-")
-    return [f"`{recipe.name}`", recipe.description, default_text, *per_algo]
+    has = {algo: [t for t in TASKS if recipe.has(t, algo)] for algo in ALGOS}
+    if recipe.name == SCRATCH:
+        tasks_text = f"every task ({len(has['sac'])} SAC, {len(has['ddpg'])} DDPG, {len(has['tqc'])} TQC, " \
+                     f"{len(has['crossq'])} CrossQ)"
+        shipped = sum(shipped_score(t, a, recipe.name, agents_dir) is not None for t in TASKS for a in ALGOS)
+        shipped_cell = f"{shipped} agents (`make tasks`)"
+    else:
+        names = [t for t in TASKS if any(t in has[a] for a in ALGOS)]
+        tasks_text = ", ".join(f"`{t}`" for t in names) or "-"
+        shipped_cell = "; ".join(f"`{t}` {text}" for t in names if (text := shipped_text(t, recipe.name,
+                                                                                          agents_dir)) != "-") or "-"
+    walls = [w.seconds for t in has["sac"] if (w := recorded_wall(t, "sac", recipe.name, runs_dir)) is not None]
+    wall_text = "-" if not walls else (fmt_wall(walls[0]) if len(walls) == 1 else
+                                       f"{fmt_wall(min(walls))} - {fmt_wall(max(walls))}")
+    return [f"`{recipe.name}`", recipe.description, default_text, tasks_text, shipped_cell, wall_text]
 
 
 def recipes_table() -> str:
     """Every recipe of :data:`tasks.recipes.RECIPES` (see :func:`recipe_row`)."""
-    headers = ("recipe", "description", "default of", *(f"{algo_name(a)} entries" for a in ALGOS))
+    headers = ("recipe", "description", "default of", "tasks", "shipped agents (seed 0, held out)",
+               "wall per SAC run here")
     return markdown_table(headers, (recipe_row(r) for r in RECIPES.values()))
 
 
-def labelled_steps(task: str, algo: str, runs_dir: Path = RUNS_DIR) -> int:
+def labelled_steps(task: str, recipe: str, algo: str, runs_dir: Path = RUNS_DIR) -> int:
     """The expert-labelled env steps (DAgger) of the shipped seed-0 run, from its learning record (0 without)."""
-    path = runs_dir / task / algo / "seed_0.yml"
-    record = read_record(path) if path.is_file() else None
-    return int(record.get("demo_steps") or 0) if isinstance(record, dict) else 0
+    seed0 = [r for r in run_records(task, recipe, algo, runs_dir) if r.get("seed") in (0, None)]
+    return int(seed0[0].get("demo_steps") or 0) if seed0 else 0
 
 
 def agent_rows(agents_dir: Path = AGENTS_DIR, references: Path = REFERENCES,
                runs_dir: Path = RUNS_DIR) -> list[list[str]]:
-    """One row per shipped agent (catalogue order, then algorithm): folder, env steps (RL, and DAgger's
-    labelled ones), its held-out score (with the env parameters or object count it was scored with when they
-    are not the task's) and the classical teacher's on the same episodes."""
+    """One row per shipped agent (catalogue order, then recipe and algorithm): folder, env steps (RL, and
+    DAgger's labelled ones), its held-out score (with the env parameters or object count it was scored with
+    when they are not the task's) and the classical teacher's on the same episodes."""
     rows = []
     for name, spec in TASKS.items():
-        for algo in ALGOS:
-            score = shipped_score(name, algo, agents_dir)
-            if score is None:
-                continue
-            text = score_text(spec.metric, score)
-            extra = [f"{k}={v}" for k, v in (score.get("params") or {}).items()]
-            if score.get("n_objects"):
-                extra.append(f"{score['n_objects']} objects")
-            if extra:
-                text += f" ({', '.join(extra)})"
-            teacher = teacher_score(score, references)
-            steps = fmt_steps(score.get("steps") or 0)
-            labelled = labelled_steps(name, algo, runs_dir)
-            if labelled:
-                steps += f" + {fmt_steps(labelled)} labelled (DAgger)"
-            rows.append([f"`{name}/{algo}`", steps, text,
-                         f"{teacher.get('policy', '?')}: {score_text(spec.metric, teacher)}" if teacher else "-"])
+        for recipe in RECIPES:
+            for algo in ALGOS:
+                score = shipped_score(name, algo, recipe, agents_dir)
+                if score is None:
+                    continue
+                text = score_text(spec.metric, score)
+                extra = [f"{k}={v}" for k, v in (score.get("params") or {}).items()]
+                if score.get("n_objects"):
+                    extra.append(f"{score['n_objects']} objects")
+                if extra:
+                    text += f" ({', '.join(extra)})"
+                teacher = teacher_score(score, references)
+                steps = fmt_steps(score.get("steps") or 0)
+                labelled = labelled_steps(name, recipe, algo, runs_dir)
+                if labelled:
+                    steps += f" + {fmt_steps(labelled)} labelled (DAgger)"
+                rows.append([f"`{name}/{recipe}/{algo}`", steps, text,
+                             f"{teacher.get('policy', '?')}: {score_text(spec.metric, teacher)}" if teacher
+                             else "-"])
     return rows
 
 

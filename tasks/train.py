@@ -37,6 +37,7 @@ from tasks.configs import (
 from tasks.demonstrations import has_state as has_dagger_state
 from tasks.envs import EnvFactory, normalize_kwargs, zoo_wrappers
 from tasks.errors import Parser, Terminated, UsageError, positive_int
+from tasks.legacy import LEGACY_TASKS
 from tasks.recipes import RECIPES, recipe_conf_file
 from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, env_folder_name
 from tasks.threads import DEFAULT_THREADS, set_threads
@@ -46,9 +47,12 @@ __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_fol
 
 #: env steps between checkpoints (``CHECKPOINT=`` / ``--checkpoint``; 0: only at the end and on a signal)
 DEFAULT_CHECKPOINT = 10_000
-UNSUPPORTED = ("vec_env_wrapper", "replay_buffer_class", "replay_buffer_kwargs")
-#: the zoo's keys that are not the algorithm's arguments (``policy_kwargs`` is; the unsupported ones are refused)
-ZOO_ONLY = ZOO_KEYS - {"policy_kwargs", *UNSUPPORTED}
+UNSUPPORTED = ("vec_env_wrapper",)
+#: the zoo's keys that are not the algorithm's arguments (``policy_kwargs`` and the replay buffer's are; the
+#: unsupported ones are refused)
+ZOO_ONLY = ZOO_KEYS - {"policy_kwargs", "replay_buffer_class", "replay_buffer_kwargs", *UNSUPPORTED}
+#: the zoo's ``replay_buffer_class`` names make train takes (SB3's, as rl_zoo3 evaluates them)
+REPLAY_BUFFERS = ("ReplayBuffer", "DictReplayBuffer", "HerReplayBuffer")
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
 #: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
@@ -84,13 +88,26 @@ def env_seed(seed: int, stream: str, done: int = 0) -> int:
 def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # type: ignore[no-untyped-def]
     """The SB3 constructor arguments of zoo hyperparameters ``hyper`` on ``env`` (``policy`` and the zoo's own
     keys left out; ``policy_kwargs`` parsed, the set policy's layout added; DDPG's action noise built from
-    ``noise_type`` / ``noise_std``)."""
+    ``noise_type`` / ``noise_std``; ``replay_buffer_class`` by name, one of :data:`REPLAY_BUFFERS`, e.g.
+    ``HerReplayBuffer`` on a goal env, with ``replay_buffer_kwargs`` a dict or its zoo string)."""
     params = {k: v for k, v in hyper.items() if k not in ZOO_ONLY}
     unsupported = [k for k in UNSUPPORTED if k in params]
     if unsupported:
         raise ValueError(f"{unsupported}: not supported by make train; run rl_zoo3.train for these")
     if "policy_kwargs" in params:
         params["policy_kwargs"] = resolve_policy_kwargs(params["policy_kwargs"])
+    if isinstance(params.get("replay_buffer_class"), str):
+        import stable_baselines3
+        from stable_baselines3.common import buffers
+
+        name = params["replay_buffer_class"]
+        if name not in REPLAY_BUFFERS:
+            raise ValueError(f"replay_buffer_class {name!r}; valid: {', '.join(REPLAY_BUFFERS)}")
+        params["replay_buffer_class"] = getattr(stable_baselines3, name, None) or getattr(buffers, name)
+    if isinstance(params.get("replay_buffer_kwargs"), str):
+        params["replay_buffer_kwargs"] = parse_python_literal(params["replay_buffer_kwargs"])
+    if not isinstance(params.get("replay_buffer_kwargs", {}), dict):
+        raise ValueError(f"replay_buffer_kwargs must be a dict, got {params['replay_buffer_kwargs']!r}")
     from tasks.set_policy import is_set_policy, layout_kwargs
 
     if is_set_policy(hyper["policy"]):  # the object-set policy reads the env's layout (tasks/set_policy.py)
@@ -373,6 +390,8 @@ def _open_resume(run: RunFolder, task: str | None, algo: str | None, seed: int |
     iteration; a :class:`UsageError` for a task, algorithm or seed other than the run's, any override, or
     nothing to train. Reads only."""
     args = run.read_args()
+    if args.get("task") in LEGACY_TASKS:  # a run of an old method-task: its task and recipe of today
+        args["task"], args["recipe"] = LEGACY_TASKS[args["task"]]
     for key, given in (("task", task), ("algo", algo), ("seed", seed)):
         if given is not None and given != args.get(key, 0):
             raise UsageError(f"{run.path} was trained with {key} {args.get(key, 0)!r}, not {given!r} "
@@ -414,6 +433,13 @@ def _new_run(task: str | None, algo: str | None, seed: int | None, steps: int | 
         raise UsageError("give a task (or a run to resume)")
     algo = algo or "sac"
     seed = 0 if seed is None else seed
+    if task in LEGACY_TASKS:  # an old method-task name: the task with its recipe
+        new_task, new_recipe = LEGACY_TASKS[task]
+        if recipe not in (None, new_recipe) or conf_file is not None:
+            raise UsageError(f"{task!r} is task {new_task!r} with recipe {new_recipe!r} now: give TASK={new_task} "
+                             f"and the recipe you want")
+        print(f"{task} is now TASK={new_task} RECIPE={new_recipe}", flush=True)
+        task, recipe = new_task, new_recipe
     spec = get_task(task)
     algo_class(algo)
     if conf_file is None:

@@ -171,18 +171,19 @@ def test_rl_zoo_trains_them(algo: str, tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("algo", CONTRIB)
-def test_a_task_with_no_entry_is_not_trained_from_its_base_env(algo: str, tmp_path: Path) -> None:
-    """A set-policy / DAgger / fine-tuning task has no TQC or CrossQ entry: one line, not the base env's MLP."""
+def test_a_recipe_with_no_entry_is_not_trained_from_the_scratch_entry(algo: str, tmp_path: Path) -> None:
+    """The set-policy / DAgger / fine-tuning recipes have no TQC or CrossQ entry: one line naming the recipes
+    that have one, not the scratch MLP; nor does an old method-task name reach the scratch entry."""
     from tasks.errors import UsageError
     from tasks.recipes import RECIPES, SCRATCH
     from tasks.train import train
 
-    with pytest.raises(UsageError, match=f"zoo_configs/{algo}.yml has no entry for task 'shaping-nodyn-set'") as info:
-        train("shaping-nodyn-set", algo, steps=20, log_dir=tmp_path, progress_bar=False, rerun=False)
+    with pytest.raises(UsageError, match=f"recipe 'set' has no {algo} entry for task 'shaping-nodyn'") as info:
+        train("shaping-nodyn", algo, steps=20, log_dir=tmp_path, progress_bar=False, rerun=False, recipe="set")
     assert "\n" not in str(info.value) and not any(tmp_path.iterdir())
-    with pytest.raises(ValueError, match="has no entry for task 'shaping-hier-ft'"):
-        task_hyperparams(algo, "shaping-hier-ft")
-    assert RECIPES[SCRATCH].has("shaping", algo) and not RECIPES[SCRATCH].has("shaping-nodyn-dagger", algo)
+    with pytest.raises(UsageError, match="recipe 'set' has no"):
+        train("shaping-nodyn-set", algo, steps=20, log_dir=tmp_path, progress_bar=False, rerun=False)
+    assert RECIPES[SCRATCH].has("shaping", algo) and not RECIPES["finetune"].has("shaping-hier-mean", algo)
 
 
 def test_policy_cost_counts_the_flops_of_an_update() -> None:

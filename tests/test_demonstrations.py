@@ -104,11 +104,12 @@ def test_an_expert_of_another_action_space_is_refused(tmp_path: Path) -> None:
 
 @pytest.fixture(scope="module")
 def taught_set_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The catalogue's shaping-nodyn-dagger (relation set policy taught by the planner) on a smoke budget."""
+    """shaping-nodyn with the dagger recipe (relation set policy taught by the planner) on a smoke budget."""
     hyper = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000,
              "demonstrations": {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 20}}
-    return train("shaping-nodyn-dagger", "sac", seed=0, steps=5, log_dir=tmp_path_factory.mktemp("taught"),
-                 eval_freq=1000, eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=hyper)
+    return train("shaping-nodyn", "sac", seed=0, steps=5, log_dir=tmp_path_factory.mktemp("taught"),
+                 eval_freq=1000, eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=hyper,
+                 recipe="dagger")
 
 
 def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taught_set_policy: Path) -> None:
@@ -120,7 +121,7 @@ def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taugh
     from tasks.run_folder import RunFolder
 
     path = taught_set_policy
-    assert "relation" in (path / "MagManTask-shaping-nodyn-dagger-v0" / "config.yml").read_text()
+    assert "relation" in (path / "MagManTask-shaping-nodyn-v0" / "config.yml").read_text()
     run = RunFolder.open(path)
     for n in (5, 20):
         score = learning.score_run(run, learning.SETTINGS[f"shaping-nodyn-dagger-n{n}"], episodes=1, first_seed=1000)
@@ -133,7 +134,7 @@ def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taugh
 
 def test_dagger_continues_from_a_trained_agent_through_the_hierarchy(taught_set_policy: Path,
                                                                     tmp_path: Path) -> None:
-    """shaping-hier-dagger's keys (trained_agent + demonstrations): the taught no-dynamics planner is taught again
+    """shaping-hier's dagger recipe (trained_agent + demonstrations): the taught no-dynamics planner is taught again
     on the hierarchical dynamics env; its actor starts from the agent's and moves, one episode of 100 decisions
     labelled."""
     import torch as th
@@ -141,12 +142,12 @@ def test_dagger_continues_from_a_trained_agent_through_the_hierarchy(taught_set_
 
     hyper = {"trained_agent": str(taught_set_policy), "learning_starts": 1000,
              "demonstrations": {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 20}}
-    path = train("shaping-hier-dagger", "sac", seed=0, steps=2, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
-                 progress_bar=False, rerun=False, hyper_overrides=hyper)
+    path = train("shaping-hier", "sac", seed=0, steps=2, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
+                 progress_bar=False, rerun=False, hyper_overrides=hyper, recipe="dagger")
     record = yaml.safe_load((path / "demonstrations.yml").read_text())
     assert record["env_steps"] == 100  # HIER_DECISIONS decisions of one episode
-    src = SAC.load(taught_set_policy / "MagManTask-shaping-nodyn-dagger-v0.zip").actor.state_dict()
-    new = SAC.load(path / "MagManTask-shaping-hier-dagger-v0.zip").actor.state_dict()
+    src = SAC.load(taught_set_policy / "MagManTask-shaping-nodyn-v0.zip").actor.state_dict()
+    new = SAC.load(path / "MagManTask-shaping-hier-v0.zip").actor.state_dict()
     assert src.keys() == new.keys() and not all(th.equal(src[k], new[k]) for k in src)
 
 

@@ -225,8 +225,9 @@ def test_transfer_scores_a_variable_count_planner_at_the_hierarchical_tasks_coun
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
     import transfer
 
-    assert transfer.variable_count("shaping-5to20-nodyn-dagger", "shaping-hier") == 10
-    assert transfer.variable_count("mixing-4to20-nodyn-dagger", "mixing-hier") == 10
-    assert transfer.variable_count("shaping-nodyn-dagger", "shaping-hier") is None
-    assert {(s, t) for s, t, _ in transfer.TRANSFERS} >= {("shaping-5to20-nodyn-dagger", "shaping-hier"),
-                                                         ("mixing-4to20-nodyn-dagger", "mixing-hier")}
+    assert transfer.variable_count("shaping-5to20-nodyn/dagger", "shaping-hier") == 10
+    assert transfer.variable_count("mixing-4to20-nodyn/dagger-pairs", "mixing-hier") == 10
+    assert transfer.variable_count("shaping-nodyn/dagger", "shaping-hier") is None
+    assert {(s, t) for s, t, _ in transfer.TRANSFERS} >= {("shaping-5to20-nodyn/dagger", "shaping-hier"),
+                                                         ("mixing-4to20-nodyn/dagger-pairs", "mixing-hier")}
+    assert all(transfer.agent_dir(*s.split("/"), "sac").is_dir() for s, _, _ in transfer.TRANSFERS)

@@ -77,14 +77,14 @@ def test_the_tables_follow_the_catalogues(tmp_path: Path, monkeypatch: pytest.Mo
     row = tables.task_row("position")
     assert row[2] == "demo" and row[3].startswith("1,234"), row
     recipes = {line.split(" | ")[0]: line for line in tables.recipes_table().splitlines()}
-    assert recipes["| `demo`"].endswith("| `position` | `position` | - | - | - |"), recipes["| `demo`"]  # SAC only
+    assert recipes["| `demo`"].endswith("| `position` | `position` | - | - |"), recipes["| `demo`"]  # SAC only: no agent
     assert len(tables.tasks_table().splitlines()) == len(TASKS) + 2
 
 
 def test_shipped_scores_teachers_and_wall_times(tmp_path: Path) -> None:
     agents, runs = tmp_path / "agents", tmp_path / "runs"
-    (agents / "position" / "sac").mkdir(parents=True)
-    (agents / "position" / "sac" / "score.yml").write_text(
+    (agents / "position" / "scratch" / "sac").mkdir(parents=True)
+    (agents / "position" / "scratch" / "sac" / "score.yml").write_text(
         "setting: position\nsteps: 2000\nepisodes: 20\nfirst_seed: 1000\nparams: {}\nsuccess_rate: 0.95\n"
         "final_loss_median: 1.5e-3\nnormalised_score: null\n")
     references = tmp_path / "references.yml"
@@ -96,7 +96,7 @@ def test_shipped_scores_teachers_and_wall_times(tmp_path: Path) -> None:
         (runs / "position" / "sac" / f"seed_{seed}.yml").write_text(
             f"total: 2000\nwall_s: {wall}\ndemo_steps: {3000 * (seed == 0)}\n")
     rows = tables.agent_rows(agents, references, runs)
-    assert rows == [["`position/sac`", "2,000 + 3,000 labelled (DAgger)", "95% success, median error 1.50 mm",
+    assert rows == [["`position/scratch/sac`", "2,000 + 3,000 labelled (DAgger)", "95% success, median error 1.50 mm",
                      "pid: 100% success, median error 2.30 mm"]]
     wall = tables.recorded_wall("position", "sac", runs_dir=runs)
     assert wall is not None and wall.text(2000) == "15 min" and wall.text(4000) == "15 min at 2,000 steps"

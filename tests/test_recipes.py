@@ -53,14 +53,30 @@ def test_bad_recipes_are_one_line() -> None:
     assert recipe_conf_file("position", "sac")[0].name == SCRATCH  # no default recipe: the plain zoo entry
 
 
+def smoke_overrides(hyper: dict) -> dict:
+    """:data:`SMOKE` for an entry: DAgger cut to one iteration of one episode, and the networks left as they
+    are where the entry starts from a shipped agent (its weights fix them)."""
+    out = dict(SMOKE)
+    if "demonstrations" in hyper:
+        from tasks.demonstrations import Demonstrations
+
+        demos = Demonstrations.parse(hyper["demonstrations"])
+        out["demonstrations"] = {"expert": demos.expert, "iterations": 1, "episodes": 1, "grad_steps": 5}
+        out["n_timesteps"] = out["learning_starts"] = 5
+    if "trained_agent" in hyper:
+        del out["policy_kwargs"]
+    return out
+
+
 @pytest.mark.parametrize(("recipe", "algo", "gym_id"), ENTRIES)
 def test_smoke_training_and_evaluation(recipe: str, algo: str, gym_id: str, tmp_path: Path) -> None:
     from tasks.agent import evaluate_agent
     from tasks.train import train
 
     spec = task_of_gym_id(gym_id)
+    hyper = load_hyperparams(algo, gym_id, get_recipe(recipe).conf_file(algo))
     run = train(spec.name, algo, seed=0, log_dir=tmp_path, eval_freq=60, eval_episodes=1, progress_bar=False,
-                rerun=False, checkpoint_freq=0, threads=1, hyper_overrides=SMOKE, recipe=recipe,
+                rerun=False, checkpoint_freq=0, threads=1, hyper_overrides=smoke_overrides(hyper), recipe=recipe,
                 env_overrides={"max_episode_steps": 20} if "hier" not in spec.name else None)
     args = (run / spec.gym_id.replace("/", "-") / "args.yml").read_text()
     assert f"recipe: {recipe}" in args
@@ -81,3 +97,58 @@ def test_rl_zoo_trains_a_task_with_a_recipe_file(tmp_path: Path) -> None:
                           env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"})
     assert done.returncode == 0, done.stderr[-2000:]
     assert next(tmp_path.glob("sac/MagManTask-shaping-v0_1/*.zip"))
+
+
+def test_old_method_tasks_are_their_tasks_with_a_recipe() -> None:
+    """Each old method-task (tasks/legacy.py) built exactly its task's env (the old catalogue's specs, kept in
+    tests/data), and its recipe has the entry it had, for every algorithm it had one for."""
+    import json
+
+    from tasks.catalogue import get_task
+    from tasks.legacy import LEGACY_TASKS
+
+    old = json.loads((ROOT / "tests" / "data" / "legacy_task_specs.json").read_text())
+    assert set(old) == set(LEGACY_TASKS)
+    for name, (task, recipe) in LEGACY_TASKS.items():
+        spec = TASKS[task]
+        assert get_task(name) is spec
+        assert (old[name]["env_id"], old[name]["env_kwargs"], [list(w) for w in spec.wrappers], spec.metric) == (
+            spec.env_id, spec.env_kwargs, old[name]["wrappers"], old[name]["metric"]), name
+        assert all(get_recipe(recipe).has(task, algo) for algo in ("sac", "ddpg")), name
+        assert name not in TASKS and f"MagManTask/{name}-v0" not in read_zoo_file(ROOT / "zoo_configs" / "sac.yml")
+
+
+def test_an_old_method_task_name_trains_its_task_with_its_recipe(tmp_path: Path,
+                                                                capsys: pytest.CaptureFixture[str]) -> None:
+    from tasks.train import train
+
+    run = train("shaping-nodyn-set", "sac", seed=0, log_dir=tmp_path, steps=30, eval_freq=30, eval_episodes=1,
+                progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
+                hyper_overrides={**SMOKE, "n_timesteps": 30}, env_overrides={"max_episode_steps": 10})
+    assert "shaping-nodyn-set is now TASK=shaping-nodyn RECIPE=set" in capsys.readouterr().out
+    args = (run / "MagManTask-shaping-nodyn-v0" / "args.yml").read_text()
+    assert "task: shaping-nodyn" in args and "recipe: set" in args
+    with pytest.raises(UsageError, match="is task 'shaping-nodyn' with recipe 'set' now"):
+        train("shaping-nodyn-set", "sac", log_dir=tmp_path, recipe="dagger")
+
+
+def shipped_agents() -> list[Path]:
+    return sorted(p.parent for p in (ROOT / "benchmarks" / "agents").glob("*/*/*/args.yml"))
+
+
+@pytest.mark.parametrize("folder", shipped_agents(), ids=lambda p: "/".join(p.parts[-3:]))
+def test_every_shipped_agent_loads_where_its_folder_says(folder: Path) -> None:
+    """benchmarks/agents/<task>/<recipe>/<algo>/: the agent is that task, recipe and algorithm, and its model
+    acts on its task's env (one step; the held-out scores are the benchmarks')."""
+    from tasks.agent import Agent
+
+    agent = Agent.open(folder)
+    task, recipe, algo = folder.parts[-3:]
+    assert (agent.task, agent.recipe, agent.algo) == (task, recipe, algo)
+    assert recipe in RECIPES and task in TASKS
+    env = agent.factory().make()
+    obs, _ = env.reset(seed=2000)
+    model = agent.load_model()
+    action = model.predict(obs if agent.vecnormalize is None else obs, deterministic=True)[0]
+    env.step(action)
+    env.close()

@@ -262,7 +262,7 @@ def test_ctrl_c_in_any_command_is_one_line_and_exit_130(command: str, capsys: py
     monkeypatch.setattr(cli, "_command", lambda name: interrupted)
     code = None
     try:
-        cli.main([command, "--agent", "benchmarks/agents/position/sac"])
+        cli.main([command, "--agent", "benchmarks/agents/position/scratch/sac"])
     except SystemExit as exc:
         code = exc.code
     except KeyboardInterrupt:  # what a user saw as a traceback

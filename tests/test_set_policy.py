@@ -317,11 +317,11 @@ def test_mixing_per_count_score_is_against_the_optimum_of_half_red_half_blue(tmp
     from tasks.evaluate import optimal_loss
     from tasks.train import train
 
-    run = train("mixing-4to20-nodyn-set", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=60,
+    run = train("mixing-4to20-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=60,
                 eval_episodes=1, progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
-                hyper_overrides={**SMOKE, "learning_starts": 30})
+                hyper_overrides={**SMOKE, "learning_starts": 30}, recipe="set")
     summary = evaluate_agent(run, episodes=1, n_objects=5)
-    env = get_task("mixing-4to20-nodyn-set").make().unwrapped
+    env = get_task("mixing-4to20-nodyn").make().unwrapped
     want = optimal_loss("MagMan/Mixing-v0", 2, 3, json.dumps("uniform"), env.width, env.height,
                         float(env.world.radius.max()))
     assert summary["l_opt"] == pytest.approx(want) and isinstance(summary["normalised_score"], float)

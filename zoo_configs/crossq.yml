@@ -107,6 +107,12 @@ MagManTask/brownian-coverage-v0:
 MagManTask/shaping-hier-v0:
   <<: *crossq-shaping
   n_timesteps: !!float 5e4
+MagManTask/shaping-hier-mean-v0:   # the reward the held steps' mean (the finetune recipe's task)
+  <<: *crossq-shaping
+  n_timesteps: !!float 5e4
+MagManTask/shaping-20-hier-v0:
+  <<: *crossq-shaping
+  n_timesteps: !!float 5e4
 MagManTask/shaping-hier-real-v0:
   <<: *crossq-shaping
   n_timesteps: !!float 5e4

@@ -156,15 +156,12 @@ MagManTask/brownian-coverage-v0:
 MagManTask/shaping-hier-v0:
   <<: *ddpg-shaping
   n_timesteps: !!float 5e4
-# Fine-tuning (issue 13): the shipped no-dynamics agent's networks continue on the hierarchy (the zoo's
-# --trained-agent; `make train TASK=shaping-hier-ft`). rl_zoo3 does not read `trained_agent`: give it -i.
-# (no DDPG shaping-nodyn agent is shipped yet: this entry names where it will be.)
-MagManTask/shaping-hier-ft-v0:
+MagManTask/shaping-hier-mean-v0:   # the reward the held steps' mean (the finetune recipe's task)
   <<: *ddpg-shaping
-  trained_agent: "benchmarks/agents/shaping-nodyn/ddpg"
-  learning_starts: 200
-  actor_warmup: 2000  # as SAC's: the trained actor held while the critic learns its value on the dynamics
-  n_timesteps: !!float 1e4
+  n_timesteps: !!float 5e4
+MagManTask/shaping-20-hier-v0:
+  <<: *ddpg-shaping
+  n_timesteps: !!float 5e4
 MagManTask/shaping-hier-real-v0:
   <<: *ddpg-shaping
   n_timesteps: !!float 5e4
@@ -172,150 +169,4 @@ MagManTask/mixing-hier-v0:
   <<: *ddpg-mixing
   n_timesteps: !!float 5e4
 
-# --- Object-set policies (issue 12; tasks/set_policy.py): one permutation-equivariant actor and critic for any
-# number of objects, trained over a range of counts (VariableObjects) and scored per count with
-# `python -m tasks.cli evaluate --agent RUN --n-objects 5,10,15,20`. The ids below are the variable-count tasks
-# the issue's targets need; they train once tasks/catalogue.py defines them (see README "Object-set policies").
-# On an existing task: `python -m tasks.cli train --task shaping-nodyn --hyperparams policy=SetPolicy`.
-# net_arch: the per-object widths (encoder, head and critic alike); normalize and frame_stack are refused.
-MagManTask/position-1to5-set-v0:         # 5 slots, 1-5 balls present
-  <<: *ddpg-position
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  learning_starts: 2000
-  n_timesteps: !!float 3e5
-# 10 balls as shaping-nodyn, the set policy against the flat MLP: 50k steps, half the MLP's 100k, which is what
-# issue 12's sample-efficiency target asks (the MLP's final score in at most half its steps).
-MagManTask/shaping-nodyn-set-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  n_timesteps: !!float 5e4
-# The relation pool (issue 12): each ball also pools messages from the others' relative positions.
-MagManTask/shaping-nodyn-set-relation-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
-  n_timesteps: !!float 5e4
-MagManTask/shaping-5to20-nodyn-set-v0:   # 20 slots, 5-20 balls present
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  learning_starts: 2000
-  n_timesteps: !!float 3e5
-MagManTask/shaping-5to15-nodyn-set-v0:   # 15 slots, 5-15 present; scored at 20 with PARAMS="n_objects=20"
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  learning_starts: 2000
-  n_timesteps: !!float 3e5
-MagManTask/mixing-4to20-nodyn-set-v0:    # 20 slots, 4-20 balls present, half of them red
-  <<: *ddpg-mixing
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  learning_starts: 2000
-  n_timesteps: !!float 3e5
 
-# --- Learned from the gradient planner (tasks/demonstrations.py): the relation set policy's actor trained by
-# DAgger on the planner, 12 iterations of 20 episodes (48,000 labelled env steps), then no RL update
-# (n_timesteps <= learning_starts): the model saved is the imitation policy, in the algorithm's format.
-# rl_zoo3 does not read `demonstrations` (a project key, like actor_warmup): train these with `make train`.
-MagManTask/shaping-nodyn-dagger-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-# The architectures compared under the same teacher and budget (issue 12): the flat MLP and mean/max pooling.
-MagManTask/shaping-nodyn-dagger-mlp-v0:
-  <<: *ddpg-shaping
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-MagManTask/shaping-nodyn-dagger-meanmax-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-# Position, one policy for 1-5 balls (issue 12), taught by the PID: balls do not interact, so mean/max pooling.
-MagManTask/position-1to5-dagger-v0:
-  <<: *ddpg-position
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64])"
-  demonstrations: "dict(expert='pid', iterations=10, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-MagManTask/mixing-nodyn-dagger-v0:
-  <<: *ddpg-mixing
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-# The same planners taught again through the hierarchy (coils mode with dynamics, planner -> PID -> allocator):
-# DAgger from the shipped no-dynamics agent, 6 iterations of 20 episodes (12,000 labelled decisions).
-# The relation pool's one-layer messages imitate the mixing planner with a loss of 0.027 (shaping: 0.0024);
-# two-layer messages that read both balls (pooling='pairs') fitted it to 0.009 in a pilot (its episodes from
-# seed 10 000, judged on seeds 2000-2009, never the held-out 1000-1019).
-MagManTask/mixing-nodyn-dagger-pairs-v0:
-  <<: *ddpg-mixing
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-MagManTask/shaping-hier-dagger-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
-  trained_agent: "benchmarks/agents/shaping-nodyn-dagger/ddpg"
-  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
-  learning_starts: 1000
-  n_timesteps: 100
-MagManTask/mixing-hier-dagger-v0: &ddpg-mixing-hier-dagger
-  <<: *ddpg-mixing
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"  # the agent's (a fine-tuned run keeps its networks)
-  trained_agent: "benchmarks/agents/mixing-nodyn-dagger/ddpg"
-  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)"
-  learning_starts: 1000
-  n_timesteps: 100
-# The same recipe from the pair-message planner (issue 12's architecture for mixing, chosen on pilot seeds).
-# Ship its DDPG planner first: make learn TASKS=mixing-nodyn-dagger-pairs ALGOS=ddpg SEEDS=1
-MagManTask/mixing-hier-dagger-pairs-v0:
-  <<: *ddpg-mixing-hier-dagger
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"  # the agent's (a fine-tuned run keeps its networks)
-  trained_agent: "benchmarks/agents/mixing-nodyn-dagger-pairs/ddpg"
-# One DAgger policy over a range of counts (issue 12). With 20 slots a sample holds up to 4 x the 10-ball
-# pairs, so the regression batch is 128 (the Adam steps then cost about what the 10-ball runs' do).
-MagManTask/shaping-nodyn-dagger-half-v0:   # issue 12's sample efficiency: half the flat MLP's labelled steps
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
-  demonstrations: "dict(expert='planner', iterations=6, episodes=20, grad_steps=3000)"
-  learning_starts: 1000
-  n_timesteps: 1000
-MagManTask/shaping-5to20-nodyn-dagger-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
-  learning_starts: 1000
-  n_timesteps: 1000
-MagManTask/shaping-5to15-nodyn-dagger-v0:
-  <<: *ddpg-shaping
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='relation')"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
-  learning_starts: 1000
-  n_timesteps: 1000
-MagManTask/mixing-4to20-nodyn-dagger-v0:
-  <<: *ddpg-mixing
-  policy: "SetPolicy"
-  policy_kwargs: "dict(net_arch=[64, 64], pooling='pairs')"
-  demonstrations: "dict(expert='planner', iterations=12, episodes=20, grad_steps=3000, batch_size=128)"
-  learning_starts: 1000
-  n_timesteps: 1000

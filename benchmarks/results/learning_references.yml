@@ -40,25 +40,25 @@ shaping-nodyn|shaping-nodyn|{}|20|1000:
   final_loss_median: null
   normalised_score: 0.98
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-nodyn-set|shaping-nodyn-set|{}|20|1000:
+shaping-nodyn-set|shaping-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
   normalised_score: 0.98
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-nodyn-dagger|shaping-nodyn-dagger|{}|20|1000:
+shaping-nodyn-dagger|shaping-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
   normalised_score: 0.98
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-nodyn-dagger-mlp|shaping-nodyn-dagger-mlp|{}|20|1000:
+shaping-nodyn-dagger-mlp|shaping-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
   normalised_score: 0.98
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-nodyn-dagger-meanmax|shaping-nodyn-dagger-meanmax|{}|20|1000:
+shaping-nodyn-dagger-meanmax|shaping-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
@@ -112,7 +112,7 @@ shaping-nodyn-dagger-meanmax|shaping-nodyn-dagger-meanmax|{}|20|1000:
   final_loss_median: null
   normalised_score: 0.978
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-nodyn-dagger-half|shaping-nodyn-dagger-half|{}|20|1000:
+shaping-nodyn-dagger-half|shaping-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
@@ -208,25 +208,25 @@ shaping|shaping|{}|20|1000:
   final_loss_median: null
   normalised_score: 0.978
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-hier-ft|shaping-hier-ft|{}|20|1000:
+shaping-hier-ft|shaping-hier-mean|{}|20|1000:
   policy: planner
   success_rate: null
   final_loss_median: null
   normalised_score: 0.923
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-shaping-hier-dagger|shaping-hier-dagger|{}|20|1000:
+shaping-hier-dagger|shaping-hier|{}|20|1000:
   policy: planner
   success_rate: null
   final_loss_median: null
   normalised_score: 0.923
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-mixing-hier-dagger|mixing-hier-dagger|{}|20|1000:
+mixing-hier-dagger|mixing-hier|{}|20|1000:
   policy: planner
   success_rate: null
   final_loss_median: null
   normalised_score: 0.699
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-mixing-hier-dagger-pairs|mixing-hier-dagger-pairs|{}|20|1000:
+mixing-hier-dagger-pairs|mixing-hier|{}|20|1000:
   policy: planner
   success_rate: null
   final_loss_median: null
@@ -238,13 +238,13 @@ mixing-nodyn|mixing-nodyn|{}|20|1000:
   final_loss_median: null
   normalised_score: 0.815
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-mixing-nodyn-dagger|mixing-nodyn-dagger|{}|20|1000:
+mixing-nodyn-dagger|mixing-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
   normalised_score: 0.815
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
-mixing-nodyn-dagger-pairs|mixing-nodyn-dagger-pairs|{}|20|1000:
+mixing-nodyn-dagger-pairs|mixing-nodyn|{}|20|1000:
   policy: gradient
   success_rate: null
   final_loss_median: null
@@ -280,3 +280,18 @@ brownian-coverage|brownian-coverage|{}|20|1000:
   final_loss_median: null
   normalised_score: null
   source: benchmarks/results/learning.md at 3b09794 (the table's precision)
+position-5|position-5|{}|20|1000:
+  policy: pid
+  success_rate: 1.0
+  final_loss_median: 0.0008318677843954204
+  normalised_score: null
+shaping-nodyn-set-relation|shaping-nodyn|{}|20|1000:
+  policy: gradient
+  success_rate: 1.0
+  final_loss_median: 9.010074331533206
+  normalised_score: 0.9795140010050002
+shaping-20-nodyn|shaping-20-nodyn|{}|20|1000:
+  policy: gradient
+  success_rate: 1.0
+  final_loss_median: 8.5436546159217
+  normalised_score: 0.9781314323308943

@@ -36,10 +36,12 @@ MagManTask/mixing-nodyn-v0:
 # gradient-flow planner's 0.932, shaping-hier-real 0.976 against 0.898, mixing-hier 0.861 against 0.682).
 MagManTask/shaping-hier-v0:
   <<: *ddpg-residual
+  n_timesteps: !!float 2e4   # 20,000 decisions (200,000 control steps): the benchmark's budget here
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: arrangement-planner, scale: 0.1, residual_cost: 2.0}
 MagManTask/shaping-hier-real-v0:
   <<: *ddpg-residual
+  n_timesteps: !!float 2e4   # 20,000 decisions (200,000 control steps): the benchmark's budget here
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: arrangement-planner, scale: 0.1, residual_cost: 2.0}
 MagManTask/mixing-hier-v0:

@@ -1,0 +1,26 @@
+task: position-delay
+recipe: scratch
+algo: sac
+seed: 2
+steps: 150000
+total: 150000
+demo_steps: 0
+policy: SAC (2x256)
+wall_s: 3672.0
+source: 'benchmarks/results/learning.md at 3b09794 (run folder not kept: values at the table''s precision, seed 0''s from
+  its shipped agent''s score.yml where that is the same setting, wall times the row''s mean)'
+curve: null
+scores:
+  position-delay:
+    setting: position-delay
+    steps: 150000
+    episodes: 20
+    first_seed: 1000
+    params:
+      position_error_std: 0.0007
+    n_objects: null
+    success_rate: 1.0
+    final_loss: null
+    final_loss_median: null
+    normalised_score: null
+    to_target_s: 491.99999999999994

@@ -1,0 +1,24 @@
+task: position-novel
+recipe: scratch
+algo: sac
+seed: 0
+steps: 150000
+total: 150000
+demo_steps: 0
+policy: SAC (2x256)
+wall_s: 3000.0
+source: 'benchmarks/results/learning.md at 3b09794 (run folder not kept: values at the table''s precision, seed 0''s from
+  its shipped agent''s score.yml where that is the same setting, wall times the row''s mean)'
+curve: null
+scores:
+  position-novel:
+    setting: position-novel
+    steps: 150000
+    episodes: 20
+    first_seed: 1000
+    params: {}
+    success_rate: 1.0
+    final_loss: 0.0024864937338435985
+    final_loss_median: 0.002484711664244884
+    normalised_score: null
+    to_target_s: 786.0

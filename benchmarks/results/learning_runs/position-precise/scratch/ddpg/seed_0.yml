@@ -1,0 +1,25 @@
+task: position-precise
+recipe: scratch
+algo: ddpg
+seed: 0
+steps: 100000
+total: 100000
+demo_steps: 0
+policy: DDPG (400-300)
+wall_s: 2502.0
+source: 'benchmarks/results/learning.md at 3b09794 (run folder not kept: values at the table''s precision, seed 0''s from
+  its shipped agent''s score.yml where that is the same setting, wall times the row''s mean)'
+curve: null
+scores:
+  position-precise:
+    setting: position-precise
+    steps: 100000
+    episodes: 20
+    first_seed: 1000
+    params: {}
+    n_objects: null
+    success_rate: 1.0
+    final_loss: 0.0010999590047459555
+    final_loss_median: 0.0009293639466303313
+    normalised_score: null
+    to_target_s: 1374.0

@@ -1,0 +1,24 @@
+task: position-real
+recipe: scratch
+algo: sac
+seed: 0
+steps: 150000
+total: 150000
+demo_steps: 0
+policy: SAC (2x256)
+wall_s: 3246.0
+source: 'benchmarks/results/learning.md at 3b09794 (run folder not kept: values at the table''s precision, seed 0''s from
+  its shipped agent''s score.yml where that is the same setting, wall times the row''s mean)'
+curve: null
+scores:
+  position-real:
+    setting: position-real
+    steps: 150000
+    episodes: 20
+    first_seed: 1000
+    params: {}
+    success_rate: 1.0
+    final_loss: 0.0024368052289712614
+    final_loss_median: 0.0023667417913632934
+    normalised_score: null
+    to_target_s: 396.0

@@ -1,0 +1,25 @@
+task: shaping-hier
+recipe: dagger
+algo: ddpg
+seed: 1
+steps: 100
+total: 100
+demo_steps: 12000
+policy: DDPG set (2x64, relation) + DAgger on planner (120 episodes)
+wall_s: 468.0
+source: 'benchmarks/results/learning.md at 3b09794 (run folder not kept: values at the table''s precision, seed 0''s from
+  its shipped agent''s score.yml where that is the same setting, wall times the row''s mean)'
+curve: null
+scores:
+  shaping-hier-dagger:
+    setting: shaping-hier-dagger
+    steps: 100
+    episodes: 20
+    first_seed: 1000
+    params: {}
+    n_objects: null
+    success_rate: null
+    final_loss: null
+    final_loss_median: null
+    normalised_score: 0.919
+    to_target_s: null
