@@ -35,7 +35,7 @@ SEEDS ?= 3
 WEB_PORT ?= 9090
 GRPC_PORT ?= 9877
 
-.PHONY: install test lint bench train baseline evaluate learn sweep report view view-web clean tasks recipes readme
+.PHONY: install test lint bench train baseline evaluate learn sweep report compare view view-web clean tasks recipes readme
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -108,6 +108,13 @@ sweep: $(STAMP)
 
 report: $(STAMP)
 	$(PY) -m tasks.cli report $(if $(STUDY),--study $(STUDY)) $(if $(RUNS),--runs $(RUNS))
+
+# One task's recipes and algorithms (or RUNS="folders, globs") on one figure and table, written to
+# benchmarks/results/compare/compare_<TASK>.png and .md; without TASK (and RUNS), rliable's aggregate across every
+# task's committed records (compare_across_tasks.md). docs/compare.md.
+compare: $(STAMP)
+	$(PY) -m tasks.cli compare $(if $(call given,TASK),--task $(TASK),$(if $(RUNS),,--across-tasks)) \
+		$(if $(RUNS),--runs $(RUNS))
 
 view: $(STAMP)
 	@test -n "$(RUN)$(AGENT)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1 | AGENT=benchmarks/agents/position/sac" >&2 && exit 2)

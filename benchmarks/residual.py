@@ -39,9 +39,13 @@ EPISODES, FIRST_SEED = 20, 1000
 #: decision (issue 29): each run's budget, in env steps: 30k here (the issue allows 100k and 60 min); the actor
 #: is held at the teacher for its first 10k (the recipe's ActorWarmup)
 STEPS = 30_000
+#: issue 29's 20-ball row asks for the teacher "now" + 0.03: the gradient-flow planner through the hierarchy scored
+#: PLANNER_20 on seeds 2000-2002 (the pilot seeds; the arrangement planner, the recipe's teacher, 0.993)
+PLANNER_20 = 0.929
+SHAPING_20_TARGET = round(PLANNER_20 + 0.03, 3)
 #: the issue's targets (normalised score, every seed) for the tasks the recipe has
 TARGETS = {"shaping": 0.97, "mixing": 0.85, "mixing-nodyn": 0.88, "shaping-hier": 0.95, "shaping-hier-real": 0.93,
-           "mixing-hier": 0.80}
+           "mixing-hier": 0.80, "shaping-20-hier": SHAPING_20_TARGET}
 SEEDS = (0, 1, 2)
 #: env steps the recipe holds the actor at the teacher (its ActorWarmup callback)
 WARMUP = 10_000
@@ -70,10 +74,17 @@ def _score(summary: dict[str, Any]) -> float:
     return round(float(summary["normalised_score"]), 4)
 
 
-def run_one(task: str, algo: str, seed: int, steps: int = STEPS) -> dict[str, Any]:
-    """Train (or resume) one run to ``steps``, score it and its teachers, write and return its record."""
+def budget(task: str, algo: str) -> int:
+    """The recipe's ``n_timesteps`` for ``task`` and ``algo`` (env steps; decisions on the hierarchy)."""
+    return int(load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo))["n_timesteps"])
+
+
+def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[str, Any]:
+    """Train (or resume) one run to ``steps`` (default: the recipe's budget), score it and its teachers, write
+    and return its record."""
     from tasks.train import env_seed, train
 
+    steps = budget(task, algo) if steps is None else steps
     if record_path(task, algo, seed).exists():
         print(f"{task} {algo} seed {seed}: recorded, skipped", flush=True)
         return load_file(record_path(task, algo, seed))
@@ -151,10 +162,37 @@ def _records() -> list[dict[str, Any]]:
     return [load_file(p) for p in sorted(RECORDS.glob("*.yml"))] if RECORDS.is_dir() else []
 
 
+#: issue 29's no-collapse rule: after the first 10 % of the budget, no periodic evaluation more than 0.02 below
+#: the teacher (normalised score, the run's callback episodes)
+COLLAPSE_AFTER, COLLAPSE_MARGIN = 0.1, 0.02
+
+
+def worst_drop(record: dict[str, Any]) -> float | None:
+    """How far the run's worst periodic evaluation after the first 10 % of its budget fell below its teacher
+    on the same callback episodes (normalised score; negative: above it); None for runs recorded before the
+    periodic evaluations kept the normalised score."""
+    curve = record.get("curve") or {}
+    if "mean_score" not in curve or "teacher_score" not in curve:
+        return None
+    t, score = np.asarray(curve["timesteps"]), np.asarray(curve["mean_score"])
+    after = score[t > COLLAPSE_AFTER * int(record["steps"])]
+    return None if not len(after) else round(float(curve["teacher_score"] - after.min()), 4)
+
+
+def collapse_text(rs: list[dict[str, Any]]) -> str:
+    """The no-collapse column of a row: held (every run with a score curve within the margin) or fell."""
+    drops = [d for r in rs if (d := worst_drop(r)) is not None]
+    if not drops:
+        return "- (no score curve)"
+    verdict = "held" if max(drops) <= COLLAPSE_MARGIN else "**fell**"
+    return f"{verdict}: worst {max(drops):+.3f} below the teacher ({len(drops)} of {len(rs)} runs with curves)"
+
+
 def report() -> str:
     """The table: one row per task and algorithm, every recorded seed."""
     rows = ["| task | algorithm | seeds | env steps | score, mean (min - max; per seed) | teacher (same episodes) | "
-            "task's classical | target | met | wall per run |", "|---|---|---|---:|---|---|---|---|---|---|"]
+            "task's classical | target | met | no collapse | wall per run |",
+            "|---|---|---|---:|---|---|---|---|---|---|---|"]
     by: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in _records():
         by.setdefault((r["task"], r["algo"]), []).append(r)
@@ -170,22 +208,25 @@ def report() -> str:
                     f"({min(s):.3f} - {max(s):.3f}; {', '.join(f'{x:.3f}' for x in s)}) | "
                     f"{rs[0]['teacher']} {rs[0]['teacher_score']:.3f} (above it: {beat} of {len(rs)}) | "
                     f"{rs[0]['classical']} {rs[0]['classical_score']:.3f} | "
-                    f"{'-' if target is None else f'>= {target}'} | {met} | "
+                    f"{'-' if target is None else f'>= {target}'} | {met} | {collapse_text(rs)} | "
                     f"{np.mean([r['wall_s'] for r in rs]) / 60:.1f} min |")
     head = (f"# Residual RL against its teacher (issue 29)\n\nRecipe `{RECIPE}` (zoo_configs/recipes/{RECIPE}/), "
-            f"{STEPS:,} env steps per run (decisions on the hierarchy, 20,000 there for time), "
-            "the actor held at the teacher for the first 10,000. Each final model "
+            f"{STEPS:,} env steps per run (decisions on the hierarchy; 20,000 on shaping-hier and "
+            "shaping-hier-real, for time), the actor held at the teacher for the first 10,000. Each final model "
             f"scored on {EPISODES} held-out episodes (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1}, "
             "deterministic) beside its teacher and the task's default classical controller on the same "
             "episodes. Normalised score (1 = the optimum). Wall time on this 2-core machine, one thread, "
-            "another run (and other work) on the other core. Written by `benchmarks/residual.py --report`.\n\n")
+            "another run (and other work) on the other core. No collapse (issue 29): after the first 10 % of "
+            "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
+            "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
+            "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
     return head + "\n".join(rows) + "\n" + best_section() + ablation()
 
 
 #: the strongest classical controller known per task (issue 29's comparison), scored by ``--best-classical``
 BEST_CLASSICAL = {"shaping": "arrangement", "mixing": "arrangement", "mixing-nodyn": "arrangement",
                   "shaping-hier": "arrangement-planner", "shaping-hier-real": "arrangement-planner",
-                  "mixing-hier": "arrangement-planner"}
+                  "mixing-hier": "arrangement-planner", "shaping-20-hier": "arrangement-planner"}
 BEST_FILE = TABLE.parent / "residual_best_classical.yml"
 
 
@@ -241,6 +282,9 @@ def figure(task: str) -> Path | None:
     rs = [r for r in _records() if r["task"] == task]
     if not rs:
         return None
+    scored = [r for r in rs if "mean_score" in (r.get("curve") or {})]
+    if scored:
+        return _score_figure(task, scored, plt)
     fig, ax = plt.subplots(figsize=(7, 4))
     held = []
     for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
@@ -262,17 +306,40 @@ def figure(task: str) -> Path | None:
     return out
 
 
+def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any) -> Path:
+    """The normalised score of each run's periodic evaluations against its teacher's on the same callback
+    episodes, with the no-collapse band (teacher - 0.02) after the first 10 % of the budget."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
+        curve = r["curve"]
+        line, = ax.plot(curve["timesteps"], curve["mean_score"], marker="o", ms=3,
+                        label=f"{r['algo']} seed {r['seed']}: {r['score']:.3f} held out")
+        ax.axhline(curve["teacher_score"], color=line.get_color(), ls=":", lw=0.8)
+        ax.axhline(curve["teacher_score"] - COLLAPSE_MARGIN, color=line.get_color(), ls="--", lw=0.6)
+    ax.axvline(COLLAPSE_AFTER * int(rs[0]["steps"]), color="grey", lw=0.8)
+    ax.axvline(WARMUP, color="grey", lw=0.8, ls=":")
+    ax.set_xlabel("env steps")
+    ax.set_ylabel("normalised score, periodic evaluation (5 callback episodes)")
+    ax.set_title(f"{task}: residual recipe against its teacher (dotted; dashed: -0.02)")
+    ax.legend(fontsize=7)
+    out = TABLE.parent / f"residual_{task}.png"
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--run", nargs=3, metavar=("TASK", "ALGO", "SEED"))
     parser.add_argument("--queue", nargs="+", metavar="TASK:ALGO:SEED")
-    parser.add_argument("--steps", type=int, default=STEPS)
+    parser.add_argument("--steps", type=int, default=None, help="default: the recipe's n_timesteps per task")
     parser.add_argument("--report", action="store_true")
     parser.add_argument("--ship", nargs="*", type=Path, metavar="LOG_DIR",
                         help="ship every recorded seed-0 run found under logs/residual (and these folders)")
     parser.add_argument("--best-classical", nargs="+", metavar="TASK", choices=sorted(BEST_CLASSICAL))
     args = parser.parse_args(argv)
-    if args.steps < 1:
+    if args.steps is not None and args.steps < 1:
         parser.error("--steps must be >= 1")
     if args.best_classical:
         best_classical(args.best_classical)

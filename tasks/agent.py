@@ -202,6 +202,18 @@ def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes:
     return summary
 
 
+def evaluate_run(run: str | Path, seeds: range = range(5), params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The harness's figures for a training run's (or agent folder's) final model, on the env it trained on
+    (the same factory: wrappers, frame stacking) with its VecNormalize statistics; ``params``: env parameters
+    on top (e.g. ``{"position_error_std": 0.0007}``)."""
+    from tasks.evaluate import evaluate
+
+    agent = Agent.open(run.path if hasattr(run, "path") else run)
+    factory = agent.factory(None, params)
+    model = agent.load_model()
+    return evaluate(agent.task, model=model, seeds=seeds, policy=agent.policy(model), make_env=factory.make)
+
+
 def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
     """The normalised score of ``summary`` (episodes of ``n`` present objects) against the optimum of ``n``
     balls (mixing: of the env's :meth:`~magman_env.envs.mixing.MixingEnv.subset_counts` red and blue)."""

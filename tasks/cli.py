@@ -1,12 +1,14 @@
-"""The command line: ``python -m tasks.cli {train,baseline,sweep,sweep-worker,report,view} ... [--debug]``.
+"""The command line: ``python -m tasks.cli {train,baseline,sweep,sweep-worker,report,compare,view} ... [--debug]``.
 
 ``train --task position [--algo sac] [--seed 0] [--steps N] [--resume RUN] [--checkpoint 10000] [--threads 1]``,
 ``baseline --task position [--controller pid] [--episodes 20] [--coils]``,
 ``evaluate --agent FOLDER [--task T] [--episodes 20] [--first-seed 1000] [--param key=value ...]
 [--n-objects 5,10,15]``,
 ``sweep --spec SPEC``, ``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]`` or
-``view --agent FOLDER``; ``tasks [--full]`` and ``recipes`` print the catalogues as tables, ``readme [--write]``
-checks (exit status 1 when stale) or regenerates the README's generated tables (:mod:`tasks.tables`).
+``view --agent FOLDER``; ``compare --task TASK [--runs RUN ...] [--by algo|recipe|run] [--metric score|return|success]
+[--out DIR]`` or ``compare --across-tasks`` (:mod:`tasks.compare`); ``tasks [--full]`` and ``recipes`` print the
+catalogues as tables, ``readme [--write]`` checks (exit status 1 when stale) or regenerates the README's generated
+tables (:mod:`tasks.tables`).
 
 Every error is one line on stderr naming the problem (and the valid values) with exit status 2, and leaves no
 run folder behind; ``--debug`` shows the traceback instead. Ctrl-C in any command is one line
@@ -20,7 +22,8 @@ import os
 import sys
 from collections.abc import Callable
 
-COMMANDS = ("train", "baseline", "evaluate", "sweep", "sweep-worker", "report", "view", "tasks", "recipes", "readme")
+COMMANDS = ("train", "baseline", "evaluate", "sweep", "sweep-worker", "report", "compare", "view", "tasks", "recipes",
+            "readme")
 
 
 #: exit status of a command stopped by Ctrl-C (128 + SIGINT, as a shell reports it)
@@ -57,6 +60,8 @@ def _command(name: str) -> Callable[[list[str]], None]:
         from tasks.sweep import worker_main as main
     elif name == "report":
         from tasks.report import main
+    elif name == "compare":
+        from tasks.compare import main
     elif name == "tasks":
         from tasks.tables import tasks_main as main
     elif name == "recipes":

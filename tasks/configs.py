@@ -151,7 +151,7 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
     if isinstance(demos, str):
         demos = params["demonstrations"] = parse_python_literal(demos)
     if demos is not None:
-        from tasks.demonstrations import Demonstrations
+        from tasks.demo_spec import Demonstrations
         from tasks.errors import UsageError
 
         try:

@@ -38,13 +38,14 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
+from tasks.demo_spec import Demonstrations
 from tasks.errors import Terminated, UsageError
 
 #: largest |expert action| in SB3's [-1, 1] scale a label takes (tanh reaches 0.999 at atanh = 3.8)
@@ -52,42 +53,6 @@ LABEL_CLIP = 0.999
 #: the run folder's DAgger state: ``iteration_<k>.npz`` per finished iteration, ``state.pt`` written last
 STATE_DIR = "dagger"
 STATE_FILE = "state.pt"
-
-
-@dataclass(frozen=True)
-class Demonstrations:
-    """The zoo key ``demonstrations``: expert (controller name), DAgger iterations, episodes per iteration,
-    Adam steps per iteration, batch size, learning rate."""
-
-    expert: str
-    iterations: int = 10
-    episodes: int = 20
-    grad_steps: int = 3000
-    batch_size: int = 256
-    learning_rate: float = 1e-3
-
-    @classmethod
-    def parse(cls, value: Any) -> Demonstrations:
-        """From the zoo value (a dict); a :class:`UsageError` naming the bad field otherwise."""
-        from tasks.evaluate import CONTROLLERS
-
-        if not isinstance(value, dict) or "expert" not in value:
-            raise UsageError(f"demonstrations takes dict(expert=..., iterations=..., ...), got {value!r}")
-        fields = set(cls.__dataclass_fields__)
-        unknown = sorted(set(value) - fields)
-        if unknown:
-            raise UsageError(f"demonstrations: unknown field(s) {', '.join(unknown)}; "
-                             f"valid: {', '.join(sorted(fields))}")
-        if value["expert"] not in CONTROLLERS:
-            raise UsageError(f"demonstrations expert {value['expert']!r}: valid: {', '.join(CONTROLLERS)}")
-        for key in ("iterations", "episodes", "grad_steps", "batch_size"):
-            v = value.get(key, 1)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise UsageError(f"demonstrations {key} must be an integer >= 1, got {v!r}")
-        lr = value.get("learning_rate", 1e-3)
-        if isinstance(lr, bool) or not isinstance(lr, int | float) or not lr > 0:
-            raise UsageError(f"demonstrations learning_rate must be a number > 0, got {lr!r}")
-        return cls(**value)
 
 
 def _deterministic_action(model: Any, obs: Any) -> Any:
@@ -198,7 +163,7 @@ def pretrain_actor(model: Any, make_env: Callable[[], gym.Env], demo: Demonstrat
     raised (the iteration in progress is dropped: the state saved is the last finished iteration's)."""
     import torch as th
 
-    from tasks.evaluate import make_controller
+    from magman_env.control.registry import make_controller
 
     saved = None  # a stopped run's state, checked before anything is built
     if state_dir is not None and (state_dir / STATE_FILE).exists():

@@ -12,7 +12,6 @@ import json
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -47,18 +46,6 @@ class EpisodeResult:
     time_to_success: float | None
     steps: int
     wall_s: float
-
-
-def evaluate_run(run: str | Path, seeds: range = range(5), params: dict[str, Any] | None = None) -> dict[str, Any]:
-    """The harness's figures for a training run's (or agent folder's) final model, on the env it trained on
-    (the same factory: wrappers, frame stacking) with its VecNormalize statistics; ``params``: env parameters
-    on top (e.g. ``{"position_error_std": 0.0007}``)."""
-    from tasks.agent import Agent
-
-    agent = Agent.open(run.path if hasattr(run, "path") else run)
-    factory = agent.factory(None, params)
-    model = agent.load_model()
-    return evaluate(agent.task, model=model, seeds=seeds, policy=agent.policy(model), make_env=factory.make)
 
 
 def build_env(spec: TaskSpec, via_allocator: bool = False, **overrides: Any) -> gym.Env:

@@ -90,7 +90,7 @@ def harness_columns(runs: list[Path], episodes: int) -> str:
     """Success rate, final loss and normalised score of the final models by the evaluation harness."""
     if episodes <= 0:
         return "| - | - | - |"
-    from tasks.evaluate import evaluate_run
+    from tasks.agent import evaluate_run
 
     results = [r for r in (evaluate_run(run, range(episodes)) for run in runs) if r is not None]
     if not results:

@@ -123,7 +123,7 @@ class Budget:
 def budget(task: str, algo: str, recipe: str | None = None) -> tuple[Recipe, Budget | None]:
     """The recipe ``make train TASK=task ALGO=algo [RECIPE=recipe]`` trains and its budget (None when the
     entry has no ``n_timesteps``)."""
-    from tasks.demonstrations import Demonstrations
+    from tasks.demo_spec import Demonstrations
 
     chosen, conf_file = recipe_conf_file(task, algo, recipe)
     entry = zoo_entry(TASKS[task], conf_file)

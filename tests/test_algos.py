@@ -141,17 +141,16 @@ def test_a_sweep_grid_takes_them(tmp_path: Path) -> None:
 
 
 def test_the_learning_benchmark_takes_them() -> None:
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    try:
-        import learning
-    finally:
-        sys.path.remove(str(ROOT / "benchmarks"))
-    args, _ = learning.parse(["--settings", "position", "--algos", "sac", "tqc", "crossq"])
-    assert args.algos == ["sac", "tqc", "crossq"]
-    assert learning.policy_label("crossq", None, "position") == "CrossQ (pi 2x256, qf 2x1024)"
-    assert learning.policy_label("tqc", None, "position") == "TQC (2x256)"
+    from tasks.learning.cli import parse
+    from tasks.learning.matrix import Cell
+    from tasks.learning.runner import policy_label
+
+    args, rows, _ = parse(["--settings", "position", "--algos", "sac", "tqc", "crossq"])
+    assert args.algos == ["sac", "tqc", "crossq"] and [r.name for r in rows] == ["position"]
+    assert policy_label(Cell("position", "scratch", "crossq", 0), None) == "CrossQ (pi 2x256, qf 2x1024)"
+    assert policy_label(Cell("position", "scratch", "tqc", 0), None) == "TQC (2x256)"
     with pytest.raises(SystemExit):
-        learning.parse(["--algos", "td3"])
+        parse(["--algos", "td3"])
 
 
 @pytest.mark.parametrize("algo", CONTRIB)

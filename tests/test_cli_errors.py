@@ -120,7 +120,7 @@ def test_env_params_and_agent_records_read_exponent_numbers_as_numbers(tmp_path:
 
     params = parse_params(["position_error_std=7e-4", "delay=2", "objects=[ball20]"])
     assert params == {"position_error_std": 7e-4, "delay": 2, "objects": ["ball20"]}
-    agent = Agent.open(ROOT / "benchmarks" / "agents" / "position" / "sac")
+    agent = Agent.open(ROOT / "benchmarks" / "agents" / "position" / "scratch" / "sac")
     assert agent.factory(None, parse_params(["position_error_std=7e-4"])).env_overrides["position_error_std"] == 7e-4
     folder = tmp_path / "agent"
     folder.mkdir()

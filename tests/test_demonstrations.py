@@ -15,8 +15,6 @@ pytest.importorskip("stable_baselines3")
 
 from tasks.train import train  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))  # benchmarks/learning.py
-
 TINY = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [64, 64]}}
 #: one expert iteration and one DAgger iteration of eight 200-step episodes each
 DEMO = {"expert": "planner", "iterations": 2, "episodes": 8, "grad_steps": 600, "batch_size": 64,
@@ -52,10 +50,10 @@ def test_dagger_moves_the_actor_to_the_expert_and_records_its_steps(tmp_path: Pa
 
     name = "MagManTask-shaping-nodyn-v0"
     plain = train("shaping-nodyn", algo, seed=0, steps=10, log_dir=tmp_path / "plain", eval_freq=1000,
-                  eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY)
+                  eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY, recipe="scratch")
     taught = train("shaping-nodyn", algo, seed=0, steps=10, log_dir=tmp_path / "taught", eval_freq=1000,
                    eval_episodes=1, progress_bar=False, rerun=False,
-                   hyper_overrides={**TINY, "demonstrations": DEMO})
+                   hyper_overrides={**TINY, "demonstrations": DEMO}, recipe="scratch")
     # the first demonstration episode (the run's demo seed, 30 000 + seed 0): on states the actor was taught
     before = _expert_error(algo_class(algo).load(plain / f"{name}.zip"), range(30_000, 30_001))
     model = algo_class(algo).load(taught / f"{name}.zip")
@@ -85,7 +83,7 @@ def test_bad_demonstrations_fail_in_one_line_and_leave_no_run(tmp_path: Path, de
                                                              extra: dict[str, Any], match: str) -> None:
     with pytest.raises((ValueError, Exception), match=match) as info:
         train("shaping-nodyn", "sac", steps=10, log_dir=tmp_path, progress_bar=False, rerun=False,
-              hyper_overrides={**TINY, **extra, "demonstrations": demo})
+              hyper_overrides={**TINY, **extra, "demonstrations": demo}, recipe="scratch")
     assert "\n" not in str(info.value)
     assert not (tmp_path / "sac").exists() or not any((tmp_path / "sac").iterdir())
 
@@ -115,20 +113,23 @@ def taught_set_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taught_set_policy: Path) -> None:
     """The relation set policy taught on 10 balls is scored by the benchmark's per-count settings on an env of
     5 and of 20 balls, against those counts' optimum, with the count in the cached score's key."""
-    import learning
-
     from tasks.agent import evaluate_agent
+    from tasks.learning.matrix import load_matrix
+    from tasks.learning.runner import SCORE_FILE, score_run
     from tasks.run_folder import RunFolder
 
     path = taught_set_policy
     assert "relation" in (path / "MagManTask-shaping-nodyn-v0" / "config.yml").read_text()
     run = RunFolder.open(path)
+    rows = load_matrix()
     for n in (5, 20):
-        score = learning.score_run(run, learning.SETTINGS[f"shaping-nodyn-dagger-n{n}"], episodes=1, first_seed=1000)
+        row = rows[f"shaping-nodyn-dagger-n{n}"]
+        assert (row.task, row.recipe) == ("shaping-nodyn", "dagger")  # the matrix scores this very recipe per count
+        score = score_run(run, row, episodes=1, first_seed=1000)
         direct = evaluate_agent(path, None, 1, 1000, {"n_objects": n})
         assert score["params"] == {"n_objects": n} and score["normalised_score"] == direct["normalised_score"]
         assert len(direct["episodes_detail"]) == 1
-    cache = yaml.safe_load((path / learning.SCORE_FILE).read_text())
+    cache = yaml.safe_load((path / SCORE_FILE).read_text())
     assert set(cache) == {"shaping-nodyn-dagger-n5", "shaping-nodyn-dagger-n20"}
 
 
@@ -166,7 +167,7 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
     demo = {"expert": "planner", "iterations": 3, "episodes": 2, "grad_steps": 40, "batch_size": 64}
     kwargs: dict[str, Any] = {"seed": 0, "steps": 10, "eval_freq": 1000, "eval_episodes": 1, "progress_bar": False,
                               "rerun": False, "hyper_overrides": {**TINY, "demonstrations": demo}}
-    whole = train("shaping-nodyn", "sac", log_dir=tmp_path / "whole", **kwargs)
+    whole = train("shaping-nodyn", "sac", log_dir=tmp_path / "whole", **kwargs, recipe="scratch")
 
     save = demonstrations._save_state
     saved: list[int] = []
@@ -178,8 +179,10 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
             os.kill(os.getpid(), signal.SIGTERM)  # as `kill` would: the handler stops DAgger at the next episode
 
     monkeypatch.setattr(demonstrations, "_save_state", save_then_sigterm)
-    # laid out as the learning benchmark lays out seed 0's runs, so that its scheduler's worker resumes it
-    stopped = train("shaping-nodyn", "sac", log_dir=tmp_path / "bench" / "seed_0", **kwargs)
+    # laid out as the learning benchmark lays out seed 0's runs of the task's default recipe (dagger), so that its
+    # worker resumes it
+    stopped = train("shaping-nodyn", "sac", log_dir=tmp_path / "bench" / "seed_0" / "dagger", **kwargs,
+                    recipe="scratch")
     assert saved == [0]
     assert demonstrations.has_state(stopped) and not (stopped / "demonstrations.yml").exists()
     assert not list(stopped.glob("*.zip"))  # no model yet: only the finished iteration is kept
@@ -196,13 +199,16 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
     assert "\n" not in str(info.value)
     assert {p: p.read_bytes() for p in sorted(broken.rglob("*")) if p.is_file()} == before
 
-    import learning
+    from tasks.learning.matrix import Cell, load_matrix
+    from tasks.learning.report import write_report
+    from tasks.learning.runner import run_job
 
-    table = learning.write_report([learning.SETTINGS["shaping-nodyn"]], ["sac"], [0], 10, tmp_path / "bench",
-                                  tmp_path / "results", figures=False, score_missing=False).read_text()
-    assert "seed 0 stopped (DAgger iteration 1 done)" in table
-    resumed = learning.run_job("shaping-nodyn", "sac", 0, 10, tmp_path / "bench", [], agents=None,
-                               eval_freq=1000, eval_episodes=1)
+    write_report([load_matrix()["shaping-nodyn-dagger"]], ["sac"], 1, 10, tmp_path / "bench", tmp_path / "results",
+                 episodes=1, figures=False, score_missing=False)
+    assert "seed 0 stopped (DAgger iteration 1 done)" in (tmp_path / "results" / "learning" / "shaping-nodyn.md"
+                                                          ).read_text()
+    resumed = run_job(Cell("shaping-nodyn", "dagger", "sac", 0), 10, tmp_path / "bench", [], agents=None,
+                      eval_freq=1000, eval_episodes=1)
     assert resumed == stopped and saved == [0, 1, 2]  # continued, not started afresh: iteration 0 not redone
 
     name = "MagManTask-shaping-nodyn-v0.zip"
@@ -277,7 +283,7 @@ d._deterministic_action = announce
 demo = {"expert": "planner", "iterations": 1, "episodes": 1, "grad_steps": 10**8, "batch_size": 16}
 train("shaping-nodyn", "sac", seed=0, steps=10, log_dir=sys.argv[1], eval_freq=1000, eval_episodes=1,
       progress_bar=False, rerun=False, hyper_overrides={"learning_starts": 1000, "batch_size": 16,
-      "buffer_size": 2000, "policy_kwargs": {"net_arch": [16]}, "demonstrations": demo})
+      "buffer_size": 2000, "policy_kwargs": {"net_arch": [16]}, "demonstrations": demo}, recipe="scratch")
 """
 
 

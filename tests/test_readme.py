@@ -77,7 +77,8 @@ def test_the_tables_follow_the_catalogues(tmp_path: Path, monkeypatch: pytest.Mo
     row = tables.task_row("position")
     assert row[2] == "demo" and row[3].startswith("1,234"), row
     recipes = {line.split(" | ")[0]: line for line in tables.recipes_table().splitlines()}
-    assert recipes["| `demo`"].endswith("| `position` | `position` | - | - |"), recipes["| `demo`"]  # SAC only: no agent
+    # SAC only, no agent, no record
+    assert recipes["| `demo`"].endswith("| `position` | `position` | - | - |"), recipes["| `demo`"]
     assert len(tables.tasks_table().splitlines()) == len(TASKS) + 2
 
 

@@ -58,7 +58,7 @@ def smoke_overrides(hyper: dict) -> dict:
     are where the entry starts from a shipped agent (its weights fix them)."""
     out = dict(SMOKE)
     if "demonstrations" in hyper:
-        from tasks.demonstrations import Demonstrations
+        from tasks.demo_spec import Demonstrations
 
         demos = Demonstrations.parse(hyper["demonstrations"])
         out["demonstrations"] = {"expert": demos.expert, "iterations": 1, "episodes": 1, "grad_steps": 5}

@@ -94,7 +94,7 @@ def test_training_writes_one_recording_per_run(tmp_path: Path) -> None:
 
     run = train("shaping-nodyn", "sac", seed=0, steps=450, log_dir=tmp_path, eval_freq=200, eval_episodes=1,
                 progress_bar=False, hyper_overrides={"learning_starts": 300, "batch_size": 16, "buffer_size": 1000,
-                                                     "policy_kwargs": {"net_arch": [16]}})
+                                                     "policy_kwargs": {"net_arch": [16]}}, recipe="scratch")
     rows = read_recording(run / "recording.rrd")
     evals = [r for r in rows["/eval/arena/balls"] if "Points2D:positions" in r]
     assert len(evals) == 3 * 200  # evaluations at 200 and 400 steps and at the end, 200 steps each

@@ -272,7 +272,7 @@ def test_cli_evaluate_n_objects_prints_one_line_per_count(tmp_path: Path) -> Non
 
     run = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=60, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
-                hyper_overrides={**SMOKE, "learning_starts": 30})
+                hyper_overrides={**SMOKE, "learning_starts": 30}, recipe="scratch")
     cmd = [sys.executable, "-m", "tasks.cli", "evaluate", "--agent", str(run), "--episodes", "1",
            "--n-objects", "3,10"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)

@@ -130,13 +130,13 @@ def test_zoo_normalize_env_wrapper_and_frame_stack(tmp_path: Path) -> None:
     """With frame_stack and normalize the recorder (on, evaluating mid-run) and the harness see the env the
     policy trained on, and feed it normalised observations."""
     from magman_env.rerun_view import read_recording
+    from tasks.agent import evaluate_run
     from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
-    from tasks.evaluate import evaluate_run
 
     hyper = {**TINY, "normalize": "dict(norm_obs=True, norm_reward=False)", "frame_stack": 2,
              "env_wrapper": [{"magman_env.wrappers.MeasurementNoise": {"std": 0.0007}}]}
     run = train("shaping-nodyn", "sac", seed=0, steps=250, log_dir=tmp_path, eval_freq=200, eval_episodes=1,
-                progress_bar=False, hyper_overrides=hyper, rerun=True)
+                progress_bar=False, hyper_overrides=hyper, rerun=True, recipe="scratch")
     folder = RunFolder.open(run)
     assert folder.vecnormalize.exists()
     from stable_baselines3 import SAC
@@ -160,14 +160,15 @@ def test_zoo_normalize_env_wrapper_and_frame_stack(tmp_path: Path) -> None:
     assert summary is not None and summary["episodes"] == 1 and np.isfinite(summary["final_loss"])
     with pytest.raises(ValueError, match="only classes from"):
         train("shaping-nodyn", "sac", steps=10, log_dir=tmp_path, progress_bar=False, rerun=False,
-              hyper_overrides={**TINY, "env_wrapper": "os.system"})
+              hyper_overrides={**TINY, "env_wrapper": "os.system"}, recipe="scratch")
 
 
 def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
     import signal
     import time
 
-    cmd = [sys.executable, "-m", "tasks.cli", "train", "--task", "shaping-nodyn", "--steps", "100000",
+    cmd = [sys.executable, "-m", "tasks.cli", "train", "--task", "shaping-nodyn", "--recipe", "scratch",
+           "--steps", "100000",
            "--log-dir", str(tmp_path), "--no-rerun"]
     # Ctrl-C as a terminal sends it: a shell without job control starts background jobs (`... &`, as CI may
     # be launched) with SIGINT ignored, children inherit that, and Python then installs no KeyboardInterrupt
@@ -195,11 +196,12 @@ def test_fine_tuning_starts_from_the_agents_networks(tmp_path: Path) -> None:
     from tasks.configs import algo_class
 
     base = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path / "a", eval_freq=1000,
-                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY)
+                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY, recipe="scratch")
     # learning_starts above the run's steps: no gradient step, so the weights must be the agent's exactly
     tuned = train("shaping-hier", "sac", seed=1, steps=20, log_dir=tmp_path / "b", eval_freq=1000,
                   eval_episodes=1, progress_bar=False, rerun=False,
-                  hyper_overrides={"trained_agent": str(base), "learning_starts": 500, "buffer_size": 777})
+                  hyper_overrides={"trained_agent": str(base), "learning_starts": 500, "buffer_size": 777},
+                  recipe="scratch")
     src = algo_class("sac").load(base / "MagManTask-shaping-nodyn-v0.zip")
     dst = algo_class("sac").load(tuned / "MagManTask-shaping-hier-v0.zip")
     assert dst.num_timesteps == 20 and dst.buffer_size == 777 and dst.learning_starts == 500
@@ -220,14 +222,14 @@ def test_actor_warmup_keeps_the_actor_while_the_critics_learn(tmp_path: Path, al
     from tasks.configs import algo_class
 
     base = train("shaping-nodyn", algo, seed=0, steps=60, log_dir=tmp_path / "a", eval_freq=1000,
-                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY)
+                 eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY, recipe="scratch")
     src = algo_class(algo).load(base / "MagManTask-shaping-nodyn-v0.zip")
 
     def tuned(warmup: int, name: str) -> Any:
         run = train("shaping-hier", algo, seed=1, steps=30, log_dir=tmp_path / name, eval_freq=1000,
                     eval_episodes=1, progress_bar=False, rerun=False,
                     hyper_overrides={"trained_agent": str(base), "learning_starts": 5, "actor_warmup": warmup,
-                                     "batch_size": 8})
+                                     "batch_size": 8}, recipe="scratch")
         return algo_class(algo).load(run / "MagManTask-shaping-hier-v0.zip")
 
     def same(a: Any, b: Any) -> bool:
@@ -241,7 +243,7 @@ def test_actor_warmup_keeps_the_actor_while_the_critics_learn(tmp_path: Path, al
     assert not same(moved.actor, src.actor)
     with pytest.raises(ValueError, match="actor_warmup"):
         train("shaping-hier", algo, steps=10, log_dir=tmp_path / "bad", progress_bar=False, rerun=False,
-              hyper_overrides={"actor_warmup": -1})
+              hyper_overrides={"actor_warmup": -1}, recipe="scratch")
 
 
 def test_fine_tuning_refuses_an_agent_that_does_not_fit(tmp_path: Path) -> None:
@@ -251,7 +253,7 @@ def test_fine_tuning_refuses_an_agent_that_does_not_fit(tmp_path: Path) -> None:
                  progress_bar=False, rerun=False, hyper_overrides={**TINY, "normalize": False})
     with pytest.raises(UsageError, match="does not fit this task"):
         train("shaping-nodyn", "sac", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
-              hyper_overrides={"trained_agent": str(base)})
+              hyper_overrides={"trained_agent": str(base)}, recipe="scratch")
     with pytest.raises(UsageError, match="is a SAC agent; this run is DDPG"):
         train("position", "ddpg", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
               hyper_overrides={"trained_agent": str(base), "normalize": False})

@@ -56,3 +56,10 @@ MagManTask/mixing-hier-v0:
   <<: *sac-residual
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: arrangement-planner, scale: 0.1, residual_cost: 2.0}
+# 20 balls through the hierarchy (issue 29's row "shaping, 20 balls, coils-mode dynamics"): the arrangement
+# planner scored 0.993 on seeds 2000-2002.
+MagManTask/shaping-20-hier-v0:
+  <<: *sac-residual
+  n_timesteps: !!float 2e4   # 20,000 decisions, as shaping-hier
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement-planner, scale: 0.1, residual_cost: 2.0}
