@@ -11,8 +11,8 @@ import timeit
 from typing import Any
 
 import numpy as np
-from table import save_table
 
+from benchmarks.table import save_table
 from magman_env.actuators import magman_grid
 from magman_env.control import CurrentAllocator
 from magman_env.control.coverage import path_correlation

@@ -11,15 +11,12 @@ Prints the tables and saves them to ``benchmarks/results/fidelity.md``.
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
-from sim_speed import CASES, measure
-from table import save_table
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-import reference_model as ref  # noqa: E402
+from benchmarks import reference_model as ref
+from benchmarks.sim_speed import CASES, measure
+from benchmarks.table import save_table
 
 SCHEMES: list[tuple[str, dict[str, object]]] = [
     ("4 sub-steps (default, model.md 6's 1/200 s)", {}),

@@ -18,15 +18,11 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
-from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from table import save_table  # noqa: E402
-
+from benchmarks.table import save_table  # noqa: E402
 from tasks.catalogue import get_task  # noqa: E402
 from tasks.configs import task_hyperparams, validate_hyperparams  # noqa: E402
 from tasks.threads import set_threads  # noqa: E402

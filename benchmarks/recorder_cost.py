@@ -12,9 +12,9 @@ import time
 from pathlib import Path
 
 import gymnasium as gym
-from table import save_table
 
 import magman_env  # noqa: F401
+from benchmarks.table import save_table
 from magman_env.rerun_view import EpisodeRecorder, new_stream
 
 CASES = [("MagMan/Position-v0", {}), ("MagMan/Position-v0", {"simulation_mode": "coils"}),

@@ -25,7 +25,7 @@ import yaml
 from tasks.agent import evaluate_agent
 from tasks.catalogue import get_task
 from tasks.configs import load_hyperparams
-from tasks.evaluate import default_controller, evaluate
+from tasks.evaluate import default_controller, episode_scores, evaluate
 from tasks.recipes import RECIPES
 from tasks.run_folder import RunFolder, atomic_write_text
 from tasks.yaml_io import load_file
@@ -119,9 +119,7 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[s
               "teacher_score": _score(evaluate(task, controller=teacher, seeds=seeds)),
               "classical": classical,
               "classical_score": _score(evaluate(task, controller=classical, seeds=seeds)),
-              "episode_scores": [round(float((e["initial_loss"] - e["final_loss"])
-                                             / (e["initial_loss"] - agent["l_opt"])), 4)
-                                 for e in agent["episodes_detail"]],
+              "episode_scores": [round(float(x), 4) for x in episode_scores(agent)],
               "curve": curve}
     RECORDS.mkdir(parents=True, exist_ok=True)
     atomic_write_text(record_path(task, algo, seed), yaml.safe_dump(record, sort_keys=False, width=120))

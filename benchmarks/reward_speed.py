@@ -11,8 +11,8 @@ from __future__ import annotations
 import timeit
 
 import numpy as np
-from table import save_table
 
+from benchmarks.table import save_table
 from rewards.density import density_loss, density_loss_quadrature
 
 W = H = 0.2

@@ -15,9 +15,9 @@ import time
 
 import gymnasium as gym
 import numpy as np
-from table import save_table
 
 import magman_env  # noqa: F401  (registers the ids)
+from benchmarks.table import save_table
 from magman_env.physics import kernels
 
 # (case, env kwargs, target in steps/s on one unloaded core at the default accuracy, issue 30)

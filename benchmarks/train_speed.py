@@ -20,8 +20,8 @@ import time
 from pathlib import Path
 
 import gymnasium as gym
-from table import save_table
 
+from benchmarks.table import save_table
 from tasks.catalogue import get_task
 from tasks.configs import load_hyperparams
 from tasks.threads import DEFAULT_THREADS, ENV_VARS, thread_env

@@ -12,18 +12,12 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from table import save_table  # noqa: E402
-
-from tasks.agent import (
-    agent_dir,  # noqa: E402
-    evaluate_agent,  # noqa: E402
-)
+from benchmarks.table import save_table  # noqa: E402
+from tasks.agent import agent_dir, evaluate_agent  # noqa: E402
 from tasks.catalogue import get_task  # noqa: E402
 from tasks.evaluate import default_controller, evaluate  # noqa: E402
 from tasks.threads import set_threads  # noqa: E402

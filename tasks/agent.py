@@ -28,6 +28,9 @@ from tasks.legacy import split_legacy
 from tasks.yaml_io import safe_load
 
 AGENT_FILES = ("model.zip", "config.yml", "args.yml")
+#: SB3 ``custom_objects`` for loading a model only to act: the replay buffer's class and arguments dropped (SB3
+#: cannot build a ``HerReplayBuffer`` without the env; acting does not need a buffer)
+FOR_PREDICTION = {"replay_buffer_class": None, "replay_buffer_kwargs": {}}
 #: where the shipped agents live: ``<task>/<recipe>/<algo>/`` (:func:`agent_dir`)
 AGENTS_DIR = Path(__file__).resolve().parent.parent / "benchmarks" / "agents"
 
@@ -116,8 +119,8 @@ class Agent:
     def load_model(self) -> Any:
         from tasks.configs import algo_class, algo_name
 
-        try:
-            return algo_class(self.algo).load(self.model_path, device="cpu")
+        try:  # a HER model (recipe her) loads without its env only with its replay buffer class left out
+            return algo_class(self.algo).load(self.model_path, device="cpu", custom_objects=FOR_PREDICTION)
         except Exception as exc:
             raise UsageError(f"{self.model_path} does not load as a {algo_name(self.algo)} model "
                              f"({' '.join(str(exc).split())})") from None
@@ -221,7 +224,7 @@ def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
 
     import numpy as np
 
-    from tasks.evaluate import optimal_loss
+    from tasks.evaluate import episode_scores, optimal_loss
 
     probe = factory.make()
     base = probe.unwrapped
@@ -232,9 +235,8 @@ def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
     l_opt = optimal_loss(get_task(factory.task).env_id, n_red, n_blue,
                          json.dumps(base.config.get("target", "uniform")), base.width, base.height,
                          float(base.world.radius.max()))
-    scores = [(e["initial_loss"] - e["final_loss"]) / (e["initial_loss"] - l_opt) for e in summary["episodes_detail"]]
     summary["l_opt"] = l_opt
-    summary["normalised_score"] = float(np.mean(scores))
+    summary["normalised_score"] = float(np.mean(episode_scores(summary)))
 
 
 def parse_counts(text: str | None) -> list[int] | None:

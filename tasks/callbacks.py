@@ -10,7 +10,9 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
 
-RECORDING_NAME = "recording.rrd"
+from tasks.run_folder import RECORDING_NAME, atomic_path, temporary_for
+
+__all__ = ["RECORDING_NAME", "RunEvalCallback", "RerunCallback", "ActorWarmup", "read_evaluations", "zoo_callbacks"]
 
 
 def read_evaluations(path: Path) -> dict[str, np.ndarray]:
@@ -45,7 +47,7 @@ class RunEvalCallback(EvalCallback):
         self.scorer = scorer
         self.evaluations_scores: list[list[float]] = []
         # SB3 writes its record here after each evaluation; it is renamed over ``evaluations`` at once
-        self.log_path = str(self.evaluations_file.with_name(f".{self.evaluations_file.stem}.tmp-{os.getpid()}.npz"))
+        self.log_path = str(temporary_for(self.evaluations_file, ".npz"))
 
     def restore(self, history: dict[str, np.ndarray]) -> None:
         """Continue the record ``history`` (:func:`read_evaluations`, cut to the resumed checkpoint)."""
@@ -75,9 +77,8 @@ class RunEvalCallback(EvalCallback):
                     np.savez(self.log_path, **arrays, scores=np.array(self.evaluations_scores))
             os.replace(self.log_path, self.evaluations_file)
         if self.best_mean_reward > best:
-            tmp = self.best_model_file.with_name(f".{self.best_model_file.stem}.tmp-{os.getpid()}.zip")
-            self.model.save(tmp)
-            os.replace(tmp, self.best_model_file)
+            with atomic_path(self.best_model_file, ".zip") as tmp:
+                self.model.save(tmp)
         return go_on
 
 

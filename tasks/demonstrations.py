@@ -35,7 +35,6 @@ the same generator states).
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Callable
 from dataclasses import asdict
@@ -47,11 +46,12 @@ import numpy as np
 
 from tasks.demo_spec import Demonstrations
 from tasks.errors import Terminated, UsageError
+from tasks.run_folder import DAGGER_DIR, atomic_path
 
 #: largest |expert action| in SB3's [-1, 1] scale a label takes (tanh reaches 0.999 at atanh = 3.8)
 LABEL_CLIP = 0.999
 #: the run folder's DAgger state: ``iteration_<k>.npz`` per finished iteration, ``state.pt`` written last
-STATE_DIR = "dagger"
+STATE_DIR = DAGGER_DIR  # the run folder's (tasks.run_folder.DAGGER_DIR)
 STATE_FILE = "state.pt"
 
 
@@ -98,13 +98,10 @@ def _save_state(state_dir: Path, it: int, chunk: tuple[np.ndarray, np.ndarray], 
     import torch as th
 
     state_dir.mkdir(parents=True, exist_ok=True)
-    tmp = state_dir / f".iteration_{it}.npz.tmp-{os.getpid()}"
-    with open(tmp, "wb") as fh:
+    with atomic_path(state_dir / f"iteration_{it}.npz") as tmp, open(tmp, "wb") as fh:
         np.savez(fh, observations=chunk[0], labels=chunk[1])
-    os.replace(tmp, state_dir / f"iteration_{it}.npz")
-    tmp = state_dir / f".{STATE_FILE}.tmp-{os.getpid()}"
-    th.save(state, tmp)
-    os.replace(tmp, state_dir / STATE_FILE)
+    with atomic_path(state_dir / STATE_FILE) as tmp:
+        th.save(state, tmp)
 
 
 def load_state(state_dir: Path, demo: Demonstrations, env_seed: int) -> tuple[dict[str, Any], np.ndarray, np.ndarray]:

@@ -135,6 +135,17 @@ def optimal_loss(env_id: str, n_red: int, n_blue: int, target_key: str, width: f
     return best
 
 
+def normalised_score(initial_loss: float, final_loss: float, l_opt: float) -> float:
+    """Shaping's and mixing's score of one episode: (L0 - L_final) / (L0 - L_opt); 1 at the optimum, 0 where it
+    started. The one definition: the harness, the periodic evaluations and the benchmarks call it."""
+    return (initial_loss - final_loss) / (initial_loss - l_opt)
+
+
+def episode_scores(summary: dict[str, Any]) -> list[float]:
+    """The normalised score of each episode of a harness summary (:func:`evaluate`; shaping and mixing)."""
+    return [normalised_score(e["initial_loss"], e["final_loss"], summary["l_opt"]) for e in summary["episodes_detail"]]
+
+
 def evaluate(task: str, controller: str | None = None, model: Any = None, seeds: range = range(20),
              via_allocator: bool = False, policy: Any = None, make_env: Callable[[], gym.Env] | None = None,
              **overrides: Any) -> dict[str, Any]:
@@ -167,7 +178,7 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
         target = base.config.get("target", "uniform")
         l_opt = optimal_loss(spec.env_id, int((groups == 0).sum()), int((groups == 1).sum()), json.dumps(target),
                              base.width, base.height, float(base.world.radius.max()))
-        scores = [(r.initial_loss - r.final_loss) / (r.initial_loss - l_opt) for r in results]
+        scores = [normalised_score(r.initial_loss, r.final_loss, l_opt) for r in results]
         summary["l_opt"] = l_opt
         summary["normalised_score"] = float(np.mean(scores))
     summary["steps_per_s"] = float(sum(r.steps for r in results) / sum(r.wall_s for r in results))

@@ -9,6 +9,8 @@ logs/<algo>/<TaskId>_<n>/           TaskId: the task's own id made path-safe, e.
                                     the checkpoint and appends; ``t`` counts from the run's start)
     timing.yml                      env steps and wall time, all sessions together
     recording.rrd                   Rerun: evaluation episodes and training scalars (``make view RUN=...``)
+    demonstrations.yml, dagger/     DAgger's record and its state per iteration (runs with ``demonstrations``)
+    learning_score.yml              the learning benchmark's cached held-out scores
     tb/                             TensorBoard
     checkpoints/<steps>/            model.zip, replay_buffer.pkl, vecnormalize.pkl, evaluations.npz (a copy),
                                     state.yml (written last)
@@ -34,6 +36,7 @@ import os
 import re
 import shutil
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -47,6 +50,11 @@ LOG_DIR = Path("logs")
 CHECKPOINTS = "checkpoints"
 KEEP_CHECKPOINTS = 2
 LOCK_FILE = ".lock"
+#: the files of a run that other modules write (each through the run folder's methods)
+RECORDING_NAME = "recording.rrd"       # Rerun (tasks.callbacks.RerunCallback); recording-<k>.rrd per resume
+DEMONSTRATIONS_FILE = "demonstrations.yml"   # DAgger's record (tasks.demonstrations)
+DAGGER_DIR = "dagger"                  # DAgger's state per finished iteration
+SCORE_FILE = "learning_score.yml"      # the learning benchmark's score cache (tasks.learning.runner)
 #: the two header lines of an SB3 monitor file (``#{"t_start": ...}`` and the column names)
 MONITOR_HEADER = 2
 #: SHA-256 digests already computed in this process, by (path, inode, size, mtime in ns)
@@ -58,11 +66,31 @@ def env_folder_name(env_id: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]", "-", env_id)
 
 
+def temporary_for(path: Path, suffix: str = "") -> Path:
+    """The hidden temporary a file is written to before it is renamed over ``path``: ``.<name>.tmp-<pid>``
+    (``suffix`` appended where the writer needs one, e.g. numpy's ``.npz``). :meth:`RunFolder.remove_temporaries`
+    removes those a killed process left."""
+    return path.with_name(f".{path.name}.tmp-{os.getpid()}{suffix}")
+
+
+@contextlib.contextmanager
+def atomic_path(path: Path, suffix: str = "") -> Iterator[Path]:
+    """``with atomic_path(p) as tmp:`` write ``tmp``; on leaving, it is renamed over ``p`` (atomic on POSIX), or
+    removed when the block raised. The one temp-file-and-rename of the suite."""
+    path = Path(path)
+    tmp = temporary_for(path, suffix)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
+
+
 def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file and a rename."""
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    """Write ``text`` to ``path`` through a temporary file and a rename (:func:`atomic_path`)."""
+    with atomic_path(Path(path)) as tmp:
+        tmp.write_text(text)
 
 
 def _link_or_copy(src: Path, dst: Path) -> None:
@@ -336,14 +364,38 @@ class RunFolder:
     def checkpoint_dir(self) -> Path:
         return self.path / CHECKPOINTS
 
+    @property
+    def demonstrations_file(self) -> Path:
+        """DAgger's record (:func:`tasks.demonstrations.learn_from_expert`): settings, labelled env steps, wall."""
+        return self.path / DEMONSTRATIONS_FILE
+
+    @property
+    def dagger_dir(self) -> Path:
+        """DAgger's state after each finished iteration (a stopped run continues from it)."""
+        return self.path / DAGGER_DIR
+
+    @property
+    def score_file(self) -> Path:
+        """The learning benchmark's cache of this run's held-out scores."""
+        return self.path / SCORE_FILE
+
+    def write_demonstrations(self, record: dict[str, Any]) -> None:
+        atomic_write_text(self.demonstrations_file, yaml.safe_dump(record, sort_keys=False))
+
+    def read_demonstrations(self) -> dict[str, Any] | None:
+        """The DAgger record, or None for a run without demonstrations."""
+        return self._read_yaml(self.demonstrations_file) if self.demonstrations_file.exists() else None
+
     def recordings(self) -> list[Path]:
         """The run's Rerun recordings (``recording.rrd``, then one more per resumed session)."""
-        return sorted(self.path.glob("recording*.rrd"), key=lambda p: (len(p.name), p.name))
+        stem, ext = RECORDING_NAME.rsplit(".", 1)
+        return sorted(self.path.glob(f"{stem}*.{ext}"), key=lambda p: (len(p.name), p.name))
 
     def next_recording(self) -> Path:
         """Where this session's recording goes: ``recording.rrd``, or ``recording-<k>.rrd`` on a resume."""
         existing = self.recordings()
-        return self.path / ("recording.rrd" if not existing else f"recording-{len(existing) + 1}.rrd")
+        stem, ext = RECORDING_NAME.rsplit(".", 1)
+        return self.path / (RECORDING_NAME if not existing else f"{stem}-{len(existing) + 1}.{ext}")
 
     # -- monitor files --------------------------------------------------------------------------------------
     def monitor_files(self) -> list[Path]:

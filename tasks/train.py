@@ -39,7 +39,7 @@ from tasks.envs import EnvFactory, normalize_kwargs, zoo_wrappers
 from tasks.errors import Parser, Terminated, UsageError, positive_int
 from tasks.legacy import LEGACY_TASKS
 from tasks.recipes import RECIPES, recipe_conf_file
-from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, env_folder_name
+from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, atomic_path, env_folder_name
 from tasks.threads import DEFAULT_THREADS, set_threads
 
 __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_folder_name", "main",
@@ -69,11 +69,9 @@ def score_episodes(task: str, seeds: range, make_env: Callable[[], Any], model: 
     """The normalised score of each episode of ``model`` (deterministic, the live VecNormalize statistics) on
     ``make_env`` envs of ``task`` reset with ``seeds``: the harness's (:func:`tasks.evaluate.evaluate`) per
     episode, (L0 - L_final) / (L0 - L_opt)."""
-    from tasks.evaluate import evaluate
+    from tasks.evaluate import episode_scores, evaluate
 
-    summary = evaluate(task, model=model, seeds=seeds, make_env=make_env)
-    l_opt = summary["l_opt"]
-    return [(e["initial_loss"] - e["final_loss"]) / (e["initial_loss"] - l_opt) for e in summary["episodes_detail"]]
+    return episode_scores(evaluate(task, model=model, seeds=seeds, make_env=make_env))
 
 
 def env_seed(seed: int, stream: str, done: int = 0) -> int:
@@ -174,15 +172,14 @@ def _learn_from_demonstrations(model: Any, factory: EnvFactory, hyper: dict[str,
     the expert (:mod:`tasks.demonstrations`; its state in the run folder after every iteration, a SIGTERM
     raising :class:`Terminated` at an episode's end), the record in ``demonstrations.yml``; returns its wall
     time (s)."""
-    import yaml
 
-    from tasks.demonstrations import STATE_DIR, Demonstrations, pretrain_actor
+    from tasks.demonstrations import Demonstrations, pretrain_actor
 
     with stop:
         record = pretrain_actor(model, factory.make, Demonstrations.parse(hyper["demonstrations"]),
-                                env_seed(seed, "demo"), state_dir=run.path / STATE_DIR,
+                                env_seed(seed, "demo"), state_dir=run.dagger_dir,
                                 stop=lambda: stop.requested)
-    (run.path / "demonstrations.yml").write_text(yaml.safe_dump(record, sort_keys=False))
+    run.write_demonstrations(record)
     return float(record["wall_s"])
 
 
@@ -256,8 +253,11 @@ def _load_checkpoint(run: RunFolder, algo: str, ckpt: Checkpoint) -> tuple[Any, 
     """The model with its replay buffer, and the VecNormalize statistics, of ``ckpt``, all in memory; a
     :class:`UsageError` naming the file that does not load. Nothing in the folder is touched."""
     cls = algo_class(algo)
+    # SB3 builds a HerReplayBuffer (recipe her) only with the env, which computes its relabelled rewards
+    her = run.read_hyper().get("replay_buffer_class") == "HerReplayBuffer"
+    env = EnvFactory.from_run(run).make_vec(0) if her else None
     try:
-        model = cls.load(ckpt.model, device="auto")
+        model = cls.load(ckpt.model, env=env, device="auto")
     except Exception as exc:  # a zip that is not a model of this algorithm, or truncated
         raise UsageError(f"{ckpt.model} does not load as a {algo_name(algo)} model ({' '.join(str(exc).split())})"
                          ) from None
@@ -338,9 +338,8 @@ def _write_evaluations(run: RunFolder, history: dict[str, np.ndarray] | None) ->
     from tasks.callbacks import read_evaluations
 
     if history is not None and len(history["timesteps"]):
-        tmp = run.evaluations.with_name(f".evaluations.tmp-{os.getpid()}.npz")
-        np.savez(tmp, **history)
-        os.replace(tmp, run.evaluations)
+        with atomic_path(run.evaluations, ".npz") as tmp:
+            np.savez(tmp, **history)
     elif run.evaluations.exists():
         try:
             read_evaluations(run.evaluations)
@@ -404,10 +403,10 @@ def _open_resume(run: RunFolder, task: str | None, algo: str | None, seed: int |
                  int(steps if steps is not None else args.get("steps", 0)), args, resume=True)
     s.in_dagger = not run.checkpoints() and has_dagger_state(run.path)
     if s.in_dagger:  # stopped during DAgger: the model is built as the new run built it, DAgger continues
-        from tasks.demonstrations import STATE_DIR, Demonstrations, load_state
+        from tasks.demonstrations import Demonstrations, load_state
 
         # a state that does not load fails here, before the folder is written to
-        load_state(run.path / STATE_DIR, Demonstrations.parse(hyper["demonstrations"]), env_seed(s.seed, "demo"))
+        load_state(run.dagger_dir, Demonstrations.parse(hyper["demonstrations"]), env_seed(s.seed, "demo"))
         if hyper.get("trained_agent"):
             s.agent, s.stats = _open_agent_and_stats(hyper, s.algo)
     else:

@@ -11,9 +11,9 @@ import functools
 import gymnasium as gym
 import numpy as np
 import pytest
-import reference_model as ref
 
 import magman_env  # noqa: F401
+from benchmarks import reference_model as ref
 
 TOLERANCE_M = 1e-3  # the bound on the 1 s position error
 

@@ -219,11 +219,7 @@ def test_transfer_of_a_smoke_trained_planner(tmp_path) -> None:  # type: ignore[
 def test_transfer_scores_a_variable_count_planner_at_the_hierarchical_tasks_count() -> None:
     """``benchmarks/transfer.py`` scores a planner taught over a range of counts (a ``VariableObjects`` task) on
     its own task at the hierarchical task's count (10 balls; mixing 5 + 5), and any other at its own."""
-    import sys
-    from pathlib import Path
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
-    import transfer
+    from benchmarks import transfer
 
     assert transfer.variable_count("shaping-5to20-nodyn/dagger", "shaping-hier") == 10
     assert transfer.variable_count("mixing-4to20-nodyn/dagger-pairs", "mixing-hier") == 10

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import yaml
@@ -11,10 +10,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def _bench():  # noqa: ANN202
-    spec = importlib.util.spec_from_file_location("residual_bench", ROOT / "benchmarks" / "residual.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    from benchmarks import residual
+
+    return residual
 
 
 def test_the_committed_table_is_what_the_records_give() -> None:

@@ -1,0 +1,207 @@
+"""HER-SAC against plain SAC on ``position`` (issue 28 section 7): wall time to the learning table's target.
+
+Each arm trains SAC on the ``position`` task with its zoo entry: ``her`` the recipe
+``zoo_configs/recipes/her/sac.yml`` (:class:`magman_env.goal.GoalPosition`, ``HerReplayBuffer``), ``scratch`` the
+plain ``zoo_configs/sac.yml`` entry; both normalise observations and share every other hyperparameter. Every
+``--eval-every`` env steps (default 5000) training pauses and the live model is scored by the harness
+(:func:`tasks.evaluate.evaluate`, deterministic, the run's live VecNormalize statistics) on the held-out episodes,
+seeds 1000-1019. The target is the learning table's for ``position``: success >= 95 % and median final distance
+<= 2 mm. Wall time counts the training only (``model.learn``), not the held-out evaluations; the steps to the
+target are reported beside it, since wall time depends on what else the machine runs (each evaluation records
+the load average).
+
+Run: ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/her.py run --arm her --seed 0`` (``--steps`` at most
+50,000, default 50,000; ``--full`` trains on after the target). A run's record,
+``benchmarks/results/her_runs/<arm>/seed_<k>.yml``, is rewritten after every evaluation; its state (model,
+replay buffer, VecNormalize statistics, monitor) in ``logs/her/<arm>/seed_<k>/``, so running the same command
+again continues it from its last evaluation. ``benchmarks/her.py report`` writes ``benchmarks/results/her.md``.
+Seeds: 0 is the declared one; pilots use 2000 and up. Env seeds as make train's (:func:`tasks.train.env_seed`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from tasks.errors import UsageError  # noqa: E402
+
+TASK = "position"
+ALGO = "sac"
+ARMS = {"her": ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml", "scratch": ROOT / "zoo_configs" / "sac.yml"}
+RESULTS = ROOT / "benchmarks" / "results"
+RECORDS = RESULTS / "her_runs"
+TABLE = RESULTS / "her.md"
+STATE = ROOT / "logs" / "her"
+HELD_OUT = range(1000, 1020)
+TARGET_SUCCESS = 0.95
+TARGET_MEDIAN_ERROR = 0.002  # m
+MAX_STEPS = 50_000
+PILOT_SEEDS = 2000  # pilots use seeds from here; 0 is the declared seed
+
+
+def check_seed(seed: int) -> int:
+    if seed != 0 and seed < PILOT_SEEDS:
+        raise UsageError(f"seed {seed}: the declared seed is 0 and pilot seeds are {PILOT_SEEDS} and up")
+    return seed
+
+
+def record_path(arm: str, seed: int, records: Path = RECORDS) -> Path:
+    return Path(records) / arm / f"seed_{seed}.yml"
+
+
+def meets(success_rate: float, median_error: float) -> bool:
+    """The learning table's ``position`` target: success >= 95 % and median final distance <= 2 mm."""
+    return success_rate >= TARGET_SUCCESS - 1e-9 and median_error <= TARGET_MEDIAN_ERROR
+
+
+def held_out(model: Any, make_env: Any, seeds: range = HELD_OUT) -> dict[str, Any]:
+    """The live model's success rate and median final distance (m) on ``seeds`` (deterministic actions)."""
+    from tasks.evaluate import evaluate
+
+    summary = evaluate(TASK, model=model, seeds=seeds, make_env=make_env)
+    finals = [float(e["final_loss"]) for e in summary["episodes_detail"]]
+    return {"success_rate": float(summary["success_rate"]), "median_error_m": float(np.median(finals))}
+
+
+def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, full: bool = False,
+        state_root: Path = STATE, records: Path = RECORDS, hyper_overrides: dict[str, Any] | None = None,
+        env_overrides: dict[str, Any] | None = None, seeds: range = HELD_OUT) -> dict[str, Any]:
+    """Train arm ``arm`` with ``seed`` to ``steps`` env steps (or to the target, unless ``full``), scoring it
+    every ``eval_every`` steps; continues a run whose state exists. Returns the record."""
+    from tasks.configs import algo_class, task_hyperparams, validate_hyperparams
+    from tasks.envs import EnvFactory
+    from tasks.threads import set_threads
+    from tasks.train import build_model, env_seed
+
+    if arm not in ARMS:
+        raise UsageError(f"unknown arm {arm!r}; valid: {', '.join(ARMS)}")
+    check_seed(seed)
+    if not 1 <= steps <= MAX_STEPS or eval_every < 1:
+        raise UsageError(f"steps must be 1..{MAX_STEPS} and eval_every >= 1 (got {steps}, {eval_every})")
+    set_threads(1)
+    hyper = {**task_hyperparams(ALGO, TASK, ARMS[arm]), **(hyper_overrides or {})}
+    hyper = validate_hyperparams(ALGO, hyper, f"arm {arm}")
+    factory = EnvFactory(TASK, hyper, dict(env_overrides or {}))
+    state = Path(state_root) / arm / f"seed_{seed}"
+    path = record_path(arm, seed, records)
+    record: dict[str, Any] = yaml.safe_load(path.read_text()) if path.exists() and (state / "model.zip").exists() \
+        else {}
+    done = int(record.get("steps", 0))
+    if record and done >= steps and (record.get("to_target") or not full):
+        return record
+    state.mkdir(parents=True, exist_ok=True)
+    stats = None
+    if done:
+        from tasks.envs import load_normalizer
+
+        stats = load_normalizer(state / "vecnormalize.pkl") if (state / "vecnormalize.pkl").exists() else None
+        if stats is not None:
+            stats.training = True
+    venv = factory.normalized(factory.make_vec(env_seed(seed, "train", done), state, append=bool(done)), stats=stats)
+    if done:
+        model = algo_class(ALGO).load(state / "model.zip", env=venv, device="cpu")  # HER: the buffer's env
+        model.load_replay_buffer(state / "replay_buffer.pkl")
+    else:
+        model = build_model(ALGO, hyper, venv, seed, None)
+        record = {"task": TASK, "algo": ALGO, "arm": arm, "seed": seed, "conf_file": str(ARMS[arm].relative_to(ROOT)),
+                  "hyper_overrides": dict(hyper_overrides or {}), "env_overrides": dict(env_overrides or {}),
+                  "target": f"success >= {TARGET_SUCCESS:.0%} and median final distance <= "
+                            f"{TARGET_MEDIAN_ERROR * 1e3:g} mm on held-out seeds {seeds.start}-{seeds.stop - 1}",
+                  "steps": 0, "wall_s": 0.0, "to_target": None, "evaluations": []}
+    wall = float(record["wall_s"])
+    while done < steps:
+        chunk = min(eval_every - done % eval_every, steps - done)
+        start = time.perf_counter()
+        model.learn(chunk, reset_num_timesteps=False, progress_bar=False)
+        wall += time.perf_counter() - start
+        done = int(model.num_timesteps)
+        start = time.perf_counter()
+        score = held_out(model, factory.make, seeds)
+        entry = {"steps": done, "wall_s": round(wall, 1), **score, "eval_wall_s": round(time.perf_counter() - start, 1),
+                 "load_avg_1min": round(os.getloadavg()[0], 2)}
+        record["evaluations"].append(entry)
+        record["steps"], record["wall_s"] = done, round(wall, 1)
+        record["steps_per_s"] = round(done / wall, 1) if wall else None
+        if record["to_target"] is None and meets(score["success_rate"], score["median_error_m"]):
+            record["to_target"] = {"steps": done, "wall_s": round(wall, 1)}
+        model.save(state / "model.zip")
+        model.save_replay_buffer(state / "replay_buffer.pkl")
+        if model.get_vec_normalize_env() is not None:
+            model.get_vec_normalize_env().save(str(state / "vecnormalize.pkl"))
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+        tmp.write_text(yaml.safe_dump(record, sort_keys=False))
+        os.replace(tmp, path)
+        print(f"{arm} seed {seed}: {done} steps, {wall:.0f} s: success {score['success_rate']:.0%}, median "
+              f"{score['median_error_m'] * 1e3:.2f} mm", flush=True)
+        if record["to_target"] is not None and not full:
+            break
+    venv.close()
+    return record
+
+
+def fmt_minutes(seconds: float | None) -> str:
+    return "-" if seconds is None else f"{seconds / 60:.1f} min"
+
+
+def report(records: Path = RECORDS, table: Path = TABLE) -> str:
+    """The table of every record under ``records``, written to ``table``; returns its text."""
+    lines = ["# HER-SAC against plain SAC on position (issue 28 section 7)", "",
+             "Generated by `benchmarks/her.py report` from `benchmarks/results/her_runs/`. Target: the learning "
+             f"table's, success >= {TARGET_SUCCESS:.0%} and median final distance <= {TARGET_MEDIAN_ERROR * 1e3:g} "
+             f"mm on the held-out episodes (seeds {HELD_OUT.start}-{HELD_OUT.stop - 1}), scored every 5,000 env "
+             "steps. Wall time is training only (evaluations excluded), on a shared 2-core machine: compare it "
+             "only between runs of similar load (the load average column); the steps are load-free.", "",
+             "| arm | seed | steps to target | wall time to target | last evaluation (steps: success, median "
+             "error) | training steps/s | mean load |",
+             "|---|---|---|---|---|---|---|"]
+    for path in sorted(Path(records).glob("*/seed_*.yml")):
+        r = yaml.safe_load(path.read_text())
+        evals = r.get("evaluations") or []
+        last = evals[-1] if evals else None
+        hit = r.get("to_target")
+        lines.append(
+            f"| {r['arm']} | {r['seed']} | {hit['steps']:,} | {fmt_minutes(hit['wall_s'])} |" if hit else
+            f"| {r['arm']} | {r['seed']} | not reached in {r['steps']:,} | - |")
+        lines[-1] += (f" {last['steps']:,}: {last['success_rate']:.0%}, {last['median_error_m'] * 1e3:.2f} mm |"
+                      if last else " - |")
+        load = np.mean([e["load_avg_1min"] for e in evals]) if evals else float("nan")
+        lines[-1] += f" {r.get('steps_per_s') or '-'} | {load:.1f} |"
+    text = "\n".join(lines) + "\n"
+    table.write_text(text)
+    return text
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("run", help="train one arm and seed (continues its state)")
+    p.add_argument("--arm", required=True, choices=sorted(ARMS))
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--steps", type=int, default=MAX_STEPS)
+    p.add_argument("--eval-every", type=int, default=5000)
+    p.add_argument("--full", action="store_true", help="train on after the target is met")
+    sub.add_parser("report", help=f"write {TABLE.relative_to(ROOT)}")
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "run":
+            run(args.arm, args.seed, args.steps, args.eval_every, args.full)
+        print(report())
+    except UsageError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,224 @@
+"""The position tasks as goal envs (magman_env.goal.GoalPosition) and the ``her`` recipe: Gymnasium's checker,
+``compute_reward`` against the env's own rewards (one transition and batches, with balls finishing), seeded
+determinism, the refusals, and a smoke run of the recipe through make train's code and through rl_zoo3."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from magman_env.control.registry import make_controller
+from magman_env.goal import GoalPosition
+from rewards.position import SPEED_TOLERANCE
+from tasks.catalogue import get_task
+
+ROOT = Path(__file__).resolve().parent.parent
+HER_SAC = ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml"
+#: a smoke run, not a result: episodes of 50 steps, updates from step 60 (after the first episode has ended,
+#: which HER needs to sample)
+SMOKE = {"learning_starts": 60, "batch_size": 16, "policy_kwargs": "dict(net_arch=[16, 16])"}
+
+
+def goal_env(task: str, **overrides: object) -> GoalPosition:
+    return GoalPosition(get_task(task).make(**overrides))
+
+
+def pid_rollout(env: GoalPosition, steps: int, seed: int) -> tuple[np.ndarray, np.ndarray, list[dict], np.ndarray]:
+    """(achieved goals, desired goals, infos, rewards) of ``steps`` steps of the PID on ``env`` (it finishes
+    episodes, so the done bonuses are in the rewards) after 30 random actions at the start of each episode."""
+    pid = make_controller("pid")
+    rng = np.random.default_rng(seed)
+    obs, _ = env.reset(seed=seed)
+    pid.reset(env.env)
+    n = env.n_balls
+    achieved, desired, infos, rewards = [], [], [], []
+    t = 0
+    for _ in range(steps):
+        # the PID reads the flat observation: each ball's row with its goal columns back
+        flat = np.hstack([obs["observation"].reshape(n, -1), obs["desired_goal"].reshape(n, 2)]).reshape(-1)
+        action = pid(flat) if t >= 30 else rng.uniform(env.action_space.low, env.action_space.high)
+        t += 1
+        obs, reward, terminated, truncated, info = env.step(action)
+        achieved.append(obs["achieved_goal"])
+        desired.append(obs["desired_goal"])
+        infos.append(info)
+        rewards.append(reward)
+        if terminated or truncated:
+            obs, _ = env.reset()
+            pid.reset(env.env)
+            t = 0
+    return np.array(achieved), np.array(desired), infos, np.array(rewards)
+
+
+@pytest.mark.parametrize("task", ["position", "position-2", "position-novel"])
+def test_goal_env_passes_gymnasiums_checker(task: str) -> None:
+    env = goal_env(task, max_episode_steps=8)
+    check_env(env, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    assert set(obs) == {"observation", "achieved_goal", "desired_goal"}
+    assert obs["achieved_goal"].shape == obs["desired_goal"].shape == (2 * env.n_balls,)
+
+
+@pytest.mark.parametrize("task", ["position", "position-precise", "position-2"])
+def test_compute_reward_is_the_envs_reward(task: str) -> None:
+    env = goal_env(task)
+    achieved, desired, infos, rewards = pid_rollout(env, 1500, seed=7)
+    assert sum(i["is_success"] for i in infos) >= 2  # the finish bonus (and ball_done) are exercised
+    for a, d, info, r in zip(achieved, desired, infos, rewards, strict=True):
+        assert env.compute_reward(a, d, info) == pytest.approx(r, abs=1e-12)
+    batched = env.compute_reward(achieved, desired, np.array(infos, dtype=object))  # as HerReplayBuffer gives
+    assert batched.shape == rewards.shape
+    np.testing.assert_allclose(batched, rewards, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(env.compute_terminated(achieved, desired, infos), [i["is_success"] for i in infos])
+
+
+def test_relabelled_goal_pays_the_finish_bonus_when_the_ball_is_at_rest() -> None:
+    """With the achieved goal as the desired one (what HER relabels with) the distance is 0: the reward is
+    -action + bonuses, and a ball counts as done exactly when it is slower than 1 cm/s."""
+    env = goal_env("position")
+    achieved, _, infos, _ = pid_rollout(env, 600, seed=3)
+    got = env.compute_reward(achieved, achieved, infos)
+    w = env.reward_weights
+    speed = np.array([np.hypot(*i["true_velocities"][0]) for i in infos])
+    action = np.array([i["reward_terms"]["action"] for i in infos])
+    expected = w["action"] * action + (w["ball_done"] + w["all_done"]) * (speed < SPEED_TOLERANCE)
+    assert (speed < SPEED_TOLERANCE).any() and (speed >= SPEED_TOLERANCE).any()
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
+
+
+def test_observation_is_the_envs_without_the_goal() -> None:
+    env = goal_env("position-2")
+    obs, info = env.reset(seed=5)
+    base = env.unwrapped
+    flat = base._delay.stack()  # the env's own observation of this reset
+    rows = base.observation_layout.objects(flat)
+    np.testing.assert_array_equal(obs["observation"], rows[:, :4].reshape(-1).astype(np.float32))
+    np.testing.assert_array_equal(obs["desired_goal"], base.goals.reshape(-1))
+    np.testing.assert_array_equal(obs["achieved_goal"], info["true_positions"].reshape(-1))
+    assert env.observation_layout.columns == ("x", "y", "vx", "vy")
+    assert env.observation_layout.size == obs["observation"].size
+
+
+def test_seeded_episodes_repeat() -> None:
+    actions = np.random.default_rng(0).uniform(-1, 1, (30, 2))
+    runs = []
+    for seed in (11, 11, 12):
+        env = goal_env("position")
+        env.action_space.seed(0)
+        obs, _ = env.reset(seed=seed)
+        trace = [obs]
+        for a in actions:
+            trace.append(env.step(a * env.action_space.high)[0])
+        runs.append(trace)
+    for x, y in zip(runs[0], runs[1], strict=True):
+        for key in x:
+            np.testing.assert_array_equal(x[key], y[key])
+    assert not np.array_equal(runs[0][0]["desired_goal"], runs[2][0]["desired_goal"])
+
+
+@pytest.mark.parametrize("task", ["position-delay", "position-real"])
+def test_hidden_state_is_refused(task: str) -> None:
+    with pytest.raises(ValueError, match="needs an exact observation") as exc:
+        goal_env(task)
+    assert "\n" not in str(exc.value)
+
+
+def test_bad_inputs_are_one_line() -> None:
+    with pytest.raises(ValueError, match="wraps a Position env"):
+        GoalPosition(get_task("shaping-nodyn").make())
+    env = goal_env("position")
+    obs, info = env.reset(seed=0)
+    with pytest.raises(ValueError, match="copy_info_dict=True"):  # HerReplayBuffer's default passes {}
+        env.compute_reward(obs["achieved_goal"][None], obs["desired_goal"][None], [{}])
+    with pytest.raises(ValueError, match=r"shape \(2,\) or \(B, 2\)"):
+        env.compute_reward(np.zeros(3), np.zeros(3), info)
+    with pytest.raises(ValueError, match="one info per transition"):
+        env.compute_reward(np.zeros((2, 2)), np.zeros((2, 2)), [info])
+
+
+def test_model_params_take_the_replay_buffer_keys() -> None:
+    from stable_baselines3 import HerReplayBuffer
+
+    from tasks.configs import load_hyperparams
+    from tasks.train import model_params
+
+    hyper = load_hyperparams("sac", "MagManTask/position-v0", HER_SAC)
+    params = model_params("sac", hyper, goal_env("position"))
+    assert params["replay_buffer_class"] is HerReplayBuffer
+    assert params["replay_buffer_kwargs"] == {"n_sampled_goal": 4, "goal_selection_strategy": "future",
+                                              "copy_info_dict": True}
+    assert hyper["replay_buffer_class"] == "HerReplayBuffer"  # the zoo entry itself is left as written
+    with pytest.raises(ValueError, match="replay_buffer_class 'Nope'; valid: ReplayBuffer"):
+        model_params("sac", {**hyper, "replay_buffer_class": "Nope"}, goal_env("position"))
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_her_recipe_trains_saves_and_evaluates(algo: str, tmp_path: Path) -> None:
+    from stable_baselines3 import HerReplayBuffer
+    from stable_baselines3.common.save_util import load_from_pkl
+
+    from tasks.configs import algo_class
+    from tasks.envs import EnvFactory
+    from tasks.evaluate import evaluate
+    from tasks.run_folder import RunFolder
+    from tasks.train import train
+
+    run = train("position", algo, seed=2000, steps=150, log_dir=tmp_path, eval_freq=150, eval_episodes=1,
+                progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
+                conf_file=ROOT / "zoo_configs" / "recipes" / "her" / f"{algo}.yml", hyper_overrides=SMOKE,
+                env_overrides={"max_episode_steps": 50})
+    folder = RunFolder.open(run)
+    buffer = load_from_pkl(folder.replay_buffer)
+    assert isinstance(buffer, HerReplayBuffer) and buffer.size() == 150 and buffer.copy_info_dict
+    assert buffer.infos[0, 0]["reward_terms"]  # the env's info is kept for compute_reward
+    # the saved model scored by the harness on the run's own env (dict observations, its VecNormalize)
+    model = algo_class(algo).load(folder.model, custom_objects={"replay_buffer_class": None,
+                                                                "replay_buffer_kwargs": {}})
+    from tasks.agent import Agent
+
+    summary = evaluate("position", model=model, seeds=range(2000, 2002), policy=Agent.open(run).policy(model),
+                       make_env=EnvFactory.from_run(folder).make)
+    assert summary["episodes"] == 2 and 0.0 <= summary["success_rate"] <= 1.0
+
+
+def test_evaluate_agent_scores_a_her_run(tmp_path: Path) -> None:
+    from tasks.agent import evaluate_agent
+    from tasks.train import train
+
+    run = train("position", "sac", seed=2000, steps=80, log_dir=tmp_path, eval_freq=80, eval_episodes=1,
+                progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, conf_file=HER_SAC,
+                hyper_overrides=SMOKE, env_overrides={"max_episode_steps": 50})
+    assert evaluate_agent(run, episodes=2)["episodes"] == 2
+
+
+def test_a_her_run_resumes_with_its_her_buffer(tmp_path: Path) -> None:
+    from stable_baselines3 import HerReplayBuffer
+
+    from tasks.run_folder import RunFolder
+    from tasks.train import _load_checkpoint, train
+
+    run = train("position", "sac", seed=2000, steps=60, log_dir=tmp_path, eval_freq=60, eval_episodes=1,
+                progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, conf_file=HER_SAC,
+                hyper_overrides=SMOKE, env_overrides={"max_episode_steps": 50})
+    run = train(None, resume=run, steps=90, progress_bar=False, rerun=False, checkpoint_freq=0, threads=1)
+    folder = RunFolder.open(run)
+    model, _ = _load_checkpoint(folder, "sac", folder.checkpoints()[-1])
+    assert model.num_timesteps == 90 and isinstance(model.replay_buffer, HerReplayBuffer)
+
+
+def test_rl_zoo_trains_the_her_recipe(tmp_path: Path) -> None:
+    pytest.importorskip("rl_zoo3")
+    cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "sac", "--env", "MagManTask/position-v0",
+           "--gym-packages", "tasks.catalogue", "--conf-file", str(HER_SAC), "-f", str(tmp_path),
+           "--eval-freq", "-1", "-n", "220", "--env-kwargs", "max_episode_steps:50", "--hyperparams",
+           "learning_starts:60", "batch_size:16", "policy_kwargs:dict(net_arch=[16, 16])"]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
+                          env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"})
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "n_updates" in done.stdout  # gradient steps on relabelled batches ran (logged after 4 episodes)
+    assert next(tmp_path.glob("sac/MagManTask-position-v0_1/*.zip"))
