@@ -86,9 +86,9 @@ readme: $(STAMP)
 baseline: $(STAMP)
 	$(PY) -m tasks.cli baseline --task $(TASK) --episodes $(EPISODES) --first-seed $(FIRST_SEED) $(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(COILS),--coils)
 
-# AGENT: an agent folder (benchmarks/agents/<task>/<algo>) or a run folder; TASK only when given.
+# AGENT: an agent folder (benchmarks/agents/<task>/<recipe>/<algo>) or a run folder; TASK only when given.
 evaluate: $(STAMP)
-	@test -n "$(AGENT)" || (echo "usage: make evaluate AGENT=benchmarks/agents/position/sac [TASK=] [EPISODES=20] [FIRST_SEED=1000] [PARAMS=\"key=value ...\"] [N_OBJECTS=5,10]" >&2 && exit 2)
+	@test -n "$(AGENT)" || (echo "usage: make evaluate AGENT=benchmarks/agents/position/scratch/sac [TASK=] [EPISODES=20] [FIRST_SEED=1000] [PARAMS=\"key=value ...\"] [N_OBJECTS=5,10]" >&2 && exit 2)
 	$(PY) -m tasks.cli evaluate --agent $(AGENT) $(if $(call given,TASK),--task $(TASK)) --episodes $(EPISODES) \
 		--first-seed $(FIRST_SEED) $(if $(PARAMS),--param $(PARAMS)) $(if $(N_OBJECTS),--n-objects $(N_OBJECTS))
 
@@ -117,7 +117,7 @@ compare: $(STAMP)
 		$(if $(RUNS),--runs $(RUNS))
 
 view: $(STAMP)
-	@test -n "$(RUN)$(AGENT)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1 | AGENT=benchmarks/agents/position/sac" >&2 && exit 2)
+	@test -n "$(RUN)$(AGENT)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1 | AGENT=benchmarks/agents/position/scratch/sac" >&2 && exit 2)
 	$(PY) -m tasks.cli view $(if $(AGENT),--agent $(AGENT) $(if $(call given,TASK),--task $(TASK)) $(if $(PARAMS),--param $(PARAMS)),--run $(RUN))
 
 view-web: $(STAMP)

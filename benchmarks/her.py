@@ -30,10 +30,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from tasks.errors import UsageError
 
-from tasks.errors import UsageError  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 TASK = "position"
 ALGO = "sac"

@@ -2,10 +2,11 @@
 
 A recipe is a set of zoo files, one per algorithm, in the RL Baselines3 Zoo's format and keyed by the task's
 registered id (``MagManTask/<task>-v0``), so ``python -m rl_zoo3.train --env MagManTask/shaping-v0 --conf-file
-zoo_configs/recipes/residual/sac.yml --gym-packages tasks.catalogue`` trains the same thing as ``make train
-TASK=shaping RECIPE=residual``. A recipe holds every key of the entries it has (algorithm, policy, the zoo's
-``env_wrapper`` for a teacher, ``actor_warmup``, budget); the ``scratch`` recipe is the plain
-``zoo_configs/<algo>.yml`` every task has.
+zoo_configs/recipes/residual/sac.yml --gym-packages tasks.catalogue tasks.residual_policy`` trains the same thing
+as ``make train TASK=shaping RECIPE=residual`` (the zoo cannot train entries with the project's own keys,
+``demonstrations``, ``actor_warmup`` and ``trained_agent``: the dagger and finetune recipes). A recipe holds every
+key of the entries it has (algorithm, policy, the zoo's ``env_wrapper`` for a teacher, ``actor_warmup``, budget);
+the ``scratch`` recipe is the plain ``zoo_configs/<algo>.yml`` every task has.
 
 Each task has a default recipe (:data:`DEFAULT_RECIPES`, else ``scratch``): the best one measured for it, what
 ``make train TASK=<task>`` trains.

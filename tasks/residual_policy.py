@@ -13,9 +13,9 @@ is called with gradients only there), so SB3's ``train`` runs unchanged. Decisio
 SAC pilots (seed 2000, shaping and mixing) fell 30 % in return within 5,000 steps of the actor's release.
 
 Importing the module adds the name to ``SAC.policy_aliases`` and ``TD3.policy_aliases`` (which DDPG shares);
-:mod:`tasks.catalogue` imports it, so ``make train``, sweeps and ``python -m rl_zoo3.train --gym-packages
-tasks.catalogue`` know it. Its models save and load as SB3's own (``SAC.load`` in a fresh process needs the
-import only for training on, not for ``predict``).
+:mod:`tasks.configs` imports it with the algorithms, so ``make train`` and sweeps know it, and ``python -m
+rl_zoo3.train --gym-packages tasks.catalogue tasks.residual_policy`` does. Its models save and load as SB3's
+own (``SAC.load`` in a fresh process needs the import only for training on, not for ``predict``).
 """
 
 from __future__ import annotations

@@ -167,7 +167,7 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
     demo = {"expert": "planner", "iterations": 3, "episodes": 2, "grad_steps": 40, "batch_size": 64}
     kwargs: dict[str, Any] = {"seed": 0, "steps": 10, "eval_freq": 1000, "eval_episodes": 1, "progress_bar": False,
                               "rerun": False, "hyper_overrides": {**TINY, "demonstrations": demo}}
-    whole = train("shaping-nodyn", "sac", log_dir=tmp_path / "whole", **kwargs, recipe="scratch")
+    whole = train("shaping-nodyn", "sac", log_dir=tmp_path / "whole", **kwargs, recipe="dagger")
 
     save = demonstrations._save_state
     saved: list[int] = []
@@ -182,7 +182,7 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
     # laid out as the learning benchmark lays out seed 0's runs of the task's default recipe (dagger), so that its
     # worker resumes it
     stopped = train("shaping-nodyn", "sac", log_dir=tmp_path / "bench" / "seed_0" / "dagger", **kwargs,
-                    recipe="scratch")
+                    recipe="dagger")
     assert saved == [0]
     assert demonstrations.has_state(stopped) and not (stopped / "demonstrations.yml").exists()
     assert not list(stopped.glob("*.zip"))  # no model yet: only the finished iteration is kept

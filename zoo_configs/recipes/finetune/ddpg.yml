@@ -3,7 +3,8 @@
 # its hyperparameters are unchanged (the anchors of zoo_configs/ddpg.yml resolved).
 
 # Fine-tuning (issue 13): the shipped no-dynamics agent's networks continue on the hierarchy (the zoo's
-# --trained-agent; `make train TASK=shaping-hier-mean RECIPE=finetune`). rl_zoo3 does not read `trained_agent`: give it -i.
+# --trained-agent; `make train TASK=shaping-hier-mean RECIPE=finetune`). rl_zoo3 cannot train this entry: it passes the
+# project's keys (trained_agent, actor_warmup) to SB3, which refuses them; train it with make train.
 # (no DDPG shaping-nodyn agent is shipped yet: this entry names where it will be.)
 # (was shaping-hier-ft)
 MagManTask/shaping-hier-mean-v0:

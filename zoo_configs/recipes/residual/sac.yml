@@ -1,7 +1,8 @@
 # Recipe "residual" (issue 29; tasks/recipes.py): the task's classical teacher plus a learned residual.
 # RL Baselines3 Zoo format, keyed by the task's id; `make train TASK=<task> RECIPE=residual` and
 # `python -m rl_zoo3.train --env MagManTask/<task>-v0 --conf-file zoo_configs/recipes/residual/sac.yml
-#  --gym-packages tasks.catalogue` read the same entry.
+#  --gym-packages tasks.catalogue tasks.residual_policy tasks.set_policy` read the same entry (the two policy
+#  modules add ResidualPolicy and SetPolicy to SB3's policy names; the catalogue alone registers the tasks).
 # - env_wrapper: magman_env.residual.ResidualAction runs the teacher inside the env: the action is the teacher's
 #   plus scale x half-range x r, r in [-1, 1]; residual_cost c subtracts c x mean(r^2) from each reward.
 # - policy ResidualPolicy (tasks/residual_policy.py): the actor starts at r = 0 (the teacher exactly), SAC's

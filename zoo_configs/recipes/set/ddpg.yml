@@ -6,7 +6,7 @@
 # number of objects, trained over a range of counts (VariableObjects) and scored per count with
 # `python -m tasks.cli evaluate --agent RUN --n-objects 5,10,15,20`. The ids below are the variable-count tasks
 # the issue's targets need; they train once tasks/catalogue.py defines them (see README "Object-set policies").
-# On an existing task: `python -m tasks.cli train --task shaping-nodyn --hyperparams policy=SetPolicy`.
+# On an existing task: `python -m tasks.cli train --task shaping-nodyn --recipe scratch --hyperparams policy=SetPolicy`.
 # net_arch: the per-object widths (encoder, head and critic alike); normalize and frame_stack are refused.
 # (was position-1to5-set)
 MagManTask/position-1to5-v0:
