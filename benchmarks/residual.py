@@ -153,7 +153,10 @@ def ship_agent(record: dict[str, Any], log_dirs: tuple[Path, ...] = ()) -> Path 
              "episodes": count, "first_seed": first, "normalised_score": record["score"],
              "teacher": {"policy": record["teacher"], "normalised_score": record["teacher_score"]},
              "classical": {"policy": record["classical"], "normalised_score": record["classical_score"]}}
-    return ship(runs[-1].path, agent_dir(task, RECIPE, algo), score)
+    dest = agent_dir(task, RECIPE, algo)
+    if (dest / "score.yml").is_file() and load_file(dest / "score.yml") == score:
+        return None  # shipped already (a model saved again would change only the zip's bytes)
+    return ship(runs[-1].path, dest, score)
 
 
 def _records() -> list[dict[str, Any]]:
