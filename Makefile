@@ -92,16 +92,19 @@ evaluate: $(STAMP)
 	$(PY) -m tasks.cli evaluate --agent $(AGENT) $(if $(call given,TASK),--task $(TASK)) --episodes $(EPISODES) \
 		--first-seed $(FIRST_SEED) $(if $(PARAMS),--param $(PARAMS)) $(if $(N_OBJECTS),--n-objects $(N_OBJECTS))
 
-# The learning benchmark (benchmarks/learning.py): TASKS are setting names (default all), runs under
-# logs/learning/, resumable; the table is benchmarks/results/learning.md. WORKERS defaults to 2 here. STEPS (>= 1)
-# trains to STEPS instead of each setting's budget: such runs are scored but neither recorded nor shipped.
+# The learning benchmark (benchmarks/learning.py, docs/learning-benchmark.md): the matrix of
+# benchmarks/learning_matrix.yml. TASKS: rows or tasks (default all); RECIPES: only these recipes; ALGOS / SEEDS:
+# only these algorithms / seeds 0..SEEDS-1 (default each row's own); WORKERS (default 2 here) share one job queue
+# (SQLite under logs/learning/, or STORAGE / MAGMAN_STORAGE for many machines); REPORT=1: the report only. STEPS
+# (>= 1) trains to STEPS instead of each row's budget: such runs are scored but neither recorded nor shipped.
 learn: $(STAMP)
-	$(PY) benchmarks/learning.py $(if $(TASKS),--settings $(TASKS)) --algos $(ALGOS) --seeds $(SEEDS) \
-		--workers $(if $(call given,WORKERS),$(WORKERS),2) $(if $(STEPS),--steps $(STEPS))
+	$(PY) benchmarks/learning.py $(if $(TASKS),--settings $(TASKS)) $(if $(RECIPES),--recipes $(RECIPES)) \
+		$(if $(call given,ALGOS),--algos $(ALGOS)) $(if $(call given,SEEDS),--seeds $(SEEDS)) \
+		--workers $(if $(call given,WORKERS),$(WORKERS),2) $(if $(STEPS),--steps $(STEPS)) $(if $(REPORT),--report-only)
 
 # STORAGE (a database URL, password included; default the environment's MAGMAN_STORAGE) reaches sweep and report
 # through the environment as MAGMAN_STORAGE, never on the command line make prints.
-sweep report: export MAGMAN_STORAGE = $(STORAGE)
+sweep report learn: export MAGMAN_STORAGE = $(STORAGE)
 sweep: $(STAMP)
 	$(PY) -m tasks.cli sweep --spec $(SWEEP) --workers $(WORKERS) $(if $(filter command line,$(origin TASK)),--task $(TASK)) \
 		$(if $(THREADS),--threads $(THREADS))

@@ -3,9 +3,10 @@
 the evaluation harness on held-out episodes, reported as ``benchmarks/results/learning.md`` (the summary) and one
 page per task under ``benchmarks/results/learning/``. See ``docs/learning-benchmark.md``.
 
-Run: ``make learn [TASKS="position shaping"] [ALGOS="sac ddpg"] [SEEDS=3] [WORKERS=2] [STEPS=N] [STORAGE=URL]``, or
-``.venv/bin/python benchmarks/learning.py --settings ... --workers 2``; ``--report-only`` writes the report from
-whatever runs and records exist. The code is the package :mod:`tasks.learning`.
+Run: ``make learn [TASKS="position shaping"] [RECIPES="scratch dagger"] [ALGOS="sac ddpg"] [SEEDS=3] [WORKERS=2]
+[STEPS=N] [STORAGE=URL]``, or ``.venv/bin/python benchmarks/learning.py --settings ... --recipes ... --workers 2``;
+``--report-only`` writes the report from whatever runs and records exist; ``--worker`` is one worker (another
+machine's, with the same ``--storage`` / ``MAGMAN_STORAGE``). The code is the package :mod:`tasks.learning`.
 """
 
 from __future__ import annotations

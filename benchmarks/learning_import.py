@@ -63,14 +63,19 @@ def parse_wall(text: str) -> float | None:
 
 
 def setting_of(label: str, task: str) -> Setting:
+    """The row of ``label`` whose task (an old table's second column, maybe an old method-task name) or recipe (a
+    task page's second column) is ``task``."""
     for setting in SETTINGS.values():
-        if setting.label == label and setting.task in (task, split_legacy(task)[0]):
+        if setting.label == label and (setting.task in (task, split_legacy(task)[0]) or setting.recipe == task):
             return setting
-    raise SystemExit(f"no setting with label {label!r} and task {task!r}")
+    raise SystemExit(f"no setting with label {label!r} and task or recipe {task!r}")
 
 
 def rows_of(table: str) -> list[list[str]]:
-    lines = [line for line in table.splitlines() if line.startswith("| ") and not line.startswith("| setting |")]
+    """The body rows of a table: the learning table before issue 28 (``| setting | ...``) or a task page
+    (``| row | recipe | ...``, the same 13 columns with the recipe for the task)."""
+    lines = [line for line in table.splitlines() if line.startswith("| ")
+             and not line.startswith(("| setting |", "| row |"))]
     return [line.strip().strip("|").split(" | ") for line in lines]
 
 
@@ -79,7 +84,7 @@ def import_table(table: str, rev: str, results: Path, agents: Path,
     """Write the records and references of ``table`` (``known_errors``: :data:`KNOWN_ERRORS` by default);
     returns (records written, references added)."""
     known_errors = KNOWN_ERRORS if known_errors is None else known_errors
-    header = re.search(r"on (\d+) episodes, seeds (\d+)-", table)
+    header = re.search(r"on (\d+) (?:held-out )?episodes,? \(?seeds (\d+)-", table)
     episodes, first_seed = (int(header.group(1)), int(header.group(2))) if header else (EPISODES, FIRST_SEED)
     records: dict[tuple[str, str, int], dict[str, Any]] = {}
     references = read_references(results)

@@ -5,10 +5,11 @@ Spec (YAML)::
 
     study: position-arch          # name of the Optuna study (and of logs/sweeps/<study>/)
     task: position                # a catalogue task
+    recipe: scratch               # whose zoo entries the trials start from (default scratch: zoo_configs/<algo>.yml)
     n_timesteps: 20000            # per seed
     seeds: [0, 1, 2]
     eval_episodes: 5
-    hyperparams: {learning_starts: 1000}     # fixed overrides of zoo_configs/<algo>.yml
+    hyperparams: {learning_starts: 1000}     # fixed overrides of the recipe's entry
     grid:                         # either a grid ...
       algo: [sac, ddpg]           # any of sac, ddpg, tqc, crossq (tasks.configs.ALGOS)
       net_arch: [[32, 64, 32], [256, 256, 256]]
@@ -24,10 +25,12 @@ Spec (YAML)::
 Storage: a local SQLite file ``logs/sweeps/<study>/study.db`` by default, or any SQLAlchemy URL (PostgreSQL for
 many machines), given as ``--storage`` or in the environment as ``MAGMAN_STORAGE`` (``make sweep STORAGE=...``
 passes it so, and workers get it so: a password stays off printed and ``ps`` command lines). A worker runs a
-grid point only after claiming it in a claims table beside the study
-(:mod:`tasks.claims`), so two workers never run the same point. Workers send heartbeats: a killed worker's
-trial goes stale and is marked FAIL by the next worker that looks; its point is released and run again (up to
-3 failures a point); sampled trials are retried by Optuna's ``RetryHeartbeatStaleTrialCallback``.
+grid point only after claiming it in the shared job queue (:mod:`tasks.scheduler`, queue ``sweep:<study>``, in
+the study's own database; the learning benchmark's cells are claimed the same way), so two workers never run
+the same point. A worker stamps its point's heartbeat while it runs it, and Optuna's trial heartbeat too: a
+killed worker's trial goes stale and is marked FAIL by the next worker that looks, and its point is taken over
+once its stamp is older than the grace period, and run again (up to 3 attempts a point); sampled trials are
+retried by Optuna's ``RetryHeartbeatStaleTrialCallback``.
 
 The spec is read with :mod:`tasks.yaml_io` (``1e-3`` is a number) and checked before the first trial: the types
 and ranges of the search space, hyperparameter names against the algorithm, every value a trial can get (each
@@ -61,7 +64,6 @@ from optuna.storages import RDBStorage, fail_stale_trials
 from optuna.trial import TrialState
 
 from tasks.catalogue import get_task
-from tasks.claims import Claims
 from tasks.configs import (
     NUMBERS,
     algo_class,
@@ -73,6 +75,8 @@ from tasks.configs import (
     validate_hyperparams,
 )
 from tasks.errors import Parser, UsageError, one_line
+from tasks.recipes import SCRATCH, get_recipe, recipe_conf_file
+from tasks.scheduler import FAILED, RUNNING, Heartbeat, JobQueue, worker_id
 from tasks.threads import DEFAULT_THREADS, set_threads, thread_env
 from tasks.train import LOG_DIR, train
 from tasks.yaml_io import load_file
@@ -83,8 +87,8 @@ except ImportError:  # pragma: no cover - older optuna
     from optuna.storages import RetryFailedTrialCallback as RetryCallback
 
 warnings.filterwarnings("ignore", category=ExperimentalWarning)  # heartbeats and stale-trial retries
-SPEC_KEYS = {"study", "task", "n_timesteps", "seeds", "eval_episodes", "hyperparams", "grid", "algo", "sampler",
-             "n_trials", "pruner", "search_space", "eval_freq", "max_failures"}
+SPEC_KEYS = {"study", "task", "recipe", "n_timesteps", "seeds", "eval_episodes", "hyperparams", "grid", "algo",
+             "sampler", "n_trials", "pruner", "search_space", "eval_freq", "max_failures"}
 SAMPLERS = ("tpe", "random")
 PRUNERS = ("median", "none")
 DIST_KEYS = {"float": {"type", "low", "high", "log", "step"}, "int": {"type", "low", "high", "log", "step"},
@@ -186,7 +190,9 @@ def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
     get_task(spec["task"])
     if ("grid" in spec) == ("search_space" in spec):
         raise UsageError(f"{where}give exactly one of 'grid' or 'search_space'")
-    spec = {"seeds": [0], "eval_episodes": 5, "hyperparams": {}, "max_failures": MAX_FAILURES, **spec}
+    spec = {"seeds": [0], "eval_episodes": 5, "hyperparams": {}, "max_failures": MAX_FAILURES, "recipe": SCRATCH,
+            **spec}
+    get_recipe(str(spec["recipe"]))
     for key, minimum in (("n_timesteps", 1), ("eval_episodes", 1), ("eval_freq", 1), ("n_trials", 1),
                          ("max_failures", 1)):
         if key in spec:
@@ -229,7 +235,8 @@ def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
         algo = params.pop("algo", spec.get("algo", "sac"))
         from tasks.configs import task_hyperparams
 
-        hyper = {**task_hyperparams(algo, spec["task"]), **trial_hyper(spec, params)}
+        conf = recipe_conf_file(spec["task"], algo, spec["recipe"])[1]
+        hyper = {**task_hyperparams(algo, spec["task"], conf), **trial_hyper(spec, params)}
         validate_hyperparams(algo, hyper, f"{where}the trial {point}")
     return spec
 
@@ -324,19 +331,12 @@ def _storage_error(url: str, exc: Exception) -> UsageError:
 
 
 def storage_for(spec: dict[str, Any], url: str | None, log_dir: Path) -> RDBStorage:
-    """The study's storage with heartbeats; a stale grid trial releases its claim, a stale sampled trial is
-    re-enqueued. An unreachable or bad URL is one :class:`UsageError` line."""
+    """The study's storage with heartbeats: a stale trial is marked FAIL (a grid point's job is then taken over
+    through the job queue, :func:`work_grid`), a stale sampled trial re-enqueued. An unreachable or bad URL is one
+    :class:`UsageError` line."""
     url = storage_url(spec, url, log_dir)
     try:
-        if "grid" in spec:
-            claims = Claims(url, spec["study"])
-
-            def release(study: optuna.Study, trial: optuna.trial.FrozenTrial) -> None:
-                claims.release_trial(trial.number)
-
-            callback: Any = release
-        else:
-            callback = RetryCallback(max_retry=MAX_RETRY)
+        callback: Any = None if "grid" in spec else RetryCallback(max_retry=MAX_RETRY)
         engine_kwargs: dict[str, Any] | None = None
         if url.startswith("postgresql"):
             engine_kwargs = {"pool_pre_ping": True, "connect_args": {"connect_timeout": 10}}
@@ -410,8 +410,8 @@ def point_key(point: dict[str, Any]) -> str:
     return json.dumps(point, sort_keys=True)
 
 
-def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = None,
-                  point: dict[str, Any] | None = None, threads: int = DEFAULT_THREADS):  # type: ignore[no-untyped-def]
+def objective_for(spec: dict[str, Any], log_dir: Path, point: dict[str, Any] | None = None,
+                  threads: int = DEFAULT_THREADS):  # type: ignore[no-untyped-def]
     def objective(trial: optuna.Trial) -> float:
         try:
             return run_trial(trial)
@@ -424,8 +424,7 @@ def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = N
             raise
 
     def run_trial(trial: optuna.Trial) -> float:
-        if claims is not None and point is not None:
-            claims.attach(point_key(point), trial.number)
+        if point is not None:
             trial.set_user_attr("grid_point", point_key(point))
         params = {k: decode(k, v) for k, v in suggest(trial, spec).items()}
         algo = params.pop("algo", spec.get("algo", "sac"))
@@ -439,7 +438,7 @@ def objective_for(spec: dict[str, Any], log_dir: Path, claims: Claims | None = N
             run = train(spec["task"], algo, int(seed), int(spec["n_timesteps"]), log_dir=folder,
                         eval_freq=int(spec.get("eval_freq", max(1, int(spec["n_timesteps"]) // 4))),
                         eval_episodes=int(spec["eval_episodes"]), progress_bar=False, hyper_overrides=hyper,
-                        threads=threads)
+                        threads=threads, recipe=spec["recipe"])
             timing = load_file(run / "timing.yml")
             steps += timing["num_timesteps"]
             wall += timing["wall_s"]
@@ -500,45 +499,55 @@ def _check_failures(study: optuna.Study, spec: dict[str, Any]) -> None:
         raise UsageError(message)
 
 
+def grid_queue(spec: dict[str, Any], url: str) -> JobQueue:
+    """The job queue of the study's grid points (``sweep:<study>``, keys :func:`point_key`) in its database."""
+    return JobQueue(url, f"sweep:{spec['study']}")
+
+
 def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0,
               threads: int = DEFAULT_THREADS) -> None:
-    """One grid worker: claim a free point, run it, until every point is complete (or failed 3 times)."""
+    """One grid worker: claim a point in the job queue (:mod:`tasks.scheduler`), run its trial under a heartbeat,
+    until no point is pending or held by a live worker. A point whose trial failed with an error goes back to the
+    queue until it has been tried :data:`MAX_RETRY` times; a point whose worker died (its heartbeat older than the
+    grace period) is taken over. :class:`UsageError` when points are left failed."""
     study = create_study(spec, storage)
-    claims = Claims(storage.url, spec["study"])
+    queue = grid_queue(spec, str(storage.url))
     base_sampler = study.sampler
-    points = grid_points(spec)
+    keys = [point_key(p) for p in grid_points(spec)]
+    queue.add(keys)
+    me = worker_id()
     while True:
         _check_failures(study, spec)
-        fail_stale_trials(study)  # a dead worker's trial: FAIL, and its claim is released
-        claims.release_orphans(GRACE_S + 30.0)
-        trials = study.get_trials(deepcopy=False)
-        complete = {point_key(t.params) for t in trials if t.state == TrialState.COMPLETE}
-        failures: dict[str, int] = {}
-        for t in trials:
-            if t.state == TrialState.FAIL:
-                failures[point_key(t.params)] = failures.get(point_key(t.params), 0) + 1
-        todo = [p for p in points if point_key(p) not in complete and failures.get(point_key(p), 0) < MAX_RETRY]
-        if not todo:
-            given_up = [p for p in points if point_key(p) not in complete]
+        fail_stale_trials(study)  # a dead worker's trial: FAIL (its point is taken over below, once stale)
+        key = queue.claim(me, float(GRACE_S), keys)
+        if key is None:
+            jobs = queue.jobs()
+            if any(jobs[k].state == RUNNING for k in keys):
+                time.sleep(poll_s)  # others are busy; a dead one's point comes back once its heartbeat is stale
+                continue
+            given_up = [k for k in keys if jobs[k].state == FAILED]
             if given_up:
                 errors = failed_with_error(study)
                 first = f"; the first error: {errors[0].user_attrs['error']}" if errors else ""
                 raise UsageError(f"study {spec['study']}: {len(given_up)} grid point(s) failed {MAX_RETRY} times "
                                  f"({given_up[0]}, ...){first}")
             return
-        held = claims.held()
-        free = [p for p in todo if point_key(p) not in held]
-        if not free:
-            time.sleep(poll_s)  # others are busy; their trials may yet go stale and come back
+        complete = [t for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+                    if point_key(t.params) == key]
+        if complete:  # run before the queue knew it (a study older than its queue)
+            queue.finish(key, me, str(complete[0].number))
             continue
-        point = free[0]
-        if not claims.claim(point_key(point)):
-            continue  # another worker was faster
+        point = json.loads(key)
         study.sampler = optuna.samplers.PartialFixedSampler(point, base_sampler)
-        optimize_one(study, objective_for(spec, log_dir, claims, point, threads))
-        last = study.get_trials(deepcopy=False)[-1]
-        if last.state == TrialState.FAIL and last.user_attrs.get("grid_point") == point_key(point):
-            claims.release(point_key(point))  # an error, not a crash: free the point for another try
+        with Heartbeat(queue, key, me, float(HEARTBEAT_S)):
+            optimize_one(study, objective_for(spec, log_dir, point, threads))
+        mine = [t for t in study.get_trials(deepcopy=False) if t.user_attrs.get("grid_point") == key]
+        last = mine[-1] if mine else None
+        if last is not None and last.state == TrialState.COMPLETE:
+            queue.finish(key, me, str(last.number))
+        else:  # an error, not a crash: the point back in the queue for another try
+            error = last.user_attrs.get("error", "no trial") if last is not None else "no trial"
+            queue.fail(key, me, str(error), max_attempts=MAX_RETRY)
 
 
 def work(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0,

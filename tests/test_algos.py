@@ -189,14 +189,9 @@ def test_policy_cost_counts_the_flops_of_an_update() -> None:
     """benchmarks/policy_cost.py: an update's FLOPs grow with the networks, and the matmul rate is measured."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
+    from benchmarks import policy_cost
     from tasks.catalogue import get_task
     from tasks.train import build_model
-
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    try:
-        import policy_cost
-    finally:
-        sys.path.remove(str(ROOT / "benchmarks"))
     assert policy_cost.matmul_rate(sizes=(64,), seconds=0.01) > 1e7
     flops = []
     for width in (16, 64):

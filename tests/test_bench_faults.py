@@ -1,60 +1,69 @@
-"""Issue 27's faults of the learning benchmark and the Makefile: corrupt records are one line naming the file
-(the table lists them and goes on; the scheduler leaves them alone and exits 1), STEPS < 1 is refused, a record
-counts only at the setting's budget, workers die with their scheduler, stale pid files go, SIGTERM exits 143,
-and make prints no storage password."""
+"""Issue 27's faults of the learning benchmark and the Makefile, on the matrix and the job queue of issue 28: corrupt
+records are one line naming the file (the report lists them and goes on; a worker leaves them alone and exits 1),
+STEPS < 1 is refused, a record counts only at the row's budget, a claim whose heartbeat went stale is taken over,
+two workers and a kill -9 lose no cell and run none twice (SQLite, and PostgreSQL where a server is given), workers
+die with their scheduler and give their cell back, SIGTERM exits 143 and Ctrl-C 130, and make prints no storage
+password."""
 
 from __future__ import annotations
 
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
+import uuid
 from pathlib import Path
 
 import pytest
 import yaml
 
+from tasks.learning import cli
+from tasks.learning.matrix import Cell, load_matrix
+from tasks.learning.records import RecordError, is_complete, read_record, record_path, write_record
+from tasks.learning.report import write_report
+from tasks.learning.runner import recorded, status_of
+from tasks.scheduler import Heartbeat, JobQueue, sqlite_url
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-import learning  # noqa: E402
-from learning_record import RecordError, read_record, record_path, write_record  # noqa: E402
-
 BUDGET = 300
 HYPER = json.dumps({"learning_starts": 100, "batch_size": 16, "buffer_size": 2000,
                     "policy_kwargs": {"net_arch": [16, 16]}, "n_timesteps": BUDGET})
+CELL = Cell("position", "scratch", "sac", 0)
+ROW = load_matrix()["position"]
 
 
 def _record(results: Path, steps: int, seed: int = 0) -> Path:
-    """A valid record of position / sac trained to ``steps``."""
+    """A valid record of position / scratch / sac trained to ``steps``."""
     score = {"setting": "position", "steps": steps, "episodes": 2, "first_seed": 1000, "params": {},
              "n_objects": None, "success_rate": 1.0, "final_loss": 0.001, "final_loss_median": 0.001,
              "normalised_score": None, "to_target_s": None}
     fields = {"steps": steps, "total": steps, "budget": steps, "demo_steps": 0, "policy": "SAC (2x16)",
               "wall_s": 12.0, "source": "test", "curve": {"steps": [100, 200], "reward": [-3.0, -1.0]}}
-    write_record(results, "position", "sac", seed, fields, {"position": score})
-    return record_path(results, "position", "sac", seed)
+    write_record(results, "position", "scratch", "sac", seed, fields, {"position": score})
+    return record_path(results, "position", "scratch", "sac", seed)
 
 
 def _references(results: Path) -> None:
-    """The classical reference the table needs, so that no test scores the PID."""
+    """The classical reference the report needs, so that no test scores the PID."""
     results.mkdir(parents=True, exist_ok=True)
     key = "position|position|{}|2|1000"
     (results / "learning_references.yml").write_text(yaml.safe_dump(
         {key: {"policy": "pid", "success_rate": 1.0, "final_loss_median": 0.001, "normalised_score": None}}))
 
 
-def _argv(base: Path, *extra: str) -> list[str]:
-    return ["--settings", "position", "--algos", "sac", "--seeds", "1", "--workers", "1", "--episodes", "2",
+def _argv(base: Path, *extra: str, hyper: str = HYPER, seeds: int = 1) -> list[str]:
+    return ["--settings", "position", "--algos", "sac", "--seeds", str(seeds), "--workers", "1", "--episodes", "2",
             "--log-dir", str(base / "logs"), "--results", str(base / "results"), "--agents", str(base / "agents"),
-            "--hyperparams", HYPER, "--poll", "0.2", "--no-figures", *extra]
+            "--hyperparams", hyper, "--poll", "0.2", "--no-figures", *extra]
 
 
 def _row(base: Path) -> str:
-    table = (base / "results" / "learning.md").read_text()
-    return next(line for line in table.splitlines() if line.startswith("| position, 1 ball"))
+    """The position row of the position task's page."""
+    page = (base / "results" / "learning" / "position.md").read_text()
+    return next(line for line in page.splitlines() if line.startswith("| position, 1 ball"))
 
 
 # --- corrupt records -----------------------------------------------------------------------------------------
@@ -77,7 +86,7 @@ def test_a_corrupt_record_is_one_line_naming_its_file(tmp_path: Path, kind: str)
     path = _record(tmp_path, BUDGET)
     path.write_text(CORRUPT[kind](path))
     with pytest.raises(RecordError) as info:
-        read_record(tmp_path, "position", "sac", 0)
+        read_record(tmp_path, "position", "scratch", "sac", 0)
     message = str(info.value)
     assert str(path) in message and "\n" not in message and ("corrupt" in message or "not valid YAML" in message)
 
@@ -88,7 +97,7 @@ def test_the_report_lists_a_corrupt_record_and_goes_on(tmp_path: Path, kind: str
     _references(tmp_path / "results")
     path = _record(tmp_path / "results", BUDGET)
     path.write_text(CORRUPT[kind](path))
-    assert learning.main(_argv(tmp_path, "--report-only", "--no-score")) == 0
+    assert cli.main(_argv(tmp_path, "--report-only", "--no-score")) == 0
     err = capsys.readouterr().err
     assert "Traceback" not in err
     assert [line for line in err.splitlines() if line.strip()] == [
@@ -96,22 +105,23 @@ def test_the_report_lists_a_corrupt_record_and_goes_on(tmp_path: Path, kind: str
     assert "0/1 done; seed 0 corrupt record" in _row(tmp_path) and "not started" not in _row(tmp_path)
 
 
-def test_the_scheduler_leaves_a_corrupt_record_alone_and_exits_1(tmp_path: Path,
-                                                                 capsys: pytest.CaptureFixture) -> None:
+def test_the_worker_leaves_a_corrupt_record_alone_and_exits_1(tmp_path: Path, capfd: pytest.CaptureFixture) -> None:
     _references(tmp_path / "results")
     path = _record(tmp_path / "results", BUDGET)
     path.write_text("steps: [1, 2\n")
-    assert learning.main(_argv(tmp_path)) == 1
-    err = capsys.readouterr().err
+    assert cli.main(_argv(tmp_path)) == 1
+    err = capfd.readouterr().err
     assert "Traceback" not in err and str(path) in err
     assert path.read_text() == "steps: [1, 2\n"  # not overwritten, nothing trained
-    assert not list((tmp_path / "logs").glob("seed_0/sac/MagManTask-*"))
+    assert not list((tmp_path / "logs").glob("seed_0/scratch/sac/MagManTask-*"))
+    job = JobQueue(sqlite_url(tmp_path / "logs" / "queue.db"), cli.QUEUE).jobs()[CELL.key]
+    assert job.state == "failed" and str(path) in (job.error or "")
 
 
 def test_a_corrupt_references_file_is_one_line_and_status_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     (tmp_path / "results").mkdir()
     (tmp_path / "results" / "learning_references.yml").write_text("- just\n- a list\n")
-    assert learning.main(_argv(tmp_path, "--report-only", "--no-score")) == 2
+    assert cli.main(_argv(tmp_path, "--report-only", "--no-score")) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("learning.py: error: ") and "learning_references.yml" in err and "\n" not in err
 
@@ -120,7 +130,7 @@ def test_a_corrupt_references_file_is_one_line_and_status_2(tmp_path: Path, caps
 @pytest.mark.parametrize("steps", ["0", "-5"])
 def test_steps_below_one_are_refused(tmp_path: Path, steps: str, capsys: pytest.CaptureFixture) -> None:
     with pytest.raises(SystemExit) as info:
-        learning.main(_argv(tmp_path, "--steps", steps))
+        cli.main(_argv(tmp_path, "--steps", steps))
     assert info.value.code == 2
     err = capsys.readouterr().err.strip()
     assert err == ("learning.py: error: --steps (STEPS) is every run's total of env steps, an integer >= 1 "
@@ -135,35 +145,126 @@ def test_make_learn_refuses_steps_0(tmp_path: Path) -> None:
     assert "learning.py: error: --steps (STEPS)" in proc.stderr and "Traceback" not in proc.stderr
 
 
-def test_a_record_of_another_budget_is_not_the_settings_result(tmp_path: Path) -> None:
-    """A run trained with STEPS=200 records its budget: it is complete at 200, but not for a setting of 300 (the
-    scheduler trains that again, the table does not count it)."""
-    from learning_record import is_complete
-
+def test_a_record_of_another_budget_is_not_the_rows_result(tmp_path: Path) -> None:
+    """A run trained with STEPS=200 records its budget: it is complete at 200, but not for a row of 300 (the
+    scheduler trains that again, the report does not count it)."""
     results = tmp_path / "results"
     _record(results, 200)
-    record = read_record(results, "position", "sac", 0)
+    record = read_record(results, "position", "scratch", "sac", 0)
     assert record["budget"] == 200 and is_complete(record, 200) and not is_complete(record, BUDGET)
-    assert not learning.recorded(results, "position", "sac", 0, BUDGET)
-    assert learning.status_of(tmp_path / "logs", "position", "sac", 0, BUDGET, results) == ("recorded off budget",
-                                                                                          None)
+    assert not recorded(results, CELL, BUDGET)
+    assert status_of(tmp_path / "logs", CELL, BUDGET, results) == ("recorded off budget", None)
     _references(results)
-    learning.write_report([learning.SETTINGS["position"]], ["sac"], [0], BUDGET, tmp_path / "logs", results, 2,
-                          figures=False, score_missing=False)
+    write_report([ROW], ["sac"], 1, BUDGET, tmp_path / "logs", results, 2, figures=False, score_missing=False)
     row = _row(tmp_path)
     assert "0/1 done; seed 0 recorded at 200 steps, not the budget of 300: not counted" in row
     assert row.split(" | ")[4:8] == ["300", "-", "-", "-"]  # steps, walls, result
+    summary = (results / "learning.md").read_text()
+    assert "| [position](learning/position.md) |" in summary and "not run" in summary
     _record(results, BUDGET)  # at the budget it counts
-    learning.write_report([learning.SETTINGS["position"]], ["sac"], [0], BUDGET, tmp_path / "logs", results, 2,
-                          figures=False, score_missing=False)
+    write_report([ROW], ["sac"], 1, BUDGET, tmp_path / "logs", results, 2, figures=False, score_missing=False)
     assert "1/1 done" in _row(tmp_path) and _row(tmp_path).split(" | ")[7].startswith("100% (100% - 100%")
 
 
 def test_an_old_record_without_a_budget_has_its_total(tmp_path: Path) -> None:
     path = _record(tmp_path, BUDGET)
     path.write_text(path.read_text().replace("budget: 300\n", ""))
-    assert learning.recorded(tmp_path, "position", "sac", 0, BUDGET)
-    assert not learning.recorded(tmp_path, "position", "sac", 0, 2 * BUDGET)
+    assert recorded(tmp_path, CELL, BUDGET)
+    assert not recorded(tmp_path, CELL, 2 * BUDGET)
+
+
+# --- claims, heartbeats, take-over ------------------------------------------------------------------------------
+def test_a_stale_heartbeat_is_taken_over(tmp_path: Path) -> None:
+    """What replaced the pid files: a cell is held while its worker's heartbeat is fresh (the report says
+    running), and taken over by another worker once the heartbeat is older than ``stale_s``; the first worker's
+    heartbeat then finds its claim lost."""
+    queue = JobQueue(sqlite_url(tmp_path / "queue.db"), "learning")
+    assert queue.add([CELL.key, "other"]) == 2 and queue.add([CELL.key]) == 0
+    stale_s = 0.6
+    assert queue.claim("a:1", stale_s, [CELL.key]) == CELL.key
+    with Heartbeat(queue, CELL.key, "a:1", every_s=0.1) as beat:
+        time.sleep(3 * stale_s)  # alive: its stamps keep the cell
+        assert queue.claim("b:2", stale_s, [CELL.key]) is None
+        assert queue.running(stale_s) == {CELL.key}
+        assert status_of(tmp_path / "logs", CELL, BUDGET, running=queue.running(stale_s))[0] == "running"
+        assert not beat.lost.is_set()
+    time.sleep(1.5 * stale_s)  # its worker stopped stamping (killed)
+    assert queue.running(stale_s) == set()
+    assert status_of(tmp_path / "logs", CELL, BUDGET, running=queue.running(stale_s)) == ("not started", None)
+    assert queue.claim("b:2", stale_s, [CELL.key]) == CELL.key
+    job = queue.jobs()[CELL.key]
+    assert (job.state, job.worker, job.attempts) == ("running", "b:2", 2)
+    assert not queue.beat(CELL.key, "a:1") and queue.beat(CELL.key, "b:2")
+    with Heartbeat(queue, CELL.key, "a:1", every_s=0.05) as beat:
+        assert beat.lost.wait(2.0)  # the old worker, were it alive after all, learns the cell is not its own
+    queue.finish(CELL.key, "b:2", "result")
+    assert queue.claim("c:3", 0.0, [CELL.key]) is None  # a done cell is never claimed again, however old its stamp
+    assert queue.claim("c:3", 60.0) == "other" and queue.claim("d:4", 60.0) is None
+
+
+def _worker_pid(job: object) -> int:
+    return int(str(job.worker).rsplit(":", 1)[1])  # type: ignore[attr-defined]
+
+
+def _two_workers_and_a_kill(tmp_path: Path, url: str) -> None:
+    """Two workers on two cells of 200 steps; one is killed (SIGKILL) while it holds a cell. The other finishes its
+    own and takes the killed one's over once its heartbeat is stale: at the end every cell is done and recorded,
+    each finished once."""
+    budget = 200
+    hyper = json.dumps({**json.loads(HYPER), "learning_starts": 50, "n_timesteps": budget})
+    queue_name = f"learning-test-{uuid.uuid4().hex[:8]}"
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "MAGMAN_LEARN_HEARTBEAT": "0.5", "MAGMAN_LEARN_STALE": "3",
+           "MAGMAN_LEARN_QUEUE": queue_name}
+    env.pop("MAGMAN_WORKER_PARENT", None)
+    cmd = [sys.executable, "-m", "tasks.learning.cli", "--worker", *_argv(tmp_path, "--episodes", "1", hyper=hyper,
+                                                                          seeds=2), "--storage", url]
+    outs = [tmp_path / f"worker_{k}.out" for k in range(2)]
+    procs = [subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=out.open("w"), stderr=subprocess.STDOUT)
+             for out in outs]
+    queue = JobQueue(url, queue_name)
+    keys = [Cell("position", "scratch", "sac", seed).key for seed in range(2)]
+    victim, held = procs[0], None
+    try:
+        deadline = time.time() + 120
+        while held is None and time.time() < deadline and victim.poll() is None:
+            mine = [k for k, j in queue.jobs().items()
+                    if j.state == "running" and j.worker == f"{socket.gethostname()}:{victim.pid}"]
+            held = mine[0] if mine else None
+            time.sleep(0.05)
+        assert held is not None, outs[0].read_text()
+        time.sleep(1.0)  # inside its run
+        victim.send_signal(signal.SIGKILL)
+        victim.wait()
+        assert procs[1].wait(timeout=240) == 0, outs[1].read_text()
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+    jobs = queue.jobs()
+    assert sorted(jobs) == sorted(keys)
+    assert {k: j.state for k, j in jobs.items()} == dict.fromkeys(keys, "done")  # none lost
+    survivor = str(procs[1].pid)
+    assert jobs[held].attempts == 2 and jobs[held].worker.endswith(f":{survivor}")  # taken over once
+    text = [out.read_text() for out in outs]
+    for seed, key in enumerate(keys):
+        cell = str(Cell.from_key(key))
+        assert sum(t.count(f" finished {cell}\n") for t in text) == 1, text  # run to its end once
+        assert sum(t.count(f" started {cell} ") for t in text) == (2 if key == held else 1), text
+        assert record_path(tmp_path / "results", "position", "scratch", "sac", seed).exists()
+        assert jobs[key].result and yaml.safe_load(jobs[key].result)["steps"] == budget
+    assert f" started {Cell.from_key(held)} " in text[0]  # the killed worker held it first
+
+
+def test_two_workers_and_a_kill_on_sqlite(tmp_path: Path) -> None:
+    _two_workers_and_a_kill(tmp_path, sqlite_url(tmp_path / "queue.db"))
+
+
+def test_two_workers_and_a_kill_on_postgresql(tmp_path: Path) -> None:
+    url = os.environ.get("MAGMAN_POSTGRES_URL")
+    if not url:
+        pytest.skip("MAGMAN_POSTGRES_URL not set (.ci/run starts a server on loopback and sets it)")
+    _two_workers_and_a_kill(tmp_path, url)
 
 
 # --- processes --------------------------------------------------------------------------------------------------
@@ -175,39 +276,28 @@ def _gone(pid: int) -> bool:
     return state in ("Z", "X")  # a zombie nobody reaped yet has stopped
 
 
-def test_a_stale_pid_file_is_removed(tmp_path: Path) -> None:
-    pid_file = learning.job_pid(tmp_path, "position", "sac", 0)
-    pid_file.parent.mkdir(parents=True)
-    dead = subprocess.Popen([sys.executable, "-c", "pass"])
-    dead.wait()
-    pid_file.write_text(f"{dead.pid}\n")
-    assert learning.status_of(tmp_path, "position", "sac", 0, BUDGET) == ("not started", None)
-    assert not pid_file.exists()
-    pid_file.write_text(f"{os.getpid()} 1\n")  # a live pid that is another process than the one started
-    assert not learning._alive(pid_file) and not pid_file.exists()
-    learning.write_pid(pid_file, os.getpid())  # this very process: alive, kept
-    assert learning._alive(pid_file) and pid_file.exists()
-    zombie = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(0.5)"])
-    learning.write_pid(pid_file, zombie.pid)
-    while not _gone(zombie.pid):  # it ends, and nobody reaps it yet (as when its scheduler was killed)
-        time.sleep(0.05)
-    assert not learning._alive(pid_file) and not pid_file.exists()
-    zombie.wait()
+def _queue(tmp_path: Path) -> JobQueue:
+    return JobQueue(sqlite_url(tmp_path / "logs" / "queue.db"), cli.QUEUE)
 
 
 def _scheduler(tmp_path: Path) -> tuple[subprocess.Popen, int]:
-    """A scheduler with one long worker; returns it and its worker's pid once the worker runs."""
+    """A scheduler with one long worker; returns it and its worker's pid once the worker trains its cell."""
     hyper = HYPER.replace(f'"n_timesteps": {BUDGET}', '"n_timesteps": 1000000')
-    argv = [a if a != HYPER else hyper for a in _argv(tmp_path)]
-    proc = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "learning.py"), *argv], cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    pid_file = learning.job_pid(tmp_path / "logs", "position", "sac", 0)
+    proc = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "learning.py"), *_argv(tmp_path, hyper=hyper)],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log = tmp_path / "logs" / "seed_0" / "scratch" / "sac" / "position.log"
     deadline = time.time() + 120
-    while not pid_file.exists() and time.time() < deadline and proc.poll() is None:
+    worker = None
+    while time.time() < deadline and proc.poll() is None:
+        if (tmp_path / "logs" / "queue.db").exists():
+            job = _queue(tmp_path).jobs().get(CELL.key)
+            if job is not None and job.state == "running" and log.exists() and "training position" in log.read_text():
+                worker = _worker_pid(job)
+                break
         time.sleep(0.1)
-    assert pid_file.exists(), proc.communicate()[0]
+    assert worker is not None, proc.communicate()[0] if proc.poll() is not None else "no worker"
     time.sleep(1.0)  # the worker is past its start
-    return proc, int(pid_file.read_text().split()[0])
+    return proc, worker
 
 
 def _wait_gone(pid: int, seconds: float = 60.0) -> bool:
@@ -217,7 +307,14 @@ def _wait_gone(pid: int, seconds: float = 60.0) -> bool:
     return _gone(pid)
 
 
-def test_a_worker_dies_with_its_killed_scheduler_and_its_pid_file_goes(tmp_path: Path) -> None:
+def _given_back(tmp_path: Path) -> None:
+    """The cell is pending again, its attempt not counted: whoever runs the benchmark next resumes it."""
+    job = _queue(tmp_path).jobs()[CELL.key]
+    assert (job.state, job.worker, job.attempts) == ("pending", None, 0)
+    assert status_of(tmp_path / "logs", CELL, BUDGET, running=_queue(tmp_path).running(cli.STALE_S))[0] != "running"
+
+
+def test_a_worker_dies_with_its_killed_scheduler_and_gives_its_cell_back(tmp_path: Path) -> None:
     proc, worker = _scheduler(tmp_path)
     try:
         proc.kill()  # kill -9: no chance to stop its worker itself
@@ -226,27 +323,27 @@ def test_a_worker_dies_with_its_killed_scheduler_and_its_pid_file_goes(tmp_path:
     finally:
         if not _gone(worker):
             os.kill(worker, signal.SIGKILL)
-    pid_file = learning.job_pid(tmp_path / "logs", "position", "sac", 0)
-    assert pid_file.exists()  # left by the killed scheduler ...
-    assert learning.status_of(tmp_path / "logs", "position", "sac", 0, BUDGET)[0] != "running"
-    assert not pid_file.exists()  # ... and removed as stale
+    _given_back(tmp_path)
     assert not (tmp_path / "agents").exists()
 
 
-def test_sigterm_stops_the_workers_and_the_scheduler_exits_143(tmp_path: Path) -> None:
+@pytest.mark.parametrize("signum, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
+def test_sigterm_and_ctrl_c_stop_the_workers_and_the_scheduler_exits_128_plus_the_signal(
+        tmp_path: Path, signum: signal.Signals, code: int) -> None:
     proc, worker = _scheduler(tmp_path)
     try:
-        proc.send_signal(signal.SIGTERM)
+        proc.send_signal(signum)
         out, _ = proc.communicate(timeout=150)
-        assert proc.returncode == 143, out
-        assert "stopped by SIGTERM" in out and "Traceback" not in out
+        assert proc.returncode == code, out
+        assert f"stopped by {signum.name}" in out and "Traceback" not in out
         assert _wait_gone(worker, 10.0)
     finally:
         if proc.poll() is None:
             proc.kill()
         if not _gone(worker):
             os.kill(worker, signal.SIGKILL)
-    assert not learning.job_pid(tmp_path / "logs", "position", "sac", 0).exists()
+    _given_back(tmp_path)
+    assert "Traceback" not in (tmp_path / "logs" / "seed_0" / "scratch" / "sac" / "position.log").read_text()
 
 
 # --- the Makefile -------------------------------------------------------------------------------------------------

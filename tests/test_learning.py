@@ -1,9 +1,13 @@
-"""The learning benchmark, shipped agents and ``evaluate`` (issue 14), on smoke budgets: a tiny setting trained
-for two seeds, resumed (skipped when complete), scored; an agent folder scored with the harness, env
-parameters passed through, one-line errors; the new tasks (position-real, coil control over the arena)."""
+"""The learning benchmark (:mod:`tasks.learning`), shipped agents and ``evaluate`` (issues 14 and 28), on smoke
+budgets: one cell of the matrix (position, scratch, SAC) trained for two seeds by two workers sharing the job queue,
+resumed (skipped when complete), scored, recorded and reported (the summary and the task's page); an agent folder
+scored with the harness, env parameters passed through, one-line errors; the new tasks (position-real, coil control
+over the arena)."""
 
 from __future__ import annotations
 
+import dataclasses
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -16,20 +20,40 @@ pytest.importorskip("stable_baselines3")
 
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
 from tasks.catalogue import get_task  # noqa: E402
+from tasks.learning.matrix import Cell, load_matrix  # noqa: E402
+from tasks.learning.records import record_path, thin_curve  # noqa: E402
+from tasks.learning.report import mean_error_text, verdict, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "benchmarks"))  # benchmarks/learning.py, imported by the unit tests below
 TINY = '{"learning_starts": 100, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}'
+ROWS = load_matrix()
+RUN = "MagManTask-position-v0"
 
 
 def _learn(base: Path, *extra: str, budget: int = 300) -> subprocess.CompletedProcess:
-    """The benchmark on ``base``; the setting's budget is ``budget`` env steps (the hyperparameters' n_timesteps)."""
+    """The benchmark on ``base``; the row's budget is ``budget`` env steps (the hyperparameters' n_timesteps)."""
     cmd = [sys.executable, str(ROOT / "benchmarks" / "learning.py"), "--settings", "position", "--algos", "sac",
            "--seeds", "2", "--workers", "2", "--episodes", "2", "--eval-freq", "200",
            "--eval-episodes", "1", "--log-dir", str(base / "logs"), "--results", str(base / "results"),
            "--agents", str(base / "agents"), "--poll", "0.5", "--hyperparams", TINY + f', "n_timesteps": {budget}}}',
            *extra]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=ROOT)
+
+
+def _runs(base: Path, seed: int) -> list[Path]:
+    """The run folders of position / scratch / sac, seed ``seed``, under ``base/logs``."""
+    return sorted((base / "logs" / f"seed_{seed}" / "scratch" / "sac").glob(f"{RUN}_*"))
+
+
+def _page_row(results: Path, start: str = "| position, 1 ball", name: str = "learning", task: str = "position") -> str:
+    """The line of ``task``'s page (``<results>/<name>/<task>.md``) that starts with ``start``."""
+    page = results / name / f"{task}.md"
+    return next(line for line in page.read_text().splitlines() if line.startswith(start))
+
+
+def _summary_row(results: Path, task: str = "position", name: str = "learning") -> str:
+    return next(line for line in (results / f"{name}.md").read_text().splitlines()
+                if line.startswith(f"| [{task}]("))
 
 
 @pytest.fixture(scope="module")
@@ -41,76 +65,100 @@ def bench(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_benchmark_trains_two_seeds_scores_them_and_writes_the_table(bench: Path) -> None:
-    table = (bench / "results" / "learning.md").read_text()
-    row = next(line for line in table.splitlines() if line.startswith("| position, 1 ball"))
-    assert "| SAC | SAC (2x16) | 300 |" in row and "2/2 done" in row
+    from tasks.scheduler import JobQueue, sqlite_url
+
+    row = _page_row(bench / "results")
+    assert "| scratch | SAC | SAC (2x16) | 300 |" in row and "2/2 done" in row
     result = row.split(" | ")[7]
     assert result.count("%") >= 5  # mean (min - max; seed 0, seed 1)
     assert "pid: 100%" in row and "learned" in row and "success >= 95%" in row
+    # the summary: the task's row, the recipe's column with the IQM and its bootstrap interval over the 2 seeds
+    summary = (bench / "results" / "learning.md").read_text()
+    recipes = next(line for line in summary.splitlines() if line.startswith("| task |")).strip("| ").split(" | ")
+    cells = _summary_row(bench / "results").strip("| ").split(" | ")
+    scratch = cells[recipes.index("scratch")]
+    assert scratch.startswith("SAC ") and scratch.count("%") == 3 and "[" in scratch and "seeds)" not in scratch
+    assert cells[recipes.index("teacher (classical)")].startswith("pid: 100%")
     for seed in (0, 1):
-        run = next((bench / "logs" / f"seed_{seed}" / "sac").glob("MagManTask-position-v0_*"))
+        (run,) = _runs(bench, seed)
         score = yaml.safe_load((run / "learning_score.yml").read_text())["position"]
         assert score["first_seed"] == 1000 and score["episodes"] == 2 and score["steps"] == 300
         assert (run / "0.monitor.csv").exists() and (run / "evaluations.npz").exists()
-        args = yaml.safe_load((run / "MagManTask-position-v0" / "args.yml").read_text())
-        assert args["seed"] == seed
-    assert (bench / "results" / "learning_position.png").exists()
-    agent = bench / "agents" / "position" / "sac"
+        args = yaml.safe_load((run / RUN / "args.yml").read_text())
+        assert args["seed"] == seed and args["recipe"] == "scratch"
+        assert record_path(bench / "results", "position", "scratch", "sac", seed).exists()
+    # no 300-step run finishes an episode: no curve has a point, and the page draws (and links) no figure
+    assert not (bench / "results" / "learning" / "position.png").exists()
+    assert "![curves" not in (bench / "results" / "learning" / "position.md").read_text()
+    # each cell was claimed once, by one of the two workers, and is done
+    jobs = JobQueue(sqlite_url(bench / "logs" / "queue.db"), "learning").jobs()
+    assert {k: (j.state, j.attempts) for k, j in jobs.items()} == {
+        "position|scratch|sac|0": ("done", 1), "position|scratch|sac|1": ("done", 1)}
+    agent = bench / "agents" / "position" / "scratch" / "sac"
     assert {p.name for p in agent.iterdir()} >= {"model.zip", "config.yml", "args.yml", "score.yml"}
     assert yaml.safe_load((agent / "args.yml").read_text())["seed"] == 0  # seed 0, not the best seed
     # the shipped model acts exactly as the run's final model
     from stable_baselines3 import SAC
 
-    run = next((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))
+    (run,) = _runs(bench, 0)
     obs = get_task("position").make().reset(seed=1000)[0]
     shipped = SAC.load(agent / "model.zip").predict(obs, deterministic=True)[0]
-    final = SAC.load(run / "MagManTask-position-v0.zip").predict(obs, deterministic=True)[0]
+    final = SAC.load(run / f"{RUN}.zip").predict(obs, deterministic=True)[0]
     np.testing.assert_array_equal(shipped, final)
 
 
+def test_the_task_figure_draws_a_band_per_recipe_and_algorithm(tmp_path: Path) -> None:
+    from tasks.learning.figures import task_figure
+
+    steps = np.arange(1000, 11000, 1000, dtype=float)
+    curves = {("scratch", "sac"): [(steps, -5 + steps / 2e3), (steps, -6 + steps / 2e3)],
+              ("dagger", "sac"): [(steps, -1 + 0 * steps)]}
+    path = tmp_path / "learning" / "position.png"
+    assert task_figure("position", curves, {("scratch", "sac"): "SAC (2x16)"}, path, 10)
+    assert path.stat().st_size > 5000
+    assert not task_figure("position", {("scratch", "sac"): [(steps[:0], steps[:0])]}, {}, tmp_path / "no.png", 10)
+    assert not (tmp_path / "no.png").exists()
+
+
 def test_a_complete_run_is_skipped_and_the_report_is_partial_without_runs(bench: Path, tmp_path: Path) -> None:
-    run = next((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))
-    stamp = (run / "MagManTask-position-v0.zip").stat().st_mtime_ns
+    (run,) = _runs(bench, 0)
+    stamp = (run / f"{RUN}.zip").stat().st_mtime_ns
     proc = _learn(bench)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert (run / "MagManTask-position-v0.zip").stat().st_mtime_ns == stamp
-    assert "complete (300 env steps), skipped" in (bench / "logs" / "seed_0" / "sac" / "position.log").read_text()
-    assert len(list((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))) == 1
+    assert (run / f"{RUN}.zip").stat().st_mtime_ns == stamp
+    assert proc.stdout.count("skipped (delete that file to train it again)") == 2  # done in the queue, complete
+    assert len(_runs(bench, 0)) == 1
     # a report from no runs at all: every seed listed as not started
     proc = _learn(tmp_path, "--report-only", "--no-figures")
     assert proc.returncode == 0, proc.stderr
-    row = next(line for line in (tmp_path / "results" / "learning.md").read_text().splitlines()
-               if line.startswith("| position, 1 ball"))
-    assert "0/2 done; seed 0 not started; seed 1 not started" in row
-    # the table of another setting keeps the rows of the runs on disk (two schedulers never drop each other's)
-    proc = _learn(bench, "--report-only", "--no-figures", "--no-score", "--settings", "shaping-nodyn")
+    assert "0/2 done; seed 0 not started; seed 1 not started" in _page_row(tmp_path / "results")
+    assert "| not run |" in _summary_row(tmp_path / "results")
+    # the report of another task keeps the rows of the runs on disk (two schedulers never drop each other's)
+    proc = _learn(bench, "--report-only", "--no-figures", "--no-score", "--settings", "brownian-coverage")
     assert proc.returncode == 0, proc.stderr
-    table = (bench / "results" / "learning.md").read_text()
-    assert "| position, 1 ball" in table and "| shaping, 10 balls, no dynamics |" in table
-    row = next(line for line in table.splitlines() if line.startswith("| position, 1 ball"))
-    assert "2/2 done" in row
+    assert "2/2 done" in _page_row(bench / "results")
+    _summary_row(bench / "results", "position")
+    _summary_row(bench / "results", "brownian-coverage")
 
 
 def test_resume_continues_an_incomplete_run(bench: Path, tmp_path: Path) -> None:
     """A budget raised to 400: each 300-step run resumes to 400, is scored and recorded at 400 (on a copy)."""
-    import shutil
-
     base = tmp_path / "bench"
     shutil.copytree(bench, base)
     proc = _learn(base, "--settings", "position", budget=400)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    log = (base / "logs" / "seed_1" / "sac" / "position.log").read_text()
+    log = (base / "logs" / "seed_1" / "scratch" / "sac" / "position.log").read_text()
     assert "resuming from 300 to 400 env steps" in log
-    run = next((base / "logs" / "seed_1" / "sac").glob("MagManTask-position-v0_*"))
+    (run,) = _runs(base, 1)
     assert yaml.safe_load((run / "learning_score.yml").read_text())["position"]["steps"] == 400
-    record = yaml.safe_load((base / "results" / "learning_runs" / "position" / "sac" / "seed_1.yml").read_text())
+    record = yaml.safe_load(record_path(base / "results", "position", "scratch", "sac", 1).read_text())
     assert (record["steps"], record["budget"]) == (400, 400)
 
 
 def test_cli_evaluate_prints_the_harness_lines(bench: Path, capsys: pytest.CaptureFixture) -> None:
     from tasks.cli import main
 
-    main(["evaluate", "--agent", str(bench / "agents" / "position" / "sac"), "--episodes", "2",
+    main(["evaluate", "--agent", str(bench / "agents" / "position" / "scratch" / "sac"), "--episodes", "2",
           "--param", "position_error_std=0.0007"])
     out = capsys.readouterr().out
     for key in ("success_rate:", "final_loss:", "normalised_score:"):
@@ -120,7 +168,7 @@ def test_cli_evaluate_prints_the_harness_lines(bench: Path, capsys: pytest.Captu
 def test_params_reach_the_env_and_a_run_folder_is_an_agent(bench: Path) -> None:
     from tasks.agent import Agent, parse_params
 
-    agent = Agent.open(bench / "agents" / "position" / "sac")
+    agent = Agent.open(bench / "agents" / "position" / "scratch" / "sac")
     params = parse_params(["position_error_std=0.0007", "delay=2", "objects=[ball20]"])
     assert params == {"position_error_std": 0.0007, "delay": 2, "objects": ["ball20"]}
     env = agent.factory(None, params).make()
@@ -128,7 +176,7 @@ def test_params_reach_the_env_and_a_run_folder_is_an_agent(bench: Path) -> None:
     assert config["position_error_std"] == 0.0007 and config["delay"] == 2 and config["objects"] == ["ball20"]
     assert env.unwrapped.reward_weights["distance"] == -10.0  # the task's own parameters stay
     env.close()
-    run = next((bench / "logs" / "seed_0" / "sac").glob("MagManTask-position-v0_*"))
+    (run,) = _runs(bench, 0)
     assert Agent.open(run).task == "position"
 
 
@@ -142,7 +190,7 @@ def test_params_reach_the_env_and_a_run_folder_is_an_agent(bench: Path) -> None:
 def test_one_line_errors(bench: Path, argv: list[str], needle: str, capsys: pytest.CaptureFixture) -> None:
     from tasks.cli import main
 
-    agent = str(bench / "agents" / "position" / "sac")
+    agent = str(bench / "agents" / "position" / "scratch" / "sac")
     with pytest.raises(SystemExit) as exc:
         main(["evaluate", *[agent if a == "AGENT" else a for a in argv]])
     assert exc.value.code == 2
@@ -156,7 +204,7 @@ def test_view_records_one_episode_of_an_agent(bench: Path, tmp_path: Path, capsy
     from tasks.cli import main
 
     monkeypatch.setattr(view, "VIEW_DIR", tmp_path)
-    main(["view", "--agent", str(bench / "agents" / "position" / "sac"), "--dry-run"])
+    main(["view", "--agent", str(bench / "agents" / "position" / "scratch" / "sac"), "--dry-run"])
     out = capsys.readouterr().out
     assert "recorded one episode" in out
     assert list(tmp_path.glob("*.rrd"))
@@ -203,113 +251,104 @@ def test_coil_arena_asks_a_fresh_reachable_question_every_step_and_the_allocator
 
 
 def test_the_met_cell_names_the_seeds_a_mean_hides() -> None:
-    from learning import SETTINGS, verdict
-
-    score = SETTINGS["mixing-hier-dagger"]  # normalised score >= 0.65 on the mean
+    score = ROWS["mixing-hier-dagger"]  # normalised score >= 0.65 on the mean
     assert verdict(score, [0, 1, 2], [0.657, 0.645, 0.664], [0.0] * 3, 3) == "met; seed 1 missed"
     assert verdict(score, [0, 1, 2], [0.66, 0.70, 0.68], [0.0] * 3, 3) == "met"
     assert verdict(score, [0, 1], [0.60, 0.61], [0.0] * 2, 3) == "missed so far (2 of 3 seeds)"
     assert verdict(score, [0, 2], [0.70, 0.55], [0.0] * 2, 3) == "missed so far (2 of 3 seeds); seed 2 missed"
-    novel = SETTINGS["position-novel"]  # success >= 95 % on every seed: the worst seed decides
+    novel = ROWS["position-novel"]  # success >= 95 % on every seed: the worst seed decides
     assert verdict(novel, [0, 1, 2], [1.0, 0.9, 1.0], [0.001] * 3, 3) == "missed; seed 1 missed"
-    precise = SETTINGS["position"]  # success >= 95 % and a median final error <= 2 mm
+    precise = ROWS["position"]  # success >= 95 % and a median final error <= 2 mm
     assert verdict(precise, [0, 1, 2], [1.0, 1.0, 1.0], [0.0015, 0.0030, 0.0019], 3) == "missed; seed 1 missed"
-    force = SETTINGS["coil-arena"]  # median relative force error <= 10 %
+    force = ROWS["coil-arena"]  # median relative force error <= 10 %
     assert verdict(force, [0, 1], [0.04, 0.12], [0.04, 0.12], 2) == "met; seed 1 missed"  # mean 8 %
     assert verdict(force, [0, 1], [0.04, 0.18], [0.04, 0.18], 2) == "missed; seed 1 missed"
     assert verdict(force, [0], [0.04], [0.04], 1) == "met"
 
 
 def test_a_task_scored_at_several_settings_is_shipped_once(bench: Path, tmp_path: Path,
-                                                            monkeypatch: pytest.MonkeyPatch) -> None:
-    import dataclasses
-
-    import learning
-
+                                                            monkeypatch: pytest.MonkeyPatch,
+                                                            capsys: pytest.CaptureFixture) -> None:
     import tasks.agent
+    import tasks.learning.runner as runner
 
-    first = learning.SETTINGS["position"]
-    settings = [first, dataclasses.replace(first, name="position-noisy", eval_params={"position_error_std": 7e-4})]
-    monkeypatch.setattr(learning, "score_run", lambda run, setting, *a: {"setting": setting.name, "steps": 300})
+    first = ROWS["position"]
+    rows = [first, dataclasses.replace(first, name="position-noisy", eval_params={"position_error_std": 7e-4})]
+    monkeypatch.setattr(runner, "score_run", lambda run, row, *a: {"setting": row.name, "steps": 300})
     shipped: list[Path] = []
     real_ship = tasks.agent.ship
     monkeypatch.setattr(tasks.agent, "ship", lambda run, dest, score: shipped.append(real_ship(run, dest, score)))
     for _ in range(2):  # the complete run is skipped; the second pass finds the agent shipped and leaves it
-        learning.run_job("position", "sac", 0, None, bench / "logs", settings, agents=tmp_path,
-                         hyper_overrides={"n_timesteps": 300})
-    assert shipped == [tmp_path / "position" / "sac"]
-    assert yaml.safe_load((tmp_path / "position" / "sac" / "score.yml").read_text())["setting"] == "position-noisy"
+        runner.run_job(Cell("position", "scratch", "sac", 0), None, bench / "logs", rows, agents=tmp_path,
+                       hyper_overrides={"n_timesteps": 300})
+    assert capsys.readouterr().out.count("complete (300 env steps), skipped") == 2
+    dest = tmp_path / "position" / "scratch" / "sac"
+    assert shipped == [dest]
+    assert yaml.safe_load((dest / "score.yml").read_text())["setting"] == "position-noisy"
 
 
 def test_a_run_trained_to_another_budget_is_neither_recorded_nor_shipped(bench: Path, tmp_path: Path,
                                                                         capsys: pytest.CaptureFixture) -> None:
-    """STEPS=300 where the setting's budget is 400: the run is scored in its folder, but no record says it is the
-    setting's result and no agent ships (issue 27)."""
-    import learning
+    """STEPS=300 where the row's budget is 400: the run is scored in its folder, but no record says it is the
+    row's result and no agent ships (issue 27)."""
+    from tasks.learning.runner import run_job
 
-    learning.run_job("position", "sac", 0, 300, bench / "logs", [learning.SETTINGS["position"]], episodes=2,
-                     agents=tmp_path / "agents", hyper_overrides={"n_timesteps": 400}, results=tmp_path / "results")
+    run_job(Cell("position", "scratch", "sac", 0), 300, bench / "logs", [ROWS["position"]], episodes=2,
+            agents=tmp_path / "agents", hyper_overrides={"n_timesteps": 400}, results=tmp_path / "results")
     assert "trained to 300 env steps, not the setting's budget of 400: scored in its folder, not recorded nor " \
            "shipped" in capsys.readouterr().out
     assert not (tmp_path / "results").exists() and not (tmp_path / "agents").exists()
 
 
-def _row(table: Path, start: str) -> str:
-    return next(line for line in table.read_text().splitlines() if line.startswith(start))
-
-
 def test_a_fresh_clone_keeps_every_row_and_skips_the_recorded_runs(bench: Path, tmp_path: Path) -> None:
-    import shutil
-
-    from learning_record import thin_curve
-
     from tasks.report import monitor_curve
 
-    proc = _learn(bench, "--report-only", "--no-figures")  # the table as the runs on disk give it
+    proc = _learn(bench, "--report-only", "--no-figures")  # the report as the runs on disk give it
     assert proc.returncode == 0, proc.stderr
     for seed in (0, 1):  # each finished run is recorded: its harness scores, wall times and reward curve
-        record = yaml.safe_load((bench / "results" / "learning_runs" / "position" / "sac" / f"seed_{seed}.yml")
-                                .read_text())
-        run = next((bench / "logs" / f"seed_{seed}" / "sac").glob("MagManTask-position-v0_*"))
+        record = yaml.safe_load(record_path(bench / "results", "position", "scratch", "sac", seed).read_text())
+        (run,) = _runs(bench, seed)
         score = yaml.safe_load((run / "learning_score.yml").read_text())["position"]
         kept = record["scores"]["position"]
         assert kept["success_rate"] == score["success_rate"] and kept["steps"] == score["steps"] == record["steps"]
         assert kept["final_loss_median"] == score["final_loss_median"]
         assert record["wall_s"] == yaml.safe_load((run / "timing.yml").read_text())["wall_s"]
         assert record["curve"] == thin_curve(*monitor_curve(run))
+        assert (record["task"], record["recipe"], record["algo"], record["seed"]) == ("position", "scratch", "sac",
+                                                                                      seed)
     # a clone: what is committed (results, agents), no logs/; the benchmark's own command trains nothing
     clone = tmp_path / "clone"
     shutil.copytree(bench / "results", clone / "results")
     proc = _learn(clone)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert proc.stdout.count("recorded in") == 2 and "skipped (delete that file to train it again)" in proc.stdout
-    assert not list((clone / "logs").glob("seed_*/sac/MagManTask-*"))
-    before = _row(bench / "results" / "learning.md", "| position, 1 ball")
-    assert _row(clone / "results" / "learning.md", "| position, 1 ball") == before
-    assert "2/2 done" in before
+    for seed in (0, 1):  # each worker's cell log says why it trained nothing
+        log = (clone / "logs" / f"seed_{seed}" / "scratch" / "sac" / "position.log").read_text()
+        assert "recorded in" in log and "skipped (delete that file to train it again)" in log
+        assert not _runs(clone, seed)
+    assert _page_row(clone / "results") == _page_row(bench / "results")
+    assert _summary_row(clone / "results") == _summary_row(bench / "results")
+    assert "2/2 done" in _page_row(bench / "results")
 
 
 def test_a_table_imported_back_into_records_gives_its_rows_again(bench: Path, tmp_path: Path) -> None:
-    import learning
-    from learning_import import import_table
+    from benchmarks.learning_import import import_table
 
-    table = bench / "results" / "learning.md"
-    setting = learning.SETTINGS["position"]
-    written, _ = import_table(table.read_text(), "test", tmp_path, bench / "agents", known_errors={})
+    page = bench / "results" / "learning" / "position.md"
+    written, _ = import_table(page.read_text(), "test", tmp_path, bench / "agents", known_errors={})
     assert written >= 2
-    out = learning.write_report([setting], ["sac"], [0, 1], 300, tmp_path / "no-logs", tmp_path, 2, figures=False,
-                                score_missing=False, name="again")
-    old, new = (_row(path, "| position, 1 ball").split(" | ") for path in (table, out))
+    write_report([ROWS["position"]], ["sac"], 2, 300, tmp_path / "no-logs", tmp_path, 2, figures=False,
+                 score_missing=False, name="again")
+    old = _page_row(bench / "results").split(" | ")
+    new = _page_row(tmp_path, name="again").split(" | ")
     assert new[:7] == old[:7] and new[8:] == old[8:]  # every cell but the result's median error
     assert new[7].split("; median error")[0] == old[7].split("; median error")[0]  # the seeds' values
-    seed0 = yaml.safe_load((bench / "agents" / "position" / "sac" / "score.yml").read_text())["final_loss_median"]
+    agent = bench / "agents" / "position" / "scratch" / "sac"
+    seed0 = yaml.safe_load((agent / "score.yml").read_text())["final_loss_median"]
     assert new[7].endswith(f"median error {seed0 * 1e3:.2f} mm (seed 0; the others' not kept)")
 
 
 def test_an_error_that_was_not_kept_is_not_judged() -> None:
-    from learning import SETTINGS, mean_error_text, verdict
-
-    precise = SETTINGS["position"]
+    precise = ROWS["position"]
     nan = float("nan")
     assert verdict(precise, [0, 1], [1.0, 1.0], [0.0015, nan], 2) == "met"
     assert verdict(precise, [0, 1], [1.0, 1.0], [0.0025, nan], 2) == "missed; seed 0 missed"
@@ -317,19 +356,35 @@ def test_an_error_that_was_not_kept_is_not_judged() -> None:
     assert mean_error_text([0, 1], [0.001, 0.002]) == "1.50 mm"
 
 
-def test_the_committed_table_is_what_the_committed_records_give(tmp_path: Path) -> None:
-    """Every learning.md row's figures (all but the runs column, which names runs in progress) come from the
-    records under benchmarks/results: a fresh clone rebuilds the same table."""
-    import shutil
+def _committed_results(dest: Path) -> Path:
+    """A copy of benchmarks/results as git holds it (the files git tracks, as they are in the working tree; the
+    whole folder where there is no git), so that records a running benchmark is writing do not count."""
+    src = ROOT / "benchmarks" / "results"
+    listed = subprocess.run(["git", "ls-files", "-z", "benchmarks/results"], cwd=ROOT, capture_output=True)
+    if listed.returncode != 0 or not listed.stdout:
+        shutil.copytree(src, dest)
+        return dest
+    for name in listed.stdout.decode().split("\0"):
+        if name and (ROOT / name).is_file():
+            target = dest / Path(name).relative_to("benchmarks/results")
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, target)
+    return dest
 
-    import learning
 
-    results = tmp_path / "results"
-    shutil.copytree(ROOT / "benchmarks" / "results", results)
-    tasks, _, n_seeds = learning.on_disk(tmp_path / "no-logs", results)
-    settings = [s for s in learning.SETTINGS.values() if s.task in tasks]
-    out = learning.write_report(settings, ["sac", "ddpg"], list(range(max(3, n_seeds))), None, tmp_path / "no-logs",
-                                results, figures=False, score_missing=False, name="rebuilt")
-    committed, rebuilt = ([line.rsplit(" | ", 1)[0] for line in path.read_text().splitlines() if line.startswith("| ")]
-                          for path in (results / "learning.md", out))
-    assert rebuilt == committed
+def test_the_committed_report_is_what_the_committed_records_give(tmp_path: Path) -> None:
+    """The summary and every task page (all but the runs column, which names runs in progress) come from the
+    records under benchmarks/results: a fresh clone rebuilds the same report."""
+    results = _committed_results(tmp_path / "results")
+    write_report(list(ROWS.values()), None, None, None, tmp_path / "no-logs", results, figures=False,
+                 score_missing=False, name="rebuilt")
+    committed = (results / "learning.md").read_text().replace("](learning/", "](rebuilt/")
+    assert (results / "rebuilt.md").read_text() == committed
+    pages = sorted(p.name for p in (results / "learning").glob("*.md"))
+    assert pages == sorted(p.name for p in (results / "rebuilt").glob("*.md")) and len(pages) == len(
+        {r.task for r in ROWS.values()})
+    for name in pages:
+        committed, rebuilt = ([line.rsplit(" | ", 1)[0] for line in path.read_text().splitlines()
+                               if line.startswith("| ")] for path in (results / "learning" / name,
+                                                                      results / "rebuilt" / name))
+        assert rebuilt == committed, name

@@ -142,6 +142,8 @@ def test_each_bad_sampled_spec_is_refused_before_any_trial(tmp_path: Path, chang
     ({"grid": {"algo": []}}, "non-empty lists"),
     ({"n_timesteps": -300}, "n_timesteps must be"),
     ({"seeds": []}, "seeds must be"),
+    ({"recipe": "scrach"}, "unknown recipe 'scrach'"),
+    ({"recipe": "finetune"}, "recipe 'finetune' has no sac entry for task 'shaping-nodyn'"),
 ])
 def test_each_bad_grid_spec_is_refused(tmp_path: Path, change: dict, match: str) -> None:
     path = tmp_path / "bad.yml"

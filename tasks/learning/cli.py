@@ -42,7 +42,7 @@ from tasks.learning.runner import (
 )
 from tasks.scheduler import PARENT_ENV, JobQueue, die_with_parent, run_workers, sqlite_url, worker_id
 
-QUEUE = "learning"
+QUEUE = os.environ.get("MAGMAN_LEARN_QUEUE", "learning")  # the job queue's name (tests use their own)
 STORAGE_ENV = "MAGMAN_STORAGE"
 HEARTBEAT_S = float(os.environ.get("MAGMAN_LEARN_HEARTBEAT", "10"))  # s between a worker's heartbeats
 STALE_S = float(os.environ.get("MAGMAN_LEARN_STALE", "60"))  # s without a heartbeat before a cell is taken over
