@@ -500,14 +500,14 @@ rows:
   - name: mixing-residual
     task: mixing
     recipe: residual
-    label: 'mixing, 5 + 5, dynamics, forces mode: the gradient controller plus a learned residual (issue 29)'
+    label: 'mixing, 5 + 5, dynamics, forces mode: the planned arrangement (ArrangementController) plus a learned residual (issue 29)'
     target: {kind: score, threshold: 0.85, every_seed: true}
     thesis: '-'
     records: residual
   - name: mixing-nodyn-residual
     task: mixing-nodyn
     recipe: residual
-    label: 'mixing, 5 + 5, no dynamics: the gradient controller plus a learned residual (issue 29)'
+    label: 'mixing, 5 + 5, no dynamics: the planned arrangement (ArrangementController) plus a learned residual (issue 29)'
     target: {kind: score, threshold: 0.88, every_seed: true}
     thesis: '-'
     records: residual
@@ -530,5 +530,12 @@ rows:
     recipe: residual
     label: 'mixing, 5 + 5, coils mode: the hierarchical controller plus a learned residual (issue 29)'
     target: {kind: score, threshold: 0.8, every_seed: true}
+    thesis: '-'
+    records: residual
+  - name: shaping-20-hier-residual
+    task: shaping-20-hier
+    recipe: residual
+    label: 'shaping, 20 balls, coils mode: the arrangement planner plus a learned residual (issue 29; target the gradient-flow planner''s 0.929 + 0.03)'
+    target: {kind: score, threshold: 0.959, every_seed: true}
     thesis: '-'
     records: residual
