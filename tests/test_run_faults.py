@@ -32,7 +32,7 @@ QUIET = {"progress_bar": False, "rerun": False}
 
 def new_run(log_dir: Path, steps: int, checkpoint: int = 0, eval_freq: int = 100_000, task: str = "coil") -> Path:
     return train(task, "sac", steps=steps, log_dir=log_dir, eval_freq=eval_freq, eval_episodes=1,
-                 hyper_overrides=FAST, checkpoint_freq=checkpoint, **QUIET)
+                 hyper_overrides=FAST, checkpoint_freq=checkpoint, recipe="scratch", **QUIET)
 
 
 def resume(run: Path, steps: int, checkpoint: int = 0, eval_freq: int = 100_000) -> Path:

@@ -32,7 +32,7 @@ def test_every_task_trains_saves_reloads_evaluates_and_resumes(task: str, algo: 
     from tasks.configs import algo_class
 
     run = train(task, algo, seed=1, steps=100, log_dir=tmp_path, eval_freq=80, eval_episodes=1,
-                progress_bar=False, hyper_overrides=TINY)
+                progress_bar=False, hyper_overrides=TINY, recipe="scratch")
     name = RunFolder.name_for(task)
     assert run.name == f"{name}_1" and name == f"MagManTask-{task}-v0"
     for f in (f"{name}.zip", "replay_buffer.pkl", "evaluations.npz", "0.monitor.csv", f"{name}/config.yml",
