@@ -152,3 +152,19 @@ def test_every_shipped_agent_loads_where_its_folder_says(folder: Path) -> None:
     action = model.predict(obs if agent.vecnormalize is None else obs, deterministic=True)[0]
     env.step(action)
     env.close()
+
+
+@pytest.mark.parametrize("task", sorted(TASKS))
+def test_every_task_trains_with_the_scratch_recipe(task: str, tmp_path: Path) -> None:
+    """A smoke run of every task's scratch entry (the recipes' entries have theirs above): it trains, saves and
+    its final model acts on the task's env."""
+    from tasks.agent import evaluate_agent
+    from tasks.train import train
+
+    hier = "hier" in task
+    run = train(task, "sac", seed=0, steps=12 if hier else 30, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
+                progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, recipe=SCRATCH,
+                hyper_overrides={"learning_starts": 8, "batch_size": 8, "buffer_size": 200,
+                                 "policy_kwargs": "dict(net_arch=[16, 16])"},
+                env_overrides=None if hier else {"max_episode_steps": 10})
+    assert evaluate_agent(run, episodes=1, first_seed=2000)["episodes"] == 1

@@ -24,7 +24,6 @@ from tasks.learning.references import reference
 from tasks.learning.runner import (
     EPISODES,
     FIRST_SEED,
-    SCORE_FILE,
     budget_of_cell,
     cell_record,
     checkpoint_steps,
@@ -163,7 +162,7 @@ def collect(row: Row, algo: str, n_seeds: int, budget: int | None, log_dir: Path
         if curve is not None:
             out.curves.append(curve)
         if state == "complete":
-            score = read_cache(run.path / SCORE_FILE).get(row.name)
+            score = read_cache(run.score_file).get(row.name)
             if score is None or score.get("steps") != checkpoint_steps(run) or score.get("episodes") != episodes:
                 if not score_missing:
                     out.states.append(f"seed {seed} not scored")

@@ -27,6 +27,7 @@ from tasks.learning.records import (
     write_record,
 )
 from tasks.legacy import split_legacy
+from tasks.run_folder import SCORE_FILE  # noqa: F401  (re-exported: the run folder's score cache)
 from tasks.yaml_io import safe_load
 
 ROOT = Path(__file__).resolve().parent.parent.parent
@@ -37,7 +38,6 @@ FIRST_SEED = 1000
 EPISODES = 20
 EVAL_FREQ = 5000
 EVAL_EPISODES = 10
-SCORE_FILE = "learning_score.yml"
 
 
 # --- where things are ---------------------------------------------------------------------------------------
@@ -186,7 +186,7 @@ def score_run(run: Any, row: Row, episodes: int = EPISODES, first_seed: int = FI
     steps = checkpoint_steps(run)
     key = {"setting": row.name, "steps": steps, "episodes": episodes, "first_seed": first_seed,
            "params": dict(row.eval_params), "n_objects": row.n_objects}
-    cache_file = run.path / SCORE_FILE
+    cache_file = run.score_file
     cache = read_cache(cache_file)
     hit = cache.get(row.name)
     if hit and all(hit.get(k) == v for k, v in key.items()):
