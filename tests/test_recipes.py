@@ -166,5 +166,5 @@ def test_every_task_trains_with_the_scratch_recipe(task: str, tmp_path: Path) ->
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, recipe=SCRATCH,
                 hyper_overrides={"learning_starts": 8, "batch_size": 8, "buffer_size": 200,
                                  "policy_kwargs": "dict(net_arch=[16, 16])"},
-                env_overrides=None if hier else {"max_episode_steps": 10})
+                env_overrides={"max_episode_steps": 100 if hier else 10})  # hierarchy: 10 decisions of 10 steps
     assert evaluate_agent(run, episodes=1, first_seed=2000)["episodes"] == 1
