@@ -222,3 +222,20 @@ def test_rl_zoo_trains_the_her_recipe(tmp_path: Path) -> None:
     assert done.returncode == 0, done.stderr[-2000:]
     assert "n_updates" in done.stdout  # gradient steps on relabelled batches ran (logged after 4 episodes)
     assert next(tmp_path.glob("sac/MagManTask-position-v0_1/*.zip"))
+
+
+def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Path) -> None:
+    """benchmarks/her.py checks the target on its check seeds (never training, callback or held-out ones) and
+    writes a protocol-2 record that continues where it stopped."""
+    from benchmarks import her
+    from tasks.train import HELD_OUT_SEEDS
+
+    assert not set(her.CHECK) & set(HELD_OUT_SEEDS)
+    tiny = {"learning_starts": 50, "batch_size": 16, "policy_kwargs": "dict(net_arch=[16, 16])"}
+    kwargs = {"eval_every": 60, "state_root": tmp_path / "state", "records": tmp_path / "records",
+              "hyper_overrides": tiny, "env_overrides": {"max_episode_steps": 30}, "seeds": range(3000, 3002)}
+    record = her.run("her", 2000, steps=60, **kwargs)
+    assert record["protocol"] == 2 and [e["steps"] for e in record["evaluations"]] == [60]
+    record = her.run("her", 2000, steps=120, **kwargs)
+    assert [e["steps"] for e in record["evaluations"]] == [60, 120]
+    assert "held_out" not in record or record["to_target"] is not None
