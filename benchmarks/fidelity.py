@@ -1,54 +1,65 @@
-"""Trajectory error against the model, and its price in speed, for each step scheme (physics-accuracy issue).
+"""Trajectory error against the model integrated far finer, and its price in speed, per step scheme (issue 30).
 
-Run: ``.venv/bin/python benchmarks/fidelity.py``. For each scenario of ``tests/reference_model.py`` (1 s in
-coils mode, one ball starting at rest) and each ball size, the maximum distance over the second between the
-engine's ball and an independent RK4 integration of model.md 2-3 (25 x finer step); for each scheme, control
-steps/s of the speed benchmark's hardest case (64 coils, 20 balls, random currents). The last column of the
-first table is the scenario's conditioning: how far the reference itself moves when the start moves by 1 um.
-Prints the tables and saves them to ``benchmarks/results/fidelity.md``.
+Run: ``.venv/bin/python benchmarks/fidelity.py [--rk4-substeps N] [--speed-steps N]``. For each scenario of
+``benchmarks/reference_model.py`` (1 s in coils mode; 10, 15, 20 and 30 mm balls, where the start fits the
+arena) and each scheme, the largest distance over the second between the engine's balls and the reference:
+an independent RK4 integration of model.md 2-3 (0.2 ms by default; converged to ~1 um) for a free ball, the
+engine's own model at 400 fixed sub-steps of 50 us (100 x finer than 1/200 s) where balls touch each other or a
+wall (marked "engine x100"). The last column is the scenario's conditioning: how far the reference itself moves
+when the start moves by 1 um along x. Then control steps/s of the speed benchmark's hardest case (64 coils,
+20 balls, random currents) per scheme. Prints the tables and saves them to ``benchmarks/results/fidelity.md``.
 """
 
 from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from benchmarks import reference_model as ref
 from benchmarks.sim_speed import CASES, measure
 from benchmarks.table import save_table
+from magman_env.physics.constants import SUBSTEP_TOLERANCE
 
+FIXED = {"substep_tolerance": None}
 SCHEMES: list[tuple[str, dict[str, object]]] = [
-    ("4 sub-steps (default, model.md 6's 1/200 s)", {}),
-    ("8 sub-steps", {"physics_substeps": 8}),
-    ("16 sub-steps", {"physics_substeps": 16}),
-    ("adaptive, 1 um per sub-step", {"substep_tolerance": 1e-6}),
-    ("adaptive, 0.2 um per sub-step", {"substep_tolerance": 2e-7}),
+    ("fixed 4 sub-steps (default)", {**FIXED, "physics_substeps": 4}),
+    ("fixed 16 sub-steps", {**FIXED, "physics_substeps": 16}),
+    ("error control, 1e-6 m", {"substep_tolerance": 1e-6}),
+    (f"error control, {SUBSTEP_TOLERANCE:g} m", {"substep_tolerance": SUBSTEP_TOLERANCE}),
 ]
-SIZES = (10, 15)
-
-
-def max_error(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.hypot(*(a - b).T).max())
+SIZES = (10, 15, 20, 30)
+LIMIT_M = 1e-3  # the issue's bound on the 1 s position error
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--speed-steps", type=int, default=2000)
+    parser.add_argument("--speed-steps", type=int, default=1000)
+    parser.add_argument("--rk4-substeps", type=int, default=100, help="RK4 steps per 20 ms control step")
     args = parser.parse_args()
     names = [name for name, _ in SCHEMES]
-    rows = ["| scenario | ball | " + " | ".join(names) + " | reference moved by a 1 um start shift |",
-            "|---|---|" + "---:|" * (len(names) + 1)]
+    rows = ["| scenario | ball | reference | " + " | ".join(names) + " | reference moved by a 1 um start shift |",
+            "|---|---|---|" + "---:|" * (len(names) + 1)]
+    worst = {name: 0.0 for name in names}
     for scenario in ref.SCENARIOS:
         for d in SIZES:
-            start = np.array(scenario.start)
-            truth = ref.rk4_trajectory(start, scenario.schedule, ref.Ball(d), scenario.steps, substeps=50)
-            shifted = ref.rk4_trajectory(start + [1e-6, 0.0], scenario.schedule, ref.Ball(d), scenario.steps,
-                                         substeps=50)
-            errors = [max_error(ref.engine_trajectory(scenario, d, **p), truth) for _, p in SCHEMES]
-            cells = " | ".join(f"{e * 1e3:.3f} mm" + (" **> 1 mm**" if e > 1e-3 else "") for e in errors)
-            rows.append(f"| {scenario.name} | {d} mm | {cells} | {max_error(shifted, truth) * 1e6:.0f} um |")
+            try:
+                runs = [ref.engine_trajectory(scenario, d, **p) for _, p in SCHEMES]
+            except ValueError as exc:  # a start closer to a wall than the ball's radius
+                rows.append(f"| {scenario.name} | {d} mm | - | " + " | ".join("-" for _ in SCHEMES)
+                            + f" | n/a: {str(exc).split(';')[0]} |")
+                print(rows[-1], flush=True)
+                continue
+            truth = ref.reference(scenario, d, args.rk4_substeps)
+            shifted = ref.reference(scenario, d, args.rk4_substeps, shift=1e-6)
+            errors = [ref.max_error(run, truth) for run in runs]
+            for name, e in zip(names, errors, strict=True):
+                worst[name] = max(worst[name], e)
+            cells = " | ".join(f"{e * 1e3:.3f} mm" + (" **> 1 mm**" if e > LIMIT_M else "") for e in errors)
+            engine_ref = scenario.contact or ref.touches_a_wall(truth, d)
+            kind = "engine x100" if engine_ref else f"RK4 {20 / args.rk4_substeps:g} ms"
+            rows.append(f"| {scenario.name} | {d} mm | {kind} | {cells} | "
+                        f"{ref.max_error(shifted, truth) * 1e6:.0f} um |")
             print(rows[-1], flush=True)
+    rows.append("| **worst** | | | " + " | ".join(f"**{worst[n] * 1e3:.3f} mm**" for n in names) + " | |")
     speed_case = CASES[0]
     rows += ["", f"| scheme | control steps/s, {speed_case[0]} |", "|---|---:|"]
     for name, params in SCHEMES:

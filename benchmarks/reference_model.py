@@ -6,13 +6,16 @@ the analytic Jacobian), and the ODE
 
     m_eff dv/dt = F(x) - C_eddy |v . grad|B|| v/|v| - C_rr (m g + sum |F_z|) v/|v|,   dx/dt = v
 
-is integrated by classical RK4 at a step 25 x finer than the engine's. v/|v| is regularised as
-v / sqrt(|v|^2 + eps^2) with eps = 1e-5 m/s so that RK4 stays stable when a ball comes to rest (speeds of
-interest are 1e-2 .. 1 m/s). Free balls only, away from the walls: contacts are pymunk's and are not judged.
+is integrated by classical RK4 (0.4 ms in the tests, 0.2 ms in the benchmark: converged to ~1 um, a fourth-order
+scheme at 1/12 .. 1/25 of the engine's nominal step). v/|v| is regularised as v / sqrt(|v|^2 + eps^2) with
+eps = 1e-5 m/s so that RK4 stays stable when a ball comes to rest (speeds of interest are 1e-2 .. 1 m/s).
+Free balls only, away from the walls: contacts are pymunk's. The contact scenarios (``Scenario.contact``) are
+judged against :func:`engine_reference` instead, the simulator's own model integrated 100 x finer (400 fixed
+sub-steps of 50 us per control step), which is not independent of the engine but is of its step control.
 
-The scenarios (coils mode, 1 s) are the ones of the physics-accuracy issue; ``benchmarks/fidelity.py`` and
-``tests/test_fidelity.py`` both use them and :func:`engine_trajectory`, which runs a scenario through the
-simulator's public env (only that function touches the simulator).
+The scenarios (coils mode, 1 s) are the ones of the physics-accuracy issue (issue 30); ``benchmarks/fidelity.py``
+and ``tests/test_fidelity.py`` both use them and :func:`engine_trajectory`, which runs a scenario through the
+simulator's public env (only it and :func:`engine_reference` touch the simulator).
 """
 
 from __future__ import annotations
@@ -103,14 +106,15 @@ def acceleration(p: np.ndarray, v: np.ndarray, f: np.ndarray, ball: Ball) -> np.
 
 
 def rk4_trajectory(p0: np.ndarray, schedule: Callable[[int], np.ndarray], ball: Ball, steps: int,
-                   substeps: int = 100, velocities: list[np.ndarray] | None = None) -> np.ndarray:
+                   substeps: int = 100, velocities: list[np.ndarray] | None = None,
+                   v0: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
     """Positions (steps + 1, 2) at every control step; currents ``schedule(k)`` held over control step k.
 
     ``substeps`` RK4 steps per 20 ms control step (100: 0.2 ms, 25 x finer than the engine's 5 ms; halving
     it moves the result by under 1e-7 m, see tests/test_fidelity.py). ``velocities``, when given, receives the
-    velocity at every control step.
+    velocity at every control step. ``v0``: the starting velocity, m/s.
     """
-    p, v = np.array(p0, dtype=float), np.zeros(2)
+    p, v = np.array(p0, dtype=float), np.array(v0, dtype=float)
     out = [p.copy()]
     if velocities is not None:
         velocities.append(v.copy())
@@ -136,12 +140,21 @@ def rk4_trajectory(p0: np.ndarray, schedule: Callable[[int], np.ndarray], ball: 
 
 @dataclass(frozen=True)
 class Scenario:
-    """A 1 s coils-mode experiment with one free ball starting at rest."""
+    """A 1 s coils-mode experiment: one ball from ``start`` with ``velocity`` (m, m/s), and ``others`` more balls
+    of the same size at rest; ``contact``: the balls meet each other or a wall (judged by
+    :func:`engine_reference`, the RK4 reference has no contacts)."""
 
     name: str
     start: tuple[float, float]
     schedule: Callable[[int], np.ndarray]
     steps: int = 50
+    velocity: tuple[float, float] = (0.0, 0.0)
+    others: tuple[tuple[float, float], ...] = ()
+    contact: bool = False
+
+    @property
+    def starts(self) -> list[tuple[float, float]]:
+        return [self.start, *self.others]
 
 
 def _one_hot(*indices: int, current: float = 0.44) -> np.ndarray:
@@ -151,6 +164,7 @@ def _one_hot(*indices: int, current: float = 0.44) -> np.ndarray:
 
 
 _CENTRE = coil_index(3, 3)  # (87.5 mm, 87.5 mm)
+_EDGE = coil_index(0, 3)  # (12.5 mm, 87.5 mm), 12.5 mm from the left wall
 
 
 def _walking(k: int) -> np.ndarray:
@@ -163,28 +177,86 @@ def _toggled(k: int) -> np.ndarray:
     return _one_hot(_CENTRE if (k // 5) % 2 == 0 else _CENTRE + 1)
 
 
+_C = COILS[_CENTRE]
 SCENARIOS: tuple[Scenario, ...] = (
-    Scenario("pulled 14 mm by one coil", (COILS[_CENTRE][0] + 0.014, COILS[_CENTRE][1]),
-             lambda k: _one_hot(_CENTRE)),
-    Scenario("pulled 14 mm diagonally", (COILS[_CENTRE][0] + 0.010, COILS[_CENTRE][1] + 0.0099),
-             lambda k: _one_hot(_CENTRE)),
-    Scenario("coil walking along a row", (COILS[coil_index(0, 3)][0] + 0.002, COILS[coil_index(0, 3)][1] + 0.001),
-             _walking),
-    Scenario("neighbours toggled every 100 ms", (COILS[_CENTRE][0] + 0.005, COILS[_CENTRE][1] + 0.002), _toggled),
+    Scenario("pulled 14 mm by one coil", (_C[0] + 0.014, _C[1]), lambda k: _one_hot(_CENTRE)),
+    Scenario("pulled 14 mm diagonally", (_C[0] + 0.010, _C[1] + 0.0099), lambda k: _one_hot(_CENTRE)),
+    Scenario("coil walking along a row", (COILS[_EDGE][0] + 0.002, COILS[_EDGE][1] + 0.001), _walking),
+    Scenario("neighbours toggled every 100 ms", (_C[0] + 0.005, _C[1] + 0.002), _toggled),
+    # rolls in at 0.15 m/s 0.3 mm off the line through a powered coil and swings back and forth over its centre
+    Scenario("rolling over a powered coil's centre", (_C[0] - 0.030, _C[1] + 0.0003), lambda k: _one_hot(_CENTRE),
+             velocity=(0.15, 0.0)),
+    # two balls 40 mm apart pulled together onto one coil: they collide (restitution 0.7) again and again
+    Scenario("two balls colliding over a coil", (_C[0] - 0.020, _C[1] + 0.0005), lambda k: _one_hot(_CENTRE),
+             others=((_C[0] + 0.020, _C[1] - 0.0005),), contact=True),
+    # the coil next to the left wall pulls the ball past its centre into the wall
+    Scenario("pulled into a wall", (COILS[_EDGE][0] + 0.018, COILS[_EDGE][1] + 0.001), lambda k: _one_hot(_EDGE),
+             contact=True),
 )
 
 
-def engine_trajectory(scenario: Scenario, diameter: int, **params: object) -> np.ndarray:
-    """The simulator's ball positions (steps + 1, 2), m, over ``scenario`` through ``gym.make`` in coils mode
-    with env ``params`` (e.g. ``physics_substeps``, ``substep_tolerance``)."""
+def _env(scenario: Scenario, diameter: int, **params: object):  # type: ignore[no-untyped-def]
     import gymnasium as gym
 
     import magman_env  # noqa: F401  (registers the ids)
 
-    env = gym.make("MagMan/Position-v0", simulation_mode="coils", objects=[f"ball{diameter}"], **params)
-    env.reset(seed=0, options={"starting_positions": [scenario.start]})
-    out = [np.array(scenario.start)]
+    env = gym.make("MagMan/Position-v0", simulation_mode="coils", objects=[f"ball{diameter}"] * len(scenario.starts),
+                   **params)
+    return env
+
+
+def _run(env, scenario: Scenario, starts: list[tuple[float, float]], fine: bool = False) -> np.ndarray:  # type: ignore[no-untyped-def]
+    velocities = [scenario.velocity] + [(0.0, 0.0)] * len(scenario.others)
+    env.reset(seed=0, options={"starting_positions": starts, "starting_velocities": velocities})
+    if fine:  # 400 fixed sub-steps of 50 us, past the env's own bound of 64 (config.MAX_SUBSTEPS)
+        engine = env.unwrapped.engine
+        engine.tolerance, engine.dt, engine.max_substeps = None, CONTROL_DT / FINE_SUBSTEPS, FINE_SUBSTEPS
+    out = [np.array(starts, dtype=float)]
     for k in range(scenario.steps):
         *_, info = env.step(scenario.schedule(k).astype(np.float32))
-        out.append(info["true_positions"][0].copy())
+        out.append(info["true_positions"].copy())
+    env.close()
     return np.array(out)
+
+
+FINE_SUBSTEPS = 400  # the engine reference's sub-steps per control step (50 us: 100 x finer than 1/200 s)
+
+
+def engine_trajectory(scenario: Scenario, diameter: int, **params: object) -> np.ndarray:
+    """The simulator's ball positions (steps + 1, balls, 2), m, over ``scenario`` through ``gym.make`` in coils
+    mode with env ``params`` (e.g. ``physics_substeps``, ``substep_tolerance``)."""
+    return _run(_env(scenario, diameter, **params), scenario, scenario.starts)
+
+
+def engine_reference(scenario: Scenario, diameter: int, shift: float = 0.0) -> np.ndarray:
+    """The simulator's model integrated 100 x finer than its nominal step (400 fixed sub-steps per control
+    step), positions (steps + 1, balls, 2) m; ``shift`` (m) moves the first ball's start along x."""
+    starts = [(scenario.start[0] + shift, scenario.start[1]), *scenario.others]
+    return _run(_env(scenario, diameter), scenario, starts, fine=True)
+
+
+def reference(scenario: Scenario, diameter: int, substeps: int = 50, shift: float = 0.0) -> np.ndarray:
+    """The scenario's reference positions (steps + 1, balls, 2), m: RK4 of the model (``substeps`` per control
+    step) for a free ball, :func:`engine_reference` where it has contacts; ``shift`` (m) moves the start along x."""
+    if scenario.contact:
+        return engine_reference(scenario, diameter, shift)
+    start = np.array(scenario.start) + [shift, 0.0]
+    free = rk4_trajectory(start, scenario.schedule, Ball(diameter), scenario.steps, substeps=substeps,
+                          v0=scenario.velocity)
+    if touches_a_wall(free, diameter):  # e.g. a 20 mm ball swinging about the coil next to a wall
+        return engine_reference(scenario, diameter, shift)
+    return free[:, None, :]
+
+
+ARENA = 0.2  # m, the arena's side (model.md 1)
+
+
+def touches_a_wall(positions: np.ndarray, diameter: int) -> bool:
+    """True when a ball of ``diameter`` mm at ``positions`` (..., 2) m would overlap a wall of the arena."""
+    r = diameter * 5e-4
+    return bool(((positions < r) | (positions > ARENA - r)).any())
+
+
+def max_error(a: np.ndarray, b: np.ndarray) -> float:
+    """Largest distance (m) between two trajectories' balls over all control steps."""
+    return float(np.sqrt(((np.asarray(a) - np.asarray(b)) ** 2).sum(axis=-1)).max())

@@ -37,10 +37,15 @@ def platform_defaults() -> dict[str, Any]:
     kinematic_law: the displacement rule without dynamics, "model" (default: ``kinematic_gain`` x the force
     of model.md 2 in coils mode, of the action in forces mode) or "seed" (coils mode: the source's eq. 3.28,
     Delta x = -K sum_m i_m (x - x_m) / |x - x_m|^3; see :data:`KINEMATIC_LAWS`).
-    physics_substeps: physics sub-steps per 20 ms control step in coils mode (4: model.md 6's 1/200 s).
-    substep_tolerance: None, or a position error in m that each sub-step may make in coils mode: more
-    sub-steps are taken where a ball moves fast through a stiff field (see :mod:`magman_env.engines.rigid`
-    and benchmarks/results/fidelity.md for the cost).
+    substep_tolerance: None (default): the fixed scheme of ``physics_substeps``; else coils mode's error
+    control, the estimated position error in m each physics sub-step may make: sub-steps shrink where the force
+    changes fast and grow where it does not, between 20 ms / 64 and the whole control step (model.md 10,
+    :mod:`magman_env.engines.rigid`). ``SUBSTEP_TOLERANCE`` (1e-8 m) keeps every fidelity scenario within 1 mm
+    of the model (benchmarks/results/fidelity.md) at about a tenth of the fixed scheme's speed with 20 balls,
+    so it is not the default (issue 30: accuracy by default is not affordable yet).
+    physics_substeps: with ``substep_tolerance=None``, the fixed number of sub-steps per 20 ms control step in
+    coils mode (4: model.md 6's 1/200 s; 16 is within 1 mm on every fidelity scenario at about 0.4 x the
+    speed); with error control, the length of an episode's first sub-step (20 ms / n).
     start_std / start_centre: the start distribution: None (default) for the task's placement, else balls
     start normal about ``start_centre`` ((x, y) m, None: the arena's centre) with ``start_std`` m per axis
     (the source's coil-control curriculum; ``MagManEnv.set_start_distribution`` changes it between episodes,

@@ -82,8 +82,8 @@ def _advance_inputs(rng: np.random.Generator, n: int) -> tuple[np.ndarray, ...]:
 
 
 @pytest.mark.parametrize("objects", [["ball15"] * 16, ["ball10", "ball30"] * 4 + ["triangle", "triangle"]])
-@pytest.mark.parametrize("use_prev", [True, False])
-def test_advance_kernel_matches_numpy(objects: list[str], use_prev: bool) -> None:
+@pytest.mark.parametrize(("use_prev", "ratio"), [(True, 1.0), (True, 0.4), (False, 1.0)])
+def test_advance_kernel_matches_numpy(objects: list[str], use_prev: bool, ratio: float) -> None:
     with kernels.backend("numba"):
         env = make(simulation_mode="coils", objects=objects).unwrapped
         env.reset(seed=0)
@@ -96,15 +96,31 @@ def test_advance_kernel_matches_numpy(objects: list[str], use_prev: bool) -> Non
         torque = rng.normal(0.0, 1e-4, n) * ~env.world.is_ball
         normal = env.world.gravity_mass * 9.81 + rng.uniform(0.0, 1.0, n)
         dt = rng.choice([0.005, 0.02, 1e-4])
-        want = engine._advance(v, w, Drive(force, torque, normal, grad), dt, g_prev if use_prev else None)
+        want = engine._advance(v, w, Drive(force, torque, normal, grad), dt, g_prev if use_prev else None, ratio)
         got = [np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2)), np.zeros(n)]
-        kernels.kernels().advance(v, w, force, torque, normal, grad, g_prev, use_prev, dt, engine._body, True, *got)
+        kernels.kernels().advance(v, w, force, torque, normal, grad, g_prev, use_prev, ratio, dt, engine._body, True,
+                                  *got)
         for g, wa in zip(got, want, strict=True):
             assert_close(g, wa)
 
 
+def test_substep_error_kernel_matches_numpy() -> None:
+    from magman_env.engines.rigid import _substep_error
+
+    rng = np.random.default_rng(7)
+    for n in (1, 5, 20):
+        a0, am, a1 = (rng.normal(0.0, 3.0, (n, 2)) for _ in range(3))
+        al0, alm, al1 = (rng.normal(0.0, 30.0, n) for _ in range(3))
+        radius = rng.uniform(0.005, 0.04, n)
+        want = _substep_error(a0, am, a1, al0, alm, al1, radius)
+        assert kernels.kernels().substep_error(a0, am, a1, al0, alm, al1, radius) == pytest.approx(want, rel=RTOL)
+        assert want > 0.0
+
+
 @pytest.mark.parametrize(("kwargs", "steps"), [
     ({"simulation_mode": "coils", "objects": ["ball15"]}, 60),
+    ({"simulation_mode": "coils", "objects": ["ball15"], "substep_tolerance": None}, 60),
+    ({"simulation_mode": "coils", "objects": ["ball15"] * 3 + ["triangle"], "substep_tolerance": 1e-8}, 20),
     ({"simulation_mode": "coils", "objects": ["ball10", "ball20", "ball30"]}, 30),
     ({"simulation_mode": "coils", "objects": ["triangle"]}, 30),
     ({"simulation_mode": "forces", "n_objects": 3}, 30),
@@ -128,7 +144,9 @@ def test_rollout_on_compiled_kernels_matches_numpy(kwargs: dict[str, object], st
                 track.append(np.concatenate([info["true_positions"].ravel(), info["true_velocities"].ravel()]))
             results.append(np.array(track))
     assert np.abs(results[1][-1] - results[1][0]).max() > 1e-3  # the bodies did move
-    np.testing.assert_allclose(results[0], results[1], rtol=0.0, atol=RTOL * 0.2)
+    # 1e-11 of the arena: the error control's sub-step lengths are smooth functions of its estimate, so the
+    # paths' last-bit differences also shift sub-steps by ~1e-16 of their length (measured: up to 3e-13 m)
+    np.testing.assert_allclose(results[0], results[1], rtol=0.0, atol=1e-11 * 0.2)
 
 
 def test_import_does_not_load_numba() -> None:

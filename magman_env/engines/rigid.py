@@ -47,6 +47,7 @@ from magman_env.physics.constants import (
     BALL_RESTITUTION,
     C_EDDY,
     COLLISION_SLOP,
+    CONTACT_SUBSTEPS,
     MAX_SUBSTEPS,
     POLYGON_FRICTION,
     POLYGON_RESTITUTION,
@@ -122,7 +123,12 @@ class RigidEngine(Engine):
         self._inv_mass = 1.0 / world.mass
         self._inv_moment = np.where(np.isinf(world.moment), 0.0, 1.0 / world.moment)
         self._inv_mass_col = self._inv_mass[:, None]
+        self._no_spin = np.zeros(world.n)  # rad/s^2, angular acceleration of a world of free balls
+        self._radius = np.ascontiguousarray(world.radius, dtype=np.float64)  # m, bounding radius of each body
         self.tolerance = tolerance
+        self.last_substeps = 0  # sub-steps the last control step took (accepted ones)
+        self.last_rejected = 0  # sub-steps the error control tried and refused in the last control step
+        self._h_next: float | None = None  # s, the error control's proposal for the next sub-step
         self._g_prev: np.ndarray | None = None
         self._gain_prev: np.ndarray | None = None
         self._dt_prev = 0.0
@@ -130,6 +136,9 @@ class RigidEngine(Engine):
         self._rolling = world.rolling  # C_rr of free balls, 0 for polygons
         self._casing = np.where(world.is_ball, 0.0, world.damping)  # 1/s, polygons' k (model.md 4)
         self._eddy_rate = np.where(world.is_ball, C_EDDY * self._inv_mass, 0.0)  # 1/(T/m s)... see _advance
+        # per body: 1/m, 1/I, C_rr, casing rate, eddy rate (the compiled kernels' table; error control's too)
+        self._body = np.ascontiguousarray(np.stack(
+            [self._inv_mass, self._inv_moment, self._rolling, self._casing, self._eddy_rate], axis=1))
         self._buf = pb.Buffer()  # state read back from pymunk
         self._out = pb.Buffer()  # velocities written into pymunk
         self._stride, self._col = _columns(_STATE)
@@ -174,6 +183,7 @@ class RigidEngine(Engine):
     def reset(self, positions, velocities, angles=None) -> None:  # type: ignore[no-untyped-def]
         super().reset(positions, velocities, angles)
         self._g_prev = self._gain_prev = None
+        self._h_next = None
         for b, p, v, a in zip(self._bodies, self.positions, self.velocities, self.angles, strict=True):
             b.position = (float(p[0]), float(p[1]))
             b.velocity = (float(v[0]), float(v[1]))
@@ -213,8 +223,6 @@ class RigidEngine(Engine):
     def _init_compiled(self) -> None:
         """Buffers of the compiled path (physics.kernels): one set per engine, reused by every sub-step."""
         n = self.world.n
-        self._body = np.ascontiguousarray(np.stack(
-            [self._inv_mass, self._inv_moment, self._rolling, self._casing, self._eddy_rate], axis=1))
         self._k_cols = np.array(self._state_cols, dtype=np.intp)
         self._k_vcol = self._mcol[pb.BodyFields.VELOCITY]
         self._k_wcol = self._mcol[pb.BodyFields.ANGULAR_VELOCITY]
@@ -226,40 +234,30 @@ class RigidEngine(Engine):
         self._k_gprev = np.zeros((n, 2))
 
     # --- dynamics ----------------------------------------------------------------------------------
+    def _fastest(self, duration: float, force: np.ndarray) -> float:
+        """max over bodies of |v| + |F| / m duration, m/s: the fastest a body can move over the step."""
+        if self._kernels is not None:
+            return float(self._kernels.fastest_reach(self.velocities, force, self._inv_mass, duration))
+        return float((np.sqrt((self.velocities**2).sum(axis=1))
+                      + np.sqrt((force**2).sum(axis=1)) * self._inv_mass * duration).max())
+
     def substeps_for(self, duration: float, force: np.ndarray) -> int:
         """Sub-steps needed so no body travels more than ``max_travel`` in one (at least duration / dt)."""
         base = max(1, round(duration / self.dt))
-        if self._kernels is not None:
-            fastest = self._kernels.fastest_reach(self.velocities, force, self._inv_mass, duration)
-        else:
-            fastest = float((np.sqrt((self.velocities**2).sum(axis=1))
-                             + np.sqrt((force**2).sum(axis=1)) * self._inv_mass * duration).max())
+        fastest = self._fastest(duration, force)
         travel = fastest * duration / base
         extra = math.ceil(travel / self.max_travel) if travel > self.max_travel else 1
         return base * min(extra, max(1, self.max_substeps // base))
 
-    def _substeps_for_stiffness(self, duration: float, force: np.ndarray, stiffness: np.ndarray) -> int:
-        """Sub-steps that keep the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24,
-        below ``tolerance`` (m) for every body; omega^2 = k / m with k the coil ``stiffness`` (N/m) at the body
-        and |v| bounded by its speed plus what its ``force`` (N) can add over the control step."""
-        speed = np.sqrt(np.einsum("ij,ij->i", self.velocities, self.velocities)) \
-            + np.sqrt(np.einsum("ij,ij->i", force, force)) * self._inv_mass * duration
-        worst = float((speed * stiffness * self._inv_mass).max())  # |v| omega^2, m/s^3
-        if worst <= 0.0:
-            return 1
-        dt = (24.0 * self.tolerance / worst) ** (1.0 / 3.0)
-        return min(self.max_substeps, math.ceil(duration / dt))
-
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
-        refine = self.tolerance is not None and isinstance(actuation, CoilActuation)
-        if refine:
-            start_force, stiffness = actuation.force_and_stiffness(self.positions, self.angles)
-        else:
-            start_force = actuation.magnetic_force(self.positions, self.angles)
+        start_force = actuation.magnetic_force(self.positions, self.angles)
+        if self.tolerance is not None and isinstance(actuation, CoilActuation):
+            self._step_adaptive(actuation, duration, start_force)
+            self.time += duration
+            return start_force
         n = self.substeps_for(duration, start_force)
-        if refine:
-            n = max(n, self._substeps_for_stiffness(duration, start_force, stiffness))
+        self.last_substeps, self.last_rejected = n, 0
         dt = duration / n
         v, w = self.velocities, self.angular_velocities
         moves = isinstance(actuation, CoilActuation)  # forces mode: the drive does not depend on the pose
@@ -297,6 +295,142 @@ class RigidEngine(Engine):
         self.time += duration
         return start_force
 
+    # --- error-controlled sub-steps (coils mode with ``tolerance``) ---------------------------------------
+    def _accelerations(self, actuation: CoilActuation, positions: np.ndarray, angles: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray]:
+        """Coil acceleration F / m (n, 2) m/s^2 and angular acceleration tau / I (n,) rad/s^2 of every body
+        at this pose (new arrays; the angular one is zero for a world of free balls)."""
+        if self._all_balls:
+            return actuation.magnetic_force(positions, angles) * self._inv_mass_col, self._no_spin
+        drive = actuation.drive(positions, angles)
+        return drive.force * self._inv_mass_col, drive.torque * self._inv_moment
+
+    def _may_touch(self, duration: float, force: np.ndarray) -> bool:
+        """True when some body can reach another body or a wall within ``duration`` s: the gap between their
+        bounding circles (m) is below what their speeds and forces can cover (|v| + |F| / m duration) duration."""
+        reach = (np.hypot(self.velocities[:, 0], self.velocities[:, 1])
+                 + np.hypot(force[:, 0], force[:, 1]) * self._inv_mass * duration) * duration + COLLISION_SLOP
+        x, y, r = self.positions[:, 0], self.positions[:, 1], self._radius
+        walls = np.minimum(np.minimum(x, self.width - x), np.minimum(y, self.height - y)) - r
+        if (walls < reach).any():
+            return True
+        if len(r) < 2:
+            return False
+        gap = np.sqrt(((self.positions[:, None, :] - self.positions[None, :, :]) ** 2).sum(axis=-1)) \
+            - (r[:, None] + r[None, :]) - (reach[:, None] + reach[None, :])
+        np.fill_diagonal(gap, np.inf)
+        return bool((gap < 0.0).any())
+
+    def _step_adaptive(self, actuation: CoilActuation, duration: float, start_force: np.ndarray) -> None:
+        """One control step as error-controlled sub-steps of the exponential midpoint scheme (module doc).
+
+        A sub-step of length h is first computed without moving anything: the drive at the midpoint gives the
+        end and mean velocities (as in the fixed scheme) and so the predicted end pose. The coil acceleration
+        F / m there, a1, with those at the start, a0, and the midpoint, am, gives the estimate
+
+            err = h^2 / 6 * max(|a0 - am|, |a0 - 2 am + a1|)     (m, the worst body)
+
+        the first term the position change by which Simpson's rule on (a0, am) differs from the midpoint
+        rule (x(h) = x + v h + h^2 (a0 / 6 + am / 3) for an acceleration quadratic in time, against the
+        scheme's x + v h + h^2 am / 2), the second h times the same difference of the velocity change
+        (h (a0 + 4 am + a1) / 6 against h am). Polygons add their radius times the same terms of the angular
+        acceleration. Where err > ``tolerance`` the sub-step is refused and retried shorter, h (tol /
+        err)^(1/3) 0.9, at least halved; otherwise pymunk moves the bodies and resolves contacts as in the
+        fixed scheme and the next sub-step is h (tol / err)^(1/3) 0.9, at most 4 h. Sub-steps stay between
+        duration / max_substeps and the travel bound max_travel / (|v| + |F| / m duration) (and
+        duration / CONTACT_SUBSTEPS while a body may touch another or a wall, :meth:`_may_touch`), the last
+        one ends the control step, and the proposal carries over to the next control step. a1 becomes the
+        next sub-step's a0 (one evaluation of the force per sub-step besides the drive) unless a contact
+        moved a body off its predicted pose.
+        """
+        tol = float(self.tolerance)  # type: ignore[arg-type]
+        fastest = self._fastest(duration, start_force)
+        h_cap = duration if fastest * duration <= self.max_travel else max(self.max_travel / fastest,
+                                                                           duration / self.max_substeps)
+        h_min = duration / self.max_substeps
+        if self._may_touch(duration, start_force):
+            h_cap = min(h_cap, duration / min(CONTACT_SUBSTEPS, self.max_substeps))
+        h = min(self._h_next if self._h_next is not None else self.dt, h_cap)
+        same_field = self._gain_prev is not None and np.array_equal(self._gain_prev, actuation.gain)
+        g_prev = self._g_prev if same_field else None
+        h_prev = self._dt_prev
+        pos, ang = self.positions.copy(), self.angles.copy()
+        v, w = self.velocities.copy(), self.angular_velocities.copy()
+        a0 = start_force * self._inv_mass_col
+        al0 = self._no_spin if self._all_balls else self._accelerations(actuation, pos, ang)[1]
+        k = self._kernels
+        if k is not None:
+            mid, mid_ang = self._k_mid
+            v_end, w_end, v_avg, w_avg = self._k_out
+        t, accepted, rejected = 0.0, 0, 0
+        while duration - t > 1e-12 * duration:
+            remaining = duration - t
+            h_try = min(h, remaining)
+            floor = h <= h_min * (1.0 + 1e-9)  # at the shortest sub-step: accepted whatever the estimate
+            if remaining - h_try < h_min:  # no sliver of a sub-step at the end
+                h_try = remaining
+            ratio = 2.0 * h_try / (h_prev + h_try) if g_prev is not None else 1.0
+            if k is not None:
+                k.midpoint(pos, ang, v, w, 0.5 * h_try, mid, mid_ang)
+                drive = actuation.drive(mid, ang if self._all_balls else mid_ang)
+                use_prev = g_prev is not None
+                k.advance(v, w, drive.force, drive.torque, drive.normal, drive.grad_b,
+                          g_prev if use_prev else self._k_gprev, use_prev, ratio, h_try, self._body,
+                          self.with_eddy, v_end, w_end, v_avg, w_avg)
+            else:
+                mid_ang = ang if self._all_balls else ang + (0.5 * h_try) * w
+                drive = actuation.drive(pos + (0.5 * h_try) * v, mid_ang)
+                v_end, w_end, v_avg, w_avg = self._advance(v, w, drive, h_try, g_prev, ratio)
+            am = drive.force * self._inv_mass_col
+            alm = self._no_spin if self._all_balls else drive.torque * self._inv_moment
+            grad = drive.grad_b.copy()
+            end = pos + h_try * v_avg
+            end_ang = ang if self._all_balls else ang + h_try * w_avg
+            a1, al1 = self._accelerations(actuation, end, end_ang)
+            if k is not None:
+                worst = k.substep_error(a0, am, a1, al0, alm, al1, self._radius)
+            else:
+                worst = _substep_error(a0, am, a1, al0, alm, al1, self._radius)
+            err = h_try * h_try / 6.0 * worst
+            if err > tol and not floor:
+                rejected += 1
+                h = max(h_min, h_try * min(0.5, 0.9 * (tol / err) ** (1.0 / 3.0)))
+                continue
+            # accepted: pymunk moves the bodies by h v_avg and resolves contacts
+            if k is not None:
+                k.scatter_motion(self._motion, self._rows, self._k_vcol, self._k_wcol, v_avg, w_avg)
+                pb.set_space_bodies(self.space, _MOTION, self._out)
+                self.space.step(h_try)
+                self._buf.clear()
+                pb.get_space_bodies(self.space, _STATE, self._buf)
+                rec = np.frombuffer(self._buf.float_buf(), dtype=np.float64, count=self._n_rows * self._stride)
+                k.gather_state(rec, self._stride, self._rows, self._k_cols, v_end, w_end, v_avg, w_avg, pos,
+                               ang, *self._k_state[2:], v, w)
+            else:
+                self._write_motion(v_avg, w_avg)
+                self.space.step(h_try)
+                self._read()
+                pos, ang = self.positions, self.angles
+                v = self.velocities - v_avg + v_end
+                if not self._all_balls:
+                    w = w_end + (self.angular_velocities - w_avg)
+            accepted += 1
+            t += h_try
+            g_prev, h_prev = grad, h_try
+            if np.abs(pos - end).max() <= 1e-12 and (self._all_balls or np.abs(ang - end_ang).max() <= 1e-12):
+                a0, al0 = a1, al1
+            else:  # a contact moved a body: the force at its actual pose
+                a0, al0 = self._accelerations(actuation, pos, ang)
+            grow = 4.0 if err <= 0.0 else min(4.0, 0.9 * (tol / err) ** (1.0 / 3.0))
+            h = min(h_cap, max(h_min, h_try * grow, h if h_try < h else 0.0))
+        self._h_next = h
+        self.positions, self.angles = pos.copy(), ang.copy()
+        self.velocities = v.copy()
+        if not self._all_balls:
+            self.angular_velocities = w.copy()
+        self.last_substeps, self.last_rejected = accepted, rejected
+        self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, h_prev
+
     def _substeps_compiled(self, actuation: Actuation, n: int, dt: float, moves: bool,
                            g_prev: np.ndarray | None) -> np.ndarray | None:
         """The sub-step loop of :meth:`step` on the compiled kernels: the same scheme and arithmetic as the
@@ -321,7 +455,7 @@ class RigidEngine(Engine):
                 drive = actuation.drive(mid, ang if self._all_balls else mid_ang)
             else:
                 drive = actuation.drive(pos, ang)
-            k.advance(v, w, drive.force, drive.torque, drive.normal, drive.grad_b, self._k_gprev, use_prev, dt,
+            k.advance(v, w, drive.force, drive.torque, drive.normal, drive.grad_b, self._k_gprev, use_prev, 1.0, dt,
                       self._body, self.with_eddy, v_end, w_end, v_avg, w_avg)
             if moves:
                 np.copyto(self._k_gprev, drive.grad_b)
@@ -338,8 +472,8 @@ class RigidEngine(Engine):
         self.angular_velocities = w.copy() if not self._all_balls else self.angular_velocities
         return self._k_gprev.copy() if moves else None
 
-    def _advance(self, v: np.ndarray, w: np.ndarray, drive: Drive, dt: float, g_prev: np.ndarray | None = None
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def _advance(self, v: np.ndarray, w: np.ndarray, drive: Drive, dt: float, g_prev: np.ndarray | None = None,
+                 ratio: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Velocities at the end of a sub-step and the mean velocities over it, for a drive held constant.
 
         Every body obeys dv/dt = (F - R u) / m - beta v (and d(omega)/dt = tau / I - beta omega), with
@@ -351,7 +485,9 @@ class RigidEngine(Engine):
         u and beta are taken at the half step (predicted by an explicit half step; the direction needs only
         first order for the scheme to be second order), keeping the starting direction where the ball would
         already have turned back. A ball at rest stays at rest while |F| <= R (static friction); balls that
-        turn back within the sub-step go to :meth:`_reverse`. Written per component: these are (n,) arrays
+        turn back within the sub-step go to :meth:`_reverse`. ``g_prev`` is grad|B| at the previous
+        sub-step's midpoint; ``ratio`` = 2 dt / (dt_prev + dt) rescales its difference to this one's where the
+        two sub-steps differ in length (error control). Written per component: these are (n,) arrays
         and numpy's per-call overhead, not arithmetic, is the cost.
         """
         vt, gt = v.T, drive.grad_b.T  # (2, n) views: one numpy call does both components
@@ -373,7 +509,13 @@ class RigidEngine(Engine):
         resist = self._rolling * drive.normal * im  # m/s^2, zero for polygons
         if self.with_eddy:
             sigma = (ut * gt).sum(axis=0)
-            mean_abs = np.abs(sigma) if g_prev is None else _mean_abs_linear(sigma, (ut * g_prev.T).sum(axis=0))
+            if g_prev is None:
+                mean_abs = np.abs(sigma)
+            else:
+                prev = (ut * g_prev.T).sum(axis=0)
+                if ratio != 1.0:
+                    prev = sigma + (prev - sigma) * ratio
+                mean_abs = _mean_abs_linear(sigma, prev)
             beta = self._casing + self._eddy_rate * mean_abs
         else:
             beta = self._casing
@@ -421,6 +563,20 @@ class RigidEngine(Engine):
             et = np.where(stop, 0.0, et)
             mt = np.where(stop, (vt * p1 + at * (ts * p2)) * (ts / dt), mt)
         return et, mt
+
+
+def _substep_error(a0: np.ndarray, am: np.ndarray, a1: np.ndarray, al0: np.ndarray, alm: np.ndarray,
+                   al1: np.ndarray, radius: np.ndarray) -> float:
+    """max over bodies of max(|a0 - am|, |a0 - 2 am + a1|), m/s^2, with the angular accelerations' terms
+    (rad/s^2) times the body's radius (m): the error estimate of :meth:`RigidEngine._step_adaptive` without
+    its factor h^2 / 6."""
+    d1 = a0 - am
+    d2 = d1 + (a1 - am)
+    lin = np.maximum(np.hypot(d1[:, 0], d1[:, 1]), np.hypot(d2[:, 0], d2[:, 1]))
+    e1 = al0 - alm
+    e2 = e1 + (al1 - alm)
+    spin = radius * np.maximum(np.abs(e1), np.abs(e2))
+    return float(np.maximum(lin, spin).max())
 
 
 def _mean_abs_linear(mid: np.ndarray, prev: np.ndarray) -> np.ndarray:

@@ -179,13 +179,14 @@ def _mean_abs_linear(mid: float, prev: float) -> float:
 
 @njit(cache=True, error_model="numpy")
 def advance(v: np.ndarray, w: np.ndarray, force: np.ndarray, torque: np.ndarray, normal: np.ndarray,
-             grad: np.ndarray, g_prev: np.ndarray, use_prev: bool, dt: float, body: np.ndarray,
+             grad: np.ndarray, g_prev: np.ndarray, use_prev: bool, ratio: float, dt: float, body: np.ndarray,
              with_eddy: bool, v_end: np.ndarray, w_end: np.ndarray, v_avg: np.ndarray,
              w_avg: np.ndarray) -> None:
     """RigidEngine._advance (and _reverse) body by body: end and mean velocities of one sub-step with the
     drive held. ``body`` (n, 5) holds 1/m (1/kg), 1/I (1/(kg m^2), 0 for balls), C_rr, the casing rate k
     (1/s) and the eddy rate C_eddy / m (m/(T s): times |u . grad|B|| in T/m gives 1/s); see the engine's
-    docstrings for the scheme. ``g_prev`` (grad|B| one sub-step earlier) is read only when ``use_prev``."""
+    docstrings for the scheme. ``g_prev`` (grad|B| one sub-step earlier) is read only when ``use_prev``;
+    ``ratio`` = 2 dt / (dt_prev + dt) rescales its difference where the two sub-steps differ (1: equal)."""
     for i in range(v.shape[0]):
         im, iinert, rolling, casing, eddy = body[i, 0], body[i, 1], body[i, 2], body[i, 3], body[i, 4]
         vx, vy = v[i, 0], v[i, 1]
@@ -207,7 +208,10 @@ def advance(v: np.ndarray, w: np.ndarray, force: np.ndarray, torque: np.ndarray,
         if with_eddy:
             sigma = ux * grad[i, 0] + uy * grad[i, 1]
             if use_prev:
-                beta += eddy * _mean_abs_linear(sigma, ux * g_prev[i, 0] + uy * g_prev[i, 1])
+                prev = ux * g_prev[i, 0] + uy * g_prev[i, 1]
+                if ratio != 1.0:
+                    prev = sigma + (prev - sigma) * ratio
+                beta += eddy * _mean_abs_linear(sigma, prev)
             else:
                 beta += eddy * abs(sigma)
         atx = ax - resist * ux
@@ -303,3 +307,21 @@ def fastest_reach(velocities: np.ndarray, force: np.ndarray, inv_mass: np.ndarra
         speed = math.sqrt(vx * vx + vy * vy) + math.sqrt(fx * fx + fy * fy) * inv_mass[i] * duration
         out = max(out, speed)
     return out
+
+
+@njit(cache=True, error_model="numpy")
+def substep_error(a0: np.ndarray, am: np.ndarray, a1: np.ndarray, al0: np.ndarray, alm: np.ndarray,
+                  al1: np.ndarray, radius: np.ndarray) -> float:
+    """rigid._substep_error body by body: max over bodies of max(|a0 - am|, |a0 - 2 am + a1|) (m/s^2) and
+    the radius (m) times the same terms of the angular accelerations (rad/s^2)."""
+    out = 0.0
+    for i in range(a0.shape[0]):
+        d1x = a0[i, 0] - am[i, 0]
+        d1y = a0[i, 1] - am[i, 1]
+        d2x = d1x + (a1[i, 0] - am[i, 0])
+        d2y = d1y + (a1[i, 1] - am[i, 1])
+        e1 = al0[i] - alm[i]
+        e2 = e1 + (al1[i] - alm[i])
+        out = max(out, math.hypot(d1x, d1y), math.hypot(d2x, d2y), radius[i] * max(abs(e1), abs(e2)))
+    return out
+

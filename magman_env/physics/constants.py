@@ -56,6 +56,14 @@ FORCES_PHYSICS_DT = 1.0 / 50.0  # s, the source's step in forces mode (model.md 
 COILS_SUBSTEPS = round(CONTROL_PERIOD / COILS_PHYSICS_DT)  # 4 physics sub-steps per control step (model.md 6)
 # Decision: at most 64 sub-steps per control step (0.3 ms), however fast or stiff the motion.
 MAX_SUBSTEPS = 64
+# Decision (issue 30): coils mode is error-controlled by default; the estimated position error each sub-step may
+# make, m (magman_env.engines.rigid, RigidEngine._step_adaptive). Chosen so that every 1 s scenario of
+# benchmarks/fidelity.py stays within 1 mm of the model integrated 100x finer (benchmarks/results/fidelity.md).
+SUBSTEP_TOLERANCE = 1e-8
+# Decision (issue 30): the error control takes at least 16 sub-steps per control step (1.25 ms) while a body can
+# reach another or a wall within the control step: pymunk applies a contact's impulse to the positions one
+# sub-step late, an error of first order in the sub-step that the force-based estimate does not see.
+CONTACT_SUBSTEPS = 16
 FORCE_ACTION_LIMIT = 0.2  # N per axis, position-control bound of the requested force (model.md 6, seed 4.2.2)
 VIRTUAL_COIL_DISTANCE = COIL_PITCH / 2.0  # m, l in the forces-mode resistance model (model.md 6, seed 3.1.2)
 # Decision (model.md 6 says only "proportional"): without dynamics a ball moves KINEMATIC_GAIN metres per
