@@ -19,7 +19,10 @@ EPISODES ?= 20
 COILS ?=
 SWEEP ?= zoo_configs/sweeps/position-arch.yml
 WORKERS ?= 1
-STORAGE ?= $(MAGMAN_STORAGE)
+# expanded once here: sweep, report and learn export it back as MAGMAN_STORAGE (a recursive ?= would refer to itself)
+ifeq ($(origin STORAGE),undefined)
+STORAGE := $(MAGMAN_STORAGE)
+endif
 STUDY ?=
 RUNS ?=
 RUN ?=

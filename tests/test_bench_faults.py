@@ -336,7 +336,7 @@ def test_sigterm_and_ctrl_c_stop_the_workers_and_the_scheduler_exits_128_plus_th
         out, _ = proc.communicate(timeout=150)
         assert proc.returncode == code, out
         assert f"stopped by {signum.name}" in out and "Traceback" not in out
-        assert _wait_gone(worker, 10.0)
+        assert _wait_gone(worker, 60.0)  # it saves a checkpoint and gives its cell back first (slow under load)
     finally:
         if proc.poll() is None:
             proc.kill()

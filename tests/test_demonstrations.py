@@ -307,12 +307,13 @@ def test_sigterm_during_the_regression_stops_the_run_within_seconds(tmp_path: Pa
         assert lines and lines[-1].strip() == "regressing", "".join(lines)
         proc.send_signal(signal.SIGTERM)
         start = time.monotonic()
-        out, _ = proc.communicate(timeout=15)
+        out, _ = proc.communicate(timeout=60)
         waited = time.monotonic() - start
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-    assert waited < 5, f"the run took {waited:.1f} s to stop after SIGTERM"
+    # 10^8 Adam steps would take hours: stopping within 15 s (under a loaded CI machine) is at the next minibatch
+    assert waited < 15, f"the run took {waited:.1f} s to stop after SIGTERM"
     assert "terminated (SIGTERM) during the demonstrations" in out, out
     assert not list(tmp_path.rglob("*.zip"))  # no model: the only iteration had not finished

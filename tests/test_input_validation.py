@@ -147,8 +147,10 @@ def test_wrapped_actions_of_the_wrong_shape_are_refused(name: str) -> None:
         env.step(np.array(["0"] * n))
 
 
-def test_the_catalogue_has_the_seven_hierarchy_tasks() -> None:
-    assert len(HIER_TASKS) == 7
+def test_the_hierarchy_tasks_are_the_catalogues() -> None:
+    """The parametrised checks above cover every hierarchical task (the method-tasks of before are recipes)."""
+    assert set(HIER_TASKS) == {"shaping-hier", "shaping-hier-mean", "shaping-20-hier", "shaping-hier-real",
+                               "mixing-hier"}
 
 
 def test_a_valid_hierarchy_action_still_steps() -> None:
