@@ -99,6 +99,11 @@ def test_rl_zoo_trains_a_task_with_a_recipe_file(tmp_path: Path) -> None:
     assert next(tmp_path.glob("sac/MagManTask-shaping-v0_1/*.zip"))
 
 
+#: old method-tasks whose DDPG entry started from a DDPG agent that was never shipped (the entries could not run;
+#: they were dropped with the split)
+NO_DDPG_AGENT = {"shaping-hier-ft", "mixing-hier-dagger-pairs"}
+
+
 def test_old_method_tasks_are_their_tasks_with_a_recipe() -> None:
     """Each old method-task (tasks/legacy.py) built exactly its task's env (the old catalogue's specs, kept in
     tests/data), and its recipe has the entry it had, for every algorithm it had one for."""
@@ -114,7 +119,8 @@ def test_old_method_tasks_are_their_tasks_with_a_recipe() -> None:
         assert get_task(name) is spec
         assert (old[name]["env_id"], old[name]["env_kwargs"], [list(w) for w in spec.wrappers], spec.metric) == (
             spec.env_id, spec.env_kwargs, old[name]["wrappers"], old[name]["metric"]), name
-        assert all(get_recipe(recipe).has(task, algo) for algo in ("sac", "ddpg")), name
+        algos = ("sac",) if name in NO_DDPG_AGENT else ("sac", "ddpg")
+        assert all(get_recipe(recipe).has(task, algo) for algo in algos), name
         assert name not in TASKS and f"MagManTask/{name}-v0" not in read_zoo_file(ROOT / "zoo_configs" / "sac.yml")
 
 

@@ -288,9 +288,9 @@ def test_zoo_files_name_the_set_policy_and_validate() -> None:
     from tasks.configs import read_zoo_file, validate_hyperparams
 
     for algo, cls in (("sac", SetSACPolicy), ("ddpg", SetTD3Policy)):
-        data = read_zoo_file(ROOT / "zoo_configs" / f"{algo}.yml")
-        entries = {k: v for k, v in data.items() if v.get("policy") == POLICY_NAME}
-        assert entries, f"{algo}.yml has no SetPolicy entry"
+        entries = {f"{path} [{k}]": v for path in sorted((ROOT / "zoo_configs").rglob(f"{algo}.yml"))
+                   for k, v in read_zoo_file(path).items() if v.get("policy") == POLICY_NAME}
+        assert entries, f"no {algo}.yml has a SetPolicy entry"
         for key, entry in entries.items():
             validate_hyperparams(algo, dict(entry), key)
         assert (SAC if algo == "sac" else DDPG).policy_aliases[POLICY_NAME] is cls

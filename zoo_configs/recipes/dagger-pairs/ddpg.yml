@@ -24,25 +24,6 @@ MagManTask/mixing-nodyn-v0:
   policy_kwargs: dict(net_arch=[64, 64], pooling='pairs')
   demonstrations: dict(expert='planner', iterations=12, episodes=20, grad_steps=3000)
 
-# The same recipe from the pair-message planner (issue 12's architecture for mixing, chosen on pilot seeds).
-# Ship its DDPG planner first: make learn TASKS=mixing-nodyn-dagger-pairs ALGOS=ddpg SEEDS=1
-# (was mixing-hier-dagger-pairs)
-MagManTask/mixing-hier-v0:
-  n_timesteps: 100
-  policy: SetPolicy
-  learning_rate: 0.001
-  buffer_size: 300000
-  batch_size: 256
-  learning_starts: 1000
-  gamma: 0.99
-  tau: 0.005
-  train_freq: 1
-  gradient_steps: 1
-  noise_type: normal
-  noise_std: 0.1
-  policy_kwargs: dict(net_arch=[64, 64], pooling='pairs')
-  trained_agent: benchmarks/agents/mixing-nodyn/dagger-pairs/ddpg
-  demonstrations: dict(expert='planner', iterations=6, episodes=20, grad_steps=2000)
 
 # (was mixing-4to20-nodyn-dagger)
 MagManTask/mixing-4to20-nodyn-v0:
