@@ -162,3 +162,14 @@ MagManTask/mixing-hier-v0:
   n_timesteps: !!float 5e4
 
 
+
+# The variable-count tasks (VariableObjects; their set-policy and DAgger recipes are in zoo_configs/recipes/): the
+# base env's settings with the flat MLP, which sees absent slots as zeros.
+MagManTask/position-1to5-v0:
+  <<: *sac-position
+MagManTask/shaping-5to20-nodyn-v0:
+  <<: *sac-shaping
+MagManTask/shaping-5to15-nodyn-v0:
+  <<: *sac-shaping
+MagManTask/mixing-4to20-nodyn-v0:
+  <<: *sac-mixing
