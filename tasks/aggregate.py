@@ -36,7 +36,7 @@ def iqm(scores: Sequence[float] | np.ndarray) -> float:
     return float(metrics.aggregate_iqm(_matrix(scores)))
 
 
-def _bootstrap(score_dict: dict, func) -> tuple[float, float]:  # type: ignore[type-arg, no-untyped-def]
+def _bootstrap(score_dict: dict, func, reps: int = REPS) -> tuple[float, float]:  # type: ignore[type-arg, no-untyped-def]
     """The 95 % interval of ``func`` over ``score_dict``'s one entry (rliable's stratified bootstrap). rliable
     1.2 draws its resamples from NumPy's global generator whatever ``random_state`` says, so the global state is
     seeded with 0 for the call and put back after it; arch's warning that ``random_state`` is deprecated is
@@ -48,7 +48,7 @@ def _bootstrap(score_dict: dict, func) -> tuple[float, float]:  # type: ignore[t
         np.random.seed(0)  # noqa: NPY002
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", FutureWarning)
-            _, ci = rly.get_interval_estimates(score_dict, func, reps=REPS, confidence_interval_size=CONFIDENCE)
+            _, ci = rly.get_interval_estimates(score_dict, func, reps=reps, confidence_interval_size=CONFIDENCE)
     finally:
         np.random.set_state(state)  # noqa: NPY002
     low, high = next(iter(ci.values()))
@@ -67,7 +67,7 @@ def iqm_interval(scores: Sequence[float] | np.ndarray) -> tuple[float, float, fl
     return (point, *_bootstrap({"x": arr}, lambda x: np.array([metrics.aggregate_iqm(x)])))
 
 
-def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray
+def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, reps: int = REPS
                                ) -> tuple[float, float, float]:
     """``(P(X > Y), low, high)``: the probability that a run of ``x`` scores above a run of ``y`` on the same
     task (ties count half), averaged over tasks, with its 95 % bootstrap interval. ``x`` and ``y``: (runs,) or
@@ -83,7 +83,7 @@ def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[floa
     def poi(s: np.ndarray, t: np.ndarray) -> np.ndarray:
         return np.array([metrics.probability_of_improvement(s, t)])
 
-    return (point, *_bootstrap({"xy": [a, b]}, poi))
+    return (point, *_bootstrap({"xy": [a, b]}, poi, reps))
 
 
 def summary(groups: Mapping[str, Sequence[float]]) -> dict[str, tuple[float, float, float]]:

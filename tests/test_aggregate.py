@@ -23,9 +23,10 @@ def test_interval_brackets_the_point_and_is_reproducible():
 def test_probability_of_improvement_counts_pairs_and_ties_half():
     x, y = np.array([1.0, 2.0, 3.0]), np.array([2.0, 2.0])
     # pairs (x_i, y_j): 1<2 twice, 2=2 twice (half each), 3>2 twice -> (0 + 1 + 2) / 6
-    assert probability_of_improvement(x, y)[0] == pytest.approx(0.5)
+    assert probability_of_improvement(x, y, reps=100)[0] == pytest.approx(0.5)
     a, b = np.random.default_rng(5).uniform(size=(4, 3)), np.random.default_rng(6).uniform(size=(5, 3))
-    assert probability_of_improvement(a, b)[0] + probability_of_improvement(b, a)[0] == pytest.approx(1.0)
+    assert (probability_of_improvement(a, b, reps=100)[0] + probability_of_improvement(b, a, reps=100)[0]
+            == pytest.approx(1.0))
 
 
 def test_bad_scores_are_one_line_errors():
