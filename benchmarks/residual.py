@@ -296,15 +296,7 @@ def figure(task: str) -> Path | None:
         ax.axhline(float(np.mean(held)), color="k", ls="--",
                    label=f"teacher ({rs[0]['teacher']}; {rs[0]['teacher_score']:.3f} held out)")
     ax.axvline(WARMUP, color="grey", lw=0.8)
-    ax.set_xlabel("env steps")
-    ax.set_ylabel("mean return, periodic evaluation")
-    ax.set_title(f"{task}: residual recipe against its teacher")
-    ax.legend(fontsize=7)
-    out = TABLE.parent / f"residual_{task}.png"
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, ax, task, "mean return, periodic evaluation", "residual recipe against its teacher", plt)
 
 
 def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any) -> Path:
@@ -319,9 +311,15 @@ def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any) -> Path:
         ax.axhline(curve["teacher_score"] - COLLAPSE_MARGIN, color=line.get_color(), ls="--", lw=0.6)
     ax.axvline(COLLAPSE_AFTER * int(rs[0]["steps"]), color="grey", lw=0.8)
     ax.axvline(WARMUP, color="grey", lw=0.8, ls=":")
+    return _save(fig, ax, task, "normalised score, periodic evaluation (5 callback episodes)",
+                 "residual recipe against its teacher (dotted; dashed: -0.02)", plt)
+
+
+def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any) -> Path:
+    """Label, save as ``residual_<task>.png`` beside the table and close one figure."""
     ax.set_xlabel("env steps")
-    ax.set_ylabel("normalised score, periodic evaluation (5 callback episodes)")
-    ax.set_title(f"{task}: residual recipe against its teacher (dotted; dashed: -0.02)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(f"{task}: {title}")
     ax.legend(fontsize=7)
     out = TABLE.parent / f"residual_{task}.png"
     fig.tight_layout()
