@@ -388,6 +388,7 @@ rows:
   - name: shaping-hier-ft
     task: shaping-hier-mean
     recipe: finetune
+    algos: [sac]   # its DDPG entry started from a DDPG agent never shipped (dropped)
     label: 'shaping, 10 balls, dynamics, coils mode: the shipped shaping-nodyn planner fine-tuned through PID + allocator
       (issue 13)'
     target: {kind: score, threshold: 0.85}
@@ -409,6 +410,7 @@ rows:
   - name: mixing-hier-dagger-pairs
     task: mixing-hier
     recipe: dagger-pairs
+    algos: [sac]   # its DDPG entry started from a DDPG agent never shipped (dropped)
     label: 'mixing, 5 + 5, dynamics, coils mode: the mixing-nodyn-dagger-pairs planner (pair messages) taught again by
       DAgger through PID + allocator (issue 13)'
     target: {kind: score, threshold: 0.65}

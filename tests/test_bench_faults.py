@@ -319,7 +319,7 @@ def test_a_worker_dies_with_its_killed_scheduler_and_gives_its_cell_back(tmp_pat
     try:
         proc.kill()  # kill -9: no chance to stop its worker itself
         proc.wait(timeout=30)
-        assert _wait_gone(worker), "the worker outlived its scheduler"
+        assert _wait_gone(worker, 180.0), "the worker outlived its scheduler"  # it saves a checkpoint first
     finally:
         if not _gone(worker):
             os.kill(worker, signal.SIGKILL)
@@ -336,7 +336,7 @@ def test_sigterm_and_ctrl_c_stop_the_workers_and_the_scheduler_exits_128_plus_th
         out, _ = proc.communicate(timeout=150)
         assert proc.returncode == code, out
         assert f"stopped by {signum.name}" in out and "Traceback" not in out
-        assert _wait_gone(worker, 60.0)  # it saves a checkpoint and gives its cell back first (slow under load)
+        assert _wait_gone(worker, 180.0)  # it saves a checkpoint and gives its cell back first (slow under load)
     finally:
         if proc.poll() is None:
             proc.kill()

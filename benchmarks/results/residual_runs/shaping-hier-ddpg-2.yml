@@ -1,0 +1,51 @@
+task: shaping-hier
+algo: ddpg
+seed: 2
+recipe: residual
+steps: 20000
+wall_s: 909.1
+episodes: 20 (seeds 1000-1019)
+score: 0.9986
+teacher: arrangement-planner
+teacher_score: 0.9985
+classical: planner
+classical_score: 0.9228
+episode_scores:
+- 0.9987
+- 0.999
+- 0.9985
+- 0.9987
+- 0.9987
+- 0.998
+- 0.9988
+- 0.9982
+- 0.9985
+- 0.9987
+- 0.9986
+- 0.9988
+- 0.9987
+- 0.9989
+- 0.9988
+- 0.9988
+- 0.9978
+- 0.9988
+- 0.9988
+- 0.9987
+curve:
+  timesteps:
+  - 5000
+  - 10000
+  - 15000
+  - 20000
+  mean_return:
+  - -13454.43
+  - -13594.76
+  - -13265.55
+  - -13385.49
+  mean_score:
+  - 0.9985
+  - 0.9985
+  - 0.9985
+  - 0.9984
+  score_seeds: 40002-40006
+  teacher_score: 0.9985
