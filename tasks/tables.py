@@ -370,8 +370,38 @@ def main_job_text() -> str:
 
 
 #: the README's generated blocks, by marker name
-BLOCKS: dict[str, Callable[[], str]] = {"main": main_job_text, "tasks": tasks_brief, "recipes": recipes_table,
-                                        "agents": agents_table}
+def recipes_brief() -> str:
+    """The README's recipes table: name, its description cut to 70 characters, the tasks it is the default of
+    (``make recipes`` prints the whole description, the tasks, shipped agents and wall times)."""
+    rows = []
+    for recipe in RECIPES.values():
+        defaults = [t for t in TASKS if default_recipe(t) == recipe.name]
+        default_text = ("every other task" if recipe.name == SCRATCH
+                        else ", ".join(f"`{t}`" for t in defaults) or "-")
+        rows.append([f"`{recipe.name}`", short_description(recipe.description, 70), default_text])
+    return markdown_table(("recipe", "what", "default of"), rows)
+
+
+def agents_brief(agents_dir: Path = AGENTS_DIR, references: Path = REFERENCES) -> str:
+    """The README's shipped agents: one row per task and recipe, each algorithm's held-out score (numbers only)
+    beside the classical teacher's on the same episodes (``make tasks`` and the docs have the rest)."""
+    rows = []
+    for name, spec in TASKS.items():
+        for recipe in RECIPES:
+            scores = {algo: s for algo in ALGOS if (s := shipped_score(name, algo, recipe, agents_dir)) is not None}
+            if not scores:
+                continue
+            teacher = teacher_score(next(iter(scores.values())), references)
+            shipped = [f"{algo_name(a)} {score_text(spec.metric, s, short=True)}" for a, s in scores.items()]
+            rows.append([f"`{name}/{recipe}`", "; ".join(shipped),
+                         f"{teacher.get('policy', '?')} {score_text(spec.metric, teacher, short=True)}" if teacher
+                         else "-"])
+    return markdown_table(("agent (`benchmarks/agents/<task>/<recipe>/<algo>`)", "seed 0, seeds 1000-1019",
+                           "teacher, same episodes"), rows)
+
+
+BLOCKS: dict[str, Callable[[], str]] = {"main": main_job_text, "tasks": tasks_brief, "recipes": recipes_brief,
+                                        "agents": agents_brief}
 
 
 # --- the README's blocks --------------------------------------------------------------------------------------
