@@ -34,6 +34,7 @@ import numpy as np
 import yaml
 
 from tasks.errors import UsageError
+from tasks.run_folder import atomic_write_text
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -148,9 +149,7 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
         if model.get_vec_normalize_env() is not None:
             model.get_vec_normalize_env().save(str(state / "vecnormalize.pkl"))
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-        tmp.write_text(yaml.safe_dump(record, sort_keys=False))
-        os.replace(tmp, path)
+        atomic_write_text(path, yaml.safe_dump(record, sort_keys=False))
         print(f"{arm} seed {seed}: {done} steps, {wall:.0f} s: success {score['success_rate']:.0%}, median "
               f"{score['median_error_m'] * 1e3:.2f} mm", flush=True)
         if record["to_target"] is not None and not full:
