@@ -25,6 +25,7 @@ import yaml
 from tasks.agent import evaluate_agent
 from tasks.catalogue import get_task
 from tasks.configs import load_hyperparams
+from tasks.errors import UsageError
 from tasks.evaluate import default_controller, episode_scores, evaluate
 from tasks.recipes import RECIPES
 from tasks.run_folder import RunFolder, atomic_write_text
@@ -74,6 +75,15 @@ def _score(summary: dict[str, Any]) -> float:
     return round(float(summary["normalised_score"]), 4)
 
 
+def _resumable(run: RunFolder) -> bool:
+    """Whether ``run`` has a model or an intact checkpoint to go on from."""
+    try:
+        run.latest_checkpoint()
+    except UsageError:
+        return run.model.exists()
+    return True
+
+
 def budget(task: str, algo: str) -> int:
     """The recipe's ``n_timesteps`` for ``task`` and ``algo`` (env steps; decisions on the hierarchy)."""
     return int(load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo))["n_timesteps"])
@@ -89,10 +99,17 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[s
         print(f"{task} {algo} seed {seed}: recorded, skipped", flush=True)
         return load_file(record_path(task, algo, seed))
     run = _run_folder(task, algo, seed)
+    if run is not None and not _resumable(run):
+        print(f"{task} {algo} seed {seed}: {run.path} was stopped before its first checkpoint; started again",
+              flush=True)
+        run.remove()
+        run = None
     start = time.perf_counter()
     common = {"steps": steps, "progress_bar": False, "rerun": False}
     if run is None:
         path = train(task, algo, seed, log_dir=LOG_DIR / f"{task}-{algo}-{seed}", recipe=RECIPE, **common)
+    elif int(run.read_timing().get("num_timesteps", 0)) >= steps and run.model.exists():
+        path = run.path  # trained to its budget, stopped before it was scored: score it
     else:
         path = train(None, resume=run.path, **common)
     run = RunFolder.open(path)
@@ -347,15 +364,24 @@ def main(argv: list[str] | None = None) -> int:
             if (dest := ship_agent(record, tuple(args.ship))) is not None:
                 print(f"shipped {dest}")
     jobs = [tuple(args.run)] if args.run else [tuple(j.split(":")) for j in args.queue or []]
+    failed = []
     for task, algo, seed in jobs:
-        run_one(task, algo, int(seed), args.steps)
+        try:
+            run_one(task, algo, int(seed), args.steps)
+        except (UsageError, SystemExit) as err:  # one run's failure does not stop the queue
+            if not args.queue:
+                raise
+            print(f"{task} {algo} seed {seed}: failed: {err}", flush=True)
+            failed.append(f"{task}:{algo}:{seed}")
         TABLE.write_text(report())
     if args.report or jobs or args.best_classical:
         TABLE.write_text(report())
         for task in sorted({r["task"] for r in _records()}):
             figure(task)
         print(TABLE.read_text())
-    return 0
+    if failed:
+        print(f"not finished: {' '.join(failed)}", flush=True)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
