@@ -5,9 +5,9 @@ PY := $(VENV)/bin/python
 PIP := $(VENV)/bin/pip
 STAMP := $(VENV)/.installed
 TASK ?= position
-# ALGO: sac, ddpg, tqc or crossq (tasks/configs.py ALGOS; zoo_configs/<algo>.yml)
+# ALGO: sac, ddpg, tqc or crossq (tasks/catalogue/configs.py ALGOS; zoo_configs/<algo>.yml)
 ALGO ?= sac
-# RECIPE: how the task is learned (tasks/recipes.py; default: the task's own, e.g. shaping -> residual)
+# RECIPE: how the task is learned (tasks/catalogue/recipes.py; default: the task's own, e.g. shaping -> residual)
 RECIPE ?=
 SEED ?= 0
 STEPS ?=

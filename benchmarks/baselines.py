@@ -18,9 +18,9 @@ from magman_env.control import CurrentAllocator
 from magman_env.control.coverage import path_correlation
 from magman_env.physics.constants import BALL_15MM, CURRENT_MAX
 from rewards.coverage import proximity
-from tasks.catalogue import get_task
+from tasks.catalogue.tasks import get_task
 from tasks.errors import Parser
-from tasks.evaluate import build_env, evaluate, make_controller
+from tasks.evaluation.evaluate import build_env, evaluate, make_controller
 
 # (task, env overrides, coils mode through the allocator, setting, controller (None: the task's default))
 SETTINGS: list[tuple[str, dict[str, Any], bool, str, str | None]] = [

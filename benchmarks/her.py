@@ -4,7 +4,7 @@ Each arm trains SAC on the ``position`` task with its zoo entry: ``her`` the rec
 ``zoo_configs/recipes/her/sac.yml`` (:class:`magman_env.goal.GoalPosition`, ``HerReplayBuffer``), ``scratch`` the
 plain ``zoo_configs/sac.yml`` entry; both normalise observations and share every other hyperparameter. Every
 ``--eval-every`` env steps (default 5000) training pauses and the live model is scored by the harness
-(:func:`tasks.evaluate.evaluate`, deterministic, the run's live VecNormalize statistics) on 20 check episodes
+(:func:`tasks.evaluation.evaluate.evaluate`, deterministic, the run's live VecNormalize statistics) on 20 check episodes
 (seeds 3000-3019: never training, callback or held-out seeds); when it meets the target there, the model is
 scored on the held-out episodes (seeds 1000-1019) and that score is the result, so the stopping point is never
 chosen on the held-out seeds. (Records of protocol 1, the first runs, checked the target on the held-out seeds
@@ -18,7 +18,7 @@ Run: ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/her.py run --arm her --seed
 ``benchmarks/results/her_runs/<arm>/seed_<k>.yml``, is rewritten after every evaluation; its state (model,
 replay buffer, VecNormalize statistics, monitor) in ``logs/her/<arm>/seed_<k>/``, so running the same command
 again continues it from its last evaluation. ``benchmarks/her.py report`` writes ``benchmarks/results/her.md``.
-Seeds: 0 is the declared one; pilots use 2000 and up. Env seeds as make train's (:func:`tasks.train.env_seed`).
+Seeds: 0 is the declared one; pilots use 2000 and up. Env seeds as make train's (:func:`tasks.training.train.env_seed`).
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ import numpy as np
 import yaml
 
 from tasks.errors import UsageError
-from tasks.run_folder import atomic_write_text
+from tasks.training.run_folder import atomic_write_text
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -73,7 +73,7 @@ def meets(success_rate: float, median_error: float) -> bool:
 
 def held_out(model: Any, make_env: Any, seeds: range = HELD_OUT) -> dict[str, Any]:
     """The live model's success rate and median final distance (m) on ``seeds`` (deterministic actions)."""
-    from tasks.evaluate import evaluate
+    from tasks.evaluation.evaluate import evaluate
 
     summary = evaluate(TASK, model=model, seeds=seeds, make_env=make_env)
     finals = [float(e["final_loss"]) for e in summary["episodes_detail"]]
@@ -85,10 +85,10 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
         env_overrides: dict[str, Any] | None = None, seeds: range = CHECK) -> dict[str, Any]:
     """Train arm ``arm`` with ``seed`` to ``steps`` env steps (or to the target, unless ``full``), scoring it
     every ``eval_every`` steps; continues a run whose state exists. Returns the record."""
-    from tasks.configs import algo_class, task_hyperparams, validate_hyperparams
-    from tasks.envs import EnvFactory
-    from tasks.threads import set_threads
-    from tasks.train import build_model, env_seed
+    from tasks.catalogue.configs import algo_class, task_hyperparams, validate_hyperparams
+    from tasks.training.envs import EnvFactory
+    from tasks.training.threads import set_threads
+    from tasks.training.train import build_model, env_seed
 
     if arm not in ARMS:
         raise UsageError(f"unknown arm {arm!r}; valid: {', '.join(ARMS)}")
@@ -109,7 +109,7 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
     state.mkdir(parents=True, exist_ok=True)
     stats = None
     if done:
-        from tasks.envs import load_normalizer
+        from tasks.training.envs import load_normalizer
 
         stats = load_normalizer(state / "vecnormalize.pkl") if (state / "vecnormalize.pkl").exists() else None
         if stats is not None:

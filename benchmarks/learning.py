@@ -1,5 +1,5 @@
 """The learning benchmark (issues 14 and 28): the task x recipe x algorithm x seed matrix of
-``benchmarks/learning_matrix.yml``, trained by workers sharing one job queue (:mod:`tasks.scheduler`), scored by
+``benchmarks/learning_matrix.yml``, trained by workers sharing one job queue (:mod:`tasks.sweeps.scheduler`), scored by
 the evaluation harness on held-out episodes, reported as ``benchmarks/results/learning.md`` (the summary) and one
 page per task under ``benchmarks/results/learning/``. See ``docs/learning-benchmark.md``.
 

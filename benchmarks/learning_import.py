@@ -29,7 +29,7 @@ from typing import Any
 
 import yaml
 
-from tasks.agent import agent_dir
+from tasks.catalogue.legacy import split_legacy
 from tasks.learning.matrix import Row as Setting
 from tasks.learning.matrix import load_matrix
 from tasks.learning.records import (
@@ -40,7 +40,7 @@ from tasks.learning.records import (
     write_references,
 )
 from tasks.learning.runner import AGENTS, EPISODES, FIRST_SEED, RESULTS, ROOT
-from tasks.legacy import split_legacy
+from tasks.training.agent import agent_dir
 from tasks.yaml_io import safe_load
 
 SETTINGS = load_matrix()

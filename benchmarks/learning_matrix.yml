@@ -1,5 +1,5 @@
-# The learning benchmark's matrix (issue 28): every row is a task (what is solved, tasks/catalogue.py) learned
-# with a recipe (how, tasks/recipes.py), trained with each of its algorithms over its seeds, and scored by the
+# The learning benchmark's matrix (issue 28): every row is a task (what is solved, tasks/catalogue/tasks.py) learned
+# with a recipe (how, tasks/catalogue/recipes.py), trained with each of its algorithms over its seeds, and scored by the
 # evaluation harness on held-out episodes (seeds 1000-1019). `make learn` trains what is not recorded yet;
 # `make learn REPORT=1` (--report-only) writes benchmarks/results/learning.md (the summary) and one page per task
 # under benchmarks/results/learning/.

@@ -23,10 +23,10 @@ import time
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from benchmarks.table import save_table  # noqa: E402
-from tasks.catalogue import get_task  # noqa: E402
-from tasks.configs import task_hyperparams, validate_hyperparams  # noqa: E402
-from tasks.threads import set_threads  # noqa: E402
-from tasks.train import build_model  # noqa: E402
+from tasks.catalogue.configs import task_hyperparams, validate_hyperparams  # noqa: E402
+from tasks.catalogue.tasks import get_task  # noqa: E402
+from tasks.training.threads import set_threads  # noqa: E402
+from tasks.training.train import build_model  # noqa: E402
 
 FILL_STEPS = 600
 SET_ARCH = [64, 64]
@@ -84,8 +84,8 @@ def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "mea
 
 
 def main() -> None:
-    from tasks.configs import ALGOS, CUSTOM_POLICY_ALGOS, algo_name
-    from tasks.sweep import arch_label
+    from tasks.catalogue.configs import ALGOS, CUSTOM_POLICY_ALGOS, algo_name
+    from tasks.sweeps.sweep import arch_label
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--updates", type=int, default=200)

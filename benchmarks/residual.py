@@ -22,13 +22,13 @@ from typing import Any
 import numpy as np
 import yaml
 
-from tasks.agent import evaluate_agent
-from tasks.catalogue import get_task
-from tasks.configs import load_hyperparams
+from tasks.catalogue.configs import load_hyperparams
+from tasks.catalogue.recipes import RECIPES
+from tasks.catalogue.tasks import get_task
 from tasks.errors import UsageError
-from tasks.evaluate import default_controller, episode_scores, evaluate
-from tasks.recipes import RECIPES
-from tasks.run_folder import RunFolder, atomic_write_text
+from tasks.evaluation.evaluate import default_controller, episode_scores, evaluate
+from tasks.training.agent import evaluate_agent
+from tasks.training.run_folder import RunFolder, atomic_write_text
 from tasks.yaml_io import load_file
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -92,7 +92,7 @@ def budget(task: str, algo: str) -> int:
 def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[str, Any]:
     """Train (or resume) one run to ``steps`` (default: the recipe's budget), score it and its teachers, write
     and return its record."""
-    from tasks.train import env_seed, train
+    from tasks.training.train import env_seed, train
 
     steps = budget(task, algo) if steps is None else steps
     if record_path(task, algo, seed).exists():
@@ -154,7 +154,7 @@ def ship_agent(record: dict[str, Any], log_dirs: tuple[Path, ...] = ()) -> Path 
     """Copy the seed-0 run of ``record`` to ``benchmarks/agents/<task>/residual/<algo>/`` with its held-out
     score and its teacher's on the same episodes (``score.yml``); None when the record is not seed 0 or its run
     folder is not here (searched in :data:`LOG_DIR`, then ``log_dirs``)."""
-    from tasks.agent import agent_dir, ship
+    from tasks.training.agent import agent_dir, ship
 
     task, algo, seed = record["task"], record["algo"], int(record["seed"])
     if seed != SHIPPED_SEED:

@@ -22,10 +22,10 @@ from pathlib import Path
 import gymnasium as gym
 
 from benchmarks.table import save_table
-from tasks.catalogue import get_task
-from tasks.configs import load_hyperparams
-from tasks.threads import DEFAULT_THREADS, ENV_VARS, thread_env
-from tasks.train import build_model
+from tasks.catalogue.configs import load_hyperparams
+from tasks.catalogue.tasks import get_task
+from tasks.training.threads import DEFAULT_THREADS, ENV_VARS, thread_env
+from tasks.training.train import build_model
 
 TASKS = ["position", "coil", "shaping", "shaping-nodyn", "mixing", "mixing-nodyn", "brownian"]
 
@@ -71,9 +71,9 @@ def worker(threads: int, steps: int, max_s: float) -> None:
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from tasks.configs import task_hyperparams
-    from tasks.envs import EnvFactory
-    from tasks.threads import set_threads
+    from tasks.catalogue.configs import task_hyperparams
+    from tasks.training.envs import EnvFactory
+    from tasks.training.threads import set_threads
 
     set_threads(threads)
     hyper = {**task_hyperparams("sac", "position"), "learning_starts": 100}

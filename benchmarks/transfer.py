@@ -3,7 +3,7 @@
 Run: ``.venv/bin/python benchmarks/transfer.py [--episodes 20] [--first-seed 1000] [--algos sac ddpg]``. Every
 shipped no-dynamics agent (``benchmarks/agents/<task>/<recipe>/<algo>``, the learning benchmark's seed-0 model) is
 scored by the harness on its own task and, unchanged, on the hierarchical tasks built on it (coils mode with
-dynamics: planner -> PID -> allocator, ``tasks.catalogue.HIER_WRAPPERS``), next to the gradient-flow planner
+dynamics: planner -> PID -> allocator, ``tasks.catalogue.tasks.HIER_WRAPPERS``), next to the gradient-flow planner
 through the same hierarchy. A missing agent is listed as not shipped. Prints a Markdown table, saved to
 ``benchmarks/results/transfer.md``.
 """
@@ -17,10 +17,10 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from benchmarks.table import save_table  # noqa: E402
-from tasks.agent import agent_dir, evaluate_agent  # noqa: E402
-from tasks.catalogue import get_task  # noqa: E402
-from tasks.evaluate import default_controller, evaluate  # noqa: E402
-from tasks.threads import set_threads  # noqa: E402
+from tasks.catalogue.tasks import get_task  # noqa: E402
+from tasks.evaluation.evaluate import default_controller, evaluate  # noqa: E402
+from tasks.training.agent import agent_dir, evaluate_agent  # noqa: E402
+from tasks.training.threads import set_threads  # noqa: E402
 
 #: (the no-dynamics task the planner is trained on / its recipe, the hierarchical task, issue 13's target
 #: normalised score)
@@ -28,7 +28,7 @@ TRANSFERS: tuple[tuple[str, str, float], ...] = (
     ("shaping-nodyn/scratch", "shaping-hier", 0.85),
     ("shaping-nodyn/scratch", "shaping-hier-real", 0.75),
     ("mixing-nodyn/scratch", "mixing-hier", 0.65),
-    # the relation set policy taught by DAgger on the gradient planner (tasks/demonstrations.py)
+    # the relation set policy taught by DAgger on the gradient planner (tasks/policies/demonstrations.py)
     ("shaping-nodyn/dagger", "shaping-hier", 0.85),
     ("shaping-nodyn/dagger", "shaping-hier-real", 0.75),
     ("mixing-nodyn/dagger", "mixing-hier", 0.65),

@@ -6,9 +6,9 @@
 [--n-objects 5,10,15]``,
 ``sweep --spec SPEC``, ``report --study NAME | --runs RUN ...``, ``view --run RUN [--web]`` or
 ``view --agent FOLDER``; ``compare --task TASK [--runs RUN ...] [--by algo|recipe|run] [--metric score|return|success]
-[--out DIR]`` or ``compare --across-tasks`` (:mod:`tasks.compare`); ``tasks [--full]`` and ``recipes`` print the
-catalogues as tables, ``readme [--write]`` checks (exit status 1 when stale) or regenerates the README's generated
-tables (:mod:`tasks.tables`).
+[--out DIR]`` or ``compare --across-tasks`` (:mod:`tasks.evaluation.compare`); ``tasks [--full]`` and ``recipes``
+print the catalogues as tables, ``readme [--write]`` checks (exit status 1 when stale) or regenerates the README's
+generated tables (:mod:`tasks.catalogue.tables`).
 
 Every error is one line on stderr naming the problem (and the valid values) with exit status 2, and leaves no
 run folder behind; ``--debug`` shows the traceback instead. Ctrl-C in any command is one line
@@ -33,7 +33,7 @@ INTERRUPTED = 130
 def _early_threads(argv: list[str]) -> None:
     """Give OpenMP its thread count before anything imports torch (``--threads N``, default 1); a
     :class:`~tasks.errors.UsageError` for a negative count."""
-    from tasks.threads import DEFAULT_THREADS, thread_env
+    from tasks.training.threads import DEFAULT_THREADS, thread_env
 
     threads = DEFAULT_THREADS
     for k, arg in enumerate(argv):
@@ -49,27 +49,27 @@ def _early_threads(argv: list[str]) -> None:
 
 def _command(name: str) -> Callable[[list[str]], None]:
     if name == "train":
-        from tasks.train import main
+        from tasks.training.train import main
     elif name == "baseline":
-        from tasks.evaluate import main
+        from tasks.evaluation.evaluate import main
     elif name == "evaluate":
-        from tasks.agent import main
+        from tasks.training.agent import main
     elif name == "sweep":
-        from tasks.sweep import main
+        from tasks.sweeps.sweep import main
     elif name == "sweep-worker":
-        from tasks.sweep import worker_main as main
+        from tasks.sweeps.sweep import worker_main as main
     elif name == "report":
-        from tasks.report import main
+        from tasks.evaluation.report import main
     elif name == "compare":
-        from tasks.compare import main
+        from tasks.evaluation.compare import main
     elif name == "tasks":
-        from tasks.tables import tasks_main as main
+        from tasks.catalogue.tables import tasks_main as main
     elif name == "recipes":
-        from tasks.tables import recipes_main as main
+        from tasks.catalogue.tables import recipes_main as main
     elif name == "readme":
-        from tasks.tables import readme_main as main
+        from tasks.catalogue.tables import readme_main as main
     else:
-        from tasks.view import main
+        from tasks.evaluation.view import main
     return main
 
 

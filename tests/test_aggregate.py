@@ -1,10 +1,10 @@
-"""The aggregates over seeds (tasks/aggregate.py) against direct computations."""
+"""The aggregates over seeds (tasks/evaluation/aggregate.py) against direct computations."""
 
 import numpy as np
 import pytest
 from scipy import stats
 
-from tasks.aggregate import iqm, iqm_interval, probability_of_improvement
+from tasks.evaluation.aggregate import iqm, iqm_interval, probability_of_improvement
 
 
 def test_iqm_is_the_scipy_trimmed_mean_of_the_middle_half():

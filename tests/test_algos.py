@@ -13,7 +13,7 @@ import yaml
 
 pytest.importorskip("sb3_contrib")
 
-from tasks.configs import (  # noqa: E402
+from tasks.catalogue.configs import (  # noqa: E402
     ALGOS,
     CONFIG_DIR,
     algo_class,
@@ -23,7 +23,7 @@ from tasks.configs import (  # noqa: E402
     task_hyperparams,
     validate_hyperparams,
 )
-from tasks.run_folder import RunFolder  # noqa: E402
+from tasks.training.run_folder import RunFolder  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CONTRIB = ("tqc", "crossq")
@@ -84,7 +84,7 @@ def test_every_zoo_entry_validates(algo: str) -> None:
     ("crossq", {"demonstrations": "dict(expert='pid')"}, "demonstrations .* are for sac, ddpg and tqc"),
 ])
 def test_a_bad_key_is_one_line(algo: str, params: dict, match: str, tmp_path: Path) -> None:
-    from tasks.train import train
+    from tasks.training.train import train
 
     with pytest.raises(ValueError, match=match) as info:
         validate_hyperparams(algo, params)
@@ -96,8 +96,8 @@ def test_a_bad_key_is_one_line(algo: str, params: dict, match: str, tmp_path: Pa
 
 @pytest.mark.parametrize("algo", CONTRIB)
 def test_train_resume_and_evaluate(algo: str, tmp_path: Path) -> None:
-    from tasks.agent import Agent, evaluate_agent
-    from tasks.train import train
+    from tasks.training.agent import Agent, evaluate_agent
+    from tasks.training.train import train
 
     run = train("position", algo, seed=0, steps=60, log_dir=tmp_path, eval_freq=40, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=30, threads=1, hyper_overrides=SMOKE[algo])
@@ -125,7 +125,7 @@ def test_a_sweep_grid_takes_them(tmp_path: Path) -> None:
     pytest.importorskip("optuna")
     from optuna.trial import TrialState
 
-    from tasks.sweep import arch_label, launch, validate_spec
+    from tasks.sweeps.sweep import arch_label, launch, validate_spec
 
     spec = {"study": "contrib", "task": "position", "n_timesteps": 40, "seeds": [0], "eval_episodes": 1,
             "hyperparams": {"learning_starts": 20, "batch_size": 8, "buffer_size": 500},
@@ -161,7 +161,8 @@ def test_rl_zoo_trains_them(algo: str, tmp_path: Path) -> None:
              "normalize": "dict(norm_obs=True, norm_reward=False)"}
     conf.write_text(yaml.safe_dump({"MagManTask/position-v0": entry}))
     cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", "MagManTask/position-v0",
-           "--gym-packages", "tasks.catalogue", "--conf-file", str(conf), "-f", str(tmp_path), "--eval-freq", "-1"]
+           "--gym-packages", "tasks.catalogue.tasks", "--conf-file", str(conf), "-f", str(tmp_path),
+           "--eval-freq", "-1"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
                           env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"})
     assert done.returncode == 0, done.stderr[-2000:]
@@ -173,9 +174,9 @@ def test_rl_zoo_trains_them(algo: str, tmp_path: Path) -> None:
 def test_a_recipe_with_no_entry_is_not_trained_from_the_scratch_entry(algo: str, tmp_path: Path) -> None:
     """The set-policy / DAgger / fine-tuning recipes have no TQC or CrossQ entry: one line naming the recipes
     that have one, not the scratch MLP; nor does an old method-task name reach the scratch entry."""
+    from tasks.catalogue.recipes import RECIPES, SCRATCH
     from tasks.errors import UsageError
-    from tasks.recipes import RECIPES, SCRATCH
-    from tasks.train import train
+    from tasks.training.train import train
 
     with pytest.raises(UsageError, match=f"recipe 'set' has no {algo} entry for task 'shaping-nodyn'") as info:
         train("shaping-nodyn", algo, steps=20, log_dir=tmp_path, progress_bar=False, rerun=False, recipe="set")
@@ -190,8 +191,8 @@ def test_policy_cost_counts_the_flops_of_an_update() -> None:
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     from benchmarks import policy_cost
-    from tasks.catalogue import get_task
-    from tasks.train import build_model
+    from tasks.catalogue.tasks import get_task
+    from tasks.training.train import build_model
     assert policy_cost.matmul_rate(sizes=(64,), seconds=0.01) > 1e7
     flops = []
     for width in (16, 64):

@@ -25,7 +25,7 @@ from tasks.learning.matrix import Cell, load_matrix
 from tasks.learning.records import RecordError, is_complete, read_record, record_path, write_record
 from tasks.learning.report import write_report
 from tasks.learning.runner import recorded, status_of
-from tasks.scheduler import Heartbeat, JobQueue, sqlite_url
+from tasks.sweeps.scheduler import Heartbeat, JobQueue, sqlite_url
 
 ROOT = Path(__file__).resolve().parent.parent
 BUDGET = 300

@@ -16,8 +16,8 @@ import yaml
 pytest.importorskip("stable_baselines3")
 
 from tasks import cli  # noqa: E402
-from tasks.run_folder import RunFolder  # noqa: E402
-from tasks.train import train  # noqa: E402
+from tasks.training.run_folder import RunFolder  # noqa: E402
+from tasks.training.train import train  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TINY = {"learning_starts": 40, "batch_size": 16, "buffer_size": 3000, "policy_kwargs": {"net_arch": [16]}}

@@ -85,7 +85,7 @@ def test_unreachable_postgresql(tmp_path: Path, capsys: pytest.CaptureFixture) -
 
 def test_sweep_launcher_after_a_killed_worker(tmp_path: Path, capsys: pytest.CaptureFixture,
                                               monkeypatch: pytest.MonkeyPatch) -> None:
-    import tasks.sweep as sweep
+    import tasks.sweeps.sweep as sweep
 
     class Dead:
         def __init__(self, *args: object, **kwargs: object) -> None:
@@ -116,7 +116,7 @@ def test_debug_shows_the_traceback_and_a_real_process_exits_2(tmp_path: Path) ->
 def test_env_params_and_agent_records_read_exponent_numbers_as_numbers(tmp_path: Path) -> None:
     """``--param position_error_std=7e-4`` (``PARAMS=``) and a hand-written agent record's ``7e-4`` are the
     float 0.0007 (YAML 1.2), not the string "7e-4" that PyYAML's YAML 1.1 gave and the env refused."""
-    from tasks.agent import Agent, parse_params
+    from tasks.training.agent import Agent, parse_params
 
     params = parse_params(["position_error_std=7e-4", "delay=2", "objects=[ball20]"])
     assert params == {"position_error_std": 7e-4, "delay": 2, "objects": ["ball20"]}

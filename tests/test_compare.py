@@ -1,4 +1,4 @@
-"""``compare`` (tasks/compare.py): small fake run folders and records, no training; one smoke test on the
+"""``compare`` (tasks/evaluation/compare.py): small fake run folders and records, no training; one smoke test on the
 committed residual records of shaping."""
 
 from __future__ import annotations
@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import yaml
 
-from tasks import compare
-from tasks.aggregate import iqm_interval, probability_of_improvement
 from tasks.errors import UsageError
-from tasks.run_folder import RunFolder
+from tasks.evaluation import compare
+from tasks.evaluation.aggregate import iqm_interval, probability_of_improvement
+from tasks.training.run_folder import RunFolder
 
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = {"learning_rate": 0.0003, "policy_kwargs": {"net_arch": [64, 64]}, "n_timesteps": 30000.0}

@@ -11,7 +11,7 @@ from magman_env.actuators import magman_grid
 from magman_env.control import CurrentAllocator, ForceToCurrent, GradientFlowController
 from magman_env.physics.coil_model import coil_interaction
 from magman_env.physics.constants import BALL_15MM
-from tasks.evaluate import evaluate, grid_start, optimal_loss
+from tasks.evaluation.evaluate import evaluate, grid_start, optimal_loss
 
 
 def test_allocator_reproduces_reachable_forces() -> None:

@@ -19,8 +19,8 @@ import pytest
 from magman_env.control import ArrangementController
 from magman_env.control.pid import CONTACT_CLEARANCE, pass_around, separate_targets
 from rewards.position import GOAL_TOLERANCE
-from tasks.catalogue import get_task
-from tasks.evaluate import evaluate, optimal_loss, run_episode
+from tasks.catalogue.tasks import get_task
+from tasks.evaluation.evaluate import evaluate, optimal_loss, run_episode
 
 ROOT = Path(__file__).resolve().parent.parent
 RADIUS = 0.0075  # m, the default 15 mm ball

@@ -1,4 +1,4 @@
-"""Learning from a classical controller (zoo key ``demonstrations``, :mod:`tasks.demonstrations`): DAgger moves
+"""Learning from a classical controller (zoo key ``demonstrations``, :mod:`tasks.policies.demonstrations`): DAgger moves
 the actor towards the expert, the run records the demonstration env steps, and bad settings fail in one line."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from tasks.train import train  # noqa: E402
+from tasks.training.train import train  # noqa: E402
 
 TINY = {"learning_starts": 1000, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [64, 64]}}
 #: one expert iteration and one DAgger iteration of eight 200-step episodes each
@@ -24,8 +24,8 @@ DEMO = {"expert": "planner", "iterations": 2, "episodes": 8, "grad_steps": 600, 
 def _expert_error(model: Any, seeds: range) -> float:
     """Mean squared gap, in SB3's [-1, 1] action scale, between ``model``'s deterministic action and the
     gradient planner's over the first 40 steps of the planner's own shaping-nodyn episodes ``seeds``."""
-    from tasks.catalogue import get_task
-    from tasks.evaluate import make_controller
+    from tasks.catalogue.tasks import get_task
+    from tasks.evaluation.evaluate import make_controller
 
     env = get_task("shaping-nodyn").make()
     expert = make_controller("planner")
@@ -46,7 +46,7 @@ def _expert_error(model: Any, seeds: range) -> float:
 def test_dagger_moves_the_actor_to_the_expert_and_records_its_steps(tmp_path: Path, algo: str) -> None:
     import torch as th
 
-    from tasks.configs import algo_class
+    from tasks.catalogue.configs import algo_class
 
     name = "MagManTask-shaping-nodyn-v0"
     plain = train("shaping-nodyn", algo, seed=0, steps=10, log_dir=tmp_path / "plain", eval_freq=1000,
@@ -113,10 +113,10 @@ def taught_set_policy(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_a_taught_set_policy_is_scored_per_count_by_the_learning_benchmark(taught_set_policy: Path) -> None:
     """The relation set policy taught on 10 balls is scored by the benchmark's per-count settings on an env of
     5 and of 20 balls, against those counts' optimum, with the count in the cached score's key."""
-    from tasks.agent import evaluate_agent
     from tasks.learning.matrix import load_matrix
     from tasks.learning.runner import SCORE_FILE, score_run
-    from tasks.run_folder import RunFolder
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.run_folder import RunFolder
 
     path = taught_set_policy
     assert "relation" in (path / "MagManTask-shaping-nodyn-v0" / "config.yml").read_text()
@@ -161,8 +161,8 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
 
     import torch as th
 
-    import tasks.demonstrations as demonstrations
-    from tasks.configs import algo_class
+    import tasks.policies.demonstrations as demonstrations
+    from tasks.catalogue.configs import algo_class
 
     demo = {"expert": "planner", "iterations": 3, "episodes": 2, "grad_steps": 40, "batch_size": 64}
     kwargs: dict[str, Any] = {"seed": 0, "steps": 10, "eval_freq": 1000, "eval_episodes": 1, "progress_bar": False,
@@ -222,13 +222,13 @@ def test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor(tmp_path
 
 def test_a_dagger_state_of_other_settings_is_refused(tmp_path: Path) -> None:
     """Continuing a DAgger state with other settings (here more episodes per iteration) fails in one line."""
-    from tasks.demonstrations import Demonstrations, _save_state, pretrain_actor
     from tasks.errors import UsageError
+    from tasks.policies.demonstrations import Demonstrations, _save_state, pretrain_actor
 
     demo = Demonstrations(expert="planner", iterations=2, episodes=1)
     _save_state(tmp_path, 0, (np.zeros((1, 2), np.float32), np.zeros((1, 2), np.float32)),
                 {"iterations_done": 1, "demo": {**vars(demo), "episodes": 5}, "env_seed": 30_000})
-    from tasks.catalogue import get_task
+    from tasks.catalogue.tasks import get_task
 
     with pytest.raises(UsageError, match="state of another DAgger") as info:
         pretrain_actor(None, get_task("shaping-nodyn").make, demo, 30_000, state_dir=tmp_path)
@@ -242,8 +242,8 @@ def test_a_stop_during_the_regression_acts_at_the_next_minibatch(tmp_path: Path,
     a stop at an episode's end: test_a_run_stopped_during_dagger_resumes_to_the_uninterrupted_actor)."""
     from stable_baselines3 import SAC
 
-    import tasks.demonstrations as demonstrations
-    from tasks.catalogue import get_task
+    import tasks.policies.demonstrations as demonstrations
+    from tasks.catalogue.tasks import get_task
     from tasks.errors import Terminated
 
     make = get_task("shaping-nodyn").make
@@ -269,8 +269,8 @@ def test_a_stop_during_the_regression_acts_at_the_next_minibatch(tmp_path: Path,
 #: a run whose only DAgger iteration regresses for hours; the script says when its regression has begun
 _ENDLESS_REGRESSION = """
 import sys
-import tasks.demonstrations as d
-from tasks.train import train
+import tasks.policies.demonstrations as d
+from tasks.training.train import train
 
 act = d._deterministic_action
 def announce(model, obs):

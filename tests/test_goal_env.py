@@ -15,7 +15,7 @@ from gymnasium.utils.env_checker import check_env
 from magman_env.control.registry import make_controller
 from magman_env.goal import GoalPosition
 from rewards.position import SPEED_TOLERANCE
-from tasks.catalogue import get_task
+from tasks.catalogue.tasks import get_task
 
 ROOT = Path(__file__).resolve().parent.parent
 HER_SAC = ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml"
@@ -144,8 +144,8 @@ def test_bad_inputs_are_one_line() -> None:
 def test_model_params_take_the_replay_buffer_keys() -> None:
     from stable_baselines3 import HerReplayBuffer
 
-    from tasks.configs import load_hyperparams
-    from tasks.train import model_params
+    from tasks.catalogue.configs import load_hyperparams
+    from tasks.training.train import model_params
 
     hyper = load_hyperparams("sac", "MagManTask/position-v0", HER_SAC)
     params = model_params("sac", hyper, goal_env("position"))
@@ -162,11 +162,11 @@ def test_her_recipe_trains_saves_and_evaluates(algo: str, tmp_path: Path) -> Non
     from stable_baselines3 import HerReplayBuffer
     from stable_baselines3.common.save_util import load_from_pkl
 
-    from tasks.configs import algo_class
-    from tasks.envs import EnvFactory
-    from tasks.evaluate import evaluate
-    from tasks.run_folder import RunFolder
-    from tasks.train import train
+    from tasks.catalogue.configs import algo_class
+    from tasks.evaluation.evaluate import evaluate
+    from tasks.training.envs import EnvFactory
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import train
 
     run = train("position", algo, seed=2000, steps=150, log_dir=tmp_path, eval_freq=150, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
@@ -179,7 +179,7 @@ def test_her_recipe_trains_saves_and_evaluates(algo: str, tmp_path: Path) -> Non
     # the saved model scored by the harness on the run's own env (dict observations, its VecNormalize)
     model = algo_class(algo).load(folder.model, custom_objects={"replay_buffer_class": None,
                                                                 "replay_buffer_kwargs": {}})
-    from tasks.agent import Agent
+    from tasks.training.agent import Agent
 
     summary = evaluate("position", model=model, seeds=range(2000, 2002), policy=Agent.open(run).policy(model),
                        make_env=EnvFactory.from_run(folder).make)
@@ -187,8 +187,8 @@ def test_her_recipe_trains_saves_and_evaluates(algo: str, tmp_path: Path) -> Non
 
 
 def test_evaluate_agent_scores_a_her_run(tmp_path: Path) -> None:
-    from tasks.agent import evaluate_agent
-    from tasks.train import train
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.train import train
 
     run = train("position", "sac", seed=2000, steps=80, log_dir=tmp_path, eval_freq=80, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, conf_file=HER_SAC,
@@ -199,8 +199,8 @@ def test_evaluate_agent_scores_a_her_run(tmp_path: Path) -> None:
 def test_a_her_run_resumes_with_its_her_buffer(tmp_path: Path) -> None:
     from stable_baselines3 import HerReplayBuffer
 
-    from tasks.run_folder import RunFolder
-    from tasks.train import _load_checkpoint, train
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import _load_checkpoint, train
 
     run = train("position", "sac", seed=2000, steps=60, log_dir=tmp_path, eval_freq=60, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, conf_file=HER_SAC,
@@ -214,7 +214,7 @@ def test_a_her_run_resumes_with_its_her_buffer(tmp_path: Path) -> None:
 def test_rl_zoo_trains_the_her_recipe(tmp_path: Path) -> None:
     pytest.importorskip("rl_zoo3")
     cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "sac", "--env", "MagManTask/position-v0",
-           "--gym-packages", "tasks.catalogue", "--conf-file", str(HER_SAC), "-f", str(tmp_path),
+           "--gym-packages", "tasks.catalogue.tasks", "--conf-file", str(HER_SAC), "-f", str(tmp_path),
            "--eval-freq", "-1", "-n", "220", "--env-kwargs", "max_episode_steps:50", "--hyperparams",
            "learning_starts:60", "batch_size:16", "policy_kwargs:dict(net_arch=[16, 16])"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
@@ -228,7 +228,7 @@ def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Pa
     """benchmarks/her.py checks the target on its check seeds (never training, callback or held-out ones) and
     writes a protocol-2 record that continues where it stopped."""
     from benchmarks import her
-    from tasks.train import HELD_OUT_SEEDS
+    from tasks.training.train import HELD_OUT_SEEDS
 
     assert not set(her.CHECK) & set(HELD_OUT_SEEDS)
     tiny = {"learning_starts": 50, "batch_size": 16, "policy_kwargs": "dict(net_arch=[16, 16])"}

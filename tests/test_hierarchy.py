@@ -16,7 +16,7 @@ from magman_env.control.hierarchy import GradientFlowPlanner, HierarchicalAction
 from magman_env.layout import ABSENT, observation_layout
 from magman_env.physics.constants import KINEMATIC_GAIN
 from magman_env.wrappers import HistoryStack, MeasurementNoise, VariableObjects
-from tasks.catalogue import HIER_DECISIONS, HIER_HOLD, get_task
+from tasks.catalogue.tasks import HIER_DECISIONS, HIER_HOLD, get_task
 
 
 def _nodyn(n: int = 10, **kw: object) -> gym.Env:
@@ -187,7 +187,7 @@ def test_catalogue_tasks() -> None:
 
 def test_gradient_planner_through_the_hierarchy_is_scored() -> None:
     """The harness scores the gradient-flow planner on shaping-hier (coils mode, dynamics): one short episode."""
-    from tasks.evaluate import evaluate
+    from tasks.evaluation.evaluate import evaluate
 
     s = evaluate("shaping-hier", seeds=range(1000, 1001), max_episode_steps=150)
     assert s["policy"] == "GradientFlowPlanner" or s["policy"] == "planner"
@@ -200,7 +200,7 @@ def test_transfer_of_a_smoke_trained_planner(tmp_path) -> None:  # type: ignore[
     import torch
     from stable_baselines3 import SAC
 
-    from tasks.agent import evaluate_agent
+    from tasks.training.agent import evaluate_agent
 
     torch.set_num_threads(1)
     env = get_task("shaping-nodyn").make()

@@ -13,7 +13,7 @@ import magman_env
 from magman_env import Ball, core
 from magman_env.bodies import HEX_PACKING_DENSITY, footprint, max_count
 from magman_env.physics.constants import BALL_15MM
-from tasks.catalogue import TASKS
+from tasks.catalogue.tasks import TASKS
 
 HIER_TASKS = tuple(name for name, t in TASKS.items() if any(w == "HierarchicalAction" for w, _ in t.wrappers))
 PLATFORM_OPTIONS = ("max_objects", "min_objects", "starting_angles", "starting_positions", "starting_velocities")

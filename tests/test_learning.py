@@ -19,7 +19,7 @@ import yaml
 pytest.importorskip("stable_baselines3")
 
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
-from tasks.catalogue import get_task  # noqa: E402
+from tasks.catalogue.tasks import get_task  # noqa: E402
 from tasks.learning.matrix import Cell, load_matrix  # noqa: E402
 from tasks.learning.records import record_path, thin_curve  # noqa: E402
 from tasks.learning.report import mean_error_text, verdict, write_report  # noqa: E402
@@ -65,7 +65,7 @@ def bench(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_benchmark_trains_two_seeds_scores_them_and_writes_the_table(bench: Path) -> None:
-    from tasks.scheduler import JobQueue, sqlite_url
+    from tasks.sweeps.scheduler import JobQueue, sqlite_url
 
     row = _page_row(bench / "results")
     assert "| scratch | SAC | SAC (2x16) | 300 |" in row and "2/2 done" in row
@@ -166,7 +166,7 @@ def test_cli_evaluate_prints_the_harness_lines(bench: Path, capsys: pytest.Captu
 
 
 def test_params_reach_the_env_and_a_run_folder_is_an_agent(bench: Path) -> None:
-    from tasks.agent import Agent, parse_params
+    from tasks.training.agent import Agent, parse_params
 
     agent = Agent.open(bench / "agents" / "position" / "scratch" / "sac")
     params = parse_params(["position_error_std=0.0007", "delay=2", "objects=[ball20]"])
@@ -200,7 +200,7 @@ def test_one_line_errors(bench: Path, argv: list[str], needle: str, capsys: pyte
 
 def test_view_records_one_episode_of_an_agent(bench: Path, tmp_path: Path, capsys: pytest.CaptureFixture,
                                               monkeypatch: pytest.MonkeyPatch) -> None:
-    import tasks.view as view
+    import tasks.evaluation.view as view
     from tasks.cli import main
 
     monkeypatch.setattr(view, "VIEW_DIR", tmp_path)
@@ -269,15 +269,16 @@ def test_the_met_cell_names_the_seeds_a_mean_hides() -> None:
 def test_a_task_scored_at_several_settings_is_shipped_once(bench: Path, tmp_path: Path,
                                                             monkeypatch: pytest.MonkeyPatch,
                                                             capsys: pytest.CaptureFixture) -> None:
-    import tasks.agent
     import tasks.learning.runner as runner
+    import tasks.training.agent
 
     first = ROWS["position"]
     rows = [first, dataclasses.replace(first, name="position-noisy", eval_params={"position_error_std": 7e-4})]
     monkeypatch.setattr(runner, "score_run", lambda run, row, *a: {"setting": row.name, "steps": 300})
     shipped: list[Path] = []
-    real_ship = tasks.agent.ship
-    monkeypatch.setattr(tasks.agent, "ship", lambda run, dest, score: shipped.append(real_ship(run, dest, score)))
+    real_ship = tasks.training.agent.ship
+    monkeypatch.setattr(tasks.training.agent, "ship",
+                        lambda run, dest, score: shipped.append(real_ship(run, dest, score)))
     for _ in range(2):  # the complete run is skipped; the second pass finds the agent shipped and leaves it
         runner.run_job(Cell("position", "scratch", "sac", 0), None, bench / "logs", rows, agents=tmp_path,
                        hyper_overrides={"n_timesteps": 300})
@@ -301,7 +302,7 @@ def test_a_run_trained_to_another_budget_is_neither_recorded_nor_shipped(bench: 
 
 
 def test_a_fresh_clone_keeps_every_row_and_skips_the_recorded_runs(bench: Path, tmp_path: Path) -> None:
-    from tasks.report import monitor_curve
+    from tasks.evaluation.report import monitor_curve
 
     proc = _learn(bench, "--report-only", "--no-figures")  # the report as the runs on disk give it
     assert proc.returncode == 0, proc.stderr

@@ -10,11 +10,12 @@ from pathlib import Path
 
 import pytest
 
-import tasks.recipes
-from tasks import cli, tables
-from tasks.catalogue import TASKS
+import tasks.catalogue.recipes
+from tasks import cli
+from tasks.catalogue import tables
+from tasks.catalogue.recipes import DEFAULT_RECIPES, RECIPES, Recipe
+from tasks.catalogue.tasks import TASKS
 from tasks.errors import UsageError
-from tasks.recipes import DEFAULT_RECIPES, RECIPES, Recipe
 
 ROOT = Path(__file__).resolve().parent.parent
 README = ROOT / "README.md"
@@ -71,7 +72,7 @@ def test_the_tables_follow_the_catalogues(tmp_path: Path, monkeypatch: pytest.Mo
     shows in both tables with its budget."""
     (tmp_path / "demo").mkdir()
     (tmp_path / "demo" / "sac.yml").write_text("MagManTask/position-v0:\n  n_timesteps: !!float 1.234e3\n")
-    monkeypatch.setattr(tasks.recipes, "RECIPE_DIR", tmp_path)
+    monkeypatch.setattr(tasks.catalogue.recipes, "RECIPE_DIR", tmp_path)
     monkeypatch.setitem(RECIPES, "demo", Recipe("demo", "a recipe of this test"))
     monkeypatch.setitem(DEFAULT_RECIPES, "position", "demo")
     row = tables.task_row("position")

@@ -11,18 +11,18 @@ from pathlib import Path
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from tasks.catalogue import TASKS, task_of_gym_id
-from tasks.configs import ALGOS, load_hyperparams, read_zoo_file
-from tasks.envs import EnvFactory
+from tasks.catalogue.configs import ALGOS, load_hyperparams, read_zoo_file
+from tasks.catalogue.recipes import DEFAULT_RECIPES, RECIPES, SCRATCH, get_recipe, recipe_conf_file
+from tasks.catalogue.tasks import TASKS, task_of_gym_id
 from tasks.errors import UsageError
-from tasks.recipes import DEFAULT_RECIPES, RECIPES, SCRATCH, get_recipe, recipe_conf_file
+from tasks.training.envs import EnvFactory
 
 ROOT = Path(__file__).resolve().parent.parent
 ENTRIES = [(recipe.name, algo, gym_id) for recipe in RECIPES.values() if recipe.name != SCRATCH
            for algo in ALGOS if recipe.conf_file(algo).is_file() for gym_id in read_zoo_file(recipe.conf_file(algo))]
 #: tiny budgets: a smoke run, not a result
 SMOKE = {"n_timesteps": 60, "learning_starts": 20, "batch_size": 16,
-         "callback": [{"tasks.callbacks.ActorWarmup": {"steps": 30}}],
+         "callback": [{"tasks.training.callbacks.ActorWarmup": {"steps": 30}}],
          "policy_kwargs": "dict(net_arch=[16, 16])"}
 
 
@@ -58,7 +58,7 @@ def smoke_overrides(hyper: dict) -> dict:
     are where the entry starts from a shipped agent (its weights fix them)."""
     out = dict(SMOKE)
     if "demonstrations" in hyper:
-        from tasks.demo_spec import Demonstrations
+        from tasks.catalogue.demo_spec import Demonstrations
 
         demos = Demonstrations.parse(hyper["demonstrations"])
         out["demonstrations"] = {"expert": demos.expert, "iterations": 1, "episodes": 1, "grad_steps": 5}
@@ -70,8 +70,8 @@ def smoke_overrides(hyper: dict) -> dict:
 
 @pytest.mark.parametrize(("recipe", "algo", "gym_id"), ENTRIES)
 def test_smoke_training_and_evaluation(recipe: str, algo: str, gym_id: str, tmp_path: Path) -> None:
-    from tasks.agent import evaluate_agent
-    from tasks.train import train
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.train import train
 
     spec = task_of_gym_id(gym_id)
     hyper = load_hyperparams(algo, gym_id, get_recipe(recipe).conf_file(algo))
@@ -90,7 +90,7 @@ def test_rl_zoo_trains_a_task_with_a_recipe_file(tmp_path: Path) -> None:
     pytest.importorskip("rl_zoo3")
     conf = RECIPES["residual"].conf_file("sac")
     cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "sac", "--env", "MagManTask/shaping-v0",
-           "--gym-packages", "tasks.catalogue", "tasks.residual_policy", "--conf-file", str(conf),
+           "--gym-packages", "tasks.catalogue.tasks", "tasks.policies.residual_policy", "--conf-file", str(conf),
            "-f", str(tmp_path), "--eval-freq", "-1", "-n", "40", "--hyperparams", "learning_starts:20",
            "batch_size:16", "policy_kwargs:dict(net_arch=[16, 16])"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
@@ -105,12 +105,12 @@ NO_DDPG_AGENT = {"shaping-hier-ft", "mixing-hier-dagger-pairs"}
 
 
 def test_old_method_tasks_are_their_tasks_with_a_recipe() -> None:
-    """Each old method-task (tasks/legacy.py) built exactly its task's env (the old catalogue's specs, kept in
+    """Each old method-task (tasks/catalogue/legacy.py) built exactly its task's env (the old catalogue's specs, kept in
     tests/data), and its recipe has the entry it had, for every algorithm it had one for."""
     import json
 
-    from tasks.catalogue import get_task
-    from tasks.legacy import LEGACY_TASKS
+    from tasks.catalogue.legacy import LEGACY_TASKS
+    from tasks.catalogue.tasks import get_task
 
     old = json.loads((ROOT / "tests" / "data" / "legacy_task_specs.json").read_text())
     assert set(old) == set(LEGACY_TASKS)
@@ -126,7 +126,7 @@ def test_old_method_tasks_are_their_tasks_with_a_recipe() -> None:
 
 def test_an_old_method_task_name_trains_its_task_with_its_recipe(tmp_path: Path,
                                                                 capsys: pytest.CaptureFixture[str]) -> None:
-    from tasks.train import train
+    from tasks.training.train import train
 
     run = train("shaping-nodyn-set", "sac", seed=0, log_dir=tmp_path, steps=30, eval_freq=30, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
@@ -146,7 +146,7 @@ def shipped_agents() -> list[Path]:
 def test_every_shipped_agent_loads_where_its_folder_says(folder: Path) -> None:
     """benchmarks/agents/<task>/<recipe>/<algo>/: the agent is that task, recipe and algorithm, and its model
     acts on its task's env (one step; the held-out scores are the benchmarks')."""
-    from tasks.agent import Agent
+    from tasks.training.agent import Agent
 
     agent = Agent.open(folder)
     task, recipe, algo = folder.parts[-3:]
@@ -164,8 +164,8 @@ def test_every_shipped_agent_loads_where_its_folder_says(folder: Path) -> None:
 def test_every_task_trains_with_the_scratch_recipe(task: str, tmp_path: Path) -> None:
     """A smoke run of every task's scratch entry (the recipes' entries have theirs above): it trains, saves and
     its final model acts on the task's env."""
-    from tasks.agent import evaluate_agent
-    from tasks.train import train
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.train import train
 
     hier = "hier" in task
     run = train(task, "sac", seed=0, steps=12 if hier else 30, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,

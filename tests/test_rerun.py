@@ -90,7 +90,7 @@ def test_render_mode_rerun_streams_every_step(tmp_path: Path) -> None:
 
 def test_training_writes_one_recording_per_run(tmp_path: Path) -> None:
     pytest.importorskip("stable_baselines3")
-    from tasks.train import train
+    from tasks.training.train import train
 
     run = train("shaping-nodyn", "sac", seed=0, steps=450, log_dir=tmp_path, eval_freq=200, eval_episodes=1,
                 progress_bar=False, hyper_overrides={"learning_starts": 300, "batch_size": 16, "buffer_size": 1000,

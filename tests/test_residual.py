@@ -10,10 +10,10 @@ from gymnasium.utils.env_checker import check_env
 from magman_env.control.registry import make_controller
 from magman_env.layout import observation_layout
 from magman_env.residual import ResidualAction
-from tasks.catalogue import TASKS
-from tasks.configs import load_hyperparams
-from tasks.envs import EnvFactory
-from tasks.recipes import RECIPES
+from tasks.catalogue.configs import load_hyperparams
+from tasks.catalogue.recipes import RECIPES
+from tasks.catalogue.tasks import TASKS
+from tasks.training.envs import EnvFactory
 
 RESIDUAL = RECIPES["residual"]
 #: every (task, algo) the residual recipe has an entry for
@@ -106,7 +106,7 @@ def test_residual_policy_starts_at_zero(algo: str, tmp_path) -> None:  # noqa: A
     and loads."""
     import stable_baselines3 as sb3
 
-    import tasks.residual_policy  # noqa: F401
+    import tasks.policies.residual_policy  # noqa: F401
 
     env = _short("shaping")
     cls = getattr(sb3, algo.upper())
@@ -128,7 +128,7 @@ def test_teacher_pull_is_the_gradient_of_its_term(algo: str) -> None:
     import stable_baselines3 as sb3
     import torch as th
 
-    import tasks.residual_policy  # noqa: F401
+    import tasks.policies.residual_policy  # noqa: F401
 
     env = _short("shaping")
     weight = 0.7

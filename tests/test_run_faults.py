@@ -21,8 +21,8 @@ pytest.importorskip("stable_baselines3")
 
 from tasks import cli  # noqa: E402
 from tasks.errors import UsageError  # noqa: E402
-from tasks.run_folder import RunFolder  # noqa: E402
-from tasks.train import parse_hyperparams, train  # noqa: E402
+from tasks.training.run_folder import RunFolder  # noqa: E402
+from tasks.training.train import parse_hyperparams, train  # noqa: E402
 from tasks.yaml_io import load_file  # noqa: E402
 
 #: no gradient step within these budgets: only the run folder's bookkeeping is exercised
@@ -211,7 +211,7 @@ def test_a_corrupt_checkpoint_at_the_step_reached_again_is_rewritten(tmp_path: P
 
 
 def test_hyperparams_read_numbers_as_numbers() -> None:
-    from tasks.configs import task_hyperparams, validate_hyperparams
+    from tasks.catalogue.configs import task_hyperparams, validate_hyperparams
 
     parsed = parse_hyperparams(["learning_rate=1e-3", "batch_size=16", "tau=5E-3", "gamma=.99", "policy=MlpPolicy"])
     assert parsed == {"learning_rate": 0.001, "batch_size": 16, "tau": 0.005, "gamma": 0.99, "policy": "MlpPolicy"}
@@ -241,7 +241,7 @@ def test_a_resume_with_another_seed_is_refused(tmp_path: Path, capsys: pytest.Ca
 
 
 def test_negative_threads_are_refused(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    from tasks.threads import set_threads, thread_env
+    from tasks.training.threads import set_threads, thread_env
 
     for argv in (["train", "--task", "coil", "--threads", "-1"], ["train", "--task", "coil", "--threads=-2"]):
         refused(capsys, [*argv, "--steps", "1", "--log-dir", str(tmp_path), "--no-rerun", "--no-progress"],

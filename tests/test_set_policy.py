@@ -1,6 +1,6 @@
-"""The object-set policies (tasks/set_policy.py): equivariance of the actors and invariance of the critics to
+"""The object-set policies (tasks/policies/set_policy.py): equivariance of the actors and invariance of the critics to
 float tolerance (SAC and DDPG; plain, delay line, HistoryStack; absent objects whatever their padding), the
-layout inferred from the spaces, training through ``tasks.train``, a reload in a fresh process, one policy at
+layout inferred from the spaces, training through ``tasks.training.train``, a reload in a fresh process, one policy at
 several object counts, and ``evaluate --n-objects``."""
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ from stable_baselines3 import DDPG, SAC  # noqa: E402
 
 from magman_env.layout import ObservationLayout, observation_layout  # noqa: E402
 from magman_env.wrappers import HistoryStack, VariableObjects  # noqa: E402
-from tasks.catalogue import get_task  # noqa: E402
-from tasks.set_policy import (  # noqa: E402
+from tasks.catalogue.tasks import get_task  # noqa: E402
+from tasks.policies.set_policy import (  # noqa: E402
     POLICY_NAME,
     POOLINGS,
     SetSACPolicy,
@@ -167,7 +167,7 @@ def test_absent_objects_change_nothing_whatever_their_padding(algo: str, kind: s
 def test_relation_pool_is_the_pairwise_formula(pair_mlp: bool) -> None:
     """r_i = [mean, max] over present j of relu(W_e e_j + b + W_p (p_j - p_i)) (``relation``), or of
     relu(W_2 relu(W_e e_j + b + W_s e_i + W_p (p_j - p_i)) + b_2) (``pairs``), by explicit loops."""
-    from tasks.set_policy import SetEncoder
+    from tasks.policies.set_policy import SetEncoder
 
     th.manual_seed(0)
     enc = SetEncoder(5, [8, 8], 3, th.nn.ReLU, relation=(0, 1), pair_mlp=pair_mlp)
@@ -219,7 +219,7 @@ def test_unsupported_settings_are_clear_errors() -> None:
     coils = gym.make("MagMan/Position-v0", simulation_mode="coils")
     with pytest.raises(ValueError, match="forces-mode|coils"):
         SAC(POLICY_NAME, coils, policy_kwargs=layout_kwargs(coils))
-    from tasks.train import train
+    from tasks.training.train import train
 
     with pytest.raises(ValueError, match="normalize"):
         train("position-5", "sac", steps=10, progress_bar=False, rerun=False,
@@ -245,9 +245,9 @@ def test_one_policy_for_any_count() -> None:
 
 @pytest.mark.parametrize("algo", ["sac", "ddpg"])
 def test_smoke_train_reload_and_evaluate_per_count(algo: str, tmp_path: Path) -> None:
-    from tasks.agent import evaluate_agent
-    from tasks.run_folder import RunFolder
-    from tasks.train import train
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import train
 
     run = train("position-5", algo, seed=0, steps=200, log_dir=tmp_path, eval_freq=200, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, hyper_overrides=SMOKE)
@@ -268,7 +268,7 @@ def test_smoke_train_reload_and_evaluate_per_count(algo: str, tmp_path: Path) ->
 
 
 def test_cli_evaluate_n_objects_prints_one_line_per_count(tmp_path: Path) -> None:
-    from tasks.train import train
+    from tasks.training.train import train
 
     run = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=60, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
@@ -285,7 +285,7 @@ def test_cli_evaluate_n_objects_prints_one_line_per_count(tmp_path: Path) -> Non
 
 
 def test_zoo_files_name_the_set_policy_and_validate() -> None:
-    from tasks.configs import read_zoo_file, validate_hyperparams
+    from tasks.catalogue.configs import read_zoo_file, validate_hyperparams
 
     for algo, cls in (("sac", SetSACPolicy), ("ddpg", SetTD3Policy)):
         entries = {f"{path} [{k}]": v for path in sorted((ROOT / "zoo_configs").rglob(f"{algo}.yml"))
@@ -302,8 +302,8 @@ def test_rl_zoo_trains_the_set_policy(tmp_path: Path) -> None:
     conf.write_text("MagManTask/position-5-v0:\n  policy: SetPolicy\n  n_timesteps: 120\n  learning_starts: 60\n"
                     "  batch_size: 32\n  policy_kwargs: \"dict(net_arch=[32, 32])\"\n")
     cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "sac", "--env", "MagManTask/position-5-v0",
-           "--gym-packages", "tasks.catalogue", "tasks.set_policy", "--conf-file", str(conf), "-f", str(tmp_path),
-           "--eval-freq", "-1"]
+           "--gym-packages", "tasks.catalogue.tasks", "tasks.policies.set_policy", "--conf-file", str(conf), "-f",
+           str(tmp_path), "--eval-freq", "-1"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
                           env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"})
     assert done.returncode == 0, done.stderr[-2000:]
@@ -313,9 +313,9 @@ def test_rl_zoo_trains_the_set_policy(tmp_path: Path) -> None:
 
 
 def test_mixing_per_count_score_is_against_the_optimum_of_half_red_half_blue(tmp_path: Path) -> None:
-    from tasks.agent import evaluate_agent
-    from tasks.evaluate import optimal_loss
-    from tasks.train import train
+    from tasks.evaluation.evaluate import optimal_loss
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.train import train
 
     run = train("mixing-4to20-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path, eval_freq=60,
                 eval_episodes=1, progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,

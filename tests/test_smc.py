@@ -67,7 +67,7 @@ def test_path_correlation() -> None:
 
 
 def test_smc_is_a_harness_controller() -> None:
-    from tasks.evaluate import CONTROLLERS, evaluate
+    from tasks.evaluation.evaluate import CONTROLLERS, evaluate
 
     assert "smc" in CONTROLLERS and "smc-wander" in CONTROLLERS
     s = evaluate("brownian", "smc", seeds=range(1000, 1001), max_episode_steps=100)

@@ -17,8 +17,8 @@ import yaml
 optuna = pytest.importorskip("optuna")
 from optuna.trial import TrialState  # noqa: E402
 
-from tasks.report import render, runs_from_study  # noqa: E402
-from tasks.sweep import arch_label, launch, load_spec  # noqa: E402
+from tasks.evaluation.report import render, runs_from_study  # noqa: E402
+from tasks.sweeps.sweep import arch_label, launch, load_spec  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TINY = {"learning_starts": 20, "batch_size": 8, "buffer_size": 500}
@@ -160,21 +160,21 @@ def _failing_train(*args: object, **kwargs: object) -> Path:
 def test_a_sampled_sweep_whose_trials_fail_stops_by_itself(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A valid spec, but every trial fails as it runs: the study stops after three failed trials in a row, with
     the first trial's error, and the failures count toward n_trials."""
-    import tasks.sweep
+    import tasks.sweeps.sweep
 
-    monkeypatch.setattr(tasks.sweep, "train", _failing_train)
+    monkeypatch.setattr(tasks.sweeps.sweep, "train", _failing_train)
     path = tmp_path / "failing.yml"
     path.write_text(yaml.safe_dump(SAMPLED))
     with pytest.raises(ValueError, match="3 trials in a row failed.*trial 0.*the simulator broke"):
         launch(str(path), 1, None, tmp_path)
     study = optuna.load_study(study_name="s", storage=f"sqlite:///{tmp_path / 'sweeps' / 's' / 'study.db'}")
     assert len(study.get_trials(states=(TrialState.FAIL,))) == 3
-    from tasks.sweep import failed_with_error, work
+    from tasks.sweeps.sweep import failed_with_error, work
 
     spec = load_spec(path)
     spec["max_failures"] = 100
     spec["n_trials"] = 4
-    from tasks.sweep import storage_for
+    from tasks.sweeps.sweep import storage_for
 
     work(spec, storage_for(spec, None, tmp_path), tmp_path)  # the budget: failed trials count
     assert len(failed_with_error(study)) == 4
@@ -214,7 +214,7 @@ search_space:
 
 
 def test_yaml_numbers_without_a_dot_are_numbers(tmp_path: Path) -> None:
-    from tasks.configs import read_yaml
+    from tasks.catalogue.configs import read_yaml
 
     path = tmp_path / "spec.yml"
     path.write_text(SAMPLED_TEXT % "tau: {type: float, low: 5e-3, high: 2E-2}")
@@ -258,10 +258,10 @@ def test_a_sweep_with_no_complete_trial_fails_in_one_line_per_trial(tmp_path: Pa
                                                                     capfd: pytest.CaptureFixture) -> None:
     """Every trial fails as it runs (fewer than max_failures): one line per trial, no traceback, and the command
     exits 2 with one line summing up the errors rather than 0 with "0 complete trials"."""
-    import tasks.sweep
+    import tasks.sweeps.sweep
     from tasks.cli import main
 
-    monkeypatch.setattr(tasks.sweep, "train", _failing_train)
+    monkeypatch.setattr(tasks.sweeps.sweep, "train", _failing_train)
     path = tmp_path / "failing.yml"
     path.write_text(yaml.safe_dump({**SAMPLED, "n_trials": 2}))
     with pytest.raises(SystemExit) as exit_info:
@@ -280,11 +280,11 @@ def test_the_storage_url_can_come_from_the_environment(tmp_path: Path, monkeypat
                                                        capfd: pytest.CaptureFixture) -> None:
     """``MAGMAN_STORAGE`` (how ``make sweep STORAGE=...`` passes it, off the printed command line) is the storage of
     ``sweep``, ``sweep-worker`` and the report's study lookup when no --storage is given."""
-    import tasks.sweep
+    import tasks.sweeps.sweep
     from tasks.cli import main
-    from tasks.sweep import load_study_checked
+    from tasks.sweeps.sweep import load_study_checked
 
-    monkeypatch.setattr(tasks.sweep, "train", _failing_train)
+    monkeypatch.setattr(tasks.sweeps.sweep, "train", _failing_train)
     url = f"sqlite:///{tmp_path / 'elsewhere.db'}"
     monkeypatch.setenv("MAGMAN_STORAGE", url)
     path = tmp_path / "failing.yml"

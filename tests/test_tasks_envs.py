@@ -9,7 +9,7 @@ from conftest import make
 from magman_env.physics.coil_model import coil_interaction
 from rewards.density import density_loss
 from rewards.mixing import mixing_loss
-from tasks.catalogue import TASKS, get_task
+from tasks.catalogue.tasks import TASKS, get_task
 
 
 def test_coil_force_observation_reward_and_exerted_force() -> None:

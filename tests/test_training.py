@@ -15,10 +15,10 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from tasks.catalogue import TASKS, get_task  # noqa: E402
-from tasks.configs import load_hyperparams, parse_python_literal, task_hyperparams  # noqa: E402
-from tasks.run_folder import RunFolder  # noqa: E402
-from tasks.train import train  # noqa: E402
+from tasks.catalogue.configs import load_hyperparams, parse_python_literal, task_hyperparams  # noqa: E402
+from tasks.catalogue.tasks import TASKS, get_task  # noqa: E402
+from tasks.training.run_folder import RunFolder  # noqa: E402
+from tasks.training.train import train  # noqa: E402
 
 TINY = {"learning_starts": 40, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16, 16]}}
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 def test_every_task_trains_saves_reloads_evaluates_and_resumes(task: str, algo: str, tmp_path: Path) -> None:
     from stable_baselines3.common.evaluation import evaluate_policy
 
-    from tasks.configs import algo_class
+    from tasks.catalogue.configs import algo_class
 
     run = train(task, algo, seed=1, steps=100, log_dir=tmp_path, eval_freq=80, eval_episodes=1,
                 progress_bar=False, hyper_overrides=TINY, recipe="scratch")
@@ -67,7 +67,7 @@ def test_tasks_on_one_env_have_their_own_runs_and_hyperparameters(tmp_path: Path
     assert [r.path for r in RunFolder.find(tmp_path, task="position-delay")] == [b]
     assert task_hyperparams("sac", "position-5")["learning_starts"] != task_hyperparams("sac", "position")[
         "learning_starts"]  # an entry of its own
-    from tasks.report import runs_from_folders
+    from tasks.evaluation.report import runs_from_folders
 
     groups = runs_from_folders([str(a), str(b)])
     assert sorted(groups) == ["position-delay: SAC (2x16)", "position: SAC (2x16)"]  # never one curve
@@ -110,7 +110,7 @@ def test_rl_zoo_command_runs_unmodified(tmp_path: Path) -> None:
     assert list(tmp_path.glob("sac/MagMan-Position-v0_1/MagMan-Position-v0.zip"))
     # a catalogue task by its own id, from the same file: wrappers and parameters of the task
     cmd[cmd.index("--env") + 1] = "MagManTask/position-novel-v0"
-    cmd[cmd.index("--gym-packages") + 1] = "tasks.catalogue"
+    cmd[cmd.index("--gym-packages") + 1] = "tasks.catalogue.tasks"
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     from stable_baselines3 import SAC
@@ -130,8 +130,8 @@ def test_zoo_normalize_env_wrapper_and_frame_stack(tmp_path: Path) -> None:
     """With frame_stack and normalize the recorder (on, evaluating mid-run) and the harness see the env the
     policy trained on, and feed it normalised observations."""
     from magman_env.rerun_view import read_recording
-    from tasks.agent import evaluate_run
-    from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
+    from tasks.training.agent import evaluate_run
+    from tasks.training.envs import EnvFactory, ModelPolicy, load_normalizer
 
     hyper = {**TINY, "normalize": "dict(norm_obs=True, norm_reward=False)", "frame_stack": 2,
              "env_wrapper": [{"magman_env.wrappers.MeasurementNoise": {"std": 0.0007}}]}
@@ -193,7 +193,7 @@ def test_fine_tuning_starts_from_the_agents_networks(tmp_path: Path) -> None:
     own hyperparameters and a fresh replay buffer; the no-dynamics planner fits the hierarchical task."""
     import torch as th
 
-    from tasks.configs import algo_class
+    from tasks.catalogue.configs import algo_class
 
     base = train("shaping-nodyn", "sac", seed=0, steps=60, log_dir=tmp_path / "a", eval_freq=1000,
                  eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY, recipe="scratch")
@@ -219,7 +219,7 @@ def test_actor_warmup_keeps_the_actor_while_the_critics_learn(tmp_path: Path, al
     the actor trains too."""
     import torch as th
 
-    from tasks.configs import algo_class
+    from tasks.catalogue.configs import algo_class
 
     base = train("shaping-nodyn", algo, seed=0, steps=60, log_dir=tmp_path / "a", eval_freq=1000,
                  eval_episodes=1, progress_bar=False, rerun=False, hyper_overrides=TINY, recipe="scratch")

@@ -1,4 +1,4 @@
-"""The viewer processes ``make view`` / ``make view-web`` start (:mod:`tasks.view`), as real processes: a
+"""The viewer processes ``make view`` / ``make view-web`` start (:mod:`tasks.evaluation.view`), as real processes: a
 SIGTERM, Ctrl-C or SIGHUP stops the Rerun server with its whole process tree and frees its ports, every
 server listens on 127.0.0.1 only, and Rerun's analytics write nothing (so send nothing)."""
 
@@ -166,10 +166,10 @@ def test_the_native_viewer_serves_on_loopback_and_writes_no_analytics(run: Path,
 
 
 def test_viewer_commands_bind_loopback_and_run_the_binary_itself(monkeypatch: pytest.MonkeyPatch) -> None:
-    """The commands and environment :mod:`tasks.view` runs: the Rerun binary (not the Python launcher that
+    """The commands and environment :mod:`tasks.evaluation.view` runs: the Rerun binary (not the Python launcher that
     leaves it orphaned), --bind 127.0.0.1 on every server, CI set (analytics off) and FORCE_RERUN_ANALYTICS
     dropped."""
-    from tasks.view import rerun_binary, viewer_command, viewer_env
+    from tasks.evaluation.view import rerun_binary, viewer_command, viewer_env
 
     monkeypatch.delenv("RERUN_CLI_PATH", raising=False)
     binary = Path(rerun_binary())

@@ -23,7 +23,7 @@ pytest.importorskip("websocket")
 
 from magman_env.palette import STEEL, WALL  # noqa: E402
 from magman_env.rerun_view import record_episode  # noqa: E402
-from tasks.view import viewer_command, viewer_env  # noqa: E402
+from tasks.evaluation.view import viewer_command, viewer_env  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS = ROOT / "test-artifacts"

@@ -1,5 +1,5 @@
 # RL Baselines3 Zoo format (keyed by env id); used by `make train ALGO=crossq` and by
-# `python -m rl_zoo3.train --algo crossq --env MagManTask/<task>-v0 --gym-packages tasks.catalogue`.
+# `python -m rl_zoo3.train --algo crossq --env MagManTask/<task>-v0 --gym-packages tasks.catalogue.tasks`.
 # CrossQ (sb3-contrib; Bhatt et al., ICLR 2024): SAC without target networks, batch renormalisation in actor and
 # critics (current and next state-action pairs through the critic in one joint batch), wider critics; published
 # at update-to-data 1 where REDQ / DroQ use 20.
@@ -13,7 +13,7 @@
 # - The rest as SAC's entry (buffer 300k, batch 256, gamma 0.99, 1000 random steps) so rows compare.
 # - No set-policy, DAgger or fine-tuning entries: SetPolicy and ResidualPolicy are built for SAC / TD3 / DDPG
 #   only, and DAgger regresses the actor in training mode, which batch renorm does not allow for
-#   (tasks/configs.py refuses `demonstrations` for crossq); a task without an entry here falls back to its
+#   (tasks/catalogue/configs.py refuses `demonstrations` for crossq); a task without an entry here falls back to its
 #   base env's (an MLP from scratch).
 MagMan/Position-v0: &crossq-position
   n_timesteps: !!float 1e5

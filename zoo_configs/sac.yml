@@ -1,7 +1,7 @@
 # RL Baselines3 Zoo format (keyed by env id); used by `make train` and by rl_zoo3.train.
 # One entry per base env (anchored), then one per catalogue task (MagManTask/<task>-v0, see
-# tasks/catalogue.py): `make train TASK=<task>` reads the task's entry (falling back to its base env's),
-# and `python -m rl_zoo3.train --env MagManTask/<task>-v0 --gym-packages tasks.catalogue` reads the same.
+# tasks/catalogue/tasks.py): `make train TASK=<task>` reads the task's entry (falling back to its base env's),
+# and `python -m rl_zoo3.train --env MagManTask/<task>-v0 --gym-packages tasks.catalogue.tasks` reads the same.
 # A task overrides what differs after the `<<:` merge.
 MagMan/Position-v0: &sac-position
   n_timesteps: !!float 1e5

@@ -1,5 +1,5 @@
 # RL Baselines3 Zoo format (keyed by env id); used by `make train ALGO=tqc` and by
-# `python -m rl_zoo3.train --algo tqc --env MagManTask/<task>-v0 --gym-packages tasks.catalogue`.
+# `python -m rl_zoo3.train --algo tqc --env MagManTask/<task>-v0 --gym-packages tasks.catalogue.tasks`.
 # TQC (sb3-contrib; Kuznetsov et al. 2020): SAC with distributional critics, each a set of quantiles, the top
 # ones of the pooled critics dropped from the target to curb overestimation.
 # One entry per base env (anchored), then one per catalogue task that zoo_configs/sac.yml has an RL entry for.
@@ -10,7 +10,7 @@
 # - The distributional critic at the published defaults, written out: 2 critics of 25 quantiles, the top 2 per
 #   critic dropped (RL Zoo's tqc.yml raises that to 5 only for Hopper).
 # - No set-policy, DAgger or fine-tuning entries: SetPolicy and ResidualPolicy are built for SAC / TD3 / DDPG
-#   only (tasks/set_policy.py, tasks/residual_policy.py); a task without an entry here falls back to its base
+#   only (tasks/policies/set_policy.py, tasks/policies/residual_policy.py); a task without an entry here falls back to its base
 #   env's (an MLP from scratch).
 MagMan/Position-v0: &tqc-position
   n_timesteps: !!float 1e5

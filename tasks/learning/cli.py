@@ -1,7 +1,7 @@
 """The learning benchmark's command line: ``benchmarks/learning.py`` (``make learn``) calls :func:`main`.
 
 - ``learning.py [--settings ROW|TASK ...] [--recipes ...] [--algos ...] [--seeds N] [--workers N]``: put the
-  matrix's cells in the job queue (:mod:`tasks.scheduler`) and run ``--workers`` worker processes here until no
+  matrix's cells in the job queue (:mod:`tasks.sweeps.scheduler`) and run ``--workers`` worker processes here until no
   cell is left, then write the report. ``--storage URL`` (or ``MAGMAN_STORAGE``) shares the queue with workers on
   other machines (PostgreSQL); the default is a SQLite file, ``<log-dir>/queue.db``.
 - ``learning.py --worker [...]``: one worker (what ``--workers`` starts; start it by hand on another machine with
@@ -40,7 +40,7 @@ from tasks.learning.runner import (
     status_of,
     target_steps,
 )
-from tasks.scheduler import PARENT_ENV, JobQueue, die_with_parent, run_workers, sqlite_url, worker_id
+from tasks.sweeps.scheduler import PARENT_ENV, JobQueue, die_with_parent, run_workers, sqlite_url, worker_id
 
 QUEUE = os.environ.get("MAGMAN_LEARN_QUEUE", "learning")  # the job queue's name (tests use their own)
 STORAGE_ENV = "MAGMAN_STORAGE"
@@ -63,7 +63,7 @@ def work(args: argparse.Namespace, rows: list[Row]) -> int:
     left alone), 143 when stopped by SIGTERM (its cell given back, resumed by whoever claims it next)."""
     import signal
 
-    from tasks.scheduler import Heartbeat
+    from tasks.sweeps.scheduler import Heartbeat
 
     queue = JobQueue(queue_url(args), QUEUE)
     cells = cells_of(rows, args.algos, args.seeds)
@@ -238,7 +238,7 @@ def report(args: argparse.Namespace, rows: list[Row], all_rows: dict[str, Row]) 
 def parse(argv: list[str] | None) -> tuple[argparse.Namespace, list[Row], dict[str, Row]]:
     """The command line (errors: one line, exit status 2); ``args.hyper`` is ``--hyperparams`` parsed and
     ``args.budget`` its ``n_timesteps`` (None: each cell's recipe budget)."""
-    from tasks.configs import ALGOS
+    from tasks.catalogue.configs import ALGOS
     from tasks.errors import Parser
 
     parser = Parser(prog="learning.py", description=(__doc__ or "").split("\n\n")[0],

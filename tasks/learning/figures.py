@@ -1,5 +1,5 @@
 """The learning benchmark's figure of one task: each (recipe, algorithm)'s curves as a band over its seeds (the
-mean line, min - max band, on a common step grid; :func:`tasks.report.band`)."""
+mean line, min - max band, on a common step grid; :func:`tasks.evaluation.report.band`)."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ def task_figure(task: str, curves: dict[tuple[str, str], list[Any]], labels: dic
                 path: Path, window: int) -> bool:
     """Draw ``path``: one band per (recipe, algo) of ``curves`` ((steps, value) arrays per seed). Returns False
     (and draws nothing) when no curve has a point."""
-    from tasks.configs import algo_name
-    from tasks.report import band
+    from tasks.catalogue.configs import algo_name
+    from tasks.evaluation.report import band
 
     drawn = [(key, band(data), len(data)) for key, data in sorted(curves.items())]
     drawn = [(key, b, n) for key, b, n in drawn if len(b[0])]

@@ -13,8 +13,8 @@ from pathlib import Path
 from typing import Any
 
 from tasks.errors import UsageError
+from tasks.paths import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent.parent
 MATRIX_FILE = ROOT / "benchmarks" / "learning_matrix.yml"
 KINDS = ("success", "force", "score")
 ROW_KEYS = {"name", "task", "recipe", "label", "target", "thesis", "algos", "seeds", "eval_params", "n_objects",
@@ -98,7 +98,7 @@ def _check(where: str, ok: bool, what: str) -> None:
 
 
 def _row(data: Any, defaults: dict[str, Any], where: str) -> Row:
-    from tasks.configs import ALGOS
+    from tasks.catalogue.configs import ALGOS
 
     _check(where, isinstance(data, dict), "a row is a mapping")
     unknown = sorted(set(data) - ROW_KEYS)
@@ -147,8 +147,8 @@ def load_matrix(path: Path = MATRIX_FILE, check_catalogue: bool = True) -> dict[
         _check(f"{path}: row {k + 1}", row.name not in rows, f"name {row.name!r} is given twice")
         rows[row.name] = row
     if check_catalogue:
-        from tasks.catalogue import TASKS
-        from tasks.recipes import RECIPES
+        from tasks.catalogue.recipes import RECIPES
+        from tasks.catalogue.tasks import TASKS
 
         for row in rows.values():
             _check(f"{path}: {row.name}", row.task in TASKS, f"unknown task {row.task!r}")

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from tasks.run_folder import atomic_write_text
+from tasks.training.run_folder import atomic_write_text
 from tasks.yaml_io import safe_load
 
 RECORD_DIR = "learning_runs"

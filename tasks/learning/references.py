@@ -40,7 +40,7 @@ def reference(row: Row, results: Path, episodes: int, first_seed: int) -> dict[s
         return cache[key]
     if row.records == "residual":
         return _residual_reference(row, results)
-    from tasks.evaluate import evaluate
+    from tasks.evaluation.evaluate import evaluate
 
     task, params = row.reference or (row.task, row.eval_params)
     s = evaluate(task, seeds=range(first_seed, first_seed + episodes), **params)

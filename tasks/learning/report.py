@@ -1,6 +1,6 @@
 """The learning benchmark's report: one screen of summary, ``<results>/learning.md`` (rows tasks, columns recipes;
 each cell the interquartile mean over seeds of each algorithm with its 95 % stratified bootstrap interval,
-:func:`tasks.aggregate.iqm_interval`, and whether the target is met), then one page per task,
+:func:`tasks.evaluation.aggregate.iqm_interval`, and whether the target is met), then one page per task,
 ``<results>/learning/<task>.md``: every row of that task per algorithm (each seed's value, wall times, the classical
 reference, the verdict) and its curves, ``learning/<task>.png``.
 
@@ -125,8 +125,8 @@ class Result:
 def collect(row: Row, algo: str, n_seeds: int, budget: int | None, log_dir: Path, results: Path, episodes: int,
             first_seed: int, score_missing: bool, running: set[str] | None = None) -> Result:
     """Every seed of (row, algo): from its run folder (scored and recorded when that is missing) or its record."""
-    from tasks.demonstrations import iterations_done
-    from tasks.report import monitor_curve
+    from tasks.evaluation.report import monitor_curve
+    from tasks.policies.demonstrations import iterations_done
 
     cell0 = Cell(row.task, row.recipe, algo, 0)
     total = int(budget) if budget is not None else (0 if row.records == "residual" else budget_of_cell(cell0))
@@ -225,7 +225,7 @@ PAGE_HEADER = ("| row | recipe | algorithm | policy | env steps | wall to target
 def page_line(res: Result, ref_text: str) -> str:
     """One (row, algorithm) line of a task's page (the columns of the learning table before issue 28, with the
     recipe for the task)."""
-    from tasks.configs import algo_name
+    from tasks.catalogue.configs import algo_name
 
     row = res.row
     done_n = len(res.values)
@@ -261,8 +261,8 @@ def summary_cell(res: Result, task_target: str) -> str:
     """``SAC 0.912 [0.904, 0.925] met``: the IQM over the seeds done and its 95 % bootstrap interval (rliable),
     whether the target is met (``k/n seeds`` while seeds are missing), the row's target where it is not the
     task's."""
-    from tasks.aggregate import iqm_interval
-    from tasks.configs import algo_name
+    from tasks.catalogue.configs import algo_name
+    from tasks.evaluation.aggregate import iqm_interval
 
     point, low, high = iqm_interval(res.values)
     fmt = lambda v: fmt_value(res.row, v)  # noqa: E731
@@ -283,7 +283,7 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
                  score_missing: bool = True, name: str = "learning", running: set[str] | None = None) -> Path:
     """``<results>/<name>.md`` (the summary) and ``<results>/<name>/<task>.md`` (+ ``.png``) for every task of
     ``rows``. ``algos`` / ``n_seeds``: each row's own when None. Returns the summary's path."""
-    from tasks.report import WINDOW
+    from tasks.evaluation.report import WINDOW
 
     by_task: dict[str, list[Row]] = {}
     for row in rows:
@@ -326,7 +326,7 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             lines.append("Curves drawn when the run folders existed (records imported from a table keep no curve): "
                          + ", ".join(f"[{f}](../{f})" for f in old) + "\n")
         pages.mkdir(parents=True, exist_ok=True)
-        from tasks.run_folder import atomic_write_text
+        from tasks.training.run_folder import atomic_write_text
 
         atomic_write_text(pages / f"{task}.md", "\n".join(lines) + "\n")
         teacher = next(iter(main_ref.values()), "-")
@@ -343,7 +343,7 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             "| task | target | teacher (classical) | " + " | ".join(recipes) + " |",
             "|---|---|---|" + "---|" * len(recipes)]
     out = Path(results) / f"{name}.md"
-    from tasks.run_folder import atomic_write_text
+    from tasks.training.run_folder import atomic_write_text
 
     atomic_write_text(out, "\n".join(head + summary_lines) + "\n")
     return out

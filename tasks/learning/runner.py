@@ -2,7 +2,7 @@
 its final model for each row that needs it, record it and ship seed 0's agent.
 
 Run folders: ``<log_dir>/seed_<k>/<recipe>/<algo>/<TaskId>_<n>`` (one per cell; a run started before issue 28,
-``<log_dir>/seed_<k>/<algo>/MagManTask-<old name>-v0_<n>``, is found through :func:`tasks.legacy.split_legacy`
+``<log_dir>/seed_<k>/<algo>/MagManTask-<old name>-v0_<n>``, is found through :func:`tasks.catalogue.legacy.split_legacy`
 and resumed where it is). Scores are cached in the run folder (``learning_score.yml``).
 """
 
@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from tasks.catalogue.legacy import split_legacy
 from tasks.learning.matrix import Cell, Row
 from tasks.learning.records import (
     RecordError,
@@ -26,14 +27,13 @@ from tasks.learning.records import (
     thin_curve,
     write_record,
 )
-from tasks.legacy import split_legacy
-from tasks.run_folder import SCORE_FILE  # noqa: F401  (re-exported: the run folder's score cache)
+from tasks.paths import AGENTS_DIR, RESULTS_DIR, ROOT
+from tasks.training.run_folder import SCORE_FILE  # noqa: F401  (re-exported: the run folder's score cache)
 from tasks.yaml_io import safe_load
 
-ROOT = Path(__file__).resolve().parent.parent.parent
 LOG_DIR = ROOT / "logs" / "learning"
-RESULTS = ROOT / "benchmarks" / "results"
-AGENTS = ROOT / "benchmarks" / "agents"
+RESULTS = RESULTS_DIR
+AGENTS = AGENTS_DIR
 FIRST_SEED = 1000
 EPISODES = 20
 EVAL_FREQ = 5000
@@ -61,7 +61,7 @@ def _cell_of(run: Any) -> tuple[str, str] | None:
 
 def find_run(log_dir: Path, cell: Cell) -> Any:
     """The run folder of ``cell`` (the newest layout first, then a run of an old method-task name), or None."""
-    from tasks.run_folder import RunFolder
+    from tasks.training.run_folder import RunFolder
 
     for base in (cell_dir(log_dir, cell), seed_dir(log_dir, cell.seed)):
         for run in RunFolder.find(base, cell.algo):
@@ -76,7 +76,7 @@ def job_log(log_dir: Path, cell: Cell) -> Path:
 
 def conf_file(cell: Cell) -> Path:
     """The zoo file of the cell's recipe for its algorithm."""
-    from tasks.recipes import recipe_conf_file
+    from tasks.catalogue.recipes import recipe_conf_file
 
     return recipe_conf_file(cell.task, cell.algo, cell.recipe)[1]
 
@@ -84,7 +84,7 @@ def conf_file(cell: Cell) -> Path:
 def budget_of_cell(cell: Cell, hyper: dict[str, Any] | None = None) -> int:
     """The env steps a run of the cell is trained to for the report: its recipe's ``n_timesteps``, or
     ``hyper``'s (``--hyperparams`` of tests)."""
-    from tasks.configs import task_hyperparams
+    from tasks.catalogue.configs import task_hyperparams
 
     if hyper and "n_timesteps" in hyper:
         return int(hyper["n_timesteps"])
@@ -127,8 +127,8 @@ def run_job(cell: Cell, steps: int | None, log_dir: Path, rows: list[Row], episo
     for each of ``rows`` and, when it was trained to the budget, record it under ``results`` (none when None) and
     ship the seed-0 model to ``agents/<task>/<recipe>/<algo>/``. Returns the run folder (the record, for a recorded
     run whose folder is gone: it is not trained again)."""
-    from tasks.demonstrations import has_state
-    from tasks.train import train
+    from tasks.policies.demonstrations import has_state
+    from tasks.training.train import train
 
     budget = budget_of_cell(cell, hyper_overrides)
     total = target_steps(cell, steps, hyper_overrides)
@@ -169,7 +169,7 @@ def run_job(cell: Cell, steps: int | None, log_dir: Path, rows: list[Row], episo
         # Shipped once per run, with the score of its last row (a policy scored at several counts has one row
         # per count), and only when that differs from the shipped one: re-saving the same model would rewrite
         # model.zip (its pickled addresses) for nothing.
-        from tasks.agent import agent_dir, ship
+        from tasks.training.agent import agent_dir, ship
 
         dest = agent_dir(cell.task, cell.recipe, cell.algo, Path(agents))
         if read_cache(dest / "score.yml") != own[-1]:
@@ -180,8 +180,8 @@ def run_job(cell: Cell, steps: int | None, log_dir: Path, rows: list[Row], episo
 
 def score_run(run: Any, row: Row, episodes: int = EPISODES, first_seed: int = FIRST_SEED) -> dict[str, Any]:
     """The harness's figures of the run's final model for ``row`` (cached in the run folder)."""
-    from tasks.agent import evaluate_agent
-    from tasks.run_folder import atomic_write_text
+    from tasks.training.agent import evaluate_agent
+    from tasks.training.run_folder import atomic_write_text
 
     steps = checkpoint_steps(run)
     key = {"setting": row.name, "steps": steps, "episodes": episodes, "first_seed": first_seed,
@@ -233,7 +233,7 @@ def record_run(run: Any, cell: Cell, scores: dict[str, dict[str, Any]], rows: li
                results: Path) -> dict[str, Any]:
     """Write the record of a complete, scored run (:mod:`tasks.learning.records`): ``scores`` per row name, each
     with its wall time to the target (s, None when not reached or a score target)."""
-    from tasks.report import monitor_curve
+    from tasks.evaluation.report import monitor_curve
 
     steps = checkpoint_steps(run)
     by_name = {r.name: r for r in rows}
@@ -283,15 +283,15 @@ def time_to_target(run: Any, row: Row) -> float | None:
 
 def policy_label(cell: Cell, run: Any) -> str:
     """"SAC (2x256)", "SAC set (2x64)", "SAC set (2x64, relation)": the run's networks, else the recipe's."""
-    from tasks.configs import algo_name, parse_python_literal, task_hyperparams
-    from tasks.sweep import arch_label
+    from tasks.catalogue.configs import algo_name, parse_python_literal, task_hyperparams
+    from tasks.sweeps.sweep import arch_label
 
     algo = cell.algo
     hyper = run.read_hyper() if run is not None else task_hyperparams(algo, cell.task, conf_file(cell))
     arch_hyper = hyper
     if hyper.get("trained_agent"):  # a fine-tuned run has its agent's networks, whatever its policy_kwargs say
         from tasks.errors import UsageError
-        from tasks.train import open_trained_agent
+        from tasks.training.train import open_trained_agent
 
         with contextlib.suppress(UsageError, OSError):
             arch_hyper = open_trained_agent(hyper["trained_agent"], algo).hyper
@@ -302,7 +302,7 @@ def policy_label(cell: Cell, run: Any) -> str:
     label = arch_label(algo, net if isinstance(net, list | dict) else None)
     taught = ""
     if hyper.get("demonstrations"):
-        from tasks.demonstrations import Demonstrations
+        from tasks.policies.demonstrations import Demonstrations
 
         demo = Demonstrations.parse(hyper["demonstrations"])  # a dict: validated hyperparameters
         taught = f" + DAgger on {demo.expert} ({demo.iterations * demo.episodes} episodes)"

@@ -1,5 +1,5 @@
-# Recipe "dagger-half" (tasks/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger-half ALGO=sac`.
-# Each entry was the catalogue's method-task named below (tasks/legacy.py) until issue 28 split tasks from recipes;
+# Recipe "dagger-half" (tasks/catalogue/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger-half ALGO=sac`.
+# Each entry was the catalogue's method-task named below (tasks/catalogue/legacy.py) until issue 28 split tasks from recipes;
 # its hyperparameters are unchanged (the anchors of zoo_configs/sac.yml resolved).
 
 # One DAgger policy over a range of counts (issue 12). With 20 slots a sample holds up to 4 x the 10-ball

@@ -1,5 +1,5 @@
-# Recipe "dagger-meanmax" (tasks/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger-meanmax ALGO=ddpg`.
-# Each entry was the catalogue's method-task named below (tasks/legacy.py) until issue 28 split tasks from recipes;
+# Recipe "dagger-meanmax" (tasks/catalogue/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger-meanmax ALGO=ddpg`.
+# Each entry was the catalogue's method-task named below (tasks/catalogue/legacy.py) until issue 28 split tasks from recipes;
 # its hyperparameters are unchanged (the anchors of zoo_configs/ddpg.yml resolved).
 
 # (was shaping-nodyn-dagger-meanmax)

@@ -1,5 +1,5 @@
-# Recipe "dagger-pairs" (tasks/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger-pairs ALGO=sac`.
-# Each entry was the catalogue's method-task named below (tasks/legacy.py) until issue 28 split tasks from recipes;
+# Recipe "dagger-pairs" (tasks/catalogue/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger-pairs ALGO=sac`.
+# Each entry was the catalogue's method-task named below (tasks/catalogue/legacy.py) until issue 28 split tasks from recipes;
 # its hyperparameters are unchanged (the anchors of zoo_configs/sac.yml resolved).
 
 # The same planners taught again through the hierarchy (coils mode with dynamics, planner -> PID -> allocator):

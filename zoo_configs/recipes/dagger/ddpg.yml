@@ -1,8 +1,8 @@
-# Recipe "dagger" (tasks/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger ALGO=ddpg`.
-# Each entry was the catalogue's method-task named below (tasks/legacy.py) until issue 28 split tasks from recipes;
+# Recipe "dagger" (tasks/catalogue/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=dagger ALGO=ddpg`.
+# Each entry was the catalogue's method-task named below (tasks/catalogue/legacy.py) until issue 28 split tasks from recipes;
 # its hyperparameters are unchanged (the anchors of zoo_configs/ddpg.yml resolved).
 
-# --- Learned from the gradient planner (tasks/demonstrations.py): the relation set policy's actor trained by
+# --- Learned from the gradient planner (tasks/policies/demonstrations.py): the relation set policy's actor trained by
 # DAgger on the planner, 12 iterations of 20 episodes (48,000 labelled env steps), then no RL update
 # (n_timesteps <= learning_starts): the model saved is the imitation policy, in the algorithm's format.
 # rl_zoo3 does not read `demonstrations` (a project key, like actor_warmup): train these with `make train`.

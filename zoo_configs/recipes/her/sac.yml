@@ -1,7 +1,7 @@
-# Recipe "her" (issue 28; tasks/recipes.py): the position task as a goal-conditioned env with hindsight
+# Recipe "her" (issue 28; tasks/catalogue/recipes.py): the position task as a goal-conditioned env with hindsight
 # experience replay. RL Baselines3 Zoo format, keyed by the task's id; `make train TASK=position RECIPE=her` and
 # `python -m rl_zoo3.train --algo sac --env MagManTask/position-v0 --conf-file zoo_configs/recipes/her/sac.yml
-#  --gym-packages tasks.catalogue tasks.residual_policy tasks.set_policy` read the same entry (the two policy
+#  --gym-packages tasks.catalogue.tasks tasks.policies.residual_policy tasks.policies.set_policy` read the same entry (the two policy
 #  modules add ResidualPolicy and SetPolicy to SB3's policy names; the catalogue alone registers the tasks).
 # - env_wrapper: magman_env.goal.GoalPosition turns the observation into {observation (without the goal),
 #   achieved_goal (true ball positions, m), desired_goal (goals, m)}; its compute_reward is the env's reward

@@ -16,7 +16,7 @@ MagManTask/shaping-v0: &ddpg-residual
   noise_type: "normal"
   noise_std: 0.1
   callback:
-    - tasks.callbacks.ActorWarmup: {steps: 10000}
+    - tasks.training.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
   policy_kwargs: "dict(net_arch=[64, 64], teacher_pull=10.0)"
   env_wrapper:

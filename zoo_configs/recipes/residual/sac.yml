@@ -1,14 +1,14 @@
-# Recipe "residual" (issue 29; tasks/recipes.py): the task's classical teacher plus a learned residual.
+# Recipe "residual" (issue 29; tasks/catalogue/recipes.py): the task's classical teacher plus a learned residual.
 # RL Baselines3 Zoo format, keyed by the task's id; `make train TASK=<task> RECIPE=residual` and
 # `python -m rl_zoo3.train --env MagManTask/<task>-v0 --conf-file zoo_configs/recipes/residual/sac.yml
-#  --gym-packages tasks.catalogue tasks.residual_policy tasks.set_policy` read the same entry (the two policy
+#  --gym-packages tasks.catalogue.tasks tasks.policies.residual_policy tasks.policies.set_policy` read the same entry (the two policy
 #  modules add ResidualPolicy and SetPolicy to SB3's policy names; the catalogue alone registers the tasks).
 # - env_wrapper: magman_env.residual.ResidualAction runs the teacher inside the env: the action is the teacher's
 #   plus scale x half-range x r, r in [-1, 1]; residual_cost c subtracts c x mean(r^2) from each reward.
-# - policy ResidualPolicy (tasks/residual_policy.py): the actor starts at r = 0 (the teacher exactly), SAC's
+# - policy ResidualPolicy (tasks/policies/residual_policy.py): the actor starts at r = 0 (the teacher exactly), SAC's
 #   std at 0.3 of the residual range; teacher_pull 1.0 adds 1.0 x mean(r^2) to the actor's loss (TD3+BC's pull
 #   toward the teacher; without it SAC pilots on seed 2000 fell 30 % in return within 5k steps of the warm-up).
-# - callback ActorWarmup (tasks/callbacks.py): the actor is held at the teacher while the critics learn its
+# - callback ActorWarmup (tasks/training/callbacks.py): the actor is held at the teacher while the critics learn its
 #   value (the zoo key `callback`, so rl_zoo3.train runs it too).
 # - ent_coef auto from 0.01, not SB3's 1.0 (a near-deterministic start).
 # - normalize obs and reward: the shaping reward is about -16 per step, its returns about -3,000.
@@ -25,7 +25,7 @@ MagManTask/shaping-v0: &sac-residual
   gradient_steps: 1
   ent_coef: "auto_0.01"
   callback:
-    - tasks.callbacks.ActorWarmup: {steps: 10000}
+    - tasks.training.callbacks.ActorWarmup: {steps: 10000}
   normalize: "dict(norm_obs=True, norm_reward=True)"
   policy_kwargs: "dict(net_arch=[64, 64], teacher_pull=1.0)"
   env_wrapper:

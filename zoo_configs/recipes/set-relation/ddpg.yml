@@ -1,5 +1,5 @@
-# Recipe "set-relation" (tasks/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=set-relation ALGO=ddpg`.
-# Each entry was the catalogue's method-task named below (tasks/legacy.py) until issue 28 split tasks from recipes;
+# Recipe "set-relation" (tasks/catalogue/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=set-relation ALGO=ddpg`.
+# Each entry was the catalogue's method-task named below (tasks/catalogue/legacy.py) until issue 28 split tasks from recipes;
 # its hyperparameters are unchanged (the anchors of zoo_configs/ddpg.yml resolved).
 
 # The relation pool (issue 12): each ball also pools messages from the others' relative positions.

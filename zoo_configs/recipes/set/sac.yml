@@ -1,11 +1,11 @@
-# Recipe "set" (tasks/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=set ALGO=sac`.
-# Each entry was the catalogue's method-task named below (tasks/legacy.py) until issue 28 split tasks from recipes;
+# Recipe "set" (tasks/catalogue/recipes.py), RL Baselines3 Zoo format keyed by the task's id: `make train TASK=<task> RECIPE=set ALGO=sac`.
+# Each entry was the catalogue's method-task named below (tasks/catalogue/legacy.py) until issue 28 split tasks from recipes;
 # its hyperparameters are unchanged (the anchors of zoo_configs/sac.yml resolved).
 
-# --- Object-set policies (issue 12; tasks/set_policy.py): one permutation-equivariant actor and critic for any
+# --- Object-set policies (issue 12; tasks/policies/set_policy.py): one permutation-equivariant actor and critic for any
 # number of objects, trained over a range of counts (VariableObjects) and scored per count with
 # `python -m tasks.cli evaluate --agent RUN --n-objects 5,10,15,20`. The ids below are the variable-count tasks
-# the issue's targets need; they train once tasks/catalogue.py defines them (see README "Object-set policies").
+# the issue's targets need; they train once tasks/catalogue/tasks.py defines them (see README "Object-set policies").
 # On an existing task: `python -m tasks.cli train --task shaping-nodyn --recipe scratch --hyperparams policy=SetPolicy`.
 # net_arch: the per-object widths (encoder, head and critic alike); normalize and frame_stack are refused.
 # (was position-1to5-set)

@@ -13,7 +13,7 @@ import numpy as np
 import yaml
 
 from tasks.errors import Parser, UsageError
-from tasks.run_folder import LOG_DIR, RunFolder
+from tasks.training.run_folder import LOG_DIR, RunFolder
 
 WINDOW = 10  # episodes in the running mean (seed chapter 4)
 
@@ -57,7 +57,7 @@ def runs_from_study(study_name: str, storage: str | None, log_dir: Path) -> dict
     studies there are when ``study_name`` is not one of them."""
     from optuna.trial import TrialState
 
-    from tasks.sweep import load_study_checked
+    from tasks.sweeps.sweep import load_study_checked
 
     study = load_study_checked(study_name, storage, log_dir)
     groups: dict[str, list[Path]] = defaultdict(list)
@@ -73,7 +73,7 @@ def runs_from_study(study_name: str, storage: str | None, log_dir: Path) -> dict
 def runs_from_folders(folders: list[str]) -> dict[str, list[Path]]:
     """Run folders grouped by algorithm and architecture (and by task when they are of several tasks, so
     runs of different tasks never share a curve)."""
-    from tasks.sweep import arch_label
+    from tasks.sweeps.sweep import arch_label
 
     runs = [RunFolder.open(f) for f in folders]
     tasks = {run.read_args()["task"] for run in runs}
@@ -90,7 +90,7 @@ def harness_columns(runs: list[Path], episodes: int) -> str:
     """Success rate, final loss and normalised score of the final models by the evaluation harness."""
     if episodes <= 0:
         return "| - | - | - |"
-    from tasks.agent import evaluate_run
+    from tasks.training.agent import evaluate_run
 
     results = [r for r in (evaluate_run(run, range(episodes)) for run in runs) if r is not None]
     if not results:

@@ -13,9 +13,9 @@ from typing import Any
 
 import yaml
 
+from tasks.paths import CONFIG_DIR
 from tasks.yaml_io import safe_load
 
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "zoo_configs"
 #: the algorithms: SB3's SAC and DDPG, sb3-contrib's TQC and CrossQ (issue 31)
 ALGOS = ("sac", "ddpg", "tqc", "crossq")
 #: their names in tables, labels and messages
@@ -91,8 +91,8 @@ def algo_class(algo: str) -> type:
     ones)."""
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; valid: {', '.join(ALGOS)}")
-    import tasks.residual_policy  # noqa: F401  (adds "ResidualPolicy" to SAC's and TD3's policy_aliases)
-    import tasks.set_policy  # noqa: F401  (adds "SetPolicy" likewise)
+    import tasks.policies.residual_policy  # noqa: F401  (adds "ResidualPolicy" to SAC's and TD3's policy_aliases)
+    import tasks.policies.set_policy  # noqa: F401  (adds "SetPolicy" likewise)
 
     if algo in CONTRIB:
         import sb3_contrib
@@ -151,7 +151,7 @@ def validate_hyperparams(algo: str, params: dict[str, Any], where: str = "hyperp
     if isinstance(demos, str):
         demos = params["demonstrations"] = parse_python_literal(demos)
     if demos is not None:
-        from tasks.demo_spec import Demonstrations
+        from tasks.catalogue.demo_spec import Demonstrations
         from tasks.errors import UsageError
 
         try:
@@ -268,7 +268,7 @@ def load_hyperparams(algo: str, env_id: str | tuple[str, ...], path: Path | None
 def task_hyperparams(algo: str, task: str, path: Path | None = None) -> dict[str, Any]:
     """The hyperparameters of catalogue ``task``: its own entry (``MagManTask/<task>-v0``), else its base
     env's."""
-    from tasks.catalogue import get_task
+    from tasks.catalogue.tasks import get_task
 
     spec = get_task(task)
     if path is None and not has_task_entry(algo, task):
@@ -278,7 +278,7 @@ def task_hyperparams(algo: str, task: str, path: Path | None = None) -> dict[str
 
 def no_entry_text(algo: str, task: str) -> str:
     """The one line for a task :func:`has_task_entry` says ``algo`` does not train."""
-    from tasks.catalogue import get_task
+    from tasks.catalogue.tasks import get_task
 
     return (f"{CONFIG_DIR.name}/{algo}.yml has no entry for task {task!r} ({get_task(task).gym_id}): its "
             f"{CONFIG_DIR.name}/sac.yml entry is a set-policy, DAgger or fine-tuning one, which are for "
@@ -290,7 +290,7 @@ def has_task_entry(algo: str, task: str) -> bool:
     ``zoo_configs/sac.yml`` has none either (the base env's entry is the task's). A task with its own SAC entry
     but none for ``algo`` (TQC and CrossQ have no set-policy, DAgger or fine-tuning entries) is not trained
     from its base env's MLP entry in its place."""
-    from tasks.catalogue import get_task
+    from tasks.catalogue.tasks import get_task
 
     gym_id = get_task(task).gym_id
     return gym_id in read_zoo_file(CONFIG_DIR / f"{algo}.yml") or gym_id not in read_zoo_file(CONFIG_DIR / "sac.yml")

@@ -19,8 +19,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from tasks.catalogue import get_task
-from tasks.configs import parse_python_literal
+from tasks.catalogue.configs import parse_python_literal
+from tasks.catalogue.tasks import get_task
 
 WRAPPER_PACKAGES = ("magman_env.", "gymnasium.", "stable_baselines3.", "sb3_contrib.")
 
@@ -69,7 +69,7 @@ class EnvFactory:
 
     @classmethod
     def from_run(cls, run: Any) -> EnvFactory:
-        """The factory a run folder (:class:`tasks.run_folder.RunFolder`) trained with."""
+        """The factory a run folder (:class:`tasks.training.run_folder.RunFolder`) trained with."""
         args = run.read_args()
         return cls(args["task"], run.read_hyper(), dict(args.get("env_overrides") or {}))
 

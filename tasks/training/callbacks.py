@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
 
-from tasks.run_folder import RECORDING_NAME, atomic_path, temporary_for
+from tasks.training.run_folder import RECORDING_NAME, atomic_path, temporary_for
 
 __all__ = ["RECORDING_NAME", "RunEvalCallback", "RerunCallback", "ActorWarmup", "read_evaluations", "zoo_callbacks"]
 
@@ -35,8 +35,8 @@ class RunEvalCallback(EvalCallback):
       place, so a kill cannot truncate them;
     - :meth:`restore` continues the record (and best score) of earlier sessions;
     - ``scorer`` (optional): a function of the model giving one normalised score per episode (shaping and
-      mixing: :func:`tasks.train.score_episodes`), run after each evaluation and kept as ``scores`` (one row per
-      evaluation) in ``evaluations.npz``: the curve the no-collapse criterion reads, on the task's own scale."""
+      mixing: :func:`tasks.training.train.score_episodes`), run after each evaluation and kept as ``scores`` (one row
+      per evaluation) in ``evaluations.npz``: the curve the no-collapse criterion reads, on the task's own scale."""
 
     def __init__(self, eval_env: Any, evaluations: Path, best_model: Path, eval_freq: int,
                  n_eval_episodes: int, scorer: Callable[[Any], list[float]] | None = None) -> None:
@@ -88,7 +88,7 @@ class RerunCallback(BaseCallback):
     and the training scalars under ``train/`` on ``train_step``: episode reward and success of each finished
     training episode, and SB3's losses at each rollout end. Nothing is logged per training step.
 
-    ``make_env`` builds the env the policy trained on (:meth:`tasks.envs.EnvFactory.make`: same wrappers and
+    ``make_env`` builds the env the policy trained on (:meth:`tasks.training.envs.EnvFactory.make`: same wrappers and
     frame stacking); observations are normalised with the training env's live VecNormalize statistics before
     they reach the policy. ``path``: the recording (default ``<run_dir>/recording.rrd``)."""
 
@@ -137,7 +137,7 @@ class RerunCallback(BaseCallback):
 
     def record_evaluation(self) -> None:
         """Run and log the evaluation episodes now."""
-        from tasks.envs import ModelPolicy
+        from tasks.training.envs import ModelPolicy
 
         policy = ModelPolicy(self.model)
         for k in range(self.n_episodes):
@@ -206,13 +206,13 @@ class ActorWarmup(BaseCallback):
 
 
 #: the packages a zoo ``callback`` entry may name (as the zoo's own ``rl_zoo3.utils.get_callback_list`` reads it)
-CALLBACK_PACKAGES = ("tasks.callbacks.", "stable_baselines3.common.callbacks.")
+CALLBACK_PACKAGES = ("tasks.training.callbacks.", "stable_baselines3.common.callbacks.")
 
 
 def zoo_callbacks(spec: Any) -> list[Any]:
     """The zoo's ``callback`` key, built as rl_zoo3 builds it; classes from :data:`CALLBACK_PACKAGES` only.
     ``ValueError`` (one line) for anything else."""
-    from tasks.envs import zoo_classes
+    from tasks.training.envs import zoo_classes
 
     out = []
     for cls, kwargs in zoo_classes(spec, "callback", CALLBACK_PACKAGES):

@@ -51,8 +51,8 @@ CHECKPOINTS = "checkpoints"
 KEEP_CHECKPOINTS = 2
 LOCK_FILE = ".lock"
 #: the files of a run that other modules write (each through the run folder's methods)
-RECORDING_NAME = "recording.rrd"       # Rerun (tasks.callbacks.RerunCallback); recording-<k>.rrd per resume
-DEMONSTRATIONS_FILE = "demonstrations.yml"   # DAgger's record (tasks.demonstrations)
+RECORDING_NAME = "recording.rrd"       # Rerun (tasks.training.callbacks.RerunCallback); recording-<k>.rrd per resume
+DEMONSTRATIONS_FILE = "demonstrations.yml"   # DAgger's record (tasks.policies.demonstrations)
 DAGGER_DIR = "dagger"                  # DAgger's state per finished iteration
 SCORE_FILE = "learning_score.yml"      # the learning benchmark's score cache (tasks.learning.runner)
 #: the two header lines of an SB3 monitor file (``#{"t_start": ...}`` and the column names)
@@ -248,7 +248,7 @@ class RunFolder:
     @staticmethod
     def name_for(task: str) -> str:
         """The folder-name stem of ``task``'s runs (its own id, path-safe)."""
-        from tasks.catalogue import get_task
+        from tasks.catalogue.tasks import get_task
 
         return env_folder_name(get_task(task).gym_id)
 
@@ -366,7 +366,8 @@ class RunFolder:
 
     @property
     def demonstrations_file(self) -> Path:
-        """DAgger's record (:func:`tasks.demonstrations.learn_from_expert`): settings, labelled env steps, wall."""
+        """DAgger's record (:func:`tasks.policies.demonstrations.learn_from_expert`): settings, labelled env
+        steps, wall."""
         return self.path / DEMONSTRATIONS_FILE
 
     @property

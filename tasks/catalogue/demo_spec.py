@@ -1,5 +1,5 @@
 """The zoo key ``demonstrations`` (DAgger's settings) as data: parsed and checked without importing DAgger,
-torch or the envs, so validating a zoo entry (:func:`tasks.configs.validate_hyperparams`) stays light."""
+torch or the envs, so validating a zoo entry (:func:`tasks.catalogue.configs.validate_hyperparams`) stays light."""
 
 from __future__ import annotations
 

@@ -11,7 +11,7 @@ recipe and algorithm (``residual / sac``), and writes ``benchmarks/results/compa
   seed's final score (dots), the group's IQM with its 95 % interval, and the classical controller's (and teachers')
   held-out score as horizontal lines;
 * the table: per group its seeds, env steps, final score per seed, IQM with its 95 % stratified bootstrap interval
-  (:mod:`tasks.aggregate`), the classical controller's score, how many seeds beat it, the probability of
+  (:mod:`tasks.evaluation.aggregate`), the classical controller's score, how many seeds beat it, the probability of
   improvement over the first group (seeds as runs) and the wall time per run.
 
 ``--runs RUN_OR_GLOB ...`` compares those run folders (or records) only (with ``--task``, those of the task),
@@ -41,9 +41,9 @@ from typing import Any
 
 import numpy as np
 
+from tasks.catalogue.legacy import LEGACY_TASKS, split_legacy
 from tasks.errors import Parser, UsageError
-from tasks.legacy import LEGACY_TASKS, split_legacy
-from tasks.run_folder import LOG_DIR, RunFolder
+from tasks.training.run_folder import LOG_DIR, RunFolder
 from tasks.yaml_io import safe_load
 
 RESULTS = Path("benchmarks") / "results"
@@ -273,7 +273,7 @@ def _flat(value: Any, prefix: str = "") -> dict[str, Any]:
     """Nested hyperparameters as ``{dotted.key: value}``; a zoo string like ``dict(norm_obs=True)`` read as the
     mapping it is."""
     if isinstance(value, str) and value.startswith("dict("):
-        from tasks.configs import parse_python_literal
+        from tasks.catalogue.configs import parse_python_literal
 
         try:
             value = parse_python_literal(value)
@@ -330,7 +330,7 @@ def assign_variants(runs: Sequence[Run]) -> list[Run]:
 def task_of(name: str) -> tuple[str, str | None]:
     """(task, recipe) of ``--task`` (an old method-task name gives its recipe too); a :class:`UsageError` naming
     the valid tasks otherwise."""
-    from tasks.catalogue import get_task
+    from tasks.catalogue.tasks import get_task
 
     task, recipe = split_legacy(name)
     try:
@@ -428,8 +428,8 @@ def _short(source: str) -> str:
 def order_groups(groups: dict[str, list[Run]], task: str) -> dict[str, list[Run]]:
     """The task's default recipe first, then recipes by name; algorithms in the project's order; variants after
     their base."""
-    from tasks.configs import ALGOS
-    from tasks.recipes import default_recipe
+    from tasks.catalogue.configs import ALGOS
+    from tasks.catalogue.recipes import default_recipe
 
     first = default_recipe(task)
 
@@ -499,10 +499,10 @@ def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> 
 
 
 def summarise(groups: dict[str, list[Run]], metric: str, classical: float | None) -> list[GroupRow]:
-    """Each group's row: finals of ``metric`` per seed, their IQM and interval (:func:`tasks.aggregate.iqm_interval`),
-    seeds above ``classical``, the probability of improvement over the first group's finals
-    (:func:`tasks.aggregate.probability_of_improvement`, seeds as runs)."""
-    from tasks.aggregate import iqm_interval, probability_of_improvement
+    """Each group's row: finals of ``metric`` per seed, their IQM and interval
+    (:func:`tasks.evaluation.aggregate.iqm_interval`), seeds above ``classical``, the probability of improvement over
+    the first group's finals (:func:`tasks.evaluation.aggregate.probability_of_improvement`, seeds as runs)."""
+    from tasks.evaluation.aggregate import iqm_interval, probability_of_improvement
 
     rows, first = [], None
     for label, runs in groups.items():
@@ -630,7 +630,7 @@ def render_table(task: str, rows: Sequence[GroupRow], metric: str, classical: tu
     head = [f"# {task}: {len(rows)} groups", "",
             f"Final: {HELD_OUT if metric == 'score' else METRIC_TEXT[metric]} as recorded; `*` = the run's last "
             "periodic evaluation (its callback seeds, not held out). IQM with its 95 % stratified bootstrap "
-            "interval over seeds (tasks.aggregate, 2,000 resamples, seeded). P(> first): the probability of "
+            "interval over seeds (tasks.evaluation.aggregate, 2,000 resamples, seeded). P(> first): the probability of "
             f"improvement over the first group's seeds (**{ref}**), seeds as runs. Classical: "
             + (f"{classical[0]} {_fmt(classical[1], metric)}, held out, from {classical[2]}." if classical else
                "none recorded.")
@@ -688,7 +688,7 @@ def methods_of(runs: Sequence[Run]) -> list[Method]:
 def method_iqm(m: Method) -> tuple[tuple[float, float, float], str]:
     """IQM and interval over all of ``m``'s (run, task) scores: rliable's (runs, tasks) matrix, stratified by
     task, when every task has as many runs; pooled into one column otherwise (said in the note)."""
-    from tasks.aggregate import iqm_interval
+    from tasks.evaluation.aggregate import iqm_interval
 
     tasks = sorted(m.scores)
     mat = m.matrix(tasks)
@@ -701,7 +701,7 @@ def pair_poi(a: Method, b: Method) -> tuple[list[str], tuple[float, float, float
     """P(a > b) over the tasks both have: rliable's over (runs, tasks) matrices, with its interval, when each
     method has as many runs on every common task; else the mean over tasks of each task's probability (no
     interval)."""
-    from tasks.aggregate import probability_of_improvement
+    from tasks.evaluation.aggregate import probability_of_improvement
 
     common = sorted(set(a.scores) & set(b.scores))
     if not common:
@@ -726,7 +726,8 @@ def render_across(methods: Sequence[Method]) -> str:
            f"Each run's {HELD_OUT}, from the committed records (benchmarks/results/residual_runs, learning_runs); "
            "tasks without a normalised score (position, coil-arena, brownian-coverage) and records scored at other "
            "object counts only are left out. IQM over (run, task) with its 95 % stratified bootstrap interval "
-           "(tasks.aggregate); the rows cover different tasks, so compare them through the second table: the "
+           "(tasks.evaluation.aggregate); the rows cover different tasks, so compare them through the second table: "
+           "the "
            "probability that a run of A scores above a run of B on the same task, averaged over the tasks both "
            "have, for every two of one recipe (algorithms) or of one algorithm (recipes).", "",
            "| recipe / algo | tasks | runs | IQM [95 % CI] | note |", "|---|---|---:|---|---|"]

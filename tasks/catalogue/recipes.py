@@ -2,8 +2,8 @@
 
 A recipe is a set of zoo files, one per algorithm, in the RL Baselines3 Zoo's format and keyed by the task's
 registered id (``MagManTask/<task>-v0``), so ``python -m rl_zoo3.train --env MagManTask/shaping-v0 --conf-file
-zoo_configs/recipes/residual/sac.yml --gym-packages tasks.catalogue tasks.residual_policy`` trains the same thing
-as ``make train TASK=shaping RECIPE=residual`` (the zoo cannot train entries with the project's own keys,
+zoo_configs/recipes/residual/sac.yml --gym-packages tasks.catalogue.tasks tasks.policies.residual_policy`` trains the
+same thing as ``make train TASK=shaping RECIPE=residual`` (the zoo cannot train entries with the project's own keys,
 ``demonstrations``, ``actor_warmup`` and ``trained_agent``: the dagger and finetune recipes). A recipe holds every
 key of the entries it has (algorithm, policy, the zoo's ``env_wrapper`` for a teacher, ``actor_warmup``, budget);
 the ``scratch`` recipe is the plain ``zoo_configs/<algo>.yml`` every task has.
@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from tasks.configs import CONFIG_DIR
+from tasks.catalogue.configs import CONFIG_DIR
 from tasks.errors import UsageError
 
 RECIPE_DIR = CONFIG_DIR / "recipes"
@@ -37,11 +37,11 @@ class Recipe:
 
     def has(self, task: str, algo: str) -> bool:
         """Whether this recipe has an entry for ``task`` under ``algo``."""
-        from tasks.catalogue import get_task
-        from tasks.configs import read_zoo_file
+        from tasks.catalogue.configs import read_zoo_file
+        from tasks.catalogue.tasks import get_task
 
         if self.name == SCRATCH:
-            from tasks.configs import has_task_entry
+            from tasks.catalogue.configs import has_task_entry
 
             return has_task_entry(algo, task)
         path = self.conf_file(algo)
@@ -61,7 +61,7 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
                            "balls' groups match)"),
     Recipe("dagger-half", "dagger with half its budget (6 iterations, 24,000 labelled steps)"),
     Recipe("set", "SB3 from scratch with the object-set policy (mean/max pooling, any number of objects; "
-                  "tasks/set_policy.py)"),
+                  "tasks/policies/set_policy.py)"),
     Recipe("set-relation", "set with the relation pool (each object also pools its neighbours' relative "
                            "positions)"),
     Recipe("finetune", "RL from a shipped agent (zoo key trained_agent), its actor held while the critics learn "
@@ -100,7 +100,7 @@ def recipe_conf_file(task: str, algo: str, recipe: str | None = None) -> tuple[R
         if recipe is None and RECIPES[SCRATCH].has(task, algo):  # the default lacks this algorithm: the zoo's
             chosen = RECIPES[SCRATCH]
         elif recipe is None or recipe == SCRATCH:
-            from tasks.configs import no_entry_text
+            from tasks.catalogue.configs import no_entry_text
 
             raise UsageError(no_entry_text(algo, task))
         else:

@@ -2,7 +2,7 @@
 
 Zoo key ``demonstrations`` (a dict, e.g. ``"dict(expert='planner', iterations=12, episodes=20)"``): before
 the run's RL steps, :func:`pretrain_actor` trains the model's actor by DAgger (Ross, Gordon and Bagnell 2011)
-on the expert named by ``expert`` (any :data:`tasks.evaluate.CONTROLLERS` name that acts on the task's
+on the expert named by ``expert`` (any :data:`tasks.evaluation.evaluate.CONTROLLERS` name that acts on the task's
 action space: ``planner`` on the no-dynamics and hierarchical tasks, ``pid`` on position, ...):
 
 1. iteration 0 rolls out the expert; every later iteration rolls out the current actor (deterministic) while
@@ -20,7 +20,7 @@ format (``make evaluate``, ``trained_agent``, ``SAC.load``).
 
 Decisions: the expert and the actor see the same observation (no privileged state); DAgger's mixing
 coefficient is 1 in iteration 0 and 0 afterwards (the common choice); the demonstration episodes are reset
-from the run's ``demo`` seed stream (:func:`tasks.train.env_seed`, disjoint from the held-out seeds); their
+from the run's ``demo`` seed stream (:func:`tasks.training.train.env_seed`, disjoint from the held-out seeds); their
 env steps are counted and written to the run folder (``demonstrations.yml``), since they are env steps the
 agent learned from. ``normalize`` (VecNormalize) is refused: the expert reads raw observations, and
 statistics gathered on the expert's states would not be the RL run's.
@@ -44,14 +44,14 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from tasks.demo_spec import Demonstrations
+from tasks.catalogue.demo_spec import Demonstrations
 from tasks.errors import Terminated, UsageError
-from tasks.run_folder import DAGGER_DIR, atomic_path
+from tasks.training.run_folder import DAGGER_DIR, atomic_path
 
 #: largest |expert action| in SB3's [-1, 1] scale a label takes (tanh reaches 0.999 at atanh = 3.8)
 LABEL_CLIP = 0.999
 #: the run folder's DAgger state: ``iteration_<k>.npz`` per finished iteration, ``state.pt`` written last
-STATE_DIR = DAGGER_DIR  # the run folder's (tasks.run_folder.DAGGER_DIR)
+STATE_DIR = DAGGER_DIR  # the run folder's (tasks.training.run_folder.DAGGER_DIR)
 STATE_FILE = "state.pt"
 
 

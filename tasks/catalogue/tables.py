@@ -1,7 +1,7 @@
 """Tables generated from the catalogues: ``python -m tasks.cli {tasks,recipes,readme}``.
 
-``tasks``: every task of :data:`tasks.catalogue.TASKS` with a one-line description, its default recipe
-(:mod:`tasks.recipes`), the budget (the recipe's zoo ``n_timesteps``, env steps; plus DAgger where the entry
+``tasks``: every task of :data:`tasks.catalogue.tasks.TASKS` with a one-line description, its default recipe
+(:mod:`tasks.catalogue.recipes`), the budget (the recipe's zoo ``n_timesteps``, env steps; plus DAgger where the entry
 has ``demonstrations``), the wall time per run measured here (the learning benchmark's records,
 ``benchmarks/results/learning_runs/<task>/<recipe>/<algo>/seed_<k>.yml`` and the residual records) and the shipped
 agents' scores (``benchmarks/agents/<task>/<recipe>/<algo>/score.yml``, seed 0, held-out episodes).
@@ -23,17 +23,15 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-from tasks.catalogue import TASKS, TaskSpec
-from tasks.configs import ALGOS, algo_name, parse_python_literal, read_zoo_file
+from tasks.catalogue.configs import ALGOS, algo_name, parse_python_literal, read_zoo_file
+from tasks.catalogue.legacy import LEGACY_TASKS, split_legacy
+from tasks.catalogue.recipes import RECIPES, SCRATCH, Recipe, default_recipe, recipe_conf_file
+from tasks.catalogue.tasks import TASKS, TaskSpec
 from tasks.errors import Parser, UsageError
-from tasks.legacy import LEGACY_TASKS, split_legacy
-from tasks.recipes import RECIPES, SCRATCH, Recipe, default_recipe, recipe_conf_file
-from tasks.run_folder import atomic_write_text
+from tasks.paths import AGENTS_DIR, RESULTS_DIR, ROOT
+from tasks.training.run_folder import atomic_write_text
 from tasks.yaml_io import load_file
 
-ROOT = Path(__file__).resolve().parent.parent
-AGENTS_DIR = ROOT / "benchmarks" / "agents"
-RESULTS_DIR = ROOT / "benchmarks" / "results"
 RUNS_DIR = RESULTS_DIR / "learning_runs"
 REFERENCES = RESULTS_DIR / "learning_references.yml"
 README = ROOT / "README.md"
@@ -123,7 +121,7 @@ class Budget:
 def budget(task: str, algo: str, recipe: str | None = None) -> tuple[Recipe, Budget | None]:
     """The recipe ``make train TASK=task ALGO=algo [RECIPE=recipe]`` trains and its budget (None when the
     entry has no ``n_timesteps``)."""
-    from tasks.demo_spec import Demonstrations
+    from tasks.catalogue.demo_spec import Demonstrations
 
     chosen, conf_file = recipe_conf_file(task, algo, recipe)
     entry = zoo_entry(TASKS[task], conf_file)
@@ -154,7 +152,7 @@ def run_records(task: str, recipe: str, algo: str, runs_dir: Path = RUNS_DIR,
                 residual_dir: Path | None = None) -> list[dict[str, Any]]:
     """The recorded runs of ``task`` learned with ``recipe`` and ``algo``: the learning benchmark's
     (``<runs_dir>/<task>/<recipe>/<algo>/seed_<k>.yml``, or the layout before recipes,
-    ``<runs_dir>/<task or old method-task>/<algo>/``, read through :mod:`tasks.legacy`) and, for the residual
+    ``<runs_dir>/<task or old method-task>/<algo>/``, read through :mod:`tasks.catalogue.legacy`) and, for the residual
     recipe, ``benchmarks/results/residual_runs/<task>-<algo>-<seed>.yml``."""
     paths = sorted((runs_dir / task / recipe / algo).glob("seed_*.yml"))
     names = [task] + [old for old, new in LEGACY_TASKS.items() if new == (task, recipe)]
@@ -295,7 +293,7 @@ def recipe_row(recipe: Recipe, agents_dir: Path = AGENTS_DIR, runs_dir: Path = R
 
 
 def recipes_table() -> str:
-    """Every recipe of :data:`tasks.recipes.RECIPES` (see :func:`recipe_row`)."""
+    """Every recipe of :data:`tasks.catalogue.recipes.RECIPES` (see :func:`recipe_row`)."""
     headers = ("recipe", "description", "default of", "tasks", "shipped agents (seed 0, held out)",
                "wall per SAC run here")
     return markdown_table(headers, (recipe_row(r) for r in RECIPES.values()))

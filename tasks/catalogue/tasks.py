@@ -3,7 +3,7 @@
 Every task is also a registered Gymnasium id of its own, ``MagManTask/<name>-v0`` (the base env with the
 task's parameters and wrappers), so that the zoo files can carry one hyperparameter entry per task and run
 folders are named after the task (``logs/sac/MagManTask-position-delay-v0_1``);
-``python -m rl_zoo3.train --env MagManTask/position-delay-v0 --gym-packages tasks.catalogue`` trains it.
+``python -m rl_zoo3.train --env MagManTask/position-delay-v0 --gym-packages tasks.catalogue.tasks`` trains it.
 """
 
 from __future__ import annotations
@@ -225,8 +225,8 @@ def task_of_gym_id(gym_id: str) -> TaskSpec | None:
 
 def get_task(name: str) -> TaskSpec:
     """The task called ``name``; ``ValueError`` listing the valid names otherwise. An old method-task name
-    (:data:`tasks.legacy.LEGACY_TASKS`, read from old run folders and records) gives its task's spec."""
-    from tasks.legacy import LEGACY_TASKS
+    (:data:`tasks.catalogue.legacy.LEGACY_TASKS`, read from old run folders and records) gives its task's spec."""
+    from tasks.catalogue.legacy import LEGACY_TASKS
 
     if name in LEGACY_TASKS:
         return TASKS[LEGACY_TASKS[name][0]]

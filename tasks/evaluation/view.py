@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from tasks.errors import Parser, UsageError
-from tasks.run_folder import RunFolder
+from tasks.training.run_folder import RunFolder
 
 
 def recordings(run: str | Path) -> list[Path]:
@@ -85,7 +85,7 @@ def record_agent(agent_path: str | Path, task: str | None = None, seed: int = 10
                  params: dict | None = None, out: Path | None = None) -> Path:
     """Record one episode (reset with ``seed``) of a trained agent into a Rerun file; returns its path."""
     from magman_env.rerun_view import record_episode
-    from tasks.agent import Agent
+    from tasks.training.agent import Agent
 
     agent = Agent.open(agent_path)
     factory = agent.factory(task, params)
@@ -101,7 +101,7 @@ def record_agent(agent_path: str | Path, task: str | None = None, seed: int = 10
 
 
 def main(argv: list[str] | None = None) -> None:
-    from tasks.agent import parse_params
+    from tasks.training.agent import parse_params
 
     parser = Parser(prog="view", description="Open a run's Rerun recordings, or record and open an agent's episode.")
     parser.add_argument("--run", default=None, help="a run folder, e.g. logs/sac/MagManTask-position-v0_1")

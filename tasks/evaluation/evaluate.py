@@ -22,8 +22,8 @@ from magman_env.control import ForceToCurrent
 from magman_env.control.registry import CONTROLLERS, make_controller
 from rewards.density import density_loss_and_grad
 from rewards.mixing import mixing_loss_and_grad
-from tasks.catalogue import TaskSpec, get_task
-from tasks.envs import ModelPolicy
+from tasks.catalogue.tasks import TaskSpec, get_task
+from tasks.training.envs import ModelPolicy
 
 DEFAULT_CONTROLLER = {"MagMan/Position-v0": "pid", "MagMan/Shaping-v0": "gradient", "MagMan/Mixing-v0": "gradient",
                       "MagMan/Brownian-v0": "smc", "MagMan/CoilForce-v0": "allocator"}
@@ -150,7 +150,7 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
              via_allocator: bool = False, policy: Any = None, make_env: Callable[[], gym.Env] | None = None,
              **overrides: Any) -> dict[str, Any]:
     """Score a controller (by name) or an SB3 model on ``task`` over ``seeds``; returns the summary.
-    ``make_env``: the env to score on (a run's :meth:`tasks.envs.EnvFactory.make`); default the task's."""
+    ``make_env``: the env to score on (a run's :meth:`tasks.training.envs.EnvFactory.make`); default the task's."""
     spec = get_task(task)
     if not len(seeds):
         raise ValueError("episodes must be at least 1")
@@ -190,7 +190,7 @@ def evaluate(task: str, controller: str | None = None, model: Any = None, seeds:
 def main(argv: list[str] | None = None) -> None:
     """``python -m tasks.cli baseline --task shaping-nodyn [--controller gradient] [--episodes 20]
     [--first-seed 0]``."""
-    from tasks.catalogue import TASKS
+    from tasks.catalogue.tasks import TASKS
     from tasks.errors import Parser
 
     parser = Parser(prog="baseline", description="Score a classical controller on a MagMan task.")

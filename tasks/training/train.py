@@ -1,5 +1,5 @@
 """Train an SB3 agent on a catalogue task, in a run folder laid out like the RL Baselines3 Zoo's
-(:mod:`tasks.run_folder`), with periodic atomic checkpoints, a save on SIGTERM and Ctrl-C, and resume.
+(:mod:`tasks.training.run_folder`), with periodic atomic checkpoints, a save on SIGTERM and Ctrl-C, and resume.
 
 ``steps`` is the run's TOTAL number of env steps: a new run trains ``steps`` (default the zoo's
 ``n_timesteps``); a resumed run continues from its newest complete checkpoint until it has ``steps`` in all
@@ -24,8 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from tasks.catalogue import get_task
-from tasks.configs import (
+from tasks.catalogue.configs import (
     ZOO_KEYS,
     algo_class,
     algo_name,
@@ -34,13 +33,15 @@ from tasks.configs import (
     task_hyperparams,
     validate_hyperparams,
 )
-from tasks.demonstrations import has_state as has_dagger_state
-from tasks.envs import EnvFactory, normalize_kwargs, zoo_wrappers
+from tasks.catalogue.legacy import LEGACY_TASKS
+from tasks.catalogue.recipes import RECIPES, recipe_conf_file
+from tasks.catalogue.tasks import get_task
 from tasks.errors import Parser, Terminated, UsageError, positive_int
-from tasks.legacy import LEGACY_TASKS
-from tasks.recipes import RECIPES, recipe_conf_file
-from tasks.run_folder import LOG_DIR, Checkpoint, RunFolder, atomic_path, env_folder_name
-from tasks.threads import DEFAULT_THREADS, set_threads
+from tasks.paths import ROOT
+from tasks.policies.demonstrations import has_state as has_dagger_state
+from tasks.training.envs import EnvFactory, normalize_kwargs, zoo_wrappers
+from tasks.training.run_folder import LOG_DIR, Checkpoint, RunFolder, atomic_path, env_folder_name
+from tasks.training.threads import DEFAULT_THREADS, set_threads
 
 __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_folder_name", "main",
            "normalize_kwargs", "train", "zoo_wrappers"]
@@ -67,9 +68,9 @@ SCORED_ENVS = ("MagMan/Shaping-v0", "MagMan/Mixing-v0")
 
 def score_episodes(task: str, seeds: range, make_env: Callable[[], Any], model: Any) -> list[float]:
     """The normalised score of each episode of ``model`` (deterministic, the live VecNormalize statistics) on
-    ``make_env`` envs of ``task`` reset with ``seeds``: the harness's (:func:`tasks.evaluate.evaluate`) per
+    ``make_env`` envs of ``task`` reset with ``seeds``: the harness's (:func:`tasks.evaluation.evaluate.evaluate`) per
     episode, (L0 - L_final) / (L0 - L_opt)."""
-    from tasks.evaluate import episode_scores, evaluate
+    from tasks.evaluation.evaluate import episode_scores, evaluate
 
     return episode_scores(evaluate(task, model=model, seeds=seeds, make_env=make_env))
 
@@ -106,9 +107,9 @@ def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # ty
         params["replay_buffer_kwargs"] = parse_python_literal(params["replay_buffer_kwargs"])
     if not isinstance(params.get("replay_buffer_kwargs", {}), dict):
         raise ValueError(f"replay_buffer_kwargs must be a dict, got {params['replay_buffer_kwargs']!r}")
-    from tasks.set_policy import is_set_policy, layout_kwargs
+    from tasks.policies.set_policy import is_set_policy, layout_kwargs
 
-    if is_set_policy(hyper["policy"]):  # the object-set policy reads the env's layout (tasks/set_policy.py)
+    if is_set_policy(hyper["policy"]):  # the object-set policy reads the env's layout (tasks/policies/set_policy.py)
         if normalize_kwargs(hyper.get("normalize")) is not None or int(hyper.get("frame_stack") or 0) > 1:
             raise ValueError("policy SetPolicy reads the raw observation through its layout: normalize and "
                              "frame_stack are not supported with it (HistoryStack is)")
@@ -135,13 +136,13 @@ def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path |
 
 
 def open_trained_agent(path: str | Path, algo: str) -> Any:
-    """The agent (:class:`tasks.agent.Agent`) a fine-tuning run starts from; a :class:`UsageError` when it is
+    """The agent (:class:`tasks.training.agent.Agent`) a fine-tuning run starts from; a :class:`UsageError` when it is
     missing or of another algorithm."""
-    from tasks.agent import Agent
+    from tasks.training.agent import Agent
 
     path = Path(path)
     if not path.is_absolute() and not path.exists():  # zoo entries name agents from the repository root
-        path = Path(__file__).resolve().parent.parent / path
+        path = ROOT / path
     agent = Agent.open(path)
     if agent.algo != algo:
         raise UsageError(f"trained_agent {str(path)!r} is a {algo_name(agent.algo)} agent; this run is "
@@ -169,11 +170,11 @@ def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int
 def _learn_from_demonstrations(model: Any, factory: EnvFactory, hyper: dict[str, Any], seed: int,
                                run: RunFolder, stop: _Stop) -> float:
     """The zoo key ``demonstrations`` on a new run, or one stopped during DAgger: the actor trained by DAgger on
-    the expert (:mod:`tasks.demonstrations`; its state in the run folder after every iteration, a SIGTERM
+    the expert (:mod:`tasks.policies.demonstrations`; its state in the run folder after every iteration, a SIGTERM
     raising :class:`Terminated` at an episode's end), the record in ``demonstrations.yml``; returns its wall
     time (s)."""
 
-    from tasks.demonstrations import Demonstrations, pretrain_actor
+    from tasks.policies.demonstrations import Demonstrations, pretrain_actor
 
     with stop:
         record = pretrain_actor(model, factory.make, Demonstrations.parse(hyper["demonstrations"]),
@@ -316,7 +317,7 @@ def _evaluations_at(run: RunFolder, ckpt: Checkpoint | None, done: int) -> dict[
     """The evaluation record as of the resumed checkpoint (reads only): the checkpoint's own copy, else the
     run's ``evaluations.npz`` cut to its first ``done`` env steps; None without one. A file that does not load
     is named in a one-line warning and passed over."""
-    from tasks.callbacks import read_evaluations
+    from tasks.training.callbacks import read_evaluations
 
     for path in (ckpt.evaluations if ckpt is not None else None, run.evaluations):
         if path is None or not path.exists():
@@ -335,7 +336,7 @@ def _evaluations_at(run: RunFolder, ckpt: Checkpoint | None, done: int) -> dict[
 def _write_evaluations(run: RunFolder, history: dict[str, np.ndarray] | None) -> None:
     """Make the run's ``evaluations.npz`` the record ``history`` (atomically); with no record, a corrupt file
     is moved to ``evaluations.npz.corrupt`` and one with only evaluations after the checkpoint removed."""
-    from tasks.callbacks import read_evaluations
+    from tasks.training.callbacks import read_evaluations
 
     if history is not None and len(history["timesteps"]):
         with atomic_path(run.evaluations, ".npz") as tmp:
@@ -403,7 +404,7 @@ def _open_resume(run: RunFolder, task: str | None, algo: str | None, seed: int |
                  int(steps if steps is not None else args.get("steps", 0)), args, resume=True)
     s.in_dagger = not run.checkpoints() and has_dagger_state(run.path)
     if s.in_dagger:  # stopped during DAgger: the model is built as the new run built it, DAgger continues
-        from tasks.demonstrations import Demonstrations, load_state
+        from tasks.policies.demonstrations import Demonstrations, load_state
 
         # a state that does not load fails here, before the folder is written to
         load_state(run.dagger_dir, Demonstrations.parse(hyper["demonstrations"]), env_seed(s.seed, "demo"))
@@ -426,7 +427,7 @@ def _new_run(task: str | None, algo: str | None, seed: int | None, steps: int | 
              hyper_overrides: dict[str, Any] | None, env_overrides: dict[str, Any] | None,
              conf_file: Path | None, log_dir: Path, recipe: str | None = None) -> _Session:
     """A new run: inputs validated (a bad env parameter or wrapper fails here, before any folder exists),
-    then its folder created. ``recipe`` (default: the task's, :mod:`tasks.recipes`) picks the zoo file unless
+    then its folder created. ``recipe`` (default: the task's, :mod:`tasks.catalogue.recipes`) picks the zoo file unless
     ``conf_file`` is given."""
     if task is None:
         raise UsageError("give a task (or a run to resume)")
@@ -512,7 +513,7 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
                    on_stop: Callable[[str], None] | None) -> Path:
     """Build the envs and the model of session ``s``, write the run's metadata, then train (DAgger first where
     the run has ``demonstrations``) and save; the run folder is locked by the caller."""
-    from tasks.callbacks import RunEvalCallback
+    from tasks.training.callbacks import RunEvalCallback
 
     run, seed, done = s.run, s.seed, s.done
     spec = get_task(s.task)
@@ -617,7 +618,7 @@ def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, facto
         run.save_checkpoint(model, model.get_vec_normalize_env(), {**timing, "task": s.task, "algo": s.algo})
         run.write_timing(timing)
 
-    from tasks.callbacks import ActorWarmup, zoo_callbacks
+    from tasks.training.callbacks import ActorWarmup, zoo_callbacks
 
     callbacks: list[Any] = [*zoo_callbacks(s.hyper.get("callback")), eval_cb,
                             _checkpoint_callback(run, checkpoint_freq, stop, save)]
@@ -625,7 +626,7 @@ def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, facto
         callbacks.insert(0, ActorWarmup(int(s.hyper["actor_warmup"])))
     recorder = None
     if rerun:
-        from tasks.callbacks import RerunCallback
+        from tasks.training.callbacks import RerunCallback
 
         recorder = RerunCallback(run.path, factory.make, freq, n_episodes=1, seed=env_seed(s.seed, "recorder"),
                                  path=run.next_recording())
@@ -659,8 +660,8 @@ def _shown(path: Path) -> str:
 def final_scores(run: Path, episodes: int = 20, first_seed: int = 1000) -> str:
     """One line: the final model's score on the held-out episodes ``first_seed`` ... (the learning table's) and
     the task's classical controller's on the same episodes."""
-    from tasks.agent import evaluate_agent
-    from tasks.evaluate import default_controller, evaluate
+    from tasks.evaluation.evaluate import default_controller, evaluate
+    from tasks.training.agent import evaluate_agent
 
     seeds = range(first_seed, first_seed + episodes)
     agent = evaluate_agent(run, episodes=episodes, first_seed=first_seed)
@@ -704,8 +705,8 @@ def main(argv: list[str] | None = None) -> None:
     Exit status 0 when the run reached its total; a run stopped by SIGTERM exits 143 and one stopped by Ctrl-C
     130 (128 + the signal), each after saving its checkpoint, so a script never takes a stopped run for a
     finished one; 2 for a bad input."""
-    from tasks.catalogue import TASKS
-    from tasks.configs import ALGOS
+    from tasks.catalogue.configs import ALGOS
+    from tasks.catalogue.tasks import TASKS
 
     parser = Parser(prog="train", description="Train an SB3 agent on a MagMan task.")
     parser.add_argument("--task", default=None, help=f"one of {', '.join(TASKS)}")

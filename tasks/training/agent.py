@@ -22,9 +22,10 @@ from typing import Any
 
 import yaml
 
-from tasks.envs import EnvFactory, ModelPolicy, load_normalizer
+from tasks.catalogue.legacy import split_legacy
 from tasks.errors import Parser, UsageError
-from tasks.legacy import split_legacy
+from tasks.paths import AGENTS_DIR
+from tasks.training.envs import EnvFactory, ModelPolicy, load_normalizer
 from tasks.yaml_io import safe_load
 
 AGENT_FILES = ("model.zip", "config.yml", "args.yml")
@@ -32,13 +33,12 @@ AGENT_FILES = ("model.zip", "config.yml", "args.yml")
 #: cannot build a ``HerReplayBuffer`` without the env; acting does not need a buffer)
 FOR_PREDICTION = {"replay_buffer_class": None, "replay_buffer_kwargs": {}}
 #: where the shipped agents live: ``<task>/<recipe>/<algo>/`` (:func:`agent_dir`)
-AGENTS_DIR = Path(__file__).resolve().parent.parent / "benchmarks" / "agents"
 
 
 def agent_dir(task: str, recipe: str, algo: str, root: Path = AGENTS_DIR) -> Path:
     """The folder of the shipped agent of ``task`` learned with ``recipe`` and ``algo`` (seed 0)."""
     return Path(root) / task / recipe / algo
-DEFAULT_FIRST_SEED = 1000  # the held-out seeds (tasks.train.HELD_OUT_SEEDS): no training env saw them
+DEFAULT_FIRST_SEED = 1000  # the held-out seeds (tasks.training.train.HELD_OUT_SEEDS): no training env saw them
 DEFAULT_EPISODES = 20
 
 
@@ -56,7 +56,7 @@ class Agent:
     args: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        # a folder of an old method-task (tasks.legacy) is its task of today, with its recipe
+        # a folder of an old method-task (tasks.catalogue.legacy) is its task of today, with its recipe
         self.task, recipe = split_legacy(self.task, self.args.get("recipe"))
         self.args = {**self.args, "task": self.task, "recipe": recipe or self.args.get("recipe") or "scratch"}
 
@@ -85,7 +85,7 @@ class Agent:
             stats = path / "vecnormalize.pkl"
             return cls(path, args["task"], args["algo"], path / "model.zip", stats if stats.exists() else None,
                        dict(next(iter(config.values()))), dict(args.get("env_overrides") or {}), args)
-        from tasks.run_folder import RunFolder
+        from tasks.training.run_folder import RunFolder
 
         try:
             run = RunFolder.open(path)
@@ -102,7 +102,7 @@ class Agent:
     def factory(self, task: str | None = None, params: dict[str, Any] | None = None) -> EnvFactory:
         """The env factory the agent trained with (``task`` another catalogue task, ``params`` env
         parameters on top); a :class:`UsageError` for an unknown task or parameter or a bad value."""
-        from tasks.catalogue import get_task
+        from tasks.catalogue.tasks import get_task
 
         task = task or self.task
         try:
@@ -117,7 +117,7 @@ class Agent:
         return factory
 
     def load_model(self) -> Any:
-        from tasks.configs import algo_class, algo_name
+        from tasks.catalogue.configs import algo_class, algo_name
 
         try:  # a HER model (recipe her) loads without its env only with its replay buffer class left out
             return algo_class(self.algo).load(self.model_path, device="cpu", custom_objects=FOR_PREDICTION)
@@ -162,11 +162,11 @@ def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes:
     ``n_objects``: every episode with exactly that many objects present, on the env's full observation
     (:class:`~magman_env.wrappers.VariableObjects` with ``min_objects = max_objects = n_objects``); shaping's
     normalised score is then against the optimum of ``n_objects`` balls. An object-set policy
-    (:mod:`tasks.set_policy`) also runs on an env of another size (``PARAMS="n_objects=20"``): its weights do
+    (:mod:`tasks.policies.set_policy`) also runs on an env of another size (``PARAMS="n_objects=20"``): its weights do
     not depend on the count."""
     from magman_env.layout import observation_layout
     from magman_env.wrappers import VariableObjects
-    from tasks.evaluate import evaluate
+    from tasks.evaluation.evaluate import evaluate
 
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes < 1:
         raise UsageError(f"EPISODES must be an integer >= 1 (got {episodes!r})")
@@ -179,7 +179,7 @@ def evaluate_agent(agent: Agent | str | Path, task: str | None = None, episodes:
     space = probe.observation_space
     total = int(probe.unwrapped.n_total)
     if getattr(model.observation_space, "shape", None) != getattr(space, "shape", None):
-        from tasks.set_policy import adapt_model, is_set_policy
+        from tasks.policies.set_policy import adapt_model, is_set_policy
 
         if not is_set_policy(model.policy):
             probe.close()
@@ -209,7 +209,7 @@ def evaluate_run(run: str | Path, seeds: range = range(5), params: dict[str, Any
     """The harness's figures for a training run's (or agent folder's) final model, on the env it trained on
     (the same factory: wrappers, frame stacking) with its VecNormalize statistics; ``params``: env parameters
     on top (e.g. ``{"position_error_std": 0.0007}``)."""
-    from tasks.evaluate import evaluate
+    from tasks.evaluation.evaluate import evaluate
 
     agent = Agent.open(run.path if hasattr(run, "path") else run)
     factory = agent.factory(None, params)
@@ -224,12 +224,12 @@ def _rescore(summary: dict[str, Any], factory: EnvFactory, n: int) -> None:
 
     import numpy as np
 
-    from tasks.evaluate import episode_scores, optimal_loss
+    from tasks.evaluation.evaluate import episode_scores, optimal_loss
 
     probe = factory.make()
     base = probe.unwrapped
     probe.close()
-    from tasks.catalogue import get_task
+    from tasks.catalogue.tasks import get_task
 
     n_red, n_blue = base.subset_counts(n) if hasattr(base, "subset_counts") else (n, 0)
     l_opt = optimal_loss(get_task(factory.task).env_id, n_red, n_blue,
@@ -274,7 +274,7 @@ def print_summary(summary: dict[str, Any]) -> None:
 def ship(run: Any, dest: str | Path, score: dict[str, Any] | None = None) -> Path:
     """Copy a run folder's final model, VecNormalize statistics and config into agent folder ``dest``
     (replacing what was there, through a temporary folder renamed when complete)."""
-    from tasks.run_folder import RunFolder
+    from tasks.training.run_folder import RunFolder
 
     run = run if isinstance(run, RunFolder) else RunFolder.open(run)
     dest = Path(dest)
@@ -303,7 +303,7 @@ def _save_small(algo: str, src: Path, dst: Path) -> None:
     still loads with ``<Algo>.load`` and predicts exactly as before."""
     import functools
 
-    from tasks.configs import algo_class
+    from tasks.catalogue.configs import algo_class
 
     model = algo_class(algo).load(src, device="cpu")
     names, _ = model._get_torch_save_params()

@@ -11,7 +11,7 @@ Spec (YAML)::
     eval_episodes: 5
     hyperparams: {learning_starts: 1000}     # fixed overrides of the recipe's entry
     grid:                         # either a grid ...
-      algo: [sac, ddpg]           # any of sac, ddpg, tqc, crossq (tasks.configs.ALGOS)
+      algo: [sac, ddpg]           # any of sac, ddpg, tqc, crossq (tasks.catalogue.configs.ALGOS)
       net_arch: [[32, 64, 32], [256, 256, 256]]
     # ... or a sampler:
     # algo: sac
@@ -25,7 +25,7 @@ Spec (YAML)::
 Storage: a local SQLite file ``logs/sweeps/<study>/study.db`` by default, or any SQLAlchemy URL (PostgreSQL for
 many machines), given as ``--storage`` or in the environment as ``MAGMAN_STORAGE`` (``make sweep STORAGE=...``
 passes it so, and workers get it so: a password stays off printed and ``ps`` command lines). A worker runs a
-grid point only after claiming it in the shared job queue (:mod:`tasks.scheduler`, queue ``sweep:<study>``, in
+grid point only after claiming it in the shared job queue (:mod:`tasks.sweeps.scheduler`, queue ``sweep:<study>``, in
 the study's own database; the learning benchmark's cells are claimed the same way), so two workers never run
 the same point. A worker stamps its point's heartbeat while it runs it, and Optuna's trial heartbeat too: a
 killed worker's trial goes stale and is marked FAIL by the next worker that looks, and its point is taken over
@@ -35,7 +35,7 @@ retried by Optuna's ``RetryHeartbeatStaleTrialCallback``.
 The spec is read with :mod:`tasks.yaml_io` (``1e-3`` is a number) and checked before the first trial: the types
 and ranges of the search space, hyperparameter names against the algorithm, every value a trial can get (each
 grid point, each categorical choice, both ends of a range) against the hyperparameter's type and bounds
-(:func:`tasks.configs.check_value`: a learning rate > 0, an integer batch size, ...), step counts, seeds, a
+(:func:`tasks.catalogue.configs.check_value`: a learning rate > 0, an integer batch size, ...), step counts, seeds, a
 study name that is a plain name. A failed trial is one line on stderr (``trial N {params} failed: ...``, no
 traceback) and counts toward ``n_trials``; a study stops after ``max_failures`` (default 3) failed trials in a
 row, showing the first trial's error, and a sweep that ends with no complete trial exits with status 2 and one
@@ -63,8 +63,7 @@ from optuna.exceptions import ExperimentalWarning
 from optuna.storages import RDBStorage, fail_stale_trials
 from optuna.trial import TrialState
 
-from tasks.catalogue import get_task
-from tasks.configs import (
+from tasks.catalogue.configs import (
     NUMBERS,
     algo_class,
     allowed_hyperparams,
@@ -74,11 +73,12 @@ from tasks.configs import (
     read_yaml,
     validate_hyperparams,
 )
+from tasks.catalogue.recipes import SCRATCH, get_recipe, recipe_conf_file
+from tasks.catalogue.tasks import get_task
 from tasks.errors import Parser, UsageError, one_line
-from tasks.recipes import SCRATCH, get_recipe, recipe_conf_file
-from tasks.scheduler import FAILED, RUNNING, Heartbeat, JobQueue, worker_id
-from tasks.threads import DEFAULT_THREADS, set_threads, thread_env
-from tasks.train import LOG_DIR, train
+from tasks.sweeps.scheduler import FAILED, RUNNING, Heartbeat, JobQueue, worker_id
+from tasks.training.threads import DEFAULT_THREADS, set_threads, thread_env
+from tasks.training.train import LOG_DIR, train
 from tasks.yaml_io import load_file
 
 try:  # optuna >= 4.9; RetryFailedTrialCallback is deprecated there
@@ -233,7 +233,7 @@ def validate_spec(spec: Any, where: str = "") -> dict[str, Any]:
     for point in points:  # every trial's hyperparameters are valid for its algorithm
         params = {k: decode(k, v) for k, v in point.items()}
         algo = params.pop("algo", spec.get("algo", "sac"))
-        from tasks.configs import task_hyperparams
+        from tasks.catalogue.configs import task_hyperparams
 
         conf = recipe_conf_file(spec["task"], algo, spec["recipe"])[1]
         hyper = {**task_hyperparams(algo, spec["task"], conf), **trial_hyper(spec, params)}
@@ -298,7 +298,7 @@ def grid_points(spec: dict[str, Any]) -> list[dict[str, Any]]:
 def arch_label(algo: str, net_arch: list[int] | dict[str, list[int]] | None) -> str:
     """The source's run names: "SAC (3x256)", "DDPG (32-64-32)"; separate actor and critic networks as
     "CrossQ (pi 2x256, qf 2x1024)"."""
-    from tasks.configs import algo_name
+    from tasks.catalogue.configs import algo_name
 
     def layers(arch: list[int]) -> str:
         return f"{len(arch)}x{arch[0]}" if len(set(arch)) == 1 else "-".join(map(str, arch))
@@ -506,7 +506,7 @@ def grid_queue(spec: dict[str, Any], url: str) -> JobQueue:
 
 def work_grid(spec: dict[str, Any], storage: RDBStorage, log_dir: Path, poll_s: float = 1.0,
               threads: int = DEFAULT_THREADS) -> None:
-    """One grid worker: claim a point in the job queue (:mod:`tasks.scheduler`), run its trial under a heartbeat,
+    """One grid worker: claim a point in the job queue (:mod:`tasks.sweeps.scheduler`), run its trial under a heartbeat,
     until no point is pending or held by a live worker. A point whose trial failed with an error goes back to the
     queue until it has been tried :data:`MAX_RETRY` times; a point whose worker died (its heartbeat older than the
     grace period) is taken over. :class:`UsageError` when points are left failed."""

@@ -1,0 +1,172 @@
+"""``policy: "ResidualPolicy"``: SB3's MLP policies whose actor starts at a zero residual (issue 29).
+
+On a :class:`magman_env.residual.ResidualAction` env the agent's action is a residual on the teacher's; with SB3's
+default initialisation the first actor's mean is a random small vector and SAC's first standard deviation is
+1 (the whole residual range), so the first evaluations are the teacher plus noise. This policy zeroes the
+actor's last layer, so its deterministic action is exactly 0 (the teacher) until the critic says otherwise, and
+starts SAC's standard deviation at ``residual_std`` (default 0.3 of the residual's range) in place of 1.
+
+``teacher_pull`` lambda >= 0 adds lambda x mean(r^2) to the actor's loss, r the actor's deterministic residual
+(SAC: tanh of its mean; DDPG: its output): the TD3+BC pull toward the teacher, since a zero residual *is* the
+teacher. It is added as a gradient on the actor's output during the actor's update (a tensor hook; the actor
+is called with gradients only there), so SB3's ``train`` runs unchanged. Decision (issue 29): without it the
+SAC pilots (seed 2000, shaping and mixing) fell 30 % in return within 5,000 steps of the actor's release.
+
+Importing the module adds the name to ``SAC.policy_aliases`` and ``TD3.policy_aliases`` (which DDPG shares);
+:mod:`tasks.catalogue.configs` imports it with the algorithms, so ``make train`` and sweeps know it, and ``python -m
+rl_zoo3.train --gym-packages tasks.catalogue.tasks tasks.policies.residual_policy`` does. Its models save and load as
+SB3's own (``SAC.load`` in a fresh process needs the import only for training on, not for ``predict``).
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+from typing import Any
+
+import torch as th
+from stable_baselines3 import DDPG, SAC, TD3
+from stable_baselines3.sac.policies import Actor as SACActor
+from stable_baselines3.sac.policies import SACPolicy
+from stable_baselines3.td3.policies import Actor as TD3Actor
+from stable_baselines3.td3.policies import TD3Policy
+
+POLICY_NAME = "ResidualPolicy"
+#: Decision: SAC's first exploration, as a fraction of the residual range (SB3's default is e^0 = 1).
+RESIDUAL_STD = 0.3
+
+
+#: Decision: the pull's default weight, in (normalised) reward units per unit of mean(r^2).
+TEACHER_PULL = 1.0
+
+
+def _pull(residual: th.Tensor, weight: float) -> None:
+    """Add the gradient of ``weight`` x mean(residual^2) to ``residual``'s backward pass (no-op without grad)."""
+    if weight > 0.0 and residual.requires_grad:
+        scale, value = 2.0 * weight / residual.numel(), residual.detach()
+
+        def add_pull(grad: th.Tensor) -> th.Tensor:
+            return grad + scale * value
+
+        residual.register_hook(add_pull)
+
+
+class PulledSACActor(SACActor):
+    """SAC's actor whose mean residual tanh(mu) is pulled toward 0 in its update (see the module)."""
+
+    teacher_pull: float = TEACHER_PULL
+
+    def action_log_prob(self, obs: Any) -> tuple[th.Tensor, th.Tensor]:
+        mean_actions, log_std, kwargs = self.get_action_dist_params(obs)
+        if mean_actions.requires_grad and self.teacher_pull > 0.0:
+            squashed = th.tanh(mean_actions)
+            _pull(squashed, self.teacher_pull)
+            # route the hook's gradient into mean_actions: squashed feeds nothing else, so add it as a zero term
+            mean_actions = mean_actions + 0.0 * squashed
+        return self.action_dist.log_prob_from_params(mean_actions, log_std, **kwargs)
+
+
+class PulledTD3Actor(TD3Actor):
+    """TD3's / DDPG's actor whose output residual is pulled toward 0 in its update (see the module)."""
+
+    teacher_pull: float = TEACHER_PULL
+
+    def forward(self, obs: th.Tensor) -> th.Tensor:
+        out = super().forward(obs)
+        _pull(out, self.teacher_pull)
+        return out
+
+
+def _zero(layer: th.nn.Module) -> None:
+    with th.no_grad():
+        for p in layer.parameters():
+            p.zero_()
+
+
+class _PulledActor:
+    """``make_actor`` of a policy whose actor class (``actor_class``) carries the policy's ``teacher_pull``."""
+
+    actor_class: type
+    teacher_pull: float
+
+    def make_actor(self, features_extractor: Any = None) -> Any:
+        actor_kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)  # type: ignore[attr-defined]
+        actor = self.actor_class(**actor_kwargs).to(self.device)  # type: ignore[attr-defined]
+        actor.teacher_pull = self.teacher_pull
+        return actor
+
+
+def _with_keywords(cls: type, base: type, **defaults: Any) -> None:
+    """Give ``cls.__init__`` the signature of ``base.__init__`` plus keyword-only ``defaults``, so the zoo
+    validation (:mod:`tasks.catalogue.configs`) sees every valid policy key."""
+    params = [*inspect.signature(base.__init__).parameters.values(),
+              *(inspect.Parameter(k, inspect.Parameter.KEYWORD_ONLY, default=v) for k, v in defaults.items())]
+    cls.__init__.__signature__ = inspect.signature(base.__init__).replace(parameters=params)  # type: ignore[attr-defined]
+
+
+class ResidualSACPolicy(_PulledActor, SACPolicy):
+    """SAC's ``MlpPolicy`` with the actor's mean layer zeroed and log-std started at log(``residual_std``)."""
+
+    actor_class = PulledSACActor
+
+    def __init__(self, *args: Any, residual_std: float = RESIDUAL_STD, teacher_pull: float = TEACHER_PULL,
+                 **kwargs: Any) -> None:
+        self.residual_std = float(residual_std)
+        self.teacher_pull = _check_pull(teacher_pull)
+        super().__init__(*args, **kwargs)
+
+
+    def _build(self, lr_schedule: Any) -> None:
+        super()._build(lr_schedule)
+        _zero(self.actor.mu)
+        with th.no_grad():
+            self.actor.log_std.weight.zero_()
+            self.actor.log_std.bias.fill_(math.log(self.residual_std))
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        return {**super()._get_constructor_parameters(), "residual_std": self.residual_std,
+                "teacher_pull": self.teacher_pull}
+
+
+_with_keywords(ResidualSACPolicy, SACPolicy, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL)
+
+
+class ResidualTD3Policy(_PulledActor, TD3Policy):
+    """TD3's / DDPG's ``MlpPolicy`` with the actor's last linear layer zeroed (and the target actor with it) and
+    the actor pulled toward a zero residual by ``teacher_pull``."""
+
+    actor_class = PulledTD3Actor
+
+    def __init__(self, *args: Any, teacher_pull: float = TEACHER_PULL, **kwargs: Any) -> None:
+        self.teacher_pull = _check_pull(teacher_pull)
+        super().__init__(*args, **kwargs)
+
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        return {**super()._get_constructor_parameters(), "teacher_pull": self.teacher_pull}
+
+    def _build(self, lr_schedule: Any) -> None:
+        super()._build(lr_schedule)
+        last = [m for m in self.actor.mu.modules() if isinstance(m, th.nn.Linear)][-1]
+        _zero(last)
+        self.actor_target.load_state_dict(self.actor.state_dict())
+
+
+_with_keywords(ResidualTD3Policy, TD3Policy, teacher_pull=TEACHER_PULL)
+
+
+def _check_pull(value: float) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) or value < 0:
+        raise ValueError(f"teacher_pull must be a finite number >= 0, got {value!r}")
+    return float(value)
+
+
+def register() -> None:
+    """Add ``ResidualPolicy`` to the algorithms' ``policy_aliases``."""
+    SAC.policy_aliases[POLICY_NAME] = ResidualSACPolicy
+    TD3.policy_aliases[POLICY_NAME] = ResidualTD3Policy
+    if POLICY_NAME not in DDPG.policy_aliases:
+        DDPG.policy_aliases = {**DDPG.policy_aliases, POLICY_NAME: ResidualTD3Policy}
+
+
+register()
