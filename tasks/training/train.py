@@ -155,7 +155,11 @@ def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int
     """The agent's networks (actor, critics, their targets, SAC's entropy coefficient) on ``env`` with the
     run's hyperparameters (learning rate, buffer, ``learning_starts``, ...) and a fresh replay buffer: the
     zoo's ``--trained-agent``. The policy's architecture is the agent's (``policy_kwargs`` of ``hyper`` are
-    not applied); observation and action spaces must match, else a :class:`UsageError`."""
+    not applied); observation and action spaces must match, else a :class:`UsageError`.
+
+    SB3's ``load`` keeps the agent's learned entropy weight whatever ``ent_coef`` says (measured: the shipped
+    shaping-nodyn SAC's 0.0506 under ``auto_0.01``), so an entry's ``ent_coef: "auto_<x>"`` sets the weight the
+    run starts from to ``x`` here (tuned on from there); plain ``"auto"`` keeps the agent's."""
     params = {k: v for k, v in model_params(algo, hyper, env).items() if k != "policy_kwargs"}
     try:
         model = algo_class(algo).load(agent.model_path, env=env, device="auto",
@@ -163,6 +167,12 @@ def fine_tune_model(agent: Any, algo: str, hyper: dict[str, Any], env, seed: int
     except ValueError as exc:  # SB3: the spaces do not match
         raise UsageError(f"trained_agent {str(agent.path)!r} does not fit this task: "
                          f"{' '.join(str(exc).split())}") from None
+    start = hyper.get("ent_coef")
+    if isinstance(start, str) and start.startswith("auto_") and getattr(model, "log_ent_coef", None) is not None:
+        import torch as th
+
+        with th.no_grad():
+            model.log_ent_coef.fill_(float(np.log(float(start.split("_", 1)[1]))))
     model.set_random_seed(seed)
     return model
 
