@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 
 from tasks.catalogue.configs import load_hyperparams
-from tasks.catalogue.recipes import RECIPES
+from tasks.catalogue.recipes import RECIPES, entry_teacher
 from tasks.catalogue.tasks import get_task
 from tasks.errors import UsageError
 from tasks.evaluation.evaluate import default_controller, episode_scores, evaluate
@@ -54,12 +54,10 @@ WARMUP = 10_000
 
 def teacher_of(task: str, algo: str) -> str:
     """The controller the recipe's ResidualAction runs for ``task``."""
-    hyper = load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo))
-    for item in hyper.get("env_wrapper") or []:
-        path, kwargs = next(iter(item.items())) if isinstance(item, dict) else (item, {})
-        if str(path).endswith("ResidualAction"):
-            return str((kwargs or {}).get("teacher", "gradient"))
-    raise ValueError(f"{task}: the {RECIPE} recipe's {algo} entry has no ResidualAction")
+    teacher = entry_teacher(load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo)))
+    if teacher is None:
+        raise ValueError(f"{task}: the {RECIPE} recipe's {algo} entry has no ResidualAction")
+    return teacher
 
 
 def record_path(task: str, algo: str, seed: int) -> Path:

@@ -174,3 +174,25 @@ def test_every_task_trains_with_the_scratch_recipe(task: str, tmp_path: Path) ->
                                  "policy_kwargs": "dict(net_arch=[16, 16])"},
                 env_overrides={"max_episode_steps": 100 if hier else 10})  # hierarchy: 10 decisions of 10 steps
     assert evaluate_agent(run, episodes=1, first_seed=2000)["episodes"] == 1
+
+
+@pytest.mark.parametrize(("task", "recipe", "teacher"), [
+    ("mixing-nodyn", "residual", "teacher arrangement "),  # the residual's teacher, then the classical
+    ("shaping-nodyn", "dagger", "teacher planner "),  # DAgger's expert
+    ("shaping", "residual", "teacher and classical gradient "),  # the teacher is the classical controller
+    ("position", "scratch", "agent"),  # no teacher: the classical controller only
+])
+def test_the_final_line_names_the_teacher_beside_the_classical(task: str, recipe: str, teacher: str,
+                                                               tmp_path: Path) -> None:
+    from tasks.catalogue.recipes import entry_teacher
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import final_scores, train
+
+    hyper = load_hyperparams("sac", f"MagManTask/{task}-v0", get_recipe(recipe).conf_file("sac"))
+    run = train(task, "sac", seed=0, log_dir=tmp_path, eval_freq=60, eval_episodes=1, progress_bar=False,
+                rerun=False, checkpoint_freq=0, threads=1, hyper_overrides=smoke_overrides(hyper), recipe=recipe,
+                env_overrides={"max_episode_steps": 20})
+    line = final_scores(run, episodes=1, first_seed=2000)
+    assert line.startswith("held-out score (1 episodes, seeds 2000-2000): agent ") and teacher in line
+    assert "classical " in line and (entry_teacher(RunFolder.open(run).read_hyper()) is None) == (recipe == "scratch")
+    assert line.count("teacher") == (0 if recipe == "scratch" else 1)

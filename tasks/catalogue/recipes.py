@@ -14,8 +14,10 @@ Each task has a default recipe (:data:`DEFAULT_RECIPES`, else ``scratch``): the 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from tasks.catalogue.configs import CONFIG_DIR
 from tasks.errors import UsageError
@@ -108,3 +110,19 @@ def recipe_conf_file(task: str, algo: str, recipe: str | None = None) -> tuple[R
             raise UsageError(f"recipe {recipe!r} has no {algo} entry for task {task!r}; recipes for it: "
                              f"{', '.join(valid)}")
     return chosen, chosen.conf_file(algo)
+
+
+def entry_teacher(hyper: Mapping[str, Any]) -> str | None:
+    """The classical controller a zoo entry learns from (a :mod:`magman_env.control.registry` name): the teacher
+    its ``magman_env.residual.ResidualAction`` runs (the residual recipe), else the ``expert`` of its
+    ``demonstrations`` (DAgger); None for RL alone."""
+    from tasks.catalogue.configs import parse_python_literal
+
+    for item in hyper.get("env_wrapper") or []:
+        path, kwargs = next(iter(item.items())) if isinstance(item, dict) else (item, {})
+        if str(path).endswith("ResidualAction"):
+            return str((kwargs or {}).get("teacher", "gradient"))
+    demos = hyper.get("demonstrations")
+    if isinstance(demos, str):
+        demos = parse_python_literal(demos)
+    return str(demos["expert"]) if isinstance(demos, dict) and "expert" in demos else None

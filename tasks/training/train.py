@@ -668,22 +668,29 @@ def _shown(path: Path) -> str:
 
 
 def final_scores(run: Path, episodes: int = 20, first_seed: int = 1000) -> str:
-    """One line: the final model's score on the held-out episodes ``first_seed`` ... (the learning table's) and
-    the task's classical controller's on the same episodes."""
+    """One line: the final model's score on the held-out episodes ``first_seed`` ... (the learning table's), the
+    teacher's (the controller its recipe learns from: :func:`tasks.catalogue.recipes.entry_teacher`) and the
+    task's classical controller's on the same episodes (the teacher once when they are the same)."""
+    from tasks.catalogue.recipes import entry_teacher
     from tasks.evaluation.evaluate import default_controller, evaluate
     from tasks.training.agent import evaluate_agent
 
     seeds = range(first_seed, first_seed + episodes)
     agent = evaluate_agent(run, episodes=episodes, first_seed=first_seed)
     task = agent["task"]
-    teacher = evaluate(task, seeds=seeds)
     key = "normalised_score" if "normalised_score" in agent else "success_rate"
 
     def show(summary: dict[str, Any]) -> str:
         return f"{summary[key]:.3f}" if key == "normalised_score" else f"{summary[key]:.0%} success"
 
+    classical = default_controller(get_task(task))
+    teacher = entry_teacher(RunFolder.open(run).read_hyper())
+    others = [] if teacher is None or teacher == classical else [
+        f"teacher {teacher} {show(evaluate(task, controller=teacher, seeds=seeds))}"]
+    others.append(f"{'teacher and ' if teacher == classical else ''}classical {classical} "
+                  f"{show(evaluate(task, controller=classical, seeds=seeds))}")
     return (f"held-out score ({episodes} episodes, seeds {first_seed}-{first_seed + episodes - 1}): agent "
-            f"{show(agent)}, classical {default_controller(get_task(task))} {show(teacher)} ({key})")
+            f"{show(agent)}, {', '.join(others)} ({key})")
 
 
 def parse_hyperparams(items: list[str] | None) -> dict[str, Any]:
