@@ -18,7 +18,8 @@ Run: ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/her.py run --arm her --seed
 ``benchmarks/results/her_runs/<arm>/seed_<k>.yml``, is rewritten after every evaluation; its state (model,
 replay buffer, VecNormalize statistics, monitor) in ``logs/her/<arm>/seed_<k>/``, so running the same command
 again continues it from its last evaluation. ``benchmarks/her.py report`` writes ``benchmarks/results/her.md``.
-Seeds: 0 is the declared one; pilots use 2000 and up. Env seeds as make train's (:func:`tasks.training.train.env_seed`).
+Seeds: 0, 1 and 2 are the declared ones (0 the shipped); pilots use 2000 and up. Env seeds as make train's
+(:func:`tasks.training.train.env_seed`).
 """
 
 from __future__ import annotations
@@ -53,12 +54,15 @@ PROTOCOL = 2
 TARGET_SUCCESS = 0.95
 TARGET_MEDIAN_ERROR = 0.002  # m
 MAX_STEPS = 50_000
-PILOT_SEEDS = 2000  # pilots use seeds from here; 0 is the declared seed
+PILOT_SEEDS = 2000  # pilots use seeds from here
+#: the seeds of the comparison (as every learning row's: 0, the shipped one, 1 and 2), declared in advance
+DECLARED_SEEDS = (0, 1, 2)
 
 
 def check_seed(seed: int) -> int:
-    if seed != 0 and seed < PILOT_SEEDS:
-        raise UsageError(f"seed {seed}: the declared seed is 0 and pilot seeds are {PILOT_SEEDS} and up")
+    if seed not in DECLARED_SEEDS and seed < PILOT_SEEDS:
+        raise UsageError(f"seed {seed}: the declared seeds are {', '.join(map(str, DECLARED_SEEDS))} and pilot "
+                         f"seeds are {PILOT_SEEDS} and up")
     return seed
 
 
@@ -193,6 +197,19 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
                       if last else " - |")
         load = np.mean([e["load_avg_1min"] for e in evals]) if evals else float("nan")
         lines[-1] += f" {r.get('steps_per_s') or '-'} | {load:.1f} |"
+    lines += ["", "Over the declared seeds (protocol 2 records only: their stopping point was not chosen on the "
+              "held-out episodes):", "", "| arm | seeds | reached the target | steps to target, mean (min - max) | "
+              "held-out success, mean | held-out median error, mean |", "|---|---|---|---|---|---|"]
+    for arm in sorted(ARMS):
+        rs = [yaml.safe_load(p.read_text()) for p in sorted((Path(records) / arm).glob("seed_*.yml"))]
+        rs = [r for r in rs if int(r.get("protocol", 1)) == PROTOCOL and r["seed"] in DECLARED_SEEDS]
+        hits = [r for r in rs if r.get("to_target")]
+        steps = [r["to_target"]["steps"] for r in hits]
+        held = [r["held_out"] for r in hits if r.get("held_out")]
+        lines.append(f"| {arm} | {', '.join(str(r['seed']) for r in rs) or '-'} | {len(hits)} of {len(rs)} | " + (
+            f"{np.mean(steps):,.0f} ({min(steps):,} - {max(steps):,})" if steps else "-") + " | " + (
+            f"{np.mean([h['success_rate'] for h in held]):.0%} | "
+            f"{np.mean([h['median_error_m'] for h in held]) * 1e3:.2f} mm |" if held else "- | - |"))
     text = "\n".join(lines) + "\n"
     table.write_text(text)
     return text

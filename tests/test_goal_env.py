@@ -239,3 +239,13 @@ def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Pa
     record = her.run("her", 2000, steps=120, **kwargs)
     assert [e["steps"] for e in record["evaluations"]] == [60, 120]
     assert "held_out" not in record or record["to_target"] is not None
+
+
+def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:
+    from benchmarks import her
+    from tasks.errors import UsageError
+
+    assert [her.check_seed(s) for s in (0, 1, 2, 2000)] == [0, 1, 2, 2000]
+    for seed in (3, 1000, 1999):  # 1000-1019 are the held-out episodes' seeds
+        with pytest.raises(UsageError, match="declared seeds are 0, 1, 2"):
+            her.check_seed(seed)
