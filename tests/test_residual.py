@@ -162,3 +162,111 @@ def test_teacher_pull_is_the_gradient_of_its_term(algo: str) -> None:
     with th.no_grad():
         actor.teacher_pull = weight
         assert not actor(obs).requires_grad
+
+
+def _filled_buffer(n_steps: int, buffer_size: int = 2000, **kwargs):  # noqa: ANN003, ANN202
+    """A TeacherMixReplayBuffer of one env whose transition ``i`` has reward ``i``."""
+    from gymnasium import spaces
+
+    from tasks.policies.teacher_buffer import TeacherMixReplayBuffer
+
+    box = spaces.Box(-1.0, 1.0, (2,), np.float32)
+    buf = TeacherMixReplayBuffer(buffer_size, box, box, device="cpu", **kwargs)
+    for i in range(n_steps):
+        buf.add(np.zeros((1, 2)), np.zeros((1, 2)), np.zeros((1, 2)), np.array([float(i)]), np.array([False]),
+                [{}])
+    return buf
+
+
+def test_teacher_buffer_draws_its_share_from_the_first_transitions() -> None:
+    np.random.seed(0)
+    buf = _filled_buffer(1000, demo_transitions=100, demo_fraction=0.25)
+    rewards = np.concatenate([buf.sample(400).rewards.numpy().ravel() for _ in range(50)])
+    batches = rewards.reshape(50, 400)
+    assert (batches[:, :100] < 100).all()  # the share: round(0.25 x 400) from the teacher's slots
+    assert set(np.unique(batches[:, :100])) == set(range(100))
+    # the rest uniform over all 1,000: a tenth of it falls on the teacher's slots too
+    assert abs((batches[:, 100:] < 100).mean() - 0.1) < 0.02
+    assert batches.max() == 999
+
+
+def test_teacher_buffer_share_starts_after_the_warm_up_and_stops_when_it_wraps() -> None:
+    assert _filled_buffer(50, demo_transitions=100).demo_count(256) == 0  # the warm-up is not over
+    assert _filled_buffer(100, demo_transitions=100).demo_count(256) == 64
+    wrapped = _filled_buffer(130, buffer_size=120, demo_transitions=100)
+    with pytest.warns(UserWarning, match="wrapped"):
+        assert wrapped.demo_count(256) == 0
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"demo_transitions": 0}, "demo_transitions must be an integer >= 1"),
+    ({"demo_fraction": 1.5}, r"demo_fraction must be a number in \[0, 1\]"),
+])
+def test_teacher_buffer_bad_settings_are_one_line(kwargs: dict, match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        _filled_buffer(0, **kwargs)
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_layer_norm_critics_and_their_targets_save_and_load(algo: str, tmp_path) -> None:  # noqa: ANN001
+    import stable_baselines3 as sb3
+    import torch as th
+
+    import tasks.policies.residual_policy  # noqa: F401
+
+    env = _short("shaping")
+    cls = getattr(sb3, algo.upper())
+    model = cls("ResidualPolicy", env, learning_starts=10, buffer_size=100, seed=0,
+                policy_kwargs={"net_arch": [16, 16], "critic_layer_norm": True})
+    for critic in (model.policy.critic, model.policy.critic_target):
+        for q_net in critic.q_networks:
+            kinds = [type(m).__name__ for m in q_net]
+            assert kinds == ["Linear", "LayerNorm", "ReLU", "Linear", "LayerNorm", "ReLU", "Linear"]
+    names = {n for n, _ in model.policy.critic.named_parameters()}
+    assert {"qf0.1.weight", "qf0.4.bias", "qf0.6.bias"} <= names  # LayerNorms at 1 and 4, the output at 6
+    model.learn(30)
+    model.save(tmp_path / "m.zip")
+    loaded = cls.load(tmp_path / "m.zip")
+    obs = th.as_tensor(np.stack([env.observation_space.sample() for _ in range(4)]))
+    act = th.zeros((4, *env.action_space.shape))
+    with th.no_grad():
+        for a, b in zip(model.policy.critic(obs, act), loaded.policy.critic(obs, act), strict=True):
+            th.testing.assert_close(a, b)
+    plain = cls("ResidualPolicy", env, buffer_size=100, seed=0, policy_kwargs={"net_arch": [16, 16]})
+    assert not any(isinstance(m, th.nn.LayerNorm) for m in plain.policy.critic.modules())
+    with pytest.raises(ValueError, match="critic_layer_norm must be True or False"):
+        cls("ResidualPolicy", env, buffer_size=100, policy_kwargs={"critic_layer_norm": "yes"})
+
+
+def test_teacher_pull_decays_to_zero_on_the_run_steps() -> None:
+    from tasks.training.callbacks import TeacherPullDecay
+
+    decay = TeacherPullDecay(start=100, steps=50)
+    decay.initial = 2.0
+    assert [decay.weight(t) for t in (0, 100, 125, 150, 1000)] == [2.0, 2.0, 1.0, 0.0, 0.0]
+    for bad in ({"start": -1, "steps": 5}, {"start": 0, "steps": 0}):
+        with pytest.raises(ValueError, match="TeacherPullDecay"):
+            TeacherPullDecay(**bad)
+
+
+def test_make_train_takes_the_demo_share_layer_norm_and_decay(tmp_path) -> None:  # noqa: ANN001
+    """The three parts as zoo keys of the residual recipe, through make train's path (smoke budget)."""
+    from stable_baselines3 import SAC
+
+    from tasks.policies.teacher_buffer import TeacherMixReplayBuffer
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import train
+
+    hyper = {"n_timesteps": 60, "learning_starts": 20, "batch_size": 16, "buffer_size": 1000,
+             "replay_buffer_class": "tasks.policies.teacher_buffer.TeacherMixReplayBuffer",
+             "replay_buffer_kwargs": "dict(demo_transitions=30, demo_fraction=0.5)",
+             "policy_kwargs": "dict(net_arch=[16, 16], teacher_pull=1.0, critic_layer_norm=True)",
+             "callback": [{"tasks.training.callbacks.ActorWarmup": {"steps": 30}},
+                          {"tasks.training.callbacks.TeacherPullDecay": {"start": 30, "steps": 20}}]}
+    path = train("mixing-nodyn", "sac", seed=0, log_dir=tmp_path, eval_freq=60, eval_episodes=1,
+                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, hyper_overrides=hyper,
+                 recipe="residual", env_overrides={"max_episode_steps": 20})
+    model = SAC.load(RunFolder.open(path).model, device="cpu")
+    assert model.policy.critic_layer_norm and model.policy.teacher_pull == 1.0
+    assert model.replay_buffer_class is TeacherMixReplayBuffer
+    assert model.replay_buffer_kwargs == {"demo_transitions": 30, "demo_fraction": 0.5}

@@ -12,6 +12,9 @@ teacher. It is added as a gradient on the actor's output during the actor's upda
 is called with gradients only there), so SB3's ``train`` runs unchanged. Decision (issue 29): without it the
 SAC pilots (seed 2000, shaping and mixing) fell 30 % in return within 5,000 steps of the actor's release.
 
+``critic_layer_norm`` (default False) puts a LayerNorm after each hidden layer of every critic and its target
+(before the activation), the critics of RLPD (Ball et al. 2023) that keep Q from extrapolating far off the data.
+
 Importing the module adds the name to ``SAC.policy_aliases`` and ``TD3.policy_aliases`` (which DDPG shares);
 :mod:`tasks.catalogue.configs` imports it with the algorithms, so ``make train`` and sweeps know it, and ``python -m
 rl_zoo3.train --gym-packages tasks.catalogue.tasks tasks.policies.residual_policy`` does. Its models save and load as
@@ -83,17 +86,38 @@ def _zero(layer: th.nn.Module) -> None:
             p.zero_()
 
 
+def layer_normed(critic: th.nn.Module) -> th.nn.Module:
+    """``critic`` (SB3's ``ContinuousCritic``) with a LayerNorm after each hidden Linear of each Q network."""
+    for idx, q_net in enumerate(critic.q_networks):  # type: ignore[arg-type]
+        linears = [m for m in q_net if isinstance(m, th.nn.Linear)]
+        layers: list[th.nn.Module] = []
+        for m in q_net:
+            layers.append(m)
+            if isinstance(m, th.nn.Linear) and m is not linears[-1]:
+                layers.append(th.nn.LayerNorm(m.out_features))
+        normed = th.nn.Sequential(*layers).to(linears[0].weight.device)
+        critic.add_module(f"qf{idx}", normed)
+        critic.q_networks[idx] = normed  # type: ignore[index]
+    return critic
+
+
 class _PulledActor:
-    """``make_actor`` of a policy whose actor class (``actor_class``) carries the policy's ``teacher_pull``."""
+    """``make_actor`` of a policy whose actor class (``actor_class``) carries the policy's ``teacher_pull``;
+    ``make_critic`` with LayerNorm when ``critic_layer_norm``."""
 
     actor_class: type
     teacher_pull: float
+    critic_layer_norm: bool = False
 
     def make_actor(self, features_extractor: Any = None) -> Any:
         actor_kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)  # type: ignore[attr-defined]
         actor = self.actor_class(**actor_kwargs).to(self.device)  # type: ignore[attr-defined]
         actor.teacher_pull = self.teacher_pull
         return actor
+
+    def make_critic(self, features_extractor: Any = None) -> Any:
+        critic = super().make_critic(features_extractor)  # type: ignore[misc]
+        return layer_normed(critic) if self.critic_layer_norm else critic
 
 
 def _with_keywords(cls: type, base: type, **defaults: Any) -> None:
@@ -110,11 +134,11 @@ class ResidualSACPolicy(_PulledActor, SACPolicy):
     actor_class = PulledSACActor
 
     def __init__(self, *args: Any, residual_std: float = RESIDUAL_STD, teacher_pull: float = TEACHER_PULL,
-                 **kwargs: Any) -> None:
+                 critic_layer_norm: bool = False, **kwargs: Any) -> None:
         self.residual_std = float(residual_std)
         self.teacher_pull = _check_pull(teacher_pull)
+        self.critic_layer_norm = _check_flag(critic_layer_norm)
         super().__init__(*args, **kwargs)
-
 
     def _build(self, lr_schedule: Any) -> None:
         super()._build(lr_schedule)
@@ -125,10 +149,11 @@ class ResidualSACPolicy(_PulledActor, SACPolicy):
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         return {**super()._get_constructor_parameters(), "residual_std": self.residual_std,
-                "teacher_pull": self.teacher_pull}
+                "teacher_pull": self.teacher_pull, "critic_layer_norm": self.critic_layer_norm}
 
 
-_with_keywords(ResidualSACPolicy, SACPolicy, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL)
+_with_keywords(ResidualSACPolicy, SACPolicy, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL,
+               critic_layer_norm=False)
 
 
 class ResidualTD3Policy(_PulledActor, TD3Policy):
@@ -137,13 +162,15 @@ class ResidualTD3Policy(_PulledActor, TD3Policy):
 
     actor_class = PulledTD3Actor
 
-    def __init__(self, *args: Any, teacher_pull: float = TEACHER_PULL, **kwargs: Any) -> None:
+    def __init__(self, *args: Any, teacher_pull: float = TEACHER_PULL, critic_layer_norm: bool = False,
+                 **kwargs: Any) -> None:
         self.teacher_pull = _check_pull(teacher_pull)
+        self.critic_layer_norm = _check_flag(critic_layer_norm)
         super().__init__(*args, **kwargs)
 
-
     def _get_constructor_parameters(self) -> dict[str, Any]:
-        return {**super()._get_constructor_parameters(), "teacher_pull": self.teacher_pull}
+        return {**super()._get_constructor_parameters(), "teacher_pull": self.teacher_pull,
+                "critic_layer_norm": self.critic_layer_norm}
 
     def _build(self, lr_schedule: Any) -> None:
         super()._build(lr_schedule)
@@ -152,13 +179,19 @@ class ResidualTD3Policy(_PulledActor, TD3Policy):
         self.actor_target.load_state_dict(self.actor.state_dict())
 
 
-_with_keywords(ResidualTD3Policy, TD3Policy, teacher_pull=TEACHER_PULL)
+_with_keywords(ResidualTD3Policy, TD3Policy, teacher_pull=TEACHER_PULL, critic_layer_norm=False)
 
 
 def _check_pull(value: float) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) or value < 0:
         raise ValueError(f"teacher_pull must be a finite number >= 0, got {value!r}")
     return float(value)
+
+
+def _check_flag(value: bool) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"critic_layer_norm must be True or False, got {value!r}")
+    return value
 
 
 def register() -> None:

@@ -205,6 +205,40 @@ class ActorWarmup(BaseCallback):
         return True
 
 
+class TeacherPullDecay(BaseCallback):
+    """The residual policy's ``teacher_pull`` (:mod:`tasks.policies.residual_policy`) decayed linearly to 0
+    between env steps ``start`` and ``start + steps`` (zoo ``callback: [tasks.training.callbacks.TeacherPullDecay:
+    {start: 10000, steps: 10000}]``): TD3+BC's pull toward the teacher while the critic is young, let go once it
+    has learned the residual's value. The weight follows the run's step count, so a resumed run continues it."""
+
+    def __init__(self, start: int, steps: int) -> None:
+        super().__init__()
+        if isinstance(start, bool) or not isinstance(start, int) or start < 0:
+            raise ValueError(f"TeacherPullDecay start must be an integer >= 0, got {start!r}")
+        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+            raise ValueError(f"TeacherPullDecay steps must be an integer >= 1, got {steps!r}")
+        self.start, self.steps = start, steps
+        self.initial: float | None = None
+
+    def weight(self, num_timesteps: int) -> float:
+        """The pull's weight after ``num_timesteps`` env steps."""
+        assert self.initial is not None
+        return self.initial * min(1.0, max(0.0, 1.0 - (num_timesteps - self.start) / self.steps))
+
+    def _on_training_start(self) -> None:
+        actor = self.model.policy.actor
+        if not hasattr(actor, "teacher_pull"):
+            raise ValueError("TeacherPullDecay needs policy ResidualPolicy (its actor's teacher_pull)")
+        self.initial = float(self.model.policy.teacher_pull)
+        self._on_rollout_start()
+
+    def _on_rollout_start(self) -> None:
+        self.model.policy.actor.teacher_pull = self.weight(self.num_timesteps)
+
+    def _on_step(self) -> bool:
+        return True
+
+
 #: the packages a zoo ``callback`` entry may name (as the zoo's own ``rl_zoo3.utils.get_callback_list`` reads it)
 CALLBACK_PACKAGES = ("tasks.training.callbacks.", "stable_baselines3.common.callbacks.")
 

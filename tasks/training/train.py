@@ -53,7 +53,8 @@ UNSUPPORTED = ("vec_env_wrapper",)
 #: unsupported ones are refused)
 ZOO_ONLY = ZOO_KEYS - {"policy_kwargs", "replay_buffer_class", "replay_buffer_kwargs", *UNSUPPORTED}
 #: the zoo's ``replay_buffer_class`` names make train takes (SB3's, as rl_zoo3 evaluates them)
-REPLAY_BUFFERS = ("ReplayBuffer", "DictReplayBuffer", "HerReplayBuffer")
+REPLAY_BUFFERS = ("ReplayBuffer", "DictReplayBuffer", "HerReplayBuffer",
+                  "tasks.policies.teacher_buffer.TeacherMixReplayBuffer")
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
 #: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
@@ -102,7 +103,13 @@ def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # ty
         name = params["replay_buffer_class"]
         if name not in REPLAY_BUFFERS:
             raise ValueError(f"replay_buffer_class {name!r}; valid: {', '.join(REPLAY_BUFFERS)}")
-        params["replay_buffer_class"] = getattr(stable_baselines3, name, None) or getattr(buffers, name)
+        if "." in name:  # the project's (the dotted name rl_zoo3 takes too)
+            import importlib
+
+            module, _, cls = name.rpartition(".")
+            params["replay_buffer_class"] = getattr(importlib.import_module(module), cls)
+        else:
+            params["replay_buffer_class"] = getattr(stable_baselines3, name, None) or getattr(buffers, name)
     if isinstance(params.get("replay_buffer_kwargs"), str):
         params["replay_buffer_kwargs"] = parse_python_literal(params["replay_buffer_kwargs"])
     if not isinstance(params.get("replay_buffer_kwargs", {}), dict):
