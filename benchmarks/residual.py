@@ -366,7 +366,7 @@ def main(argv: list[str] | None = None) -> int:
     for task, algo, seed in jobs:
         try:
             run_one(task, algo, int(seed), args.steps)
-        except (UsageError, SystemExit) as err:  # one run's failure does not stop the queue
+        except UsageError as err:  # one run's failure does not stop the queue (a signal's stop does: SystemExit)
             if not args.queue:
                 raise
             print(f"{task} {algo} seed {seed}: failed: {err}", flush=True)
