@@ -1,17 +1,26 @@
-"""Control steps per second through ``gym.make``: compiled kernels against the pure-numpy path (issue 30).
+"""Control steps per second through ``gym.make``: compiled kernels against the pure-numpy path (issue 30), and
+optionally against an earlier version of the engine.
 
-Run: ``.venv/bin/python benchmarks/sim_speed.py [--steps N] [--rounds R] [--note TEXT]``. For each case one env
-is built on each path (``magman_env.physics.kernels``) and the two are timed alternately, ``R`` rounds of
-``N`` steps each, so that a machine whose load changes during the run slows both alike; the table gives each
-path's median rate and the median of the per-round ratios. Prints a Markdown table and saves it to
-``benchmarks/results/sim_speed.md``. One process, one core; actions are drawn once per 50 steps so the figure
-is the simulator's, not the sampler's.
+Run: ``.venv/bin/python benchmarks/sim_speed.py [--steps N] [--rounds R] [--note TEXT] [--before DIR]``. For each
+case one env is built on each path (``magman_env.physics.kernels``) and the two are timed alternately, ``R``
+rounds of ``N`` steps each, so that a machine whose load changes during the run slows both alike; the table
+gives each path's median rate and the median of the per-round ratios. With ``--before DIR`` (a copy of the
+project at an earlier commit, e.g. ``git archive <commit> | tar -x -C DIR``, whose ``benchmarks/sim_speed.py``
+has this file's ``Runner``) a third env runs in a worker process on DIR's code (compiled path), timed in
+turn with the other two (one of the three runs at a time), and the table adds its rate and the ratio of
+the compiled path to it. Prints a Markdown table and saves it to ``benchmarks/results/sim_speed.md``. One
+core; actions are drawn once per 50 steps so the figure is the simulator's, not the sampler's.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -68,13 +77,60 @@ def measure(kwargs: dict[str, object], steps: int, seed: int = 0, path: str | No
     return rate
 
 
-def compare(kwargs: dict[str, object], steps: int, rounds: int) -> tuple[float, float, float]:
-    """Median steps/s of the compiled and the numpy path, timed alternately, and the median per-round ratio."""
-    fast, slow = Runner(kwargs, "numba", steps), Runner(kwargs, "numpy", steps)
-    rates = np.array([(fast.rate(), slow.rate()) for _ in range(rounds)])
-    for r in (fast, slow):
-        r.env.close()
-    return float(np.median(rates[:, 0])), float(np.median(rates[:, 1])), float(np.median(rates[:, 0] / rates[:, 1]))
+# The worker of ``--before``: DIR's Runner on DIR's code, one rate per line asked for.
+WORKER = """
+import json, sys
+import magman_env
+from benchmarks.sim_speed import Runner
+kwargs, steps = json.loads(sys.stdin.readline())
+runner = Runner(kwargs, "numba", steps)
+print("ready", magman_env.__file__, flush=True)
+for line in sys.stdin:
+    print(runner.rate(), flush=True)
+"""
+
+
+class BeforeRunner:
+    """:class:`Runner` of an earlier version of the project (directory ``root``) in a worker process."""
+
+    def __init__(self, root: Path, kwargs: dict[str, object], steps: int) -> None:
+        env = {**os.environ, "PYTHONPATH": str(root), "MAGMAN_KERNELS": "numba"}
+        self.proc = subprocess.Popen([sys.executable, "-c", WORKER], cwd=root, env=env, text=True,
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+        self._send(json.dumps([kwargs, steps]))
+        ready = self.proc.stdout.readline().split()  # type: ignore[union-attr]
+        if ready[:1] != ["ready"] or not Path(ready[1]).resolve().is_relative_to(root.resolve()):
+            raise RuntimeError(f"the worker on {root} did not start on its code: {ready}")
+
+    def _send(self, line: str) -> None:
+        self.proc.stdin.write(line + "\n")  # type: ignore[union-attr]
+        self.proc.stdin.flush()  # type: ignore[union-attr]
+
+    def rate(self) -> float:
+        """Steps per second of the worker's next chunk (it runs while this process waits)."""
+        self._send("rate")
+        return float(self.proc.stdout.readline())  # type: ignore[union-attr]
+
+    def close(self) -> None:
+        self.proc.stdin.close()  # type: ignore[union-attr]
+        self.proc.wait(timeout=60)
+
+
+def compare(kwargs: dict[str, object], steps: int, rounds: int, before: Path | None = None
+            ) -> tuple[float, float, float, float | None, float | None]:
+    """Median steps/s of the compiled and the numpy path (and of ``before``'s compiled path), timed in turn,
+    and the median per-round ratios compiled / numpy (and compiled / before)."""
+    runners: list[Runner | BeforeRunner] = [Runner(kwargs, "numba", steps), Runner(kwargs, "numpy", steps)]
+    if before is not None:
+        runners.append(BeforeRunner(before, kwargs, steps))
+    rates = np.array([[r.rate() for r in runners] for _ in range(rounds)])
+    for r in runners:
+        r.env.close() if isinstance(r, Runner) else r.close()
+    med = np.median(rates, axis=0)
+    ratio = float(np.median(rates[:, 0] / rates[:, 1]))
+    if before is None:
+        return float(med[0]), float(med[1]), ratio, None, None
+    return float(med[0]), float(med[1]), ratio, float(med[2]), float(np.median(rates[:, 0] / rates[:, 2]))
 
 
 def main() -> None:
@@ -82,14 +138,21 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=500, help="control steps per timed chunk")
     parser.add_argument("--rounds", type=int, default=5, help="alternating chunks per path")
     parser.add_argument("--note", default="", help="a line above the table (e.g. the machine's load)")
+    parser.add_argument("--before", type=Path, default=None,
+                        help="a copy of the project at an earlier commit to time against (see the module doc)")
+    parser.add_argument("--before-name", default="before", help="what to call it in the table's header")
     args = parser.parse_args()
     rows = [args.note, ""] if args.note else []
-    rows += ["| case | compiled, steps/s | numpy, steps/s | compiled / numpy | x real time (compiled) | target |",
-             "|---|---:|---:|---:|---:|---:|"]
+    b = args.before_name
+    extra = (f" {b}, steps/s | compiled / {b} |", "---:|---:|") if args.before is not None else ("", "")
+    rows += [f"| case | compiled, steps/s | numpy, steps/s | compiled / numpy |{extra[0]} x real time (compiled) "
+             "| target |",
+             f"|---|---:|---:|---:|{extra[1]}---:|---:|"]
     for name, kwargs, target in CASES:
-        fast, slow, ratio = compare(kwargs, args.steps, args.rounds)
+        fast, slow, ratio, old, gain = compare(kwargs, args.steps, args.rounds, args.before)
         verdict = "" if not target else (f">= {target:,.0f} " + ("ok" if fast >= target else "MISSED"))
-        rows.append(f"| {name} | {fast:,.0f} | {slow:,.0f} | {ratio:.2f}x | {fast * 0.02:,.1f} | {verdict} |")
+        then = f" {old:,.0f} | {gain:.2f}x |" if old is not None else ""
+        rows.append(f"| {name} | {fast:,.0f} | {slow:,.0f} | {ratio:.2f}x |{then} {fast * 0.02:,.1f} | {verdict} |")
         print(rows[-1], flush=True)
     save_table(rows, "sim_speed")
 

@@ -8,6 +8,7 @@ normal force and the field-magnitude gradient that set rolling resistance and ed
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -57,12 +58,18 @@ class CoilActuation:
         # Compiled path (physics.kernels): drive() writes into these buffers and returns the same Drive.
         self._kernels = kernels.kernels() if self._fused and kernels.compiled() else None
         if self._kernels is not None:
-            nb = len(world.c)
-            self._buf_force, self._buf_fz = np.zeros((nb, 2)), np.zeros(nb)
-            self._buf_normal, self._buf_grad = np.zeros(nb), np.zeros((nb, 2))
-            self._ball_weight = self._weight if world.all_balls else np.zeros(nb)
-            self._scratch = np.zeros((self._kernels.SCRATCH_ROWS, nb))
-            self._buf_drive = Drive(self._buf_force, self._no_torque, self._buf_normal, self._buf_grad)
+            nb, n, m = len(world.c), world.n, len(self._coils)
+            self._coils_t = np.zeros((2, m))  # m, the powered coils' centres first (compact_gains)
+            self._active_gain = np.zeros(m)
+            self._m_active = 0
+            # per magnetic ball c, d, offset; per body weight and free-ball flag (physics.compiled's tables)
+            self._ball_table = np.ascontiguousarray(np.column_stack([world.c, world.d, world.offset]))
+            self._body_table = np.ascontiguousarray(np.stack([self._weight, world.is_ball.astype(np.float64)]))
+            self._mvec, self._msca = np.zeros((3, nb, 2)), np.zeros((2, nb))
+            self._buf_drive = Drive(np.zeros((n, 2)), np.zeros(n), np.zeros(n), np.zeros((n, 2)))
+            self._start = Drive(np.zeros((n, 2)), np.zeros(n), np.zeros(n), np.zeros((n, 2)))
+            self._ball_force, self._ball_fz = np.zeros((nb, 2)), np.zeros(nb)
+            self._ball_normal, self._ball_grad, self._ball_weight = np.zeros(nb), np.zeros((nb, 2)), np.zeros(nb)
 
     @property
     def compiled(self) -> bool:
@@ -73,8 +80,9 @@ class CoilActuation:
         """Currents (M,) in amperes, already saturated to each coil's range."""
         self.currents = np.split(currents, self.split) if len(self.split) else [currents]
         if self._kernels is not None:
-            self._gain = np.empty(len(self._coils))
-            self._kernels.field_gain(np.ascontiguousarray(currents, dtype=np.float64), self._gain)
+            self._gain = np.empty(len(self._coils))  # a new array: engines keep the previous one to compare
+            self._m_active = self._kernels.compact_gains(np.ascontiguousarray(currents, dtype=np.float64),
+                                                         self._coils, self._gain, self._coils_t, self._active_gain)
             return
         self._gain = field_gain(currents)
         self._cg2 = self.world.c[:, None] * (self._gain * self._gain)[None, :] if self._fused else None
@@ -97,9 +105,13 @@ class CoilActuation:
     def magnetic_force(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
         """(n, 2) planar coil force on each body, N (no resistances)."""
         w = self.world
-        mag = w.magnetic_positions(positions, angles)
         if self._kernels is not None:
-            return w.gather(self._compiled_force(mag).copy())
+            d = self._start
+            self._kernels.coil_bodies(positions, angles, w.all_balls, False, self._coils_t, self._active_gain,
+                                      self._m_active, self._ball_table, w.owner, self._body_table, self._mvec,
+                                      self._msca, d.force, d.torque, d.normal, d.grad_b)
+            return d.force.copy()
+        mag = w.magnetic_positions(positions, angles)
         if self._fused:
             return w.gather(coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)[0])
         force = sum(a.force_function(mag, a.positions, i, w.c, w.d, False).force
@@ -115,34 +127,41 @@ class CoilActuation:
             return self.magnetic_force(positions, angles), np.zeros(w.n)
         mag = w.magnetic_positions(positions, angles)
         if self._kernels is not None:
-            force, fz = self._compiled_force(mag).copy(), self._buf_fz
+            force, fz = self._compiled_force(mag).copy(), self._ball_fz
         else:
             force, fz, _ = coil_drive(mag, self._coils, self._gain, w.c, w.d, False, self._cg2)
         return w.gather(force), w.gather(np.abs(fz) / w.d)
 
     def _compiled_force(self, mag: FloatArray) -> FloatArray:
-        """Planar force (B, 2) N (and F_z into its buffer) by the compiled kernel, without the field; the
-        returned array is the drive's buffer, overwritten by the next call."""
+        """Planar force (B, 2) N on the magnetic balls at ``mag`` (and F_z into its buffer) by the compiled
+        kernel, without the field; the returned array is a buffer, overwritten by the next call."""
         w = self.world
-        self._kernels.coil_drive(mag, self._coils, self._gain, w.c, w.d, self._ball_weight, False, self._buf_force,
-                                 self._buf_fz, self._buf_normal, self._buf_grad, self._scratch)
-        return self._buf_force
+        self._kernels.coil_drive(mag, self._coils_t, self._active_gain, self._m_active, w.c, w.d, self._ball_weight,
+                                 False, self._ball_force, self._ball_fz, self._ball_normal, self._ball_grad)
+        return self._ball_force
+
+    def kernel_inputs(self) -> tuple[Any, ...]:
+        """What :func:`magman_env.physics.compiled.substep` needs of the coils on the compiled path, for the
+        present action: powered coils (2, M) m, their gains, their count, the balls' and bodies' tables, the
+        magnetic balls' scratch and the Drive its results go into (the one :meth:`drive` returns)."""
+        return (self._coils_t, self._active_gain, self._m_active, self._ball_table, self.world.owner,
+                self._body_table, self._mvec, self._msca, self._buf_drive)
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
         """Forces of all coils on all bodies at this configuration.
 
-        On the compiled path (:attr:`compiled`) of a world of free balls the Drive and its arrays are the
-        same objects at every call, overwritten by the next one: copy what must outlive it.
+        On the compiled path (:attr:`compiled`) the Drive and its arrays are the same objects at every call,
+        overwritten by the next one: copy what must outlive it.
         """
         w = self.world
-        mag = w.magnetic_positions(positions, angles)
         if self._kernels is not None:
-            self._kernels.coil_drive(mag, self._coils, self._gain, w.c, w.d, self._ball_weight, self.with_eddy,
-                                     self._buf_force, self._buf_fz, self._buf_normal, self._buf_grad,
-                                     self._scratch)
-            if w.all_balls:
-                return self._buf_drive
-            return self._assemble(angles, self._buf_force, self._buf_fz, self._buf_grad)
+            d = self._buf_drive
+            self._kernels.coil_bodies(positions, angles, w.all_balls, self.with_eddy, self._coils_t,
+                                      self._active_gain, self._m_active, self._ball_table, w.owner,
+                                      self._body_table, self._mvec, self._msca, d.force, d.torque, d.normal,
+                                      d.grad_b)
+            return d
+        mag = w.magnetic_positions(positions, angles)
         if self._fused:
             force, fz, grad_or_none = coil_drive(mag, self._coils, self._gain, w.c, w.d, self.with_eddy,
                                                  self._cg2)
@@ -195,10 +214,16 @@ class ForceActuation:
         self._weight = world.gravity_mass * GRAVITY
         self.forces = np.zeros((world.n, 2))
         self._drive: Drive | None = None
+        # Compiled path (physics.kernels): drive() fills these buffers (the same Drive arrays every step).
+        self._kernels = kernels.kernels() if kernels.compiled() else None
+        if self._kernels is not None:
+            self._free = world.is_ball.astype(np.float64)
+            self._no_torque = np.zeros(world.n)
+            self._normal, self._grad = np.zeros(world.n), np.zeros((world.n, 2))
 
     def set_action(self, forces: FloatArray) -> None:
         """Forces (n, 2) in newtons, already saturated."""
-        self.forces = forces
+        self.forces = forces if self._kernels is None else np.ascontiguousarray(forces, dtype=np.float64)
         self._drive = None
 
     def magnetic_force(self, positions: FloatArray, angles: FloatArray) -> FloatArray:
@@ -206,7 +231,12 @@ class ForceActuation:
         return self.forces
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
-        """The same drive at every sub-step of the control step (the force is held constant)."""
+        """The same drive at every sub-step of the control step (the force is held constant). On the compiled
+        path its normal and grad|B| arrays are reused by the next control step's drive."""
+        if self._drive is None and self._kernels is not None:
+            self._kernels.force_drive(self.forces, self._free, self._c, self._d, self._weight, self.distance,
+                                      self._normal, self._grad)
+            self._drive = Drive(self.forces, self._no_torque, self._normal, self._grad)
         if self._drive is None:
             forces = self.forces
             mag = np.hypot(forces[:, 0], forces[:, 1])

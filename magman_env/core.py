@@ -25,16 +25,17 @@ Task hooks, and when each runs (each has one job; only the two marked *state* ma
 - ``_task_outcome(terms)``: reads only: (terminated, is_success) from this step's terms; per-episode
   baselines are in :attr:`MagManEnv.initial_terms` (the terms at reset, see :meth:`MagManEnv.improved`).
 - ``_task_scene()``: reads only: the task's part of the :class:`~magman_env.scene.Scene` (goals, desired
-  forces, groups, density target), once per reset and step.
+  forces, groups, density target), at most once per reset and step: when ``env.scene`` is first read after it.
 
 Order in ``reset``: placement -> ``_task_reset`` -> ``_task_update`` -> measurement (``_task_columns``) ->
-terms (``_reward_context``) -> ``_task_outcome`` -> ``_task_scene``. In ``step``: action -> physics ->
-``_task_update`` -> measurement -> terms -> ``_task_outcome`` -> ``_task_scene``. Reset's ``info`` carries
+terms (``_reward_context``) -> ``_task_outcome`` (-> ``_task_scene``). In ``step``: action -> physics ->
+``_task_update`` -> measurement -> terms -> ``_task_outcome`` (-> ``_task_scene``). Reset's ``info`` carries
 the initial reward terms (computed with the idle action).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any, ClassVar
 
@@ -50,6 +51,7 @@ from magman_env.config import merge_config, platform_defaults
 from magman_env.engines import Engine, KinematicEngine, RigidEngine
 from magman_env.layout import ABSENT, POSITION_COLUMNS, VELOCITY_COLUMNS, ObservationLayout
 from magman_env.palette import rotate
+from magman_env.physics import kernels
 from magman_env.physics.constants import (
     CONTROL_PERIOD,
     FORCES_PHYSICS_DT,
@@ -196,6 +198,9 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.action_space = self._make_action_space()
         self._low = self.action_space.low.astype(np.float64)
         self._high = self.action_space.high.astype(np.float64)
+        self._action_shape = tuple(self.action_space.shape)
+        self._bounds_flat = (self._low.reshape(-1), self._high.reshape(-1))
+        self._saturate = kernels.kernels().saturate if kernels.compiled() else None
         self._upper = np.array([self.width, self.height])
         columns = POSITION_COLUMNS + (VELOCITY_COLUMNS if c["share_velocity"] else ()) + tuple(self.task_columns)
         frame = ObservationLayout.frame(self.n_total, columns)
@@ -512,7 +517,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         terms = self._reward_terms(self._last_action)
         self.initial_terms = dict(terms)
         info = self._info(self._task_outcome(terms)[1], terms)
-        self.scene = self._make_scene()
+        self._scene_due()
         if self.render_mode == "human":
             self.render()
         elif self.render_mode == "rerun":
@@ -536,7 +541,15 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     # --- step --------------------------------------------------------------------------------------
     def validate_action(self, action: Any) -> FloatArray:
-        """The action as float64 saturated to the action space (:func:`checked_action`, then clipped)."""
+        """The action as float64 saturated to the action space (:func:`checked_action`, then clipped). On the
+        compiled path an array of the right shape and a real dtype is checked and clipped in one kernel
+        (``saturate``); anything else, and any NaN or inf, goes through :func:`checked_action`."""
+        if self._saturate is not None:
+            raw = np.asarray(action)
+            if raw.shape == self._action_shape and raw.dtype.kind in ACTION_KINDS:
+                a = raw.astype(np.float64)  # a copy, clipped in place
+                if self._saturate(a.reshape(-1), *self._bounds_flat):
+                    return a
         return np.minimum(np.maximum(checked_action(action, self.action_space.shape), self._low), self._high)
 
     def _apply(self, action: FloatArray) -> None:
@@ -550,7 +563,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         spread evenly, so sum over objects of |a_i|^2 is the sum of squared currents)."""
         if self.coils_mode:
             n = len(self.active_idx)
-            return np.broadcast_to(action / np.sqrt(n), (n, action.size))
+            return (action / math.sqrt(n))[None, :].repeat(n, axis=0)
         return action.reshape(self.n_total, 2)[self.active_idx]
 
     def step(self, action: Any):  # type: ignore[override]
@@ -559,8 +572,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         coil_forces = self.engine.step(self.actuation, CONTROL_PERIOD)
         self._steps += 1
         self._last_action = a
-        forces = np.full((self.n_total, 2), ABSENT)
-        forces[self.active_idx] = coil_forces
+        if len(self.active_idx) == self.n_total:
+            forces = np.array(coil_forces, dtype=np.float64)  # a copy: the engine's array is its own
+        else:
+            forces = np.full((self.n_total, 2), ABSENT)
+            forces[self.active_idx] = coil_forces
         self._last_coil_forces = forces
         self._task_update()
         self._delay.push(self._measure(), a)
@@ -569,7 +585,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         reward = weighted_sum(terms, self.reward_weights) if self.reward_fn is not None else 0.0
         terminated, success = self._task_outcome(terms)
         info = self._info(success, terms)
-        self.scene = self._make_scene()
+        self._scene_due()
         if self.render_mode == "human":
             self.render()
         elif self.render_mode == "rerun":
@@ -702,6 +718,26 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.start_std = None if std is None else float(std)
 
     # --- scene -------------------------------------------------------------------------------------
+    @property
+    def scene(self) -> Scene | None:
+        """This step's :class:`~magman_env.scene.Scene` (None before the first reset). Built at its first
+        read after each reset and step, from the state that step left (nothing changes it before the next),
+        so an env whose scene nobody reads does not pay for its copies."""
+        if self._scene is None and self._scene_pending:
+            self._scene = self._make_scene()
+            self._scene_pending = False
+        return self._scene
+
+    @scene.setter
+    def scene(self, value: Scene | None) -> None:
+        self._scene = value
+        self._scene_pending = False
+
+    def _scene_due(self) -> None:
+        """A reset or step has ended: the scene is this one's, built when first read (:attr:`scene`)."""
+        self._scene = None
+        self._scene_pending = True
+
     def _make_scene(self) -> Scene:
         """This step's :class:`~magman_env.scene.Scene`: the platform's part and the task's (``_task_scene``)."""
         idx = self.active_idx

@@ -28,9 +28,10 @@ FloatArray = NDArray[np.float64]
 def noisy_positions(true: FloatArray, mean: float, std: float, upper: FloatArray,
                     rng: np.random.Generator) -> FloatArray:
     """true + N(mean, std) per coordinate, clipped to [0, upper]; metres. No draw when both are zero."""
+    # np.minimum(np.maximum(.)) is np.clip's arithmetic without its Python-level dispatch (microseconds a call)
     if std == 0.0 and mean == 0.0:
-        return np.clip(true, 0.0, upper)
-    return np.clip(true + rng.normal(mean, std, size=true.shape), 0.0, upper)
+        return np.minimum(np.maximum(true, 0.0), upper)
+    return np.minimum(np.maximum(true + rng.normal(mean, std, size=true.shape), 0.0), upper)
 
 
 class DelayLine:

@@ -13,6 +13,9 @@ Two laws (``kinematic_law``):
   i_m in amperes (attracting, as the coils do; the printed sign would repel), K = SEED_KINEMATIC_GAIN, and
   the displacement's length clipped to KINEMATIC_MAX_STEP. The rule is singular over a coil: a ball there
   hops around it, as in the source. Forces mode has no such rule and uses the requested force either way.
+
+On the compiled path (:mod:`magman_env.physics.kernels`) the model's law and forces mode move the balls in one
+kernel (:func:`magman_env.physics.compiled.kinematic_move`, the same arithmetic).
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import numpy as np
 
 from magman_env.actuation import Actuation, CoilActuation
 from magman_env.engines.base import Engine
+from magman_env.physics import kernels
 from magman_env.physics.constants import KINEMATIC_GAIN, KINEMATIC_MAX_STEP, SEED_KINEMATIC_GAIN
 from magman_env.world import World
 
@@ -43,6 +47,9 @@ class KinematicEngine(Engine):
         r = world.radius[:, None]
         self._low = np.broadcast_to(r, (world.n, 2)).copy()
         self._high = np.stack([width - world.radius, height - world.radius], axis=1)
+        # compiled path (physics.kernels): the move of the model's law (and of forces mode) in one kernel
+        self._kernels = kernels.kernels() if kernels.compiled() else None
+        self._no_stiffness = np.zeros(world.n)
 
     def displacement(self, actuation: Actuation) -> tuple[np.ndarray, np.ndarray]:
         """(n, 2) displacement of this step, m, and the force it answers, N."""
@@ -62,6 +69,18 @@ class KinematicEngine(Engine):
         return step * scale[:, None], force
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
+        coils = isinstance(actuation, CoilActuation)
+        if self._kernels is not None and (not coils or self.law == "model"):
+            if coils:
+                force, stiffness = actuation.force_and_stiffness(self.positions, self.angles)
+            else:
+                force, stiffness = actuation.magnetic_force(self.positions, self.angles), self._no_stiffness
+            new, velocity = np.empty((self.world.n, 2)), np.empty((self.world.n, 2))
+            self._kernels.kinematic_move(self.positions, force, stiffness, coils, self.gain, self._low, self._high,
+                                         duration, new, velocity)
+            self.positions, self.velocities = new, velocity
+            self.time += duration
+            return force
         step, force = self.displacement(actuation)
         new = np.minimum(np.maximum(self.positions + step, self._low), self._high)
         self.velocities = (new - self.positions) / duration

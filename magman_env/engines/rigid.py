@@ -28,6 +28,10 @@ State moves in and out of pymunk through ``pymunk.batch``; nothing loops in Pyth
 Two implementations of the same arithmetic: the compiled kernels of :mod:`magman_env.physics.kernels`
 (default; every per-body array of a sub-step in buffers the engine owns, written in place) and the numpy
 code of :meth:`RigidEngine._advance` (``MAGMAN_KERNELS=numpy``), which tests/test_kernels.py compares them to.
+On the compiled path a fixed-step sub-step is one compiled call (:func:`magman_env.physics.compiled.substep`:
+read back pymunk's state, the drive at the midpoint, the velocity update, the motion record; no allocation)
+between pymunk's C functions, called directly (:class:`_BatchIO`); custom force laws and the error-controlled
+steps call the kernels one by one (:meth:`RigidEngine._substeps_compiled`, :meth:`RigidEngine._step_adaptive`).
 """
 
 from __future__ import annotations
@@ -73,10 +77,15 @@ def _material(shape: pymunk.Shape, restitution: float, friction: float, kind: in
     shape.collision_type = kind
 
 
+# Every shape of a ball has the balls' material and every shape of a polygon the polygons' (_material), so the
+# higher restitution of a ball-polygon contact is one number: what max(a.elasticity, b.elasticity) ** 2 of the
+# two stored values gives (reading the shapes back at every contact cost more than the rest of a sub-step).
+BALL_POLYGON_RESTITUTION = max(math.sqrt(BALL_RESTITUTION), math.sqrt(POLYGON_RESTITUTION)) ** 2
+
+
 def _higher_restitution(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
     """Mixed-material contacts use the higher restitution of the two (model.md 5)."""
-    a, b = arbiter.shapes
-    arbiter.restitution = max(a.elasticity, b.elasticity) ** 2
+    arbiter.restitution = BALL_POLYGON_RESTITUTION
 
 
 def _polygon_against_wall(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
@@ -89,6 +98,103 @@ def _columns(fields: pb.BodyFields) -> tuple[int, dict[pb.BodyFields, int]]:
     layout = pb.get_body_layout(fields)
     names = [pb.BodyFields.POSITION, pb.BodyFields.ANGLE, pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY]
     return layout.float_stride, {f: layout[f][0] for f in names if f in fields}
+
+
+class _BatchIO:
+    """Velocities into and state out of pymunk through the C functions behind ``pymunk.batch``, with their
+    call records built once (``pymunk.batch``'s functions build them, and a cffi buffer, at every call: at
+    20 bodies that costs more than the copying). ``state`` is a numpy view of pymunk's own record array,
+    filled in place by :meth:`read`: the array only grows when a read has more to store than it holds, and
+    every read stores the same bodies, so after the first one it stays where it is (checked by :meth:`check`
+    once per control step). :meth:`step` is ``Space.step`` without its Python bookkeeping, which has
+    nothing to do here (our collision handlers add or remove nothing); the space's first step and any step
+    with something to add, remove or call back go through ``Space.step``.
+
+    Raises ``AttributeError`` or ``ImportError`` where pymunk's internals differ from those of pymunk 7.4
+    (constraints.txt; the engine then uses ``pymunk.batch``)."""
+
+    def __init__(self, space: pymunk.Space, motion: pb.Buffer, count: int) -> None:
+        from pymunk._chipmunk_cffi import ffi, lib
+
+        self._ffi, self._lib, self.space, self._ptr = ffi, lib, space, space._space
+        self._get = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
+        self._set = ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched")
+        self._buffer = pb.Buffer()
+        self._read_rec = self._record(_STATE, self._buffer)
+        self._motion = motion
+        self._write_rec = self._record(_MOTION, motion)
+        self._floats = self._buffer._float_arr
+        self._out = motion._float_arr
+        self._count = count
+        for name in ("_bodies_to_check", "_add_later", "_remove_later", "_post_step_callbacks", "_locked"):
+            getattr(space, name)
+        self.read()
+        self.check()
+
+    def _record(self, fields: pb.BodyFields, buffer: pb.Buffer) -> object:
+        rec = self._ffi.new("pmBatchedData *")
+        rec.fields = fields.value
+        rec.floatArray = buffer._float_arr
+        rec.intArray = buffer._int_arr
+        return rec
+
+    def check(self) -> None:
+        """Rebuild :attr:`state` if pymunk's record array moved (it does not after the first read)."""
+        if getattr(self, "_at", None) != self._floats.arr:
+            self._at = self._floats.arr
+            self.state = np.frombuffer(self._ffi.buffer(self._floats.arr, 8 * self._count), dtype=np.float64)
+
+    def read(self) -> None:
+        """Position, angle, velocity and angular velocity of every body into :attr:`state` (in place)."""
+        self._floats.num = 0
+        self._buffer._int_arr.num = 0
+        self._lib.cpSpaceEachBody(self._ptr, self._get, self._read_rec)
+
+    def write(self) -> None:
+        """The motion buffer's velocities and angular velocities into every body."""
+        num = self._out.num
+        self._out.num = 0
+        self._lib.cpSpaceEachBody(self._ptr, self._set, self._write_rec)
+        self._out.num = num
+
+    def advance(self, dt: float) -> None:
+        """:meth:`write`, :meth:`step` and :meth:`read` in one call (one sub-step's exchange with pymunk)."""
+        lib, ptr, out, space = self._lib, self._ptr, self._out, self.space
+        num = out.num
+        out.num = 0
+        lib.cpSpaceEachBody(ptr, self._set, self._write_rec)
+        out.num = num
+        if space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later \
+                or space._post_step_callbacks:
+            self.step(dt)
+        else:
+            space._locked = True
+            try:
+                lib.cpSpaceStep(ptr, dt)
+            finally:
+                space._locked = False
+            if space._add_later or space._remove_later or space._post_step_callbacks:
+                raise RuntimeError("a collision handler changed the space during a step; RigidEngine's direct "
+                                   "step does not handle that")
+        self._floats.num = 0
+        self._buffer._int_arr.num = 0
+        lib.cpSpaceEachBody(ptr, self._get, self._read_rec)
+
+    def step(self, dt: float) -> None:
+        """``space.step(dt)``."""
+        space = self.space
+        if space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later \
+                or space._post_step_callbacks:
+            space.step(dt)
+            return
+        space._locked = True
+        try:
+            self._lib.cpSpaceStep(self._ptr, dt)
+        finally:
+            space._locked = False
+        if space._add_later or space._remove_later or space._post_step_callbacks:
+            raise RuntimeError("a collision handler changed the space during a step; RigidEngine's direct "
+                               "step does not handle that")
 
 
 class RigidEngine(Engine):
@@ -148,6 +254,7 @@ class RigidEngine(Engine):
                                                         pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY))
         self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
         self._kernels = kernels.kernels() if kernels.compiled() else None
+        self._io: _BatchIO | None = None  # pymunk's C functions (compiled path; see _init_compiled)
         if self._kernels is not None:
             self._init_compiled()
 
@@ -232,8 +339,23 @@ class RigidEngine(Engine):
         self._k_out = [np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2)), np.zeros(n)]  # v_end, w_end, v_avg, w_avg
         self._k_vw = [np.zeros((n, 2)), np.zeros(n)]  # carried end velocities
         self._k_gprev = np.zeros((n, 2))
+        k = self._kernels
+        self._vec, self._sca = np.zeros((k.VEC_ROWS, n, 2)), np.zeros((k.SCA_ROWS, n))  # the fused sub-step's state
+        # stand-ins for the coils' inputs where the drive does not depend on the pose (forces mode)
+        self._no_coils = (np.zeros((2, 0)), np.zeros(0), 0, np.zeros((0, 4)), np.zeros(0, dtype=np.intp),
+                          np.zeros((2, n)), np.zeros((3, 0, 2)), np.zeros((2, 0)))
+        try:
+            self._io = _BatchIO(self.space, self._out, self._n_rows * self._stride)
+        except (AttributeError, ImportError):  # another pymunk: pymunk.batch's functions
+            self._io = None
 
     # --- dynamics ----------------------------------------------------------------------------------
+    def _same(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """``np.array_equal`` of two gain vectors (compiled: numpy's costs microseconds at 64 entries)."""
+        if self._kernels is not None and a.dtype == b.dtype == np.float64 and a.ndim == b.ndim == 1:
+            return bool(self._kernels.same_values(a, b))
+        return bool(np.array_equal(a, b))
+
     def _fastest(self, duration: float, force: np.ndarray) -> float:
         """max over bodies of |v| + |F| / m duration, m/s: the fastest a body can move over the step."""
         if self._kernels is not None:
@@ -262,10 +384,11 @@ class RigidEngine(Engine):
         v, w = self.velocities, self.angular_velocities
         moves = isinstance(actuation, CoilActuation)  # forces mode: the drive does not depend on the pose
         # grad|B| at the previous sub-step's midpoint, while the currents (so the field) are unchanged
-        same_field = moves and self._gain_prev is not None and np.array_equal(self._gain_prev, actuation.gain)
+        same_field = moves and self._gain_prev is not None and self._same(self._gain_prev, actuation.gain)
         g_prev = self._g_prev if same_field and self._dt_prev == dt else None
         if self._kernels is not None:
-            g_prev = self._substeps_compiled(actuation, n, dt, moves, g_prev)
+            fused = self._io is not None and (not moves or actuation.compiled)
+            g_prev = (self._substeps_fused if fused else self._substeps_compiled)(actuation, n, dt, moves, g_prev)
             if moves:
                 self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, dt
             self.time += duration
@@ -351,7 +474,7 @@ class RigidEngine(Engine):
         if self._may_touch(duration, start_force):
             h_cap = min(h_cap, duration / min(CONTACT_SUBSTEPS, self.max_substeps))
         h = min(self._h_next if self._h_next is not None else self.dt, h_cap)
-        same_field = self._gain_prev is not None and np.array_equal(self._gain_prev, actuation.gain)
+        same_field = self._gain_prev is not None and self._same(self._gain_prev, actuation.gain)
         g_prev = self._g_prev if same_field else None
         h_prev = self._dt_prev
         pos, ang = self.positions.copy(), self.angles.copy()
@@ -430,6 +553,41 @@ class RigidEngine(Engine):
             self.angular_velocities = w.copy()
         self.last_substeps, self.last_rejected = accepted, rejected
         self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, h_prev
+
+    def _substeps_fused(self, actuation: Actuation, n: int, dt: float, moves: bool,
+                        g_prev: np.ndarray | None) -> np.ndarray | None:
+        """:meth:`_substeps_compiled` with each sub-step's arithmetic in one compiled call
+        (:func:`magman_env.physics.compiled.substep`: the last sub-step's state read back from pymunk, the
+        drive at the midpoint, the end and mean velocities, the motion record) and pymunk driven through
+        :class:`_BatchIO`; the same scheme and arithmetic. Returns grad|B| at the last sub-step's midpoint
+        (a new array) in coils mode, else None."""
+        k, io = self._kernels, self._io
+        vec, sca = self._vec, self._sca
+        use_prev = g_prev is not None
+        k.load_state(self.positions, self.angles, self.velocities, self.angular_velocities,
+                     g_prev if use_prev else self._k_gprev, use_prev, vec, sca)
+        if moves:
+            coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = actuation.kernel_inputs()
+        else:
+            drive = actuation.drive(self.positions, self.angles)
+            coils_t, gain, m_active, balls, owner, bodies, mvec, msca = self._no_coils
+        force, torque, normal, grad = drive.force, drive.torque, drive.normal, drive.grad_b
+        io.check()
+        rec, stride, rows, cols = io.state, self._stride, self._rows, self._k_cols
+        all_balls, eddy, body, motion, vcol, wcol = (self._all_balls, self.with_eddy, self._body, self._motion,
+                                                     self._k_vcol, self._k_wcol)
+        for s in range(n):
+            k.substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t,
+                      gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion,
+                      vcol, wcol)
+            use_prev = use_prev or moves
+            io.advance(dt)
+        k.gather_rows(rec, stride, rows, cols, vec, sca)
+        self.positions, self.angles = vec[k.V_POS].copy(), sca[k.S_ANG].copy()
+        self.velocities = vec[k.V_V].copy()
+        if not all_balls:
+            self.angular_velocities = sca[k.S_W].copy()
+        return vec[k.V_GPREV].copy() if moves else None
 
     def _substeps_compiled(self, actuation: Actuation, n: int, dt: float, moves: bool,
                            g_prev: np.ndarray | None) -> np.ndarray | None:

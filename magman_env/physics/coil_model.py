@@ -214,7 +214,7 @@ def _coil_drive_compiled(balls: FloatArray, coils: FloatArray, gain: FloatArray,
     n = balls.shape[0]
     force, fz, normal = np.empty((n, 2)), np.empty(n), np.empty(n)
     grad = np.empty((n, 2))
-    k = kernels.kernels()
-    k.coil_drive(balls, _f64(coils), _f64(gain), c, d, np.zeros(n), with_field, force, fz, normal, grad,
-                 np.empty((k.SCRATCH_ROWS, n)))
+    gain = _f64(gain)
+    kernels.kernels().coil_drive(balls, _f64(coils.T), gain, len(gain), c, d, np.zeros(n), with_field, force, fz,
+                                 normal, grad)
     return force, fz, grad if with_field else None

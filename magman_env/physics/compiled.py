@@ -1,6 +1,10 @@
 """The numba kernels behind :mod:`magman_env.physics.kernels` (imported, so compiled or loaded from numba's
 cache, on first use only). Each is a loop over balls (and coils) that writes into arrays its caller owns.
 
+The coil sums (:func:`_force_sums`, :func:`_field_sums`) may reorder their additions (``SUM_FASTMATH``) so
+that they vectorise; everything else keeps the numpy path's order of operations. :func:`substep` is one whole
+sub-step of the rigid engine's fixed scheme up to pymunk, on the engine's state arrays (rows ``V_*``, ``S_*``).
+
 Units are SI throughout (m, s, N, T, A).
 """
 
@@ -32,80 +36,118 @@ def field_gain(currents: np.ndarray, out: np.ndarray) -> None:
         out[m] = _gain(currents[m])
 
 
-SCRATCH_ROWS = 14  # rows of coil_drive's scratch array
+# Only the order of the coil sums and fused multiply-adds may change: the coils' sums vectorise (four coils a
+# SIMD lane) and the results differ from the ordered sums by rounding (~1e-16 of their size); no flag that
+# assumes finite numbers or changes a division or a square root.
+SUM_FASTMATH = {"reassoc", "contract", "nsz"}
+
+
+@njit(cache=True, fastmath=SUM_FASTMATH, error_model="numpy")
+def _force_sums(x: float, y: float, d2: float, cx: np.ndarray, cy: np.ndarray, gain: np.ndarray,
+                m_active: int) -> tuple[float, float, float]:
+    """sum_m f_m^2 / s_m^3 and its first moments in dx, dy over the first ``m_active`` coils at (cx, cy)
+    (without c)."""
+    ws = wx = wy = 0.0
+    for m in range(m_active):
+        g = gain[m]
+        dx = x - cx[m]
+        dy = y - cy[m]
+        inv_s = 1.0 / (dx * dx + dy * dy + d2)
+        w = g * g * (inv_s * inv_s * inv_s)
+        ws += w
+        wx += w * dx
+        wy += w * dy
+    return ws, wx, wy
+
+
+@njit(cache=True, fastmath=SUM_FASTMATH, error_model="numpy")
+def _field_sums(x: float, y: float, d2: float, cx: np.ndarray, cy: np.ndarray, gain: np.ndarray, m_active: int
+                ) -> tuple[float, float, float, float, float, float, float, float, float, float, float]:
+    """The force sums of :func:`_force_sums` and the field's (without a): hsum = sum f / s^1.5, (bx, by) =
+    sum f / s^1.5 (dx, dy) and the sums of q = 3 f / s^2.5 times dx dx, dx dy, dy dy, dx, dy."""
+    ws = wx = wy = hs = bx = by = sxx = sxy = syy = sx = sy = 0.0
+    for m in range(m_active):
+        g = gain[m]
+        dx = x - cx[m]
+        dy = y - cy[m]
+        inv_s = 1.0 / (dx * dx + dy * dy + d2)
+        s15 = inv_s * math.sqrt(inv_s)
+        w = g * g * (s15 * s15)
+        ws += w
+        wx += w * dx
+        wy += w * dy
+        h = g * s15
+        hs += h
+        bx += h * dx
+        by += h * dy
+        q = 3.0 * h * inv_s
+        qx = q * dx
+        qy = q * dy
+        sxx += qx * dx
+        sxy += qx * dy
+        syy += qy * dy
+        sx += qx
+        sy += qy
+    return ws, wx, wy, hs, bx, by, sxx, sxy, syy, sx, sy
 
 
 @njit(cache=True, error_model="numpy")
-def coil_drive(balls: np.ndarray, coils: np.ndarray, gain: np.ndarray, c: np.ndarray, d: np.ndarray,
-               weight: np.ndarray, with_field: bool, force: np.ndarray, fz: np.ndarray, normal: np.ndarray,
-               grad: np.ndarray, scratch: np.ndarray) -> None:
+def coil_drive(balls: np.ndarray, coils_t: np.ndarray, gain: np.ndarray, m_active: int, c: np.ndarray,
+               d: np.ndarray, weight: np.ndarray, with_field: bool, force: np.ndarray, fz: np.ndarray,
+               normal: np.ndarray, grad: np.ndarray) -> None:
     """Planar force (N, 2) N, vertical force (N,) N, normal force weight + |F_z| (N,) N and grad |B| (N, 2)
-    T/m of coils with gains ``gain`` on balls (model.md 2-3), into the given arrays.
+    T/m of the first ``m_active`` coils of ``coils_t`` ((2, M) m, x row and y row) with gains ``gain`` on
+    ``balls`` (model.md 2-3), into the given arrays.
 
     grad |B| = J^T B / |B| with J^T B = hsum B_xy - (S B_xy + d Bz S_1), h_m = a f_m / s_m^1.5, q_m = 3 h_m /
-    s_m, S = sum_m q_m r_m r_m^T, S_1 = sum_m q_m r_m. Coils with zero gain add nothing and are skipped.
-    The loop over coils is outside, the loop over balls inside with per-ball sums in ``scratch``
-    (SCRATCH_ROWS, N): the inner loops have no reduction and compile to SIMD (the field's sums take a second
-    inner loop; one loop with all sums does not vectorise). ``grad`` is untouched when ``with_field`` is False.
+    s_m, S = sum_m q_m r_m r_m^T, S_1 = sum_m q_m r_m. Coils with zero gain add nothing: callers pass the
+    powered ones first (:func:`compact_gains`), or all of them. One loop over balls, the coils' sums inside
+    (:func:`_force_sums`, :func:`_field_sums`). ``grad`` is untouched when ``with_field`` is False.
     """
-    nb = balls.shape[0]
-    x, y, d2 = scratch[0], scratch[1], scratch[2]
-    ws, wx, wy, hs, bx, by = scratch[3], scratch[4], scratch[5], scratch[6], scratch[7], scratch[8]
-    sxx, sxy, syy, sx, sy = scratch[9], scratch[10], scratch[11], scratch[12], scratch[13]
-    for n in range(nb):
-        x[n] = balls[n, 0]
-        y[n] = balls[n, 1]
-        d2[n] = d[n] * d[n]
-        for k in range(3, SCRATCH_ROWS):
-            scratch[k, n] = 0.0
-    for m in range(coils.shape[0]):
-        g = gain[m]
-        if g == 0.0:
+    cx, cy = coils_t[0], coils_t[1]
+    for n in range(balls.shape[0]):
+        x, y, dn = balls[n, 0], balls[n, 1], d[n]
+        cn = c[n]
+        if not with_field:
+            ws, wx, wy = _force_sums(x, y, dn * dn, cx, cy, gain, m_active)
+            force[n, 0] = cn * wx
+            force[n, 1] = cn * wy
+            fz[n] = cn * dn * ws
+            normal[n] = weight[n] + abs(fz[n])
             continue
-        cx, cy = coils[m, 0], coils[m, 1]
-        g2, ga = g * g, FIELD_A * g
-        for n in range(nb):
-            dx = x[n] - cx
-            dy = y[n] - cy
-            inv_s = 1.0 / (dx * dx + dy * dy + d2[n])
-            s15 = inv_s * math.sqrt(inv_s)
-            w = c[n] * g2 * s15 * s15
-            ws[n] += w
-            wx[n] += w * dx
-            wy[n] += w * dy
-            if with_field:
-                h = ga * s15
-                hs[n] += h
-                bx[n] += h * dx
-                by[n] += h * dy
-        if with_field:
-            for n in range(nb):
-                dx = x[n] - cx
-                dy = y[n] - cy
-                inv_s = 1.0 / (dx * dx + dy * dy + d2[n])
-                q = 3.0 * ga * inv_s * math.sqrt(inv_s) * inv_s
-                qx = q * dx
-                qy = q * dy
-                sxx[n] += qx * dx
-                sxy[n] += qx * dy
-                syy[n] += qy * dy
-                sx[n] += qx
-                sy[n] += qy
-    for n in range(nb):
-        dn = d[n]
-        force[n, 0] = wx[n]
-        force[n, 1] = wy[n]
-        fz[n] = dn * ws[n]
-        normal[n] = weight[n] + abs(dn * ws[n])
-        if with_field:
-            bz = dn * hs[n]
-            norm = math.sqrt(bx[n] * bx[n] + by[n] * by[n] + bz * bz)
-            if norm > 0.0:
-                grad[n, 0] = (hs[n] * bx[n] - (sxx[n] * bx[n] + sxy[n] * by[n] + dn * sx[n] * bz)) / norm
-                grad[n, 1] = (hs[n] * by[n] - (sxy[n] * bx[n] + syy[n] * by[n] + dn * sy[n] * bz)) / norm
-            else:
-                grad[n, 0] = 0.0
-                grad[n, 1] = 0.0
+        ws, wx, wy, hs, bx, by, sxx, sxy, syy, sx, sy = _field_sums(x, y, dn * dn, cx, cy, gain, m_active)
+        force[n, 0] = cn * wx
+        force[n, 1] = cn * wy
+        fz[n] = cn * dn * ws
+        normal[n] = weight[n] + abs(fz[n])
+        hs *= FIELD_A
+        bx *= FIELD_A
+        by *= FIELD_A
+        bz = dn * hs
+        norm = math.sqrt(bx * bx + by * by + bz * bz)
+        if norm > 0.0:
+            grad[n, 0] = (hs * bx - FIELD_A * (sxx * bx + sxy * by + dn * sx * bz)) / norm
+            grad[n, 1] = (hs * by - FIELD_A * (sxy * bx + syy * by + dn * sy * bz)) / norm
+        else:
+            grad[n, 0] = 0.0
+            grad[n, 1] = 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def compact_gains(currents: np.ndarray, coils: np.ndarray, gain: np.ndarray, coils_t: np.ndarray,
+                  active_gain: np.ndarray) -> int:
+    """Field gains f(i) of every coil into ``gain`` (M,), and the powered coils (f != 0) first: their centres
+    into ``coils_t`` (2, M) m and their gains into ``active_gain`` (M,). Returns how many are powered."""
+    k = 0
+    for m in range(currents.shape[0]):
+        g = _gain(currents[m])
+        gain[m] = g
+        if g != 0.0:
+            coils_t[0, k] = coils[m, 0]
+            coils_t[1, k] = coils[m, 1]
+            active_gain[k] = g
+            k += 1
+    return k
 
 
 @njit(cache=True, error_model="numpy")
@@ -325,3 +367,182 @@ def substep_error(a0: np.ndarray, am: np.ndarray, a1: np.ndarray, al0: np.ndarra
         out = max(out, math.hypot(d1x, d1y), math.hypot(d2x, d2y), radius[i] * max(abs(e1), abs(e2)))
     return out
 
+
+
+# --- the fused sub-step of the rigid engine -------------------------------------------------------
+# Rows of the engine's state arrays: ``vec`` (VEC_ROWS, n, 2) and ``sca`` (SCA_ROWS, n), one row per quantity.
+V_POS, V_VEL, V_V, V_END, V_AVG, V_MID, V_GPREV = range(7)  # m; pymunk's m/s; carried, end, mean m/s; m; T/m
+VEC_ROWS = 7
+S_ANG, S_OMEGA, S_W, S_WEND, S_WAVG, S_MIDANG = range(6)  # rad; pymunk's rad/s; carried, end, mean rad/s; rad
+SCA_ROWS = 6
+# Columns of a magnetic ball's table ``balls`` (B, 4): c (N m^5), d (m), body-frame offset x, y (m).
+B_C, B_D, B_OX, B_OY = range(4)
+# Rows of the bodies' table ``bodies`` (2, n) of the coil drive: weight m g (N), 1.0 for a free ball.
+D_WEIGHT, D_FREE = range(2)
+
+
+@njit(cache=True, error_model="numpy")
+def gather_rows(rec: np.ndarray, stride: int, rows: np.ndarray, cols: np.ndarray, vec: np.ndarray,
+                sca: np.ndarray) -> None:
+    """:func:`gather_state` on the engine's state arrays: pose and velocities read back from pymunk's flat
+    record, the carried end velocities v = v_end + (pymunk's velocity - v_avg)."""
+    gather_state(rec, stride, rows, cols, vec[V_END], sca[S_WEND], vec[V_AVG], sca[S_WAVG], vec[V_POS],
+                 sca[S_ANG], vec[V_VEL], sca[S_OMEGA], vec[V_V], sca[S_W])
+
+
+@njit(cache=True, error_model="numpy")
+def coil_bodies(pos: np.ndarray, ang: np.ndarray, all_balls: bool, with_field: bool, coils_t: np.ndarray,
+                gain: np.ndarray, m_active: int, balls: np.ndarray, owner: np.ndarray, bodies: np.ndarray,
+                mvec: np.ndarray, msca: np.ndarray, force: np.ndarray, torque: np.ndarray, normal: np.ndarray,
+                grad: np.ndarray) -> None:
+    """CoilActuation.drive of bodies at pose (``pos`` (n, 2) m, ``ang`` (n,) rad) into force (n, 2) N,
+    torque (n,) N m, normal (n,) N and grad|B| (n, 2) T/m: the magnetic balls' positions, :func:`coil_drive`
+    on them, summed onto the owners with the torque of the offsets; a carried ball's normal force and field
+    are the casing's (model.md 4: zero here). ``mvec`` (3, B, 2) and ``msca`` (2, B) are scratch (the balls'
+    positions, forces and grad|B|; F_z and normal force). A world of free balls is one ball per body at the
+    body's centre (no offsets, no torque); ``torque`` is then untouched, as ``grad`` without the field."""
+    c, d = balls[:, B_C], balls[:, B_D]
+    weight = bodies[D_WEIGHT]
+    if all_balls:
+        coil_drive(pos, coils_t, gain, m_active, c, d, weight, with_field, force, msca[0], normal, grad)
+        return
+    mag, bforce, bgrad = mvec[0], mvec[1], mvec[2]
+    bfz = msca[0]
+    nb = balls.shape[0]
+    for b in range(nb):
+        i = owner[b]
+        cs, sn = math.cos(ang[i]), math.sin(ang[i])
+        ox, oy = balls[b, B_OX], balls[b, B_OY]
+        mag[b, 0] = pos[i, 0] + (cs * ox - sn * oy)
+        mag[b, 1] = pos[i, 1] + (sn * ox + cs * oy)
+    coil_drive(mag, coils_t, gain, m_active, c, d, msca[1], with_field, bforce, bfz, msca[1], bgrad)
+    for i in range(force.shape[0]):
+        force[i, 0] = force[i, 1] = torque[i] = normal[i] = grad[i, 0] = grad[i, 1] = 0.0
+    for b in range(nb):
+        i = owner[b]
+        cs, sn = math.cos(ang[i]), math.sin(ang[i])
+        ox, oy = balls[b, B_OX], balls[b, B_OY]
+        ax, ay = cs * ox - sn * oy, sn * ox + cs * oy
+        fx, fy = bforce[b, 0], bforce[b, 1]
+        force[i, 0] += fx
+        force[i, 1] += fy
+        torque[i] += ax * fy - ay * fx
+        normal[i] += bfz[b]
+        if with_field:
+            grad[i, 0] += bgrad[b, 0]
+            grad[i, 1] += bgrad[b, 1]
+    for i in range(force.shape[0]):
+        free = bodies[D_FREE, i] != 0.0
+        normal[i] = weight[i] + (abs(normal[i]) if free else 0.0)
+        if not free:
+            grad[i, 0] = grad[i, 1] = 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def substep(gather: bool, rec: np.ndarray, stride: int, rows: np.ndarray, cols: np.ndarray, vec: np.ndarray,
+            sca: np.ndarray, moves: bool, use_prev: bool, all_balls: bool, with_eddy: bool, dt: float,
+            coils_t: np.ndarray, gain: np.ndarray, m_active: int, balls: np.ndarray, owner: np.ndarray,
+            bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray, force: np.ndarray, torque: np.ndarray,
+            normal: np.ndarray, grad: np.ndarray, body: np.ndarray, motion: np.ndarray, vcol: int,
+            wcol: int) -> None:
+    """One sub-step of RigidEngine's fixed scheme up to pymunk: (``gather``) the state pymunk left in ``rec``
+    (:func:`gather_rows`); (``moves``, coils mode) the drive at the predicted midpoint x + v dt/2 by
+    :func:`coil_bodies` into force, torque, normal, grad (else those hold the drive: forces mode); the
+    end and mean velocities (:func:`advance`, with grad|B| of the previous sub-step where ``use_prev``);
+    grad|B| kept for the next sub-step; the mean velocities into pymunk's ``motion`` record."""
+    if gather:
+        gather_rows(rec, stride, rows, cols, vec, sca)
+    if moves:
+        midpoint(vec[V_POS], sca[S_ANG], vec[V_V], sca[S_W], 0.5 * dt, vec[V_MID], sca[S_MIDANG])
+        coil_bodies(vec[V_MID], sca[S_ANG] if all_balls else sca[S_MIDANG], all_balls, with_eddy, coils_t, gain,
+                    m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad)
+    advance(vec[V_V], sca[S_W], force, torque, normal, grad, vec[V_GPREV], use_prev, 1.0, dt, body, with_eddy,
+            vec[V_END], sca[S_WEND], vec[V_AVG], sca[S_WAVG])
+    if moves:
+        gp = vec[V_GPREV]
+        for i in range(gp.shape[0]):
+            gp[i, 0] = grad[i, 0]
+            gp[i, 1] = grad[i, 1]
+    scatter_motion(motion, rows, vcol, wcol, vec[V_AVG], sca[S_WAVG])
+
+
+@njit(cache=True, error_model="numpy")
+def force_drive(forces: np.ndarray, free: np.ndarray, c: np.ndarray, d: np.ndarray, weight: np.ndarray,
+                distance: float, normal: np.ndarray, grad: np.ndarray) -> None:
+    """ForceActuation.drive's normal force (n,) N and grad|B| (n, 2) T/m of requested ``forces`` (n, 2) N
+    from the virtual coil at ``distance`` l (m): F_z = (d / l) |F|, f^2 = |F| s^3 / (|c| l),
+    grad|B| = 2 a f l / s^2 along F, s = l^2 + d^2; polygons (``free`` 0) only their weight."""
+    for i in range(forces.shape[0]):
+        fx, fy = forces[i, 0], forces[i, 1]
+        mag = math.hypot(fx, fy)
+        if free[i] == 0.0:
+            normal[i] = weight[i]
+            grad[i, 0] = grad[i, 1] = 0.0
+            continue
+        di = d[i]
+        s = distance * distance + di * di
+        f = math.sqrt(mag * s * s * s / (c[i] * distance))
+        g = 2.0 * FIELD_A * f * distance / (s * s)
+        scale = g / mag if mag > 0.0 else 0.0
+        normal[i] = weight[i] + (di / distance) * mag
+        grad[i, 0] = fx * scale
+        grad[i, 1] = fy * scale
+
+
+@njit(cache=True, error_model="numpy")
+def load_state(positions: np.ndarray, angles: np.ndarray, velocities: np.ndarray, angular: np.ndarray,
+               g_prev: np.ndarray, use_prev: bool, vec: np.ndarray, sca: np.ndarray) -> None:
+    """The engine's state (m, rad, m/s, rad/s) and, where ``use_prev``, grad|B| of the last sub-step (T/m)
+    into the fused sub-step's arrays."""
+    for i in range(positions.shape[0]):
+        vec[V_POS, i, 0] = positions[i, 0]
+        vec[V_POS, i, 1] = positions[i, 1]
+        vec[V_V, i, 0] = velocities[i, 0]
+        vec[V_V, i, 1] = velocities[i, 1]
+        sca[S_ANG, i] = angles[i]
+        sca[S_W, i] = angular[i]
+        if use_prev:
+            vec[V_GPREV, i, 0] = g_prev[i, 0]
+            vec[V_GPREV, i, 1] = g_prev[i, 1]
+
+
+@njit(cache=True, error_model="numpy")
+def same_values(a: np.ndarray, b: np.ndarray) -> bool:
+    """``np.array_equal`` of two 1-d arrays (NaN equal to nothing, -0.0 equal to 0.0)."""
+    if a.shape[0] != b.shape[0]:
+        return False
+    for i in range(a.shape[0]):
+        if a[i] != b[i]:
+            return False
+    return True
+
+
+@njit(cache=True, error_model="numpy")
+def kinematic_move(positions: np.ndarray, force: np.ndarray, stiffness: np.ndarray, limited: bool, gain: float,
+                   low: np.ndarray, high: np.ndarray, duration: float, new: np.ndarray,
+                   velocity: np.ndarray) -> None:
+    """KinematicEngine's step: displacement gain F (m/N times N), divided by max(1, gain k) where
+    ``limited`` (k the stiffness, N/m), the new positions clipped to [low, high] (m) and the velocity
+    (new - old) / duration (m/s)."""
+    for i in range(positions.shape[0]):
+        scale = gain / max(1.0, gain * stiffness[i]) if limited else gain
+        for j in range(2):
+            p = positions[i, j]
+            q = min(max(p + scale * force[i, j], low[i, j]), high[i, j])
+            new[i, j] = q
+            velocity[i, j] = (q - p) / duration
+
+
+@njit(cache=True, error_model="numpy")
+def saturate(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> bool:
+    """``action`` (1-d, a current in A or a force in N each) clipped in place to [low, high]; False, with
+    ``action`` partly clipped, where an element is NaN or infinite (the caller then reports it)."""
+    for i in range(action.shape[0]):
+        x = action[i]
+        if not math.isfinite(x):
+            return False
+        # np.minimum(np.maximum(x, low), high), ties included: each returns its second argument unless the
+        # first is strictly beyond it (so -0.0 against a bound of 0.0 becomes 0.0)
+        x = x if x > low[i] else low[i]
+        action[i] = x if x < high[i] else high[i]
+    return True
