@@ -73,6 +73,70 @@ PLATFORM_OPTIONS = ("min_objects", "max_objects", "starting_positions", "startin
 DEFAULT_BALL = parse_object("ball15")  # the body of ``n_objects`` (a 15 mm ball, the platform's)
 
 
+#: Segments per quarter circle of a ball's outline in the random placement (a regular 32-gon, its vertices on the
+#: circle: it lies inside the disc of radius r and holds the disc of radius r cos(pi / 32)).
+PLACEMENT_QUAD_SEGS = 8
+PLACEMENT_INSCRIBED = math.cos(math.pi / (4 * PLACEMENT_QUAD_SEGS))  # inradius / radius of that polygon
+#: Relative margin of the disc tests in :func:`outlines_clash`: a pair within it of either bound goes to shapely
+#: (the outlines' vertices are rounded at 1e-16 relative; 1e-9 leaves room for any such error).
+DISC_TEST_MARGIN = 1e-9
+
+
+def ball_outline(centre: FloatArray, radius: float) -> shapely.Geometry:
+    """The outline of a ball (m) that the random placement tests for overlap: shapely's buffer polygon."""
+    return shapely.Point(centre).buffer(radius, quad_segs=PLACEMENT_QUAD_SEGS)
+
+
+def outlines_clash(distance: float, reach: float, both_balls: bool) -> bool | None:
+    """Whether two outlines in the random placement intersect, from their centres' ``distance`` and ``reach``,
+    the sum of their bounding radii (m), where that decides it: False when the bounding discs are apart (each
+    outline lies in its disc), True for two balls whose outlines' inscribed discs (radius x
+    ``PLACEMENT_INSCRIBED``) overlap; None in between (ask shapely)."""
+    if distance > reach * (1.0 + DISC_TEST_MARGIN):
+        return False
+    if both_balls and distance < reach * PLACEMENT_INSCRIBED * (1.0 - DISC_TEST_MARGIN):
+        return True
+    return None
+
+
+class _Placed:
+    """The bodies the random placement has kept: centres, bounding radii and outlines (a ball's built on the
+    first test that needs it)."""
+
+    def __init__(self) -> None:
+        self.centres: list[FloatArray] = []
+        self.xy: list[tuple[float, float]] = []
+        self.radii: list[float] = []
+        self.balls: list[bool] = []
+        self.shapes: list[shapely.Geometry | None] = []  # None: a ball whose outline is not built yet
+
+    def add(self, centre: FloatArray, radius: float, shape: shapely.Geometry | None) -> None:
+        """Keep a body: its centre (m), bounding radius (m) and outline (None for a ball)."""
+        self.centres.append(centre)
+        self.xy.append((float(centre[0]), float(centre[1])))
+        self.radii.append(radius)
+        self.balls.append(shape is None)
+        self.shapes.append(shape)
+
+    def clash(self, centre: FloatArray, radius: float, shape: shapely.Geometry | None) -> bool:
+        """Whether a candidate (a ball when ``shape`` is None, else that polygon outline) intersects a kept body:
+        ``any(outline.intersects(q) for q in kept outlines)``, with the disc tests first."""
+        x, y = float(centre[0]), float(centre[1])
+        ball = shape is None
+        for k, (qx, qy) in enumerate(self.xy):
+            hit = outlines_clash(math.hypot(x - qx, y - qy), radius + self.radii[k], ball and self.balls[k])
+            if hit is None:
+                q = self.shapes[k]
+                if shape is None:
+                    shape = ball_outline(centre, radius)
+                if q is None:
+                    q = self.shapes[k] = ball_outline(self.centres[k], self.radii[k])
+                hit = bool(shape.intersects(q))
+            if hit:
+                return True
+        return False
+
+
 def _copy(value: Any) -> Any:
     """An array copied (the scene is a snapshot); anything else as it is."""
     return np.array(value, copy=True) if isinstance(value, np.ndarray) else value
@@ -388,6 +452,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.active[active_idx] = True
         self.active_idx = active_idx
         self.world = World.build([self.objects[i] for i in active_idx])
+        # the arena's upper corner per active body: a bound of the bodies' shape clips without broadcasting
+        self._upper_rows = np.tile(np.array([self.width, self.height]), (len(active_idx), 1))
         c = self.config
         self.actuation: CoilActuation | ForceActuation
         if self.coils_mode:
@@ -438,28 +504,34 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         array of one region per body; default the arena), or normal about
         ``self.start_centre`` with ``self.start_std`` m when that is set (the start curriculum).
         Largest bodies first; each is drawn uniformly where it fits inside the walls and is kept when its
-        outline (shapely) touches none already placed.
+        outline (shapely; a ball's, its ``PLACEMENT_QUAD_SEGS`` polygon) touches none already placed. Two
+        bodies whose bounding discs are apart, or two balls whose polygons' inscribed discs overlap, are decided
+        without shapely (:func:`outlines_clash` gives the same answer), and a ball's outline is built only
+        when a test needs it.
         """
         w = self.world
         order = np.argsort(-w.radius)
         pos = np.zeros((w.n, 2))
         angles = np.zeros(w.n)
-        placed: list[shapely.Geometry] = []
+        placed = _Placed()
         arena = shapely.box(0.0, 0.0, self.width, self.height)
         bounds = np.broadcast_to(np.array([[0.0, 0.0], self._upper]) if region is None
                                  else np.asarray(region, dtype=np.float64), (w.n, 2, 2))
         for i in order:
             lo, hi = bounds[i]
             body, r = w.bodies[i], float(w.radius[i])
+            # where a ball's centre is drawn, per axis: two scalar draws give the numbers one draw of the (2,)
+            # bounds gives (the same doubles, low + (high - low) u, in the same order) at a fraction of its cost
+            (x_low, y_low), (x_high, y_high) = (lo + r).tolist(), (hi - r).tolist()
             for _ in range(PLACEMENT_TRIES):
+                shape: shapely.Geometry | None = None  # a ball's outline: built when a test needs it
                 if isinstance(body, Ball) and self.start_std is not None:
                     p = np.clip(self.np_random.normal(self.start_centre, self.start_std), [r, r],
                                 [self.width - r, self.height - r])
-                    shape = shapely.Point(p).buffer(r, quad_segs=8)
                     a = 0.0
                 elif isinstance(body, Ball):
-                    p = self.np_random.uniform(lo + r, hi - r)
-                    shape = shapely.Point(p).buffer(r, quad_segs=8)
+                    rng = self.np_random
+                    p = np.array([rng.uniform(x_low, x_high), rng.uniform(y_low, y_high)])
                     a = 0.0
                 else:
                     p = self.np_random.uniform([0.0, 0.0], [self.width, self.height])
@@ -467,14 +539,14 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                     shape = shapely.Polygon(rotate(body.local_vertices, a, p))
                     if not arena.contains(shape):
                         continue
-                if not any(shape.intersects(q) for q in placed):
+                if not placed.clash(p, r, shape):
                     break
             else:
                 raise ValueError(f"could not place the {w.n} objects at random without overlap ({PLACEMENT_TRIES} "
                                  "tries for one of them): the arena or the task's start region is too crowded; give "
                                  "fewer objects or the reset option 'starting_positions'")
             pos[i], angles[i] = p, a
-            placed.append(shape)
+            placed.add(p, r, shape)
         return pos, angles
 
     def reset(self, *, seed: int | None = None, options: Mapping[str, Any] | None = None):  # type: ignore[override]
@@ -513,7 +585,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._task_reset(options)
         self._task_update()
         self._delay.reset(self._measure(), self._last_action.astype(np.float64))
-        obs = self._delay.stack().astype(np.float32)
+        obs = self._delay.observation()
         terms = self._reward_terms(self._last_action)
         self.initial_terms = dict(terms)
         info = self._info(self._task_outcome(terms)[1], terms)
@@ -555,6 +627,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _apply(self, action: FloatArray) -> None:
         if self.coils_mode:
             self.actuation.set_action(action)
+        elif len(self.active_idx) == self.n_total:
+            self.actuation.set_action(action.reshape(self.n_total, 2))  # a view: ``action`` is this step's own
         else:
             self.actuation.set_action(action.reshape(self.n_total, 2)[self.active_idx])
 
@@ -563,7 +637,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         spread evenly, so sum over objects of |a_i|^2 is the sum of squared currents)."""
         if self.coils_mode:
             n = len(self.active_idx)
-            return (action / math.sqrt(n))[None, :].repeat(n, axis=0)
+            spread = np.empty((n, action.shape[0]))
+            spread[...] = action / math.sqrt(n)
+            return spread
+        if len(self.active_idx) == self.n_total:
+            return action.reshape(self.n_total, 2).copy()
         return action.reshape(self.n_total, 2)[self.active_idx]
 
     def step(self, action: Any):  # type: ignore[override]
@@ -573,14 +651,14 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._steps += 1
         self._last_action = a
         if len(self.active_idx) == self.n_total:
-            forces = np.array(coil_forces, dtype=np.float64)  # a copy: the engine's array is its own
+            forces = np.asarray(coil_forces).astype(np.float64)  # a copy: the engine's array is its own
         else:
             forces = np.full((self.n_total, 2), ABSENT)
             forces[self.active_idx] = coil_forces
         self._last_coil_forces = forces
         self._task_update()
         self._delay.push(self._measure(), a)
-        obs = self._delay.stack().astype(np.float32)
+        obs = self._delay.observation()
         terms = self._reward_terms(a)
         reward = weighted_sum(terms, self.reward_weights) if self.reward_fn is not None else 0.0
         terminated, success = self._task_outcome(terms)
@@ -602,13 +680,14 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         """One raw frame w: every object's columns, -1 for absent ones (flat, float64)."""
         c = self.config
         pos = noisy_positions(self.engine.positions, c["position_error_mean"], c["position_error_std"],
-                              self._upper, self.np_random)
-        cols = [pos]
+                              self._upper_rows, self.np_random)
         if c["share_velocity"]:
-            cols.append(self.engine.velocities)
-        if self.task_columns:
-            cols.append(self._task_columns())
-        block = np.concatenate(cols, axis=1) if len(cols) > 1 else pos
+            block = np.concatenate((pos, self.engine.velocities, self._task_columns()) if self.task_columns
+                                   else (pos, self.engine.velocities), axis=1)
+        elif self.task_columns:
+            block = np.concatenate((pos, self._task_columns()), axis=1)
+        else:
+            block = pos
         if len(self.active_idx) == self.n_total:
             return block.reshape(-1)
         frame = np.full((self.n_total, self.observation_layout.per_object), ABSENT)
@@ -628,10 +707,11 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return out
 
     def _info(self, success: bool, terms: Mapping[str, float]) -> dict[str, Any]:
+        e = self.engine
         return {
-            "true_positions": self._full(self.engine.positions),
-            "true_velocities": self._full(self.engine.velocities),
-            "true_angles": self._full(self.engine.angles),
+            "true_positions": self._full(e.positions),
+            "true_velocities": self._full(e.velocities),
+            "true_angles": self._full(e.angles),
             "coil_forces": self._last_coil_forces.copy(),
             "active": self.active.copy(),
             "time": self.engine.time,
@@ -670,13 +750,16 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _reward_context(self, action: FloatArray) -> dict[str, Any]:
         """Reads only: what the reward reads, the true state of the active objects and the action (tasks add
         their entries to ``super()``'s)."""
+        everyone = len(self.active_idx) == self.n_total
         return {
             "positions": self.engine.positions,
             "velocities": self.engine.velocities,
             "angles": self.engine.angles,
             "action": action,
-            "action_per_object": self.action_per_object(action),
-            "coil_forces": self._last_coil_forces[self.active_idx],
+            "action_per_object": (action.reshape(self.n_total, 2) if everyone and not self.coils_mode
+                                  else self.action_per_object(action)),  # a view where that is all it is
+            # all active: the step's own array (a new one every step, never written after)
+            "coil_forces": self._last_coil_forces if everyone else self._last_coil_forces[self.active_idx],
             "width": self.width,
             "height": self.height,
             "time": self.engine.time,

@@ -27,11 +27,12 @@ FloatArray = NDArray[np.float64]
 
 def noisy_positions(true: FloatArray, mean: float, std: float, upper: FloatArray,
                     rng: np.random.Generator) -> FloatArray:
-    """true + N(mean, std) per coordinate, clipped to [0, upper]; metres. No draw when both are zero."""
+    """true + N(mean, std) per coordinate, clipped to [0, upper]; metres. No draw when both are zero. ``upper``
+    is (2,) or, cheaper to apply, already of ``true``'s shape."""
     # np.minimum(np.maximum(.)) is np.clip's arithmetic without its Python-level dispatch (microseconds a call)
-    if std == 0.0 and mean == 0.0:
-        return np.minimum(np.maximum(true, 0.0), upper)
-    return np.minimum(np.maximum(true + rng.normal(mean, std, size=true.shape), 0.0), upper)
+    noisy = true if std == 0.0 and mean == 0.0 else true + rng.normal(mean, std, size=true.shape)
+    out = np.maximum(noisy, 0.0)
+    return np.minimum(out, upper, out=out)
 
 
 class DelayLine:
@@ -60,6 +61,17 @@ class DelayLine:
     def latest(self) -> FloatArray:
         """w_n, the newest frame in the observation (the raw frame of step n - k)."""
         return self.frames[self.delay]
+
+    def observation(self) -> NDArray[np.float32]:
+        """:meth:`stack` as a new float32 array (the observation an env returns), cast in one copy."""
+        k = self.delay
+        if not k:
+            return self.frames[0].astype(np.float32)
+        parts: list[FloatArray] = []
+        for j in range(k):  # ObservationLayout.interleave's order, cast as it is joined
+            parts += [self.frames[j], self.actions[j]]
+        parts.append(self.frames[k])
+        return np.concatenate(parts, dtype=np.float32)
 
     def stack(self) -> FloatArray:
         """(w_{n-k}, a_{n-k}, ..., a_{n-1}, w_n) with w_j the raw frame of step j - k, laid out as

@@ -18,6 +18,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rewards import squared_sum, total
+
 FloatArray = NDArray[np.float64]
 REWARD_TYPES = ("L1", "L2")
 
@@ -59,9 +61,9 @@ class CoilForceReward:
         cos = cosines(exerted, desired)
         size = np.hypot(desired[:, 0], desired[:, 1])
         return {
-            "force_error": float(err.sum()),
-            "relative_error": float(np.where(size > 0, err / np.where(size > 0, size, 1.0), 0.0).sum()),
-            "cos_angle": float(cos.sum()),
-            "angle_weighted_error": float(((cos - 1.5) * err).sum()),
-            "action": float((action * action).sum()),
+            "force_error": total(err),
+            "relative_error": total(np.where(size > 0, err / np.where(size > 0, size, 1.0), 0.0)),
+            "cos_angle": total(cos),
+            "angle_weighted_error": total((cos - 1.5) * err),
+            "action": squared_sum(action),
         }

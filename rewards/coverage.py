@@ -18,6 +18,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rewards import squared_sum
+
 FloatArray = NDArray[np.float64]
 DEFAULT_MODES = 8
 DEFAULT_PROXIMITY_SCALE = 0.02  # m, rho
@@ -135,5 +137,5 @@ class CoverageReward:
             "coverage_gain": float(self.GAIN_SCALE * (np.mean(before) - np.mean(now))),
             "coverage_growth": float(self.GROWTH_SCALE * error_growth(now, before, int(ctx["samples"]))),
             "proximity": proximity(ctx["positions"], self.proximity_scale),
-            "action": float((act * act).sum() / len(act)),
+            "action": squared_sum(act) / len(act),
         }

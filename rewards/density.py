@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rewards import squared_sum
 from rewards.kernels import GaussianSet, cell_integrals, cross_integral, self_integral, uniform_integral
 
 FloatArray = NDArray[np.float64]
@@ -200,5 +201,5 @@ class ShapingReward:
         act = ctx["action_per_object"]
         return {
             "density": density_loss(ctx["positions"], ctx["width"], ctx["height"], self.target),
-            "action": float((act * act).sum() / len(act)),
+            "action": squared_sum(act) / len(act),
         }

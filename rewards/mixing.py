@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rewards import squared_sum
 from rewards.kernels import GaussianSet, cross_integral, self_integral, uniform_integral
 
 FloatArray = NDArray[np.float64]
@@ -55,7 +56,7 @@ class MixingReward:
     def terms(self, ctx: Mapping[str, Any]) -> dict[str, float]:
         pos, groups, act = ctx["positions"], ctx["groups"], ctx["action_per_object"]
         out = mixing_terms(pos[groups == 0], pos[groups == 1], ctx["width"], ctx["height"])
-        out["action"] = float((act * act).sum() / len(act))
+        out["action"] = squared_sum(act) / len(act)
         return out
 
 

@@ -13,6 +13,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rewards import squared_sum, total
+
 GOAL_TOLERANCE = 0.005  # m (model.md 8)
 SPEED_TOLERANCE = 0.01  # m/s (model.md 8)
 BALL_DONE_BONUS = 1.0  # per done ball per step (model.md 8)
@@ -26,10 +28,14 @@ def goal_distances(positions: NDArray[np.float64], goals: NDArray[np.float64]) -
 
 
 def balls_done(positions: NDArray[np.float64], velocities: NDArray[np.float64], goals: NDArray[np.float64],
-               tolerance: float = GOAL_TOLERANCE, speed_tolerance: float = SPEED_TOLERANCE) -> NDArray[np.bool_]:
-    """Which balls are within ``tolerance`` m of their goal and slower than ``speed_tolerance`` m/s."""
-    speed = np.hypot(velocities[:, 0], velocities[:, 1])
-    return (goal_distances(positions, goals) < tolerance) & (speed < speed_tolerance)
+               tolerance: float = GOAL_TOLERANCE, speed_tolerance: float = SPEED_TOLERANCE,
+               distances: NDArray[np.float64] | None = None) -> NDArray[np.bool_]:
+    """Which balls are within ``tolerance`` m of their goal and slower than ``speed_tolerance`` m/s;
+    ``distances`` (N,) m, when given, are :func:`goal_distances` already computed."""
+    dist = goal_distances(positions, goals) if distances is None else distances
+    done = dist < tolerance
+    done &= np.hypot(velocities[:, 0], velocities[:, 1]) < speed_tolerance
+    return done
 
 
 class PositionReward:
@@ -39,7 +45,8 @@ class PositionReward:
     action + ball_done + 10 all_done (``finish_closeness`` weighted 0: the source's reward).
 
     ``ctx`` keys: positions (N, 2), velocities (N, 2), goals (N, 2), action_per_object (N, k); optional
-    balls_done (N,) bool, the task's own done test, used instead of recomputing it.
+    balls_done (N,) bool, the task's own done test, and goal_distances (N,) m, the task's
+    :func:`goal_distances` of this state, used instead of recomputing them.
     """
 
     TERMS = ("distance", "action", "ball_done", "all_done", "finish_closeness")
@@ -52,15 +59,20 @@ class PositionReward:
 
     def terms(self, ctx: Mapping[str, Any]) -> dict[str, float]:
         pos, vel, goals, act = ctx["positions"], ctx["velocities"], ctx["goals"], ctx["action_per_object"]
+        dist = ctx.get("goal_distances")
+        if dist is None:
+            dist = goal_distances(pos, goals)
         done = ctx.get("balls_done")
         if done is None:
-            done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance)
+            done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance, dist)
         n = len(pos)
-        distance = float(goal_distances(pos, goals).sum() / n)
+        distance = total(dist) / n
+        n_done = np.count_nonzero(done)
+        all_done = float(n_done == done.size)
         return {
             "distance": distance,
-            "action": float((act * act).sum() / n),
-            "ball_done": float(done.sum()),
-            "all_done": float(done.all()),
-            "finish_closeness": float(done.all()) * max(0.0, 1.0 - distance / self.tolerance),
+            "action": squared_sum(act) / n,
+            "ball_done": float(n_done),
+            "all_done": all_done,
+            "finish_closeness": all_done * max(0.0, 1.0 - distance / self.tolerance),
         }

@@ -179,7 +179,7 @@ def _filled_buffer(n_steps: int, buffer_size: int = 2000, **kwargs):  # noqa: AN
 
 
 def test_teacher_buffer_draws_its_share_from_the_first_transitions() -> None:
-    np.random.seed(0)
+    np.random.seed(0)  # noqa: NPY002  (the buffer draws from numpy's global generator, as SB3's do)
     buf = _filled_buffer(1000, demo_transitions=100, demo_fraction=0.25)
     rewards = np.concatenate([buf.sample(400).rewards.numpy().ravel() for _ in range(50)])
     batches = rewards.reshape(50, 400)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Mapping
 from typing import Any, ClassVar
 
@@ -80,6 +81,7 @@ class CoilForceEnv(MagManEnv):
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         self._relative_sum = 0.0
         self._relative_errors: list[float] = []
+        self._sorted_errors: list[float] = []  # the same, in increasing order (the running median)
         self._counted_step = -1
         n = len(self.active_idx)
         if "desired_forces" in options:
@@ -132,8 +134,15 @@ class CoilForceEnv(MagManEnv):
         if self.config["resample_every_step"]:
             self._resample()
             self._delay.frames[-1] = self._measure()  # the newest frame shows the next question
-            obs = self._delay.stack().astype(np.float32)
+            obs = self._delay.observation()
         return obs, reward, terminated, truncated, info
+
+    def median_relative_error(self) -> float:
+        """The median of this episode's per-step relative errors so far (``np.median`` of them: the middle one,
+        or the mean of the two middle ones), read off the sorted record instead of sorting it every step."""
+        s = self._sorted_errors
+        m = len(s) // 2
+        return float(s[m]) if len(s) % 2 else float((s[m - 1] + s[m]) / 2.0)
 
     def _relative_error(self) -> float:
         """This step's |F - F*| / |F*|, mean over the balls."""
@@ -147,13 +156,14 @@ class CoilForceEnv(MagManEnv):
             rel = self._relative_error()
             self._relative_sum += rel
             self._relative_errors.append(rel)
+            bisect.insort(self._sorted_errors, rel)
 
     def _reward_terms(self, action: np.ndarray | None = None) -> dict[str, float]:
         """The reward's terms and, unweighted, this step's and the episode's median relative error."""
         terms = super()._reward_terms(action)
         if self._steps:
             terms["relative_force_error"] = self._relative_errors[-1]
-            terms["median_relative_force_error"] = float(np.median(self._relative_errors))
+            terms["median_relative_force_error"] = self.median_relative_error()
         else:
             terms["relative_force_error"] = terms["median_relative_force_error"] = self._relative_error()
         return terms
@@ -170,7 +180,7 @@ class CoilForceEnv(MagManEnv):
         if self._steps == 0:
             return False, False
         if self.config["resample_every_step"]:
-            return False, bool(np.median(self._relative_errors) <= self.config["success_tolerance"])
+            return False, bool(self.median_relative_error() <= self.config["success_tolerance"])
         return False, bool(self._relative_sum / self._steps <= self.config["success_tolerance"])
 
     def _task_scene(self) -> dict[str, Any]:

@@ -87,9 +87,10 @@ class MixingEnv(MagManEnv):
 
     def _task_reset(self, options: Mapping[str, Any]) -> None:
         self.groups = self.all_groups[self.active_idx]
+        self._group_column = self.groups[:, None].astype(np.float64)  # fixed for the episode
 
     def _task_columns(self) -> np.ndarray:
-        return self.groups[:, None].astype(np.float64)
+        return self._group_column
 
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
         return {**super()._reward_context(action), "groups": self.groups}

@@ -8,7 +8,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from magman_env.core import MagManEnv
-from rewards.position import PositionReward, balls_done
+from rewards.position import PositionReward, balls_done, goal_distances
 
 #: Decision (issue 27): goals of different balls are at least their two radii apart, so every pair can rest on
 #: its goals (seed 4.2 draws them uniformly; 3.5 % of 5-ball episodes had two goals under 5 mm apart, which no
@@ -77,26 +77,35 @@ class PositionEnv(MagManEnv):
         rest on them), up to GOAL_TRIES times; a goal with no such room after that stays. One ball, or goals
         already apart, draw nothing more (the same episodes as before)."""
         radius = self.world.radius  # the episode's bodies, in active_idx order
+        rng = self.np_random
         for i in range(1, len(self.goals)):
+            reach = radius[:i] + radius[i]
+            # per axis: two scalar draws give the doubles one draw of the (2,) bounds gives, in the same order
+            low = float(margins[i, 0])  # margins: (n_active, 1)
+            x_high, y_high = (self._upper - margins[i]).tolist()
             for _ in range(GOAL_TRIES):
-                gap = np.hypot(*(self.goals[:i] - self.goals[i]).T)
-                if np.all(gap >= radius[:i] + radius[i]):
+                delta = self.goals[:i] - self.goals[i]
+                if not np.count_nonzero(np.hypot(delta[:, 0], delta[:, 1]) < reach):  # all apart (no NaN here)
                     break
-                self.goals[i] = self.np_random.uniform(margins[i], self._upper - margins[i])
+                self.goals[i] = (rng.uniform(low, x_high), rng.uniform(low, y_high))
 
     def _task_update(self) -> None:
-        """Which balls are done: within 5 mm of their goal and slower than 1 cm/s."""
-        self.done = balls_done(self.engine.positions, self.engine.velocities, self.goals)
+        """Which balls are done: within 5 mm of their goal and slower than 1 cm/s (and the goal distances, m,
+        which the reward reads too)."""
+        self.distances = goal_distances(self.engine.positions, self.goals)
+        self.done = balls_done(self.engine.positions, self.engine.velocities, self.goals, distances=self.distances)
 
     def _task_columns(self) -> np.ndarray:
         return self.goals
 
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
-        return {**super()._reward_context(action), "goals": self.goals, "balls_done": self.done}
+        ctx = super()._reward_context(action)
+        ctx["goals"], ctx["balls_done"], ctx["goal_distances"] = self.goals, self.done, self.distances
+        return ctx
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         """Success (and termination) when every ball is done."""
-        done = bool(self.done.all())
+        done = bool(np.count_nonzero(self.done) == self.done.size)
         return done, done
 
     def _task_scene(self) -> dict[str, Any]:
