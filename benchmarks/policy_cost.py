@@ -8,11 +8,15 @@ task's env, their buffers filled with 600 env steps, and ``model.train`` timed o
 steps (batch 256, one torch thread). The FLOPs of one update are counted by ``torch.utils.flop_counter`` (the
 matrix products of forward and backward passes, actor and critics; elementwise ops not counted) over
 :data:`FLOP_STEPS` updates and averaged, so an actor updated every 2nd or 3rd step (TD3's and CrossQ's
-``policy_delay``) counts at its share. The matmul rate is the best of float32 ``n x n`` products (n = 256, 512,
+``policy_delay``) counts at its share; the set critics compute no weight gradients for the actor loss
+(:class:`~tasks.policies.set_policy.SetCritic`), so their rows count fewer products than the same networks in
+SB3's critic would. The matmul rate is the best of float32 ``n x n`` products (n = 256, 512,
 1024) on one thread, measured in the same process; the compute bound of a row is its FLOPs at that rate, and
 "x bound" its measured time over that bound (1 would be the matmuls alone at the machine's rate). Prints a
-Markdown table, saved to ``benchmarks/results/policy_cost.md`` (``--no-save``: print only). Run it on a quiet
-machine: a training run on the other core slows every row alike.
+Markdown table, saved to ``benchmarks/results/policy_cost.md`` (``--no-save``: print only). Every row runs with
+glibc's malloc keeping freed memory (:func:`tasks.policies.set_policy.retain_freed_memory`, which a set policy
+sets when it is built; before the first row, so the flat rows get it too and the rows compare alike). Run it on
+a quiet machine: a training run on the other core slows every row alike.
 """
 from __future__ import annotations
 
@@ -94,9 +98,15 @@ def main() -> None:
     parser.add_argument("--no-save", action="store_true", help="print the table, do not write it")
     args = parser.parse_args()
     set_threads(1)
+    from tasks.policies.set_policy import retain_freed_memory
+
+    retain_freed_memory()
     rate = matmul_rate()
+    load = os.getloadavg()[0] / (os.cpu_count() or 1)
     rows = [f"Matmul rate here: {rate / 1e9:.1f} GFLOP/s (float32, one thread, best of n x n products, n = "
-            f"{', '.join(map(str, MATMUL_SIZES))}); compute bound = FLOPs per update at that rate.", "",
+            f"{', '.join(map(str, MATMUL_SIZES))}); compute bound = FLOPs per update at that rate. Load at the "
+            f"start: {load:.1f} runnable processes per core (1-minute load average; above 1, every row is slowed "
+            "and the rate is measured low).", "",
             "| task | algorithm | policy | actor parameters | critic parameters (all Q nets) | MFLOP per update | "
             "ms per update (batch 256) | updates/s | compute bound (ms) | x bound |",
             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]

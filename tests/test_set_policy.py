@@ -193,6 +193,123 @@ def test_relation_pool_is_the_pairwise_formula(pair_mlp: bool) -> None:
     assert th.allclose(got[mask], want[mask].detach(), atol=1e-5)
 
 
+def _random_set(b: int, n: int, d: int, seed: int) -> tuple[th.Tensor, th.Tensor]:
+    """Float64 inputs (B, N, D) with absent rows zeroed and a mask with every count from none to all present."""
+    gen = th.Generator().manual_seed(seed)
+    x = th.randn(b, n, d, generator=gen, dtype=th.float64)
+    mask = th.rand(b, n, generator=gen) < th.linspace(0, 1, b).unsqueeze(1)
+    mask[0], mask[-1], mask[1, 1:] = False, True, False  # none, all, exactly one present
+    return x * mask.unsqueeze(-1), mask
+
+
+@pytest.mark.parametrize("pooling", POOLINGS)
+@pytest.mark.parametrize(("last_activation", "full"), [(False, False), (True, False), (True, True)])
+def test_fast_encoder_equals_the_reference_computation(pooling: str, last_activation: bool, full: bool) -> None:
+    """The batched pools (masks applied once, the relation's max without a pair tensor, the float-only max
+    backward, no mask multiply when every object is present) give the reference's values and parameter
+    gradients on random inputs, within 1e-6."""
+    from tasks.policies.set_policy import SetEncoder
+
+    th.manual_seed(0)
+    enc = SetEncoder(6, [16, 16], 4, th.nn.ReLU, last_activation, relation=None if pooling == "meanmax" else (0, 1),
+                     pair_mlp=pooling == "pairs").double()
+    assert enc.fast
+    x, mask = _random_set(64, 7, 6, seed=1)
+    if full:
+        x, mask = th.randn_like(x), th.ones_like(mask)
+    weights = th.randn(64, 7, 4, dtype=th.float64)
+    results = []
+    for fast in (True, False):
+        enc.fast = fast
+        enc.zero_grad()
+        out = enc(x, mask)
+        (out * weights).sum().backward()
+        results.append((out.detach(), [p.grad.clone() for p in enc.parameters()]))
+    (fast_out, fast_grads), (ref_out, ref_grads) = results
+    assert th.allclose(fast_out, ref_out, atol=1e-6, rtol=0)
+    assert float(ref_out[mask].std()) > 0
+    for g_fast, g_ref in zip(fast_grads, ref_grads, strict=True):
+        assert th.allclose(g_fast, g_ref, atol=1e-6, rtol=0)
+
+
+def test_max_pool_backward_is_amaxs_with_ties() -> None:
+    """The float-only backward of the max over objects splits the gradient over tied maxima as amax does."""
+    from tasks.policies.set_policy import _max_over_objects
+
+    h = th.tensor([[[1.0, 0.0], [3.0, 0.0], [3.0, -1.0]], [[2.0, 5.0], [-4.0, 5.0], [0.5, 5.0]]],
+                  dtype=th.float64)
+    grad = th.tensor([[1.0, 2.0], [3.0, -6.0]], dtype=th.float64)
+    mine, ref = h.clone().requires_grad_(), h.clone().requires_grad_()
+    _max_over_objects(mine).backward(grad)
+    ref.amax(dim=1).backward(grad)
+    assert th.equal(mine.grad, ref.grad)
+    assert mine.grad[0, 1, 0] == 0.5 and mine.grad[1, 0, 1] == -2.0  # ties share the gradient
+
+
+@pytest.mark.parametrize("pooling", POOLINGS)
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_fast_critic_and_actor_equal_the_reference(algo: str, pooling: str) -> None:
+    """The whole set actor and critics (the mask's float forms shared by both critics, their final pool) give
+    the reference computation's outputs on observations with absent objects."""
+    from tasks.policies.set_policy import SetEncoder
+
+    env = build("plain", min_objects=2)
+    m = model(algo, env, pooling)
+    obs = th.as_tensor(observations(env, 12, seed=5))
+    act = th.rand(obs.shape[0], 10) * 2 - 1
+    encoders = [e for e in m.policy.modules() if isinstance(e, SetEncoder)]
+    assert len(encoders) == (5 if algo == "sac" else 4)  # actor(s), critics and their targets
+    outputs = []
+    for fast in (True, False):
+        for e in encoders:
+            e.fast = fast
+        outputs.append([*actor_outputs(m, obs), q_values(m, obs, act)])
+    for fast_out, ref_out in zip(*outputs, strict=True):
+        assert th.allclose(fast_out, ref_out, atol=1e-6, rtol=0)
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_updates_are_the_same_with_the_critics_weights_read_as_constants_in_the_actor_loss(algo: str) -> None:
+    """SetCritic reads its weights as constants when the actions carry a gradient (the actor loss): a few SAC
+    or DDPG updates from the same state and the same batches give the same actor, critics and targets."""
+    from tasks.policies.set_policy import SetCritic
+
+    env = build("plain", min_objects=2)
+    states = []
+    for detach in (True, False):
+        SetCritic.detach_weights_for_action_gradients = detach
+        try:
+            m = model(algo, env)
+            m.learning_starts = 0
+            m.learn(40)  # fills the buffer and trains (seeded, so both runs draw the same batches)
+            m.train(gradient_steps=3, batch_size=16)
+        finally:
+            SetCritic.detach_weights_for_action_gradients = True
+        states.append({k: v.clone() for k, v in m.policy.state_dict().items()})
+    assert states[0].keys() == states[1].keys()
+    for key in states[0]:
+        assert th.allclose(states[0][key], states[1][key], atol=1e-6, rtol=0), key
+    # and the flag does something: with it on, the actor loss leaves the critics' weights without a gradient
+    m = model(algo, env)
+    obs = th.as_tensor(observations(env, 4))
+    q = m.policy.critic(obs, m.policy.actor(obs))[0].sum()
+    q.backward()
+    assert all(p.grad is None for p in m.policy.critic.parameters())
+    assert any(p.grad is not None and float(p.grad.abs().sum()) > 0 for p in m.policy.actor.parameters())
+    assert all(p.requires_grad for p in m.policy.critic.parameters())
+
+
+def test_set_policies_use_foreach_optimizers_unless_told() -> None:
+    env = build("plain")
+    for algo in ("sac", "ddpg"):
+        m = model(algo, env)
+        assert all(g["foreach"] is True for g in m.policy.critic.optimizer.param_groups)
+        assert all(g["foreach"] is True for g in m.policy.actor.optimizer.param_groups)
+    told = SAC(POLICY_NAME, env, policy_kwargs={**SMALL, **layout_kwargs(env), "optimizer_kwargs": {"foreach": False}},
+               device="cpu")
+    assert told.policy.critic.optimizer.param_groups[0]["foreach"] is False
+
+
 def test_log_prob_is_sb3s_with_every_object_present() -> None:
     env = build("plain")
     m = model("sac", env)

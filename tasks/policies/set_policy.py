@@ -34,6 +34,15 @@ the env's :class:`~magman_env.layout.ObservationLayout` and share every weight a
   ``action_dim / present_dims``: the per-dimension entropy SAC's target ``-action_dim`` asks for stays -1
   whatever the number of present objects (with every object present it is SB3's log-probability exactly).
 
+**Speed (issue 31).** With ReLU (the default) :class:`SetEncoder` runs every layer on (B * N, D) rows with
+in-place ReLUs, computes the mask's float forms once per forward for the actor or for all critics together,
+pools with one multiply (none when every object is present) and a custom backward, and batches the
+relation's pairs: its max pool needs no pair tensor (relu is monotone), its mean one (B, N, N, P) tensor.
+The critics skip the weight gradients of the actor loss (:class:`SetCritic`), the optimizers are
+multi-tensor (``foreach``), and building a set policy tells glibc to keep freed memory
+(:func:`retain_freed_memory`). The outputs are those of :meth:`SetEncoder.reference`, the straightforward
+computation (bit for bit on the shipped agents; tested on random inputs, gradients too).
+
 Use it by name, ``policy: "SetPolicy"`` in a zoo entry of ``sac.yml`` or ``ddpg.yml``: importing this module
 adds the name to ``SAC.policy_aliases`` and ``TD3.policy_aliases`` (DDPG's); :func:`tasks.catalogue.configs.algo_class`
 imports it, so ``make train`` and sweeps know it, and ``python -m rl_zoo3.train ... --gym-packages
@@ -67,7 +76,7 @@ from torch import nn
 from magman_env.layout import ABSENT, ObservationLayout, observation_layout
 
 __all__ = ["POLICY_NAME", "SetActor", "SetCritic", "SetSACActor", "SetSACPolicy", "SetTD3Policy", "adapt_model",
-           "infer_layout", "is_set_policy", "layout_from", "layout_kwargs", "register"]
+           "infer_layout", "is_set_policy", "layout_from", "layout_kwargs", "register", "retain_freed_memory"]
 
 #: the name zoo entries use: ``policy: "SetPolicy"``
 POLICY_NAME = "SetPolicy"
@@ -194,12 +203,20 @@ def mlp(sizes: Sequence[int], activation: type[nn.Module], last_activation: bool
     for k, (a, b) in enumerate(zip(sizes[:-1], sizes[1:], strict=True)):
         layers.append(nn.Linear(a, b))
         if last_activation or k < len(sizes) - 2:
-            layers.append(activation())
+            layers.append(_activation(activation))
     return nn.Sequential(*layers)
 
 
+def _activation(activation: type[nn.Module]) -> nn.Module:
+    """An instance of ``activation``; ReLU in place: every one here follows a linear layer or a sum, whose
+    backward does not read its output, and writing over it saves a fresh (B, N, H) tensor per layer."""
+    return activation(inplace=True) if issubclass(activation, nn.ReLU) else activation()
+
+
 def masked_pool(h: th.Tensor, mask: th.Tensor) -> th.Tensor:
-    """[mean, max] of ``h`` (B, N, H) over the present objects (mask (B, N)): (B, 2H); zeros with none."""
+    """[mean, max] of ``h`` (B, N, H) over the present objects (mask (B, N)): (B, 2H); zeros with none. Any
+    activations; the set networks use :func:`_pool_nonnegative` where ``h`` is a ReLU's output (the same
+    values)."""
     present = mask.unsqueeze(-1).to(h.dtype)
     count = mask.sum(dim=1, keepdim=True).clamp(min=1)
     mean = (h * present).sum(dim=1) / count
@@ -207,6 +224,83 @@ def masked_pool(h: th.Tensor, mask: th.Tensor) -> th.Tensor:
     # backward dominated the set policy's update time); all-absent rows are set to 0 below
     top = (h + (present - 1.0) * ABSENT_OFFSET).amax(dim=1).masked_fill(~mask.any(dim=1, keepdim=True), 0.0)
     return th.cat([mean, top], dim=-1)
+
+
+class _Mask:
+    """The float forms of a (B, N) mask of present objects, computed once per forward and shared by every pool
+    of the actor or of all the critics: ``present`` (B, N, 1) 1/0, ``count`` (B, 1) present objects (at least
+    1) and ``offset`` (B, N, 1) 0 for present, -ABSENT_OFFSET for absent objects; ``full``: every object of
+    the batch present (then the pools skip the multiply by ``present``, a factor of 1)."""
+
+    __slots__ = ("count", "full", "mask", "offset", "present")
+
+    def __init__(self, mask: th.Tensor, dtype: th.dtype) -> None:
+        self.mask = mask
+        self.present = mask.unsqueeze(-1).to(dtype)
+        self.count = self.present.sum(dim=1).clamp(min=1)
+        self.offset = (self.present - 1.0) * ABSENT_OFFSET
+        self.full = bool(mask.all())
+
+    @property
+    def factor(self) -> th.Tensor | None:
+        """``present``, or None when every object is present (what :func:`_pool_nonnegative` takes)."""
+        return None if self.full else self.present
+
+
+class _MaxOverDim1(th.autograd.Function):
+    """``h.amax(dim=1)`` with amax's gradient (split evenly over tied maxima) computed with float operations
+    only: on this CPU build the boolean comparison and the bool-to-float copy in amax's backward took ~0.9 ms
+    for a (256, 10, 64) tensor, three times this one (issue 31). Finite inputs only (the pools' are)."""
+
+    @staticmethod
+    def forward(ctx: Any, h: th.Tensor) -> th.Tensor:
+        top = h.amax(dim=1)
+        ctx.save_for_backward(h, top)
+        return top
+
+    @staticmethod
+    def backward(ctx: Any, grad: th.Tensor) -> th.Tensor:
+        h, top = ctx.saved_tensors
+        hit = (h - top.unsqueeze(1)).sign_().add_(1.0)  # 1 where h is the maximum (h <= top), else 0
+        return hit.mul_((grad / hit.sum(dim=1)).unsqueeze(1))
+
+
+def _max_over_objects(h: th.Tensor) -> th.Tensor:
+    return _MaxOverDim1.apply(h) if th.is_grad_enabled() and h.requires_grad else h.amax(dim=1)
+
+
+class _NonnegativePool(th.autograd.Function):
+    """[mean, max] over dim 1 of ``h * present`` / ``count`` (see :func:`_pool_nonnegative`) with a backward
+    that builds one (B, N, H) tensor instead of autograd's four (the multiply's, the sum's expansion, their
+    sum, amax's): the mean's share, grad_mean / count, and the max's, split over tied maxima as amax does,
+    summed and masked in place. Float operations only (module :class:`_MaxOverDim1`)."""
+
+    @staticmethod
+    def forward(ctx: Any, h: th.Tensor, present: th.Tensor | None, count: th.Tensor) -> th.Tensor:
+        hm = h * present if present is not None else h  # None: all present
+        top = hm.amax(dim=1)
+        ctx.save_for_backward(hm, top, present, count)
+        return th.cat([hm.sum(dim=1) / count, top], dim=-1)
+
+    @staticmethod
+    def backward(ctx: Any, grad: th.Tensor) -> tuple[th.Tensor | None, None, None]:
+        hm, top, present, count = ctx.saved_tensors
+        width = top.shape[-1]
+        hit = (hm - top.unsqueeze(1)).sign_().add_(1.0)  # 1 where hm is the maximum, else 0
+        hit.mul_((grad[:, width:] / hit.sum(dim=1)).unsqueeze(1))
+        hit.add_((grad[:, :width] / count).unsqueeze(1))
+        return (hit.mul_(present) if present is not None else hit), None, None
+
+
+def _pool_nonnegative(h: th.Tensor, present: th.Tensor | None, count: th.Tensor) -> th.Tensor:
+    """:func:`masked_pool` of a non-negative ``h`` (B, N, H) (a ReLU's output), the same values, from the
+    mask's float forms ``present`` (B, N, 1) and ``count`` (B, 1) (:class:`_Mask`): with absent objects zeroed
+    by one multiply, their zeros change neither the sum nor the maximum over the present (>= 0) ones, and with
+    none present both are 0. ``present`` None: every object present (no multiply)."""
+    if th.is_grad_enabled() and h.requires_grad:
+        return _NonnegativePool.apply(h, present, count)
+    hm = h * present if present is not None else h
+    return th.cat([hm.sum(dim=1) / count, hm.amax(dim=1)], dim=-1)
 
 
 class SetEncoder(nn.Module):
@@ -226,20 +320,70 @@ class SetEncoder(nn.Module):
         self.phi = mlp([in_dim, *arch], activation)
         self.psi_object = nn.Linear(width, width)
         self.psi_context = nn.Linear(2 * width, width, bias=False)
-        self.psi = nn.Sequential(activation(), *mlp([width, out_dim], activation, last_activation))
+        self.psi = nn.Sequential(_activation(activation), *mlp([width, out_dim], activation, last_activation))
         self.relation = relation
         self.pair_mlp = pair_mlp
+        #: the pools' fast paths need ReLU (non-negative, monotone, 0 far below zero); other activations take
+        #: :meth:`reference`
+        self.fast = issubclass(activation, nn.ReLU)
+        self.relation_columns = list(relation) if relation is not None else []
         if relation is not None:
             pair = max(1, (2 if pair_mlp else 1) * width // PAIR_WIDTH_DIVISOR)
             self.pair_object = nn.Linear(width, pair)
             self.pair_position = nn.Linear(2, pair, bias=False)
-            self.pair_activation = activation()
+            self.pair_activation = _activation(activation)
             self.psi_relation = nn.Linear(2 * pair, width, bias=False)
             if pair_mlp:
                 self.pair_self = nn.Linear(width, pair, bias=False)
                 self.pair_hidden = nn.Linear(pair, pair)
 
     def forward(self, x: th.Tensor, mask: th.Tensor) -> th.Tensor:
+        """Per-object outputs (B, N, out) from inputs ``x`` (B, N, D) whose absent rows are zero."""
+        return self.encode(x, _Mask(mask, x.dtype))
+
+    def encode(self, x: th.Tensor, m: _Mask) -> th.Tensor:
+        """:meth:`forward` with the mask's float forms computed by the caller (once for several encoders).
+        With ReLU (the default) the pools take the fast paths (:func:`_pool_nonnegative`, :meth:`_relation`),
+        otherwise :meth:`reference`; both give the same values (tested)."""
+        if not self.fast:
+            return self.reference(x, m.mask)
+        b, n, _ = x.shape
+        # every layer on (B * N, D) rows: a linear layer's output is then a fresh tensor, not a view, so the
+        # in-place ReLUs and sums below write over it (on a view, autograd would copy the whole gradient back)
+        x2 = x.reshape(b * n, -1)
+        e2 = self.phi(x2)
+        context = self.psi_context(_pool_nonnegative(e2.view(b, n, -1), m.factor, m.count))
+        h = self.psi_object(e2).add_(context.repeat_interleave(n, dim=0))
+        if self.relation is not None:
+            h = h.add_(self.psi_relation(self._relation(x2, e2, m)))
+        return self.psi(h).view(b, n, -1)
+
+    def _relation(self, x2: th.Tensor, e2: th.Tensor, m: _Mask) -> th.Tensor:
+        """r (B * N, 2P), all pairs at once, ReLU messages, from the rows ``x2`` and ``e2`` (B * N, .).
+        ``relation``: with u_j = W_e e_j + b + W_p p_j and absent j's u pushed to -ABSENT_OFFSET (so their
+        messages relu(u_j - W_p p_i) are exactly 0), the mean is a plain sum over j of the (B, i, j, P)
+        messages; the max needs no pair tensor at all, since relu and the subtraction are monotone:
+        max_j relu(u_j - w_i) = relu(max_j u_j - w_i) (the same floats). ``pairs``: the two-layer messages,
+        pooled like :func:`_pool_nonnegative` over j."""
+        b, n = m.mask.shape
+        wp = self.pair_position(x2[:, self.relation_columns])  # (B * N, P): W_p p, once per object
+        u = (self.pair_object(e2) + wp).view(b, n, -1)
+        wp = wp.view(b, n, -1)
+        if not self.pair_mlp:
+            um = u if m.full else u + m.offset
+            msg = (um.unsqueeze(1) - wp.unsqueeze(2)).relu_()  # [b, i, j] = relu(u_j - w_i), 0 for absent j
+            mean = msg.sum(dim=2) / m.count.unsqueeze(1)
+            top = (_max_over_objects(um).unsqueeze(1) - wp).relu_()
+            return th.cat([mean, top], dim=-1).view(b * n, -1)
+        width = u.shape[-1]
+        hidden = (u.unsqueeze(1) - wp.unsqueeze(2)).add_(self.pair_self(e2).view(b, n, 1, width)).relu_()
+        pair = self.pair_hidden(hidden.view(-1, width)).relu_().view(b * n, n, width)  # [b * n + i, j]
+        present = None if m.full else m.present.repeat_interleave(n, dim=0)
+        return _pool_nonnegative(pair, present, m.count.repeat_interleave(n, dim=0))
+
+    def reference(self, x: th.Tensor, mask: th.Tensor) -> th.Tensor:
+        """The straightforward computation (any activation): :func:`masked_pool` everywhere, the pair
+        messages as a (B, i, j, P) tensor pooled over j."""
         e = self.phi(x)
         h = self.psi_object(e) + self.psi_context(masked_pool(e, mask)).unsqueeze(1)
         if self.relation is not None:
@@ -368,7 +512,17 @@ class SetSACActor(_SetActorBase):
 class SetCritic(_SetModule, BaseModel):
     """``n_critics`` set critics: Q(s, a) = g(pool(psi([e_i, pool(e)]))) with e_i = phi([x_i, a_i]); the
     interface of SB3's ``ContinuousCritic`` (``forward`` gives every critic's value, ``q1_forward`` the
-    first's)."""
+    first's).
+
+    Called with actions that carry a gradient while gradients are on (SAC's and TD3's actor loss, Q(s, pi(s))),
+    the critics' weights are read as constants (``requires_grad`` off while the graph is recorded): the
+    gradient reaching the actions, and so the actor's update, is the same, but the critics' weight gradients
+    of that loss, which SB3 zeroes before the critics' own update and never uses, are not computed (a sixth of
+    a SAC update's matrix products). ``detach_weights_for_action_gradients = False`` turns it off.
+    """
+
+    #: read the weights as constants when the actions carry a gradient (see the class docstring)
+    detach_weights_for_action_gradients = True
 
     def __init__(self, observation_space: spaces.Box, action_space: spaces.Box, layout: LayoutLike,
                  features_extractor: BaseFeaturesExtractor, features_dim: int,
@@ -393,17 +547,78 @@ class SetCritic(_SetModule, BaseModel):
             self.q_networks.append(q)
 
     def _values(self, obs: th.Tensor, actions: th.Tensor, nets: Sequence[nn.Module]) -> tuple[th.Tensor, ...]:
+        frozen: list[nn.Parameter] = []
+        if self.detach_weights_for_action_gradients and th.is_grad_enabled() and actions.requires_grad:
+            frozen = [p for q in nets for p in q.parameters() if p.requires_grad]
+        for p in frozen:
+            p.requires_grad_(False)
+        try:
+            return self._q_values(obs, actions, nets)
+        finally:
+            for p in frozen:
+                p.requires_grad_(True)
+
+    def _q_values(self, obs: th.Tensor, actions: th.Tensor, nets: Sequence[nn.Module]) -> tuple[th.Tensor, ...]:
         with th.set_grad_enabled(th.is_grad_enabled() and not self.share_features_extractor):
             x, mask = self._objects(obs)
         a = actions.reshape(actions.shape[0], -1, 2)
         pairs = th.cat([x, a.masked_fill(~mask.unsqueeze(-1), 0.0)], dim=-1)
-        return tuple(q["value"](masked_pool(q["objects"](pairs, mask), mask)) for q in nets)  # type: ignore[index]
+        m = _Mask(mask, pairs.dtype)  # once for every critic
+
+        def value(q: nn.Module) -> th.Tensor:
+            enc: SetEncoder = q["objects"]  # type: ignore[index]
+            h = enc.encode(pairs, m)
+            pooled = _pool_nonnegative(h, m.factor, m.count) if enc.fast else masked_pool(h, mask)
+            return q["value"](pooled)  # type: ignore[index]
+
+        return tuple(value(q) for q in nets)
 
     def forward(self, obs: th.Tensor, actions: th.Tensor) -> tuple[th.Tensor, ...]:
         return self._values(obs, actions, self.q_networks)
 
     def q1_forward(self, obs: th.Tensor, actions: th.Tensor) -> th.Tensor:
         return self._values(obs, actions, self.q_networks[:1])[0]
+
+
+#: glibc's ``mallopt`` parameters (malloc.h): allocations below M_MMAP_THRESHOLD come from the heap, and free
+#: memory at the heap's top is returned to the OS only beyond M_TRIM_THRESHOLD
+M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+#: 32 MiB, glibc's largest mmap threshold on 64-bit (DEFAULT_MMAP_THRESHOLD_MAX): every activation of a set
+#: network update (0.66 MB for 256 x 10 x 64 floats, 1.6 MB for relation messages) is served from the heap
+MMAP_THRESHOLD_BYTES = 32 << 20
+#: keep up to 1 GiB of freed heap instead of trimming it after each update
+TRIM_THRESHOLD_BYTES = 1 << 30
+_memory_retained = False
+
+
+def retain_freed_memory() -> bool:
+    """Tell glibc's malloc to keep freed blocks for reuse (mmap threshold 32 MiB, trim threshold 1 GiB), once per
+    process; True when set. By default every fresh 0.66 MB activation of a set network came from mmap and
+    page-faulted its pages in on first write: ~600 page faults and 15-30 % of a critic's forward and backward
+    pass on this machine (issue 31; measured under load). The process keeps its peak heap instead. A no-op
+    (False) without glibc."""
+    global _memory_retained
+    if not _memory_retained:
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL("libc.so.6")
+            _memory_retained = bool(libc.mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES)
+                                    and libc.mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES))
+        except (OSError, AttributeError):
+            return False
+    return _memory_retained
+
+
+def _optimizer_kwargs(optimizer_class: type[th.optim.Optimizer], kwargs: dict[str, Any] | None) -> dict[str, Any]:
+    """``kwargs`` with ``foreach=True`` unless given, where the optimizer takes it: the same update in a few
+    multi-tensor ops instead of a dozen per parameter tensor (a set critic has 26; Adam's step 2.1 -> 1.6 ms)."""
+    import inspect
+
+    out = dict(kwargs or {})
+    if "foreach" in inspect.signature(optimizer_class).parameters:
+        out.setdefault("foreach", True)
+    return out
 
 
 # --- the policies --------------------------------------------------------------------------------------------
@@ -453,6 +668,8 @@ class SetSACPolicy(_SetParts, SACPolicy):
         if features_extractor_class is not None:
             raise ValueError("SetPolicy reads the flat observation itself: no features_extractor_class")
         self._set = _set_kwargs(observation_space, action_space, layout, net_arch, pooling)
+        retain_freed_memory()
+        optimizer_kwargs = _optimizer_kwargs(optimizer_class, optimizer_kwargs)
         super().__init__(observation_space, action_space, lr_schedule, net_arch=self._set["net_arch"],
                          activation_fn=activation_fn, use_sde=False, log_std_init=log_std_init,
                          use_expln=use_expln, clip_mean=clip_mean, features_extractor_kwargs=features_extractor_kwargs,
@@ -482,6 +699,8 @@ class SetTD3Policy(_SetParts, TD3Policy):
         if features_extractor_class is not None:
             raise ValueError("SetPolicy reads the flat observation itself: no features_extractor_class")
         self._set = _set_kwargs(observation_space, action_space, layout, net_arch, pooling)
+        retain_freed_memory()
+        optimizer_kwargs = _optimizer_kwargs(optimizer_class, optimizer_kwargs)
         super().__init__(observation_space, action_space, lr_schedule, net_arch=self._set["net_arch"],
                          activation_fn=activation_fn, features_extractor_kwargs=features_extractor_kwargs,
                          normalize_images=normalize_images, optimizer_class=optimizer_class,
