@@ -27,6 +27,7 @@ rows:
   - name: position
     task: position
     recipe: scratch
+    algos: [sac, ddpg, tqc, crossq]  # issue 31: sb3-contrib's TQC and CrossQ against SAC
     label: position, 1 ball, velocities
     target: {kind: success, threshold: 0.95, max_median_error: 0.002}
     thesis: learned
@@ -76,12 +77,14 @@ rows:
   - name: coil-arena
     task: coil-arena
     recipe: scratch
+    algos: [sac, ddpg, tqc, crossq]  # issue 31: sb3-contrib's TQC and CrossQ against SAC
     label: coil control over the whole 8 x 8 arena (the 2 x 2 coils around the ball)
     target: {kind: force, threshold: 0.1}
     thesis: failed (centre only)
   - name: shaping-nodyn
     task: shaping-nodyn
     recipe: scratch
+    algos: [sac, ddpg, tqc, crossq]  # issue 31: sb3-contrib's TQC and CrossQ against SAC
     label: shaping, 10 balls, no dynamics
     target: {kind: score, threshold: 0.9}
     thesis: learned
