@@ -1,0 +1,51 @@
+task: shaping-hier-real
+algo: ddpg
+seed: 2
+recipe: residual
+steps: 20000
+wall_s: 1408.8
+episodes: 20 (seeds 1000-1019)
+score: 0.9972
+teacher: arrangement-planner
+teacher_score: 0.9915
+classical: planner
+classical_score: 0.897
+episode_scores:
+- 0.9978
+- 0.9982
+- 0.998
+- 0.9977
+- 0.9979
+- 0.997
+- 0.9982
+- 0.9976
+- 0.9976
+- 0.9968
+- 0.9976
+- 0.9982
+- 0.9986
+- 0.9984
+- 0.9856
+- 0.9974
+- 0.9978
+- 0.998
+- 0.9978
+- 0.9982
+curve:
+  timesteps:
+  - 5000
+  - 10000
+  - 15000
+  - 20000
+  mean_return:
+  - -15697.37
+  - -15830.98
+  - -18842.11
+  - -16155.33
+  mean_score:
+  - 0.9791
+  - 0.9791
+  - 0.9974
+  - 0.9448
+  score_seeds: 40002-40006
+  teacher_score: 0.9791
