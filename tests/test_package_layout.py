@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 SUBPACKAGES = {"catalogue", "training", "evaluation", "sweeps", "policies", "learning"}
 TOP_MODULES = {"cli", "errors", "paths", "yaml_io", "residual_policy", "set_policy"}
@@ -37,3 +39,14 @@ def test_reading_a_zoo_file_and_the_packages_do_not_load_torch() -> None:
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
+
+
+def test_an_old_run_folders_callback_path_is_read_as_todays() -> None:
+    """Run folders saved before the grouping name ``tasks.callbacks.ActorWarmup`` in their config.yml."""
+    from tasks.training.callbacks import ActorWarmup
+    from tasks.training.envs import zoo_classes
+
+    old = [{"tasks.callbacks.ActorWarmup": {"steps": 5}}]
+    assert zoo_classes(old, "callback", ("tasks.training.callbacks.",)) == [(ActorWarmup, {"steps": 5})]
+    with pytest.raises(ValueError, match="only classes from"):
+        zoo_classes(["tasks.sweeps.sweep.launch"], "callback", ("tasks.training.callbacks.",))

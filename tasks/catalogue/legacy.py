@@ -40,3 +40,15 @@ def split_legacy(name: str, recipe: str | None = None) -> tuple[str, str | None]
     if name in LEGACY_TASKS:
         return LEGACY_TASKS[name]
     return name, recipe
+
+#: module paths of ``tasks/`` before it was grouped into subpackages (issue 28), as old run folders'
+#: ``config.yml`` name them in zoo keys that take dotted paths (``callback``); read as the new ones
+LEGACY_MODULES: dict[str, str] = {"tasks.callbacks.": "tasks.training.callbacks."}
+
+
+def current_path(path: str) -> str:
+    """``path`` (a dotted class path) with a module path of before the grouping replaced by today's."""
+    for old, new in LEGACY_MODULES.items():
+        if path.startswith(old):
+            return new + path[len(old):]
+    return path

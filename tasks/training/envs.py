@@ -20,6 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 from tasks.catalogue.configs import parse_python_literal
+from tasks.catalogue.legacy import current_path
 from tasks.catalogue.tasks import get_task
 
 WRAPPER_PACKAGES = ("magman_env.", "gymnasium.", "stable_baselines3.", "sb3_contrib.")
@@ -33,6 +34,7 @@ def zoo_classes(spec: Any, key: str, packages: tuple[str, ...]) -> list[tuple[ty
     out = []
     for item in spec if isinstance(spec, list) else [spec]:
         path, kwargs = (next(iter(item.items())) if isinstance(item, dict) else (item, {}))
+        path = current_path(str(path))  # an old run folder's tasks.callbacks.X is tasks.training.callbacks.X
         if not str(path).startswith(packages):
             raise ValueError(f"{key} {path!r}: only classes from {', '.join(packages)} are allowed")
         module, _, name = str(path).rpartition(".")
