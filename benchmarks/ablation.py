@@ -127,7 +127,7 @@ def run_variant(study: Study, variant: str, seed: int, log_dir: Path = LOG_DIR,
                 records: Path = RECORDS) -> dict[str, Any]:
     """Train (or resume) one variant on one pilot seed, score it and the study's reference, write its record."""
     from tasks.training.agent import evaluate_agent
-    from tasks.training.train import train
+    from tasks.training.train import train_to
 
     if seed < PILOT_SEEDS:
         raise UsageError(f"seed {seed}: ablations run on pilot seeds (>= {PILOT_SEEDS})")
@@ -137,17 +137,9 @@ def run_variant(study: Study, variant: str, seed: int, log_dir: Path = LOG_DIR,
     if path.exists():
         print(f"{study.name} {variant} seed {seed}: recorded, skipped", flush=True)
         return load_file(path)
-    folder = Path(log_dir) / study.name / f"{variant}-{seed}"
-    runs = RunFolder.find(folder, study.algo, study.task)
-    common = {"steps": study.steps, "progress_bar": False, "rerun": False, "eval_freq": study.eval_freq,
-              "eval_episodes": study.eval_episodes}
-    if runs and int(runs[-1].read_timing().get("num_timesteps", 0)) >= study.steps and runs[-1].model.exists():
-        run_path = runs[-1].path
-    elif runs:
-        run_path = train(None, resume=runs[-1].path, **common)
-    else:
-        run_path = train(study.task, study.algo, seed, log_dir=folder, recipe=study.recipe,
-                         hyper_overrides=study.variants[variant] or None, **common)
+    run_path = train_to(Path(log_dir) / study.name / f"{variant}-{seed}", study.task, study.algo, seed, study.steps,
+                        recipe=study.recipe, hyper_overrides=study.variants[variant] or None, progress_bar=False,
+                        rerun=False, eval_freq=study.eval_freq, eval_episodes=study.eval_episodes)
     run = RunFolder.open(run_path)
     timing = run.read_timing()
     if int(timing.get("num_timesteps", 0)) < study.steps:

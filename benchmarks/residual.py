@@ -64,22 +64,8 @@ def record_path(task: str, algo: str, seed: int) -> Path:
     return RECORDS / f"{task}-{algo}-{seed}.yml"
 
 
-def _run_folder(task: str, algo: str, seed: int) -> RunFolder | None:
-    runs = RunFolder.find(LOG_DIR / f"{task}-{algo}-{seed}", algo, task)
-    return runs[-1] if runs else None
-
-
 def _score(summary: dict[str, Any]) -> float:
     return round(float(summary["normalised_score"]), 4)
-
-
-def _resumable(run: RunFolder) -> bool:
-    """Whether ``run`` has a model or an intact checkpoint to go on from."""
-    try:
-        run.latest_checkpoint()
-    except UsageError:
-        return run.model.exists()
-    return True
 
 
 def budget(task: str, algo: str) -> int:
@@ -90,26 +76,15 @@ def budget(task: str, algo: str) -> int:
 def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[str, Any]:
     """Train (or resume) one run to ``steps`` (default: the recipe's budget), score it and its teachers, write
     and return its record."""
-    from tasks.training.train import env_seed, train
+    from tasks.training.train import env_seed, train_to
 
     steps = budget(task, algo) if steps is None else steps
     if record_path(task, algo, seed).exists():
         print(f"{task} {algo} seed {seed}: recorded, skipped", flush=True)
         return load_file(record_path(task, algo, seed))
-    run = _run_folder(task, algo, seed)
-    if run is not None and not _resumable(run):
-        print(f"{task} {algo} seed {seed}: {run.path} was stopped before its first checkpoint; started again",
-              flush=True)
-        run.remove()
-        run = None
     start = time.perf_counter()
-    common = {"steps": steps, "progress_bar": False, "rerun": False}
-    if run is None:
-        path = train(task, algo, seed, log_dir=LOG_DIR / f"{task}-{algo}-{seed}", recipe=RECIPE, **common)
-    elif int(run.read_timing().get("num_timesteps", 0)) >= steps and run.model.exists():
-        path = run.path  # trained to its budget, stopped before it was scored: score it
-    else:
-        path = train(None, resume=run.path, **common)
+    path = train_to(LOG_DIR / f"{task}-{algo}-{seed}", task, algo, seed, steps, recipe=RECIPE, progress_bar=False,
+                    rerun=False)
     run = RunFolder.open(path)
     timing = run.read_timing()
     if int(timing.get("num_timesteps", 0)) < steps:

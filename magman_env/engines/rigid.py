@@ -159,26 +159,9 @@ class _BatchIO:
 
     def advance(self, dt: float) -> None:
         """:meth:`write`, :meth:`step` and :meth:`read` in one call (one sub-step's exchange with pymunk)."""
-        lib, ptr, out, space = self._lib, self._ptr, self._out, self.space
-        num = out.num
-        out.num = 0
-        lib.cpSpaceEachBody(ptr, self._set, self._write_rec)
-        out.num = num
-        if space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later \
-                or space._post_step_callbacks:
-            self.step(dt)
-        else:
-            space._locked = True
-            try:
-                lib.cpSpaceStep(ptr, dt)
-            finally:
-                space._locked = False
-            if space._add_later or space._remove_later or space._post_step_callbacks:
-                raise RuntimeError("a collision handler changed the space during a step; RigidEngine's direct "
-                                   "step does not handle that")
-        self._floats.num = 0
-        self._buffer._int_arr.num = 0
-        lib.cpSpaceEachBody(ptr, self._get, self._read_rec)
+        self.write()
+        self.step(dt)
+        self.read()
 
     def step(self, dt: float) -> None:
         """``space.step(dt)``."""

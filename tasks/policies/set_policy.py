@@ -637,6 +637,18 @@ class _SetParts:
 
     _set: dict[str, Any]
 
+    def _set_up(self, observation_space: spaces.Space, action_space: spaces.Box, layout: LayoutLike | None,
+                net_arch: list[int] | None, pooling: str, features_extractor_class: type | None,
+                optimizer_class: type[th.optim.Optimizer], optimizer_kwargs: dict[str, Any] | None
+                ) -> dict[str, Any]:
+        """The set arguments checked and kept (``_set``), before SB3's constructor runs; returns the
+        optimizer's keyword arguments (``foreach`` by default)."""
+        if features_extractor_class is not None:
+            raise ValueError("SetPolicy reads the flat observation itself: no features_extractor_class")
+        self._set = _set_kwargs(observation_space, action_space, layout, net_arch, pooling)
+        retain_freed_memory()
+        return _optimizer_kwargs(optimizer_class, optimizer_kwargs)
+
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()  # type: ignore[misc]
         data.pop("features_extractor_class", None)
@@ -665,11 +677,8 @@ class SetSACPolicy(_SetParts, SACPolicy):
                  share_features_extractor: bool = False) -> None:
         if use_sde:
             raise ValueError("SetPolicy does not support gSDE (use_sde)")
-        if features_extractor_class is not None:
-            raise ValueError("SetPolicy reads the flat observation itself: no features_extractor_class")
-        self._set = _set_kwargs(observation_space, action_space, layout, net_arch, pooling)
-        retain_freed_memory()
-        optimizer_kwargs = _optimizer_kwargs(optimizer_class, optimizer_kwargs)
+        optimizer_kwargs = self._set_up(observation_space, action_space, layout, net_arch, pooling,
+                                        features_extractor_class, optimizer_class, optimizer_kwargs)
         super().__init__(observation_space, action_space, lr_schedule, net_arch=self._set["net_arch"],
                          activation_fn=activation_fn, use_sde=False, log_std_init=log_std_init,
                          use_expln=use_expln, clip_mean=clip_mean, features_extractor_kwargs=features_extractor_kwargs,
@@ -696,11 +705,8 @@ class SetTD3Policy(_SetParts, TD3Policy):
                  optimizer_class: type[th.optim.Optimizer] = th.optim.Adam,
                  optimizer_kwargs: dict[str, Any] | None = None, n_critics: int = 2,
                  share_features_extractor: bool = False) -> None:
-        if features_extractor_class is not None:
-            raise ValueError("SetPolicy reads the flat observation itself: no features_extractor_class")
-        self._set = _set_kwargs(observation_space, action_space, layout, net_arch, pooling)
-        retain_freed_memory()
-        optimizer_kwargs = _optimizer_kwargs(optimizer_class, optimizer_kwargs)
+        optimizer_kwargs = self._set_up(observation_space, action_space, layout, net_arch, pooling,
+                                        features_extractor_class, optimizer_class, optimizer_kwargs)
         super().__init__(observation_space, action_space, lr_schedule, net_arch=self._set["net_arch"],
                          activation_fn=activation_fn, features_extractor_kwargs=features_extractor_kwargs,
                          normalize_images=normalize_images, optimizer_class=optimizer_class,

@@ -516,6 +516,14 @@ class RunFolder:
         detail = f": {broken[-1][1]}" if broken else f" (no {CHECKPOINTS}/ and no {self.model.name})"
         raise UsageError(f"nothing to resume in {self.path}: no complete checkpoint{detail}")
 
+    def has_model_or_checkpoint(self) -> bool:
+        """Whether the run has an intact checkpoint (or a model of before checkpoints) to go on from."""
+        try:
+            self.latest_checkpoint()
+        except UsageError:
+            return self.model.exists()
+        return True
+
     def legacy_checkpoint(self) -> Checkpoint:
         """The root files of a run folder from before checkpoints, as a checkpoint."""
         stats = self.vecnormalize if self.vecnormalize.exists() else None

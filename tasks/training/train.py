@@ -674,6 +674,27 @@ def _shown(path: Path) -> str:
         return str(path)
 
 
+def train_to(folder: Path, task: str, algo: str, seed: int, steps: int, recipe: str | None = None,
+             hyper_overrides: dict[str, Any] | None = None, **options: Any) -> Path:
+    """The run under ``folder`` trained to ``steps`` env steps, for a benchmark's cell: a new run when there is
+    none, or when the last one stopped before its first checkpoint (removed, started again); the last run
+    itself when it has trained to ``steps`` (stopped before it was scored); else that run resumed. ``options``
+    go to :func:`train` (``progress_bar``, ``rerun``, ``eval_freq``, ...). Returns the run folder's path."""
+    runs = RunFolder.find(folder, algo, task)
+    run = runs[-1] if runs else None
+    if run is not None and not run.has_model_or_checkpoint():
+        print(f"{task} {algo} seed {seed}: {run.path} was stopped before its first checkpoint; started again",
+              flush=True)
+        run.remove()
+        run = None
+    if run is None:
+        return train(task, algo, seed, steps=steps, log_dir=folder, recipe=recipe, hyper_overrides=hyper_overrides,
+                     **options)
+    if int(run.read_timing().get("num_timesteps", 0)) >= steps and run.model.exists():
+        return run.path
+    return train(None, resume=run.path, steps=steps, **options)
+
+
 def final_scores(run: Path, episodes: int = 20, first_seed: int = 1000) -> str:
     """One line: the final model's score on the held-out episodes ``first_seed`` ... (the learning table's), the
     teacher's (the controller its recipe learns from: :func:`tasks.catalogue.recipes.entry_teacher`) and the
