@@ -17,12 +17,14 @@ import argparse
 from benchmarks import reference_model as ref
 from benchmarks.sim_speed import CASES, measure
 from benchmarks.table import save_table
-from magman_env.physics.constants import SUBSTEP_TOLERANCE
+from magman_env.physics.constants import DEFAULT_COILS_SUBSTEPS, SUBSTEP_TOLERANCE
 
 FIXED = {"substep_tolerance": None}
 SCHEMES: list[tuple[str, dict[str, object]]] = [
-    ("fixed 4 sub-steps (default)", {**FIXED, "physics_substeps": 4}),
-    ("fixed 16 sub-steps", {**FIXED, "physics_substeps": 16}),
+    ("fixed 4 sub-steps (the source's 1/200 s)", {**FIXED, "physics_substeps": 4}),
+    ("fixed 8 sub-steps", {**FIXED, "physics_substeps": 8}),
+    ("fixed 12 sub-steps", {**FIXED, "physics_substeps": 12}),
+    (f"fixed {DEFAULT_COILS_SUBSTEPS} sub-steps (default)", {**FIXED, "physics_substeps": DEFAULT_COILS_SUBSTEPS}),
     ("error control, 1e-6 m", {"substep_tolerance": 1e-6}),
     (f"error control, {SUBSTEP_TOLERANCE:g} m", {"substep_tolerance": SUBSTEP_TOLERANCE}),
 ]

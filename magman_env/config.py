@@ -14,7 +14,7 @@ from magman_env.engines.kinematic import KINEMATIC_LAWS  # the engine names its 
 from magman_env.physics.constants import (
     ARENA_HEIGHT,
     ARENA_WIDTH,
-    COILS_SUBSTEPS,
+    DEFAULT_COILS_SUBSTEPS,
     FORCE_ACTION_LIMIT,
     KINEMATIC_GAIN,
     MAX_SUBSTEPS,
@@ -40,12 +40,13 @@ def platform_defaults() -> dict[str, Any]:
     substep_tolerance: None (default): the fixed scheme of ``physics_substeps``; else coils mode's error
     control, the estimated position error in m each physics sub-step may make: sub-steps shrink where the force
     changes fast and grow where it does not, between 20 ms / 64 and the whole control step (model.md 10,
-    :mod:`magman_env.engines.rigid`). ``SUBSTEP_TOLERANCE`` (1e-8 m) keeps every fidelity scenario within 1 mm
-    of the model (benchmarks/results/fidelity.md) at about a tenth of the fixed scheme's speed with 20 balls,
-    so it is not the default (issue 30: accuracy by default is not affordable yet).
+    :mod:`magman_env.engines.rigid`). ``SUBSTEP_TOLERANCE`` (1e-8 m) also keeps every fidelity scenario within
+    1 mm (benchmarks/results/fidelity.md), at about a fifth of the default's speed with 20 balls.
     physics_substeps: with ``substep_tolerance=None``, the fixed number of sub-steps per 20 ms control step in
-    coils mode (4: model.md 6's 1/200 s; 16 is within 1 mm on every fidelity scenario at about 0.4 x the
-    speed); with error control, the length of an episode's first sub-step (20 ms / n).
+    coils mode. Default 16 (1.25 ms; ``DEFAULT_COILS_SUBSTEPS``): every 1 s fidelity scenario within 1 mm of
+    the model integrated 100x finer (worst 0.92 mm). 4 is model.md 6's (the source's) 1/200 s, up to 6 mm off
+    where a ball sits near a resonance or hits another, at about 1.5x the speed. With error control, the
+    length of an episode's first sub-step (20 ms / n).
     start_std / start_centre: the start distribution: None (default) for the task's placement, else balls
     start normal about ``start_centre`` ((x, y) m, None: the arena's centre) with ``start_std`` m per axis
     (the source's coil-control curriculum; ``MagManEnv.set_start_distribution`` changes it between episodes,
@@ -69,7 +70,7 @@ def platform_defaults() -> dict[str, Any]:
         "force_limit": FORCE_ACTION_LIMIT,
         "kinematic_gain": KINEMATIC_GAIN,
         "kinematic_law": "model",
-        "physics_substeps": COILS_SUBSTEPS,
+        "physics_substeps": DEFAULT_COILS_SUBSTEPS,
         "substep_tolerance": None,
         "eddy_damping": True,
         "start_std": None,

@@ -14,7 +14,7 @@ import pytest
 
 import magman_env  # noqa: F401
 from benchmarks import reference_model as ref
-from magman_env.physics.constants import SUBSTEP_TOLERANCE
+from magman_env.physics.constants import DEFAULT_COILS_SUBSTEPS, SUBSTEP_TOLERANCE
 
 TOLERANCE_M = 1e-3  # the issue's bound on the 1 s position error
 
@@ -39,7 +39,7 @@ def test_reference_is_converged() -> None:
     assert np.abs(coarse - reference(s.name, 15)).max() < 1e-6
 
 
-OLD_FIXED = {"physics_substeps": 4, "substep_tolerance": None}  # the default (the fixed 1/200 s sub-step)
+OLD_FIXED = {"physics_substeps": 4, "substep_tolerance": None}  # the source's fixed 1/200 s sub-step (the old default)
 #: the error control at its tolerance (magman_env.physics.constants.SUBSTEP_TOLERANCE): an option, not the default
 ACCURATE = {"substep_tolerance": SUBSTEP_TOLERANCE}
 # Two neighbouring coils toggled near the ball's resonance amplify a 1 um perturbation of the start ~160 times
@@ -49,6 +49,20 @@ HARD = ("neighbours toggled every 100 ms", 15)
 # case, a coil walking, a ball crossing a coil's centre, ball-ball and ball-wall contact, the three sizes.
 DEFAULT_CASES = [HARD, ("coil walking along a row", 20), ("rolling over a powered coil's centre", 15),
                  ("two balls colliding over a coil", 15), ("pulled into a wall", 10), ("pulled 14 mm by one coil", 30)]
+
+
+@pytest.mark.parametrize(("name", "diameter"), DEFAULT_CASES)
+def test_default_follows_the_model_within_1_mm(name: str, diameter: int) -> None:
+    """Accurate by default (issue 30): no step parameter given."""
+    assert error(name, diameter) <= TOLERANCE_M
+
+
+def test_default_is_the_fixed_contact_sub_step() -> None:
+    env = gym.make("MagMan/Position-v0", simulation_mode="coils").unwrapped
+    env.reset(seed=0)
+    env.step(env.action_space.sample())
+    assert env.engine.last_substeps == DEFAULT_COILS_SUBSTEPS == 16
+    env.close()
 
 
 @pytest.mark.parametrize(("name", "diameter"), DEFAULT_CASES)

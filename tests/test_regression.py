@@ -23,7 +23,12 @@ Re-record (only when a change of behaviour is intended, and say so in the commit
     .venv/bin/python tests/test_regression.py --record [CASE ...]    # every case, or only those named
 
 Re-recorded on purpose: position-polygons and position-variable (2026-12-17, issue 27), whose goals are now
-redrawn where two lay closer than the balls' radii together.
+redrawn where two lay closer than the balls' radii together. The 12 coils-mode cases (2026-12-17, issue 30):
+the default is now 16 sub-steps per control step in place of 4 (``physics_substeps=4`` reproduces the old
+recording to 5e-14 m). Over the 30 steps of random currents the positions moved by up to 2.5 mm
+(position-coils, coilforce-*); against the same cases at 64 sub-steps the error fell from 7.6 to 5.3 mm
+(position-coils), 1.9 to 0.16 mm (coilforce-allocator), 2.4 to 1.4 mm (position-polygons), 0.36 to 0.05 mm
+(shaping-coils).
 """
 
 from __future__ import annotations
