@@ -28,6 +28,8 @@ import argparse
 import os
 import sys
 import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -40,8 +42,21 @@ from tasks.training.run_folder import atomic_write_text
 ROOT = Path(__file__).resolve().parent.parent
 
 TASK = "position"
-ALGO = "sac"
-ARMS = {"her": ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml", "scratch": ROOT / "zoo_configs" / "sac.yml"}
+
+
+@dataclass(frozen=True)
+class Arm:
+    """What one arm trains: ``algo`` with ``task``'s entry of the zoo file ``conf_file``, with ``overrides`` on
+    its hyperparameters (validated as a zoo entry's)."""
+
+    conf_file: Path
+    algo: str = "sac"
+    overrides: Mapping[str, Any] = field(default_factory=dict)
+    label: str = ""
+
+
+ARMS = {"her": Arm(ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml", label="HER-SAC"),
+        "scratch": Arm(ROOT / "zoo_configs" / "sac.yml", label="SAC")}
 RESULTS = ROOT / "benchmarks" / "results"
 RECORDS = RESULTS / "her_runs"
 TABLE = RESULTS / "her.md"
@@ -86,22 +101,25 @@ def held_out(model: Any, make_env: Any, seeds: range = HELD_OUT) -> dict[str, An
 
 def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, full: bool = False,
         state_root: Path = STATE, records: Path = RECORDS, hyper_overrides: dict[str, Any] | None = None,
-        env_overrides: dict[str, Any] | None = None, seeds: range = CHECK) -> dict[str, Any]:
-    """Train arm ``arm`` with ``seed`` to ``steps`` env steps (or to the target, unless ``full``), scoring it
-    every ``eval_every`` steps; continues a run whose state exists. Returns the record."""
+        env_overrides: dict[str, Any] | None = None, seeds: range = CHECK,
+        arms: Mapping[str, Arm] = ARMS) -> dict[str, Any]:
+    """Train arm ``arm`` (of ``arms``) with ``seed`` to ``steps`` env steps (or to the target, unless ``full``),
+    scoring it every ``eval_every`` steps; continues a run whose state exists. Returns the record."""
     from tasks.catalogue.configs import algo_class, task_hyperparams, validate_hyperparams
     from tasks.training.envs import EnvFactory
     from tasks.training.threads import set_threads
     from tasks.training.train import build_model, env_seed
 
-    if arm not in ARMS:
-        raise UsageError(f"unknown arm {arm!r}; valid: {', '.join(ARMS)}")
+    if arm not in arms:
+        raise UsageError(f"unknown arm {arm!r}; valid: {', '.join(arms)}")
     check_seed(seed)
     if not 1 <= steps <= MAX_STEPS or eval_every < 1:
         raise UsageError(f"steps must be 1..{MAX_STEPS} and eval_every >= 1 (got {steps}, {eval_every})")
     set_threads(1)
-    hyper = {**task_hyperparams(ALGO, TASK, ARMS[arm]), **(hyper_overrides or {})}
-    hyper = validate_hyperparams(ALGO, hyper, f"arm {arm}")
+    spec = arms[arm]
+    algo = spec.algo
+    hyper = {**task_hyperparams(algo, TASK, spec.conf_file), **spec.overrides, **(hyper_overrides or {})}
+    hyper = validate_hyperparams(algo, hyper, f"arm {arm}")
     factory = EnvFactory(TASK, hyper, dict(env_overrides or {}))
     state = Path(state_root) / arm / f"seed_{seed}"
     path = record_path(arm, seed, records)
@@ -120,12 +138,14 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
             stats.training = True
     venv = factory.normalized(factory.make_vec(env_seed(seed, "train", done), state, append=bool(done)), stats=stats)
     if done:
-        model = algo_class(ALGO).load(state / "model.zip", env=venv, device="cpu")  # HER: the buffer's env
+        model = algo_class(algo).load(state / "model.zip", env=venv, device="cpu")  # HER: the buffer's env
         model.load_replay_buffer(state / "replay_buffer.pkl")
     else:
-        model = build_model(ALGO, hyper, venv, seed, None)
-        record = {"task": TASK, "algo": ALGO, "arm": arm, "seed": seed, "conf_file": str(ARMS[arm].relative_to(ROOT)),
-                  "hyper_overrides": dict(hyper_overrides or {}), "env_overrides": dict(env_overrides or {}),
+        model = build_model(algo, hyper, venv, seed, None)
+        record = {"task": TASK, "algo": algo, "arm": arm, "seed": seed,
+                  "conf_file": str(Path(spec.conf_file).relative_to(ROOT)),
+                  "hyper_overrides": {**spec.overrides, **(hyper_overrides or {})},
+                  "env_overrides": dict(env_overrides or {}),
                   "protocol": PROTOCOL,
                   "target": f"success >= {TARGET_SUCCESS:.0%} and median final distance <= "
                             f"{TARGET_MEDIAN_ERROR * 1e3:g} mm on check seeds {seeds.start}-{seeds.stop - 1}, "

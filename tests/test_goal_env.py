@@ -249,3 +249,28 @@ def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:
     for seed in (3, 1000, 1999):  # 1000-1019 are the held-out episodes' seeds
         with pytest.raises(UsageError, match="declared seeds are 0, 1, 2"):
             her.check_seed(seed)
+
+
+def test_the_to_target_benchmark_trains_each_arms_algorithm(tmp_path: Path) -> None:
+    """benchmarks/to_target.py (issue 31) runs benchmarks/her.py's protocol on arms of other algorithms and
+    settings: a TQC arm and a narrow, half-update HER-SAC arm each write a record, and the report lists them."""
+    from benchmarks import to_target
+
+    tiny = {"learning_starts": 40, "batch_size": 16}
+    kwargs = {"state_root": tmp_path / "state", "records": tmp_path / "records", "hyper_overrides": tiny,
+              "env_overrides": {"max_episode_steps": 20}, "seeds": range(3000, 3002)}
+    for arm in ("tqc", "her-sac-w64-utd0.5"):
+        record = to_target.run(arm, 2000, steps=60, eval_every=60, **kwargs)
+        assert record["algo"] == to_target.ARMS[arm].algo and [e["steps"] for e in record["evaluations"]] == [60]
+    assert record["hyper_overrides"]["train_freq"] == 2 and "64, 64" in record["hyper_overrides"]["policy_kwargs"]
+    text = to_target.report(tmp_path / "records", tmp_path / "table.md")
+    assert "| TQC (2x256) | 2000 |" in text and "| HER-SAC, 2x64, 1 update per 2 steps | 2000 |" in text
+    assert "| SAC (2x256, 1 update per step) | - | not run |" in text
+
+
+def test_the_to_target_benchmark_refuses_an_unknown_arm(tmp_path: Path) -> None:
+    from benchmarks import to_target
+    from tasks.errors import UsageError
+
+    with pytest.raises(UsageError, match="unknown arm 'sacc'"):
+        to_target.run("sacc", 2000, steps=10, state_root=tmp_path, records=tmp_path)
