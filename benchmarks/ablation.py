@@ -17,6 +17,10 @@ the final model on the pilot episodes 2000-2019 beside the study's reference on 
 - ``residual-parts``: what the demonstration share, LayerNorm critics and a decaying pull do on top of the
   ``residual`` recipe (DDPG on ``mixing-nodyn``, 30,000 steps, where the teacher is not the optimum: 0.880).
   Reference: the teacher (the arrangement controller) on the same episodes.
+- ``residual-reach``: whether the residual's parameterisation holds the agent at its teacher (every part of
+  ``residual-parts`` ended at the teacher's score, the residual near zero). Same task and recipe;
+  ``cost-0``: no residual cost in the reward (the recipe subtracts 2.0 x mean(r^2) per step);
+  ``scale-0.3``: the residual bounded by 0.3 of the half-range in place of 0.1; ``cost-0-scale-0.3``: both.
 
 Run: ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/ablation.py --study finetune-collapse --variants recipe
 ent-0.001 --seed 2000`` (a recorded variant is skipped; an unfinished run resumes from its checkpoint);
@@ -92,6 +96,12 @@ _WARMUP = {"tasks.training.callbacks.ActorWarmup": {"steps": 10000}}
 _DECAY = {"callback": [_WARMUP, {"tasks.training.callbacks.TeacherPullDecay": {"start": 10000, "steps": 10000}}]}
 _NORM = {"policy_kwargs": "dict(net_arch=[64, 64], teacher_pull=10.0, critic_layer_norm=True)"}  # DDPG's entry + LN
 
+
+def _residual(scale: float, cost: float) -> dict[str, Any]:
+    """The residual recipe's wrapper on mixing-nodyn (the arrangement teacher) with ``scale`` and ``cost``."""
+    return {"env_wrapper": [{"magman_env.residual.ResidualAction": {"teacher": "arrangement", "scale": scale,
+                                                                    "residual_cost": cost}}]}
+
 STUDIES = {s.name: s for s in (
     Study("finetune-collapse", "shaping-hier-mean", "finetune", "sac", 10_000, {
         "recipe": {},
@@ -105,6 +115,12 @@ STUDIES = {s.name: s for s in (
         "layer-norm": dict(_NORM),
         "pull-decay": dict(_DECAY),
         "all-three": {**_PARTS, **_NORM, **_DECAY},
+    }, _teacher_reference, eval_freq=5_000),
+    Study("residual-reach", "mixing-nodyn", "residual", "ddpg", 30_000, {
+        "recipe": {},
+        "cost-0": _residual(0.1, 0.0),
+        "scale-0.3": _residual(0.3, 2.0),
+        "cost-0-scale-0.3": _residual(0.3, 0.0),
     }, _teacher_reference, eval_freq=5_000),
 )}
 

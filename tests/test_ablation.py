@@ -73,3 +73,17 @@ def test_declared_and_held_out_seeds_and_unknown_variants_are_refused() -> None:
             ablation.run_variant(study, "recipe", seed)
     with pytest.raises(UsageError, match="no variant 'nosuch'"):
         ablation.run_variant(study, "nosuch", 2000)
+
+
+def test_a_residual_reach_variant_changes_only_the_wrappers_scale_and_cost(tmp_path: Path) -> None:
+    """residual-reach's variants are the recipe's own ResidualAction with another scale or cost, and the run
+    trains with them (its saved config holds the wrapper as given)."""
+    study = ablation.STUDIES["residual-reach"]
+    hyper = load_hyperparams(study.algo, f"MagManTask/{study.task}-v0", RECIPES[study.recipe].conf_file(study.algo))
+    recipe_wrapper = hyper["env_wrapper"][0]["magman_env.residual.ResidualAction"]
+    variant = study.variants["cost-0-scale-0.3"]["env_wrapper"][0]["magman_env.residual.ResidualAction"]
+    assert {**recipe_wrapper, "scale": 0.3, "residual_cost": 0.0} == variant
+    smoke = _smoke(study, "cost-0-scale-0.3", {})
+    ablation.run_variant(smoke, "cost-0-scale-0.3", 2000, tmp_path / "logs", tmp_path / "records")
+    run = RunFolder.find(tmp_path / "logs" / study.name / "cost-0-scale-0.3-2000", "ddpg", study.task)[-1]
+    assert "residual_cost: 0.0" in run.config_file.read_text()
