@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from magman_env.physics.constants import DEFAULT_COILS_SUBSTEPS
 from tasks.catalogue.configs import load_hyperparams
 from tasks.catalogue.recipes import RECIPES, entry_teacher
 from tasks.catalogue.tasks import get_task
@@ -110,7 +111,7 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[s
               "classical": classical,
               "classical_score": _score(evaluate(task, controller=classical, seeds=seeds)),
               "episode_scores": [round(float(x), 4) for x in episode_scores(agent)],
-              "curve": curve}
+              "curve": curve, "coils_substeps": COILS_DEFAULT}
     RECORDS.mkdir(parents=True, exist_ok=True)
     atomic_write_text(record_path(task, algo, seed), yaml.safe_dump(record, sort_keys=False, width=120))
     ship_agent(record)
@@ -211,7 +212,26 @@ def report() -> str:
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
-    return head + "\n".join(rows) + "\n" + best_section() + ablation()
+    return head + "\n".join(rows) + "\n" + physics_note() + best_section() + ablation()
+
+
+#: coils mode's default sub-steps per control step when a record was written (records without the key: 4)
+COILS_DEFAULT = DEFAULT_COILS_SUBSTEPS
+OLD_COILS_SUBSTEPS = 4
+
+
+def physics_note() -> str:
+    """Which coils-mode records were trained and scored at the old default of 4 sub-steps per control step."""
+    # the hierarchy tasks (``*-hier*``) are the coils-mode ones here; the rest run forces mode or no dynamics
+    old = sorted({r["task"] for r in _records() if "hier" in r["task"]
+                  and int(r.get("coils_substeps", OLD_COILS_SUBSTEPS)) != COILS_DEFAULT})
+    if not old:
+        return ""
+    return (f"\nPhysics: coils mode now takes {COILS_DEFAULT} sub-steps per control step by default (issue 30, "
+            f"accurate by default); the records of {', '.join(old)} (coils-mode dynamics through the hierarchy) "
+            f"were trained and scored, agent and teacher alike, at the old default of {OLD_COILS_SUBSTEPS}, the "
+            "source's 1/200 s. Their scores are not re-measured at the new default. The other tasks run forces "
+            "mode or no dynamics, which the change does not touch.\n")
 
 
 #: the strongest classical controller known per task (issue 29's comparison), scored by ``--best-classical``

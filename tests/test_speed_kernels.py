@@ -44,6 +44,39 @@ def test_fused_substep_matches_the_per_kernel_loop(kwargs: dict[str, object]) ->
     np.testing.assert_allclose(fused, loop, rtol=0.0, atol=1e-12 * np.abs(loop).max())
 
 
+def _track_python_loop(env: object, steps: int) -> np.ndarray:
+    """:func:`_track` with the fused sub-steps driven from Python (one compiled call and ``_BatchIO.advance``
+    per sub-step), as when pymunk has bookkeeping to do, in place of one compiled call per control step."""
+    reset = env.reset
+
+    def reset_python(*args: object, **kwargs: object) -> object:
+        out = reset(*args, **kwargs)
+        env.unwrapped.engine._io.plain = lambda: False
+        return out
+
+    env.reset = reset_python
+    try:
+        return _track(env, steps, fallback=False)
+    finally:
+        env.reset = reset
+
+
+@pytest.mark.parametrize("kwargs", [
+    {"simulation_mode": "coils", "objects": ["ball15", "ball20", "ball10"]},
+    {"simulation_mode": "coils", "objects": ["ball15", "triangle"]},  # pymunk calls our pre_solve in a step
+    {"simulation_mode": "forces", "n_objects": 3},
+])
+def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object]) -> None:
+    """compiled.substeps (pymunk's C functions called from compiled code) gives the per-sub-step loop's
+    trajectory exactly."""
+    with kernels.backend("numba"):
+        env = make(**kwargs)
+        one_call = _track(env, 60, fallback=False)
+        loop = _track_python_loop(env, 60)
+    assert np.abs(one_call[-1] - one_call[0]).max() > 1e-3
+    np.testing.assert_array_equal(one_call, loop)
+
+
 def test_engine_without_pymunk_internals_uses_pymunk_batch(monkeypatch: pytest.MonkeyPatch) -> None:
     """Where pymunk lacks what _BatchIO reads (another pymunk version) the engine falls back, same results."""
     from magman_env.engines import rigid

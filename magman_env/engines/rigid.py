@@ -18,7 +18,8 @@ benchmarks/results/fidelity.md for its error against an independent RK4 of the m
 3. pymunk moves the bodies by dt times the mean velocity, resolves contacts and walls; the contact impulse is
    carried over to the end velocity.
 
-n is the nominal dt's count (4 per control step in coils mode, 1 in forces mode), raised so no body travels
+n is the nominal dt's count (``physics_substeps``, 16 per control step by default in coils mode; 1 in forces
+mode), raised so no body travels
 more than half the smallest radius in a sub-step (model.md 6: bodies cannot pass through each other) and, with
 ``tolerance``, so the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24 with omega^2 the
 coil stiffness over the mass, stays below it.
@@ -28,14 +29,17 @@ State moves in and out of pymunk through ``pymunk.batch``; nothing loops in Pyth
 Two implementations of the same arithmetic: the compiled kernels of :mod:`magman_env.physics.kernels`
 (default; every per-body array of a sub-step in buffers the engine owns, written in place) and the numpy
 code of :meth:`RigidEngine._advance` (``MAGMAN_KERNELS=numpy``), which tests/test_kernels.py compares them to.
-On the compiled path a fixed-step sub-step is one compiled call (:func:`magman_env.physics.compiled.substep`:
-read back pymunk's state, the drive at the midpoint, the velocity update, the motion record; no allocation)
-between pymunk's C functions, called directly (:class:`_BatchIO`); custom force laws and the error-controlled
-steps call the kernels one by one (:meth:`RigidEngine._substeps_compiled`, :meth:`RigidEngine._step_adaptive`).
+On the compiled path the fixed-step sub-steps of a control step are one compiled call
+(:func:`magman_env.physics.compiled.substeps`): per sub-step, read back pymunk's state, the drive at the
+midpoint, the velocity update, the motion record (:func:`~magman_env.physics.compiled.substep`; no allocation),
+then pymunk's exchange and step through its C functions, called from the compiled code by address
+(:class:`_BatchIO`); custom force laws and the error-controlled steps call the kernels one by one
+(:meth:`RigidEngine._substeps_compiled`, :meth:`RigidEngine._step_adaptive`).
 """
 
 from __future__ import annotations
 
+import ctypes
 import math
 
 import numpy as np
@@ -128,8 +132,40 @@ class _BatchIO:
         self._count = count
         for name in ("_bodies_to_check", "_add_later", "_remove_later", "_post_step_callbacks", "_locked"):
             getattr(space, name)
+        self._native_pointers()
         self.read()
         self.check()
+
+    def _native_pointers(self) -> None:
+        """What :func:`magman_env.physics.compiled.substeps` needs to drive pymunk from compiled code: its C
+        functions as ctypes pointers taking addresses as integers (``cpSpaceStep``, ``cpSpaceEachBody``), the
+        addresses of the space, the batched getter and setter and their records, and int32 views of the ``num``
+        fields of the buffers' arrays (pymunk's ``pmFloatArray``/``pmIntArray``: ``num`` first)."""
+        ffi, lib = self._ffi, self._lib
+
+        def address(ptr: object) -> int:
+            return int(ffi.cast("uintptr_t", ptr))
+
+        def num_field(array: object) -> np.ndarray:
+            item = ffi.typeof(array).item
+            if ffi.offsetof(item, "num") != 0 or ffi.sizeof(dict(item.fields)["num"].type) != 4:
+                raise AttributeError("pymunk's batch arrays are not laid out as in pymunk 7.4")
+            return np.frombuffer(ffi.buffer(ffi.cast("char *", array), 4), dtype=np.int32)
+
+        step_t = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_double)
+        self.cp_step = step_t(address(ffi.addressof(lib, "cpSpaceStep")))
+        self.cp_each = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_size_t)(
+            address(ffi.addressof(lib, "cpSpaceEachBody")))
+        self.space_addr, self.get_addr, self.set_addr = address(self._ptr), address(self._get), address(self._set)
+        self.read_addr, self.write_addr = address(self._read_rec), address(self._write_rec)
+        self.read_fnum, self.read_inum = num_field(self._floats), num_field(self._buffer._int_arr)
+        self.out_num = num_field(self._out)
+
+    def plain(self) -> bool:
+        """True when a step has nothing for ``Space.step``'s Python bookkeeping to do (see :meth:`step`)."""
+        space = self.space
+        return not (space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later
+                    or space._post_step_callbacks)
 
     def _record(self, fields: pb.BodyFields, buffer: pb.Buffer) -> object:
         rec = self._ffi.new("pmBatchedData *")
@@ -186,7 +222,7 @@ class RigidEngine(Engine):
     Args:
         world: the bodies.
         width, height: arena in metres; walls on all four sides.
-        dt: nominal physics step, s (1/200 coils mode, 1/50 forces mode).
+        dt: nominal physics step, s (coils mode: 20 ms / physics_substeps, 1.25 ms by default; 1/50 forces mode).
         max_travel: fraction of the smallest body radius a body may travel in one sub-step; faster motion
             splits the step further so that bodies cannot pass through each other (model.md 6).
         with_eddy: apply eddy-current damping (on by default).
@@ -559,12 +595,26 @@ class RigidEngine(Engine):
         rec, stride, rows, cols = io.state, self._stride, self._rows, self._k_cols
         all_balls, eddy, body, motion, vcol, wcol = (self._all_balls, self.with_eddy, self._body, self._motion,
                                                      self._k_vcol, self._k_wcol)
-        for s in range(n):
-            k.substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t,
-                      gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion,
-                      vcol, wcol)
-            use_prev = use_prev or moves
-            io.advance(dt)
+        if io.plain():  # every sub-step and pymunk's exchange and step in one compiled call
+            space = io.space
+            space._locked = True
+            try:
+                k.substeps(n, io.cp_step, io.cp_each, io.space_addr, io.get_addr, io.read_addr, io.set_addr,
+                           io.write_addr, io.read_fnum, io.read_inum, io.out_num, int(io.out_num[0]), rec, stride,
+                           rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t, gain, m_active,
+                           balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion, vcol, wcol)
+            finally:
+                space._locked = False
+            if not io.plain():
+                raise RuntimeError("a collision handler changed the space during a step; RigidEngine's compiled "
+                                   "sub-steps do not handle that")
+        else:
+            for s in range(n):
+                k.substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t,
+                          gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body,
+                          motion, vcol, wcol)
+                use_prev = use_prev or moves
+                io.advance(dt)
         k.gather_rows(rec, stride, rows, cols, vec, sca)
         self.positions, self.angles = vec[k.V_POS].copy(), sca[k.S_ANG].copy()
         self.velocities = vec[k.V_V].copy()

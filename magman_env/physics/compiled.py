@@ -467,6 +467,37 @@ def substep(gather: bool, rec: np.ndarray, stride: int, rows: np.ndarray, cols: 
 
 
 @njit(cache=True, error_model="numpy")
+def substeps(n: int, space_step, each_body, space: int, get_fn: int, read_rec: int, set_fn: int, write_rec: int,
+             read_fnum: np.ndarray, read_inum: np.ndarray, out_num: np.ndarray, out_count: int, rec: np.ndarray,
+             stride: int,
+             rows: np.ndarray, cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, moves: bool, use_prev: bool,
+             all_balls: bool, with_eddy: bool, dt: float, coils_t: np.ndarray, gain: np.ndarray, m_active: int,
+             balls: np.ndarray, owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray,
+             force: np.ndarray, torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray,
+             motion: np.ndarray, vcol: int, wcol: int) -> None:
+    """``n`` sub-steps of RigidEngine's fixed scheme in one call: each is :func:`substep` and then pymunk's own
+    exchange and step through its C functions (what ``_BatchIO.advance`` does from Python): the mean velocities
+    into the bodies (``cpSpaceEachBody`` with pymunk's batched setter on ``write_rec``), ``cpSpaceStep``, the
+    state back into ``rec`` (the batched getter on ``read_rec``).
+
+    ``space_step`` and ``each_body`` are ctypes function pointers (``cpSpaceStep``, ``cpSpaceEachBody``) taking
+    addresses as integers; ``space``, ``get_fn``, ``set_fn``, ``read_rec`` and ``write_rec`` are addresses.
+    ``read_fnum`` and ``read_inum`` view the ``num`` fields of the read buffer's float and int arrays (reset to 0
+    before a read), ``out_num`` that of the motion buffer (0 while pymunk reads it, then ``out_count`` again)."""
+    for s in range(n):
+        substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev or (moves and s > 0), all_balls,
+                with_eddy, dt, coils_t, gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal,
+                grad, body, motion, vcol, wcol)
+        out_num[0] = 0
+        each_body(space, set_fn, write_rec)
+        out_num[0] = out_count
+        space_step(space, dt)
+        read_fnum[0] = 0
+        read_inum[0] = 0
+        each_body(space, get_fn, read_rec)
+
+
+@njit(cache=True, error_model="numpy")
 def force_drive(forces: np.ndarray, free: np.ndarray, c: np.ndarray, d: np.ndarray, weight: np.ndarray,
                 distance: float, normal: np.ndarray, grad: np.ndarray) -> None:
     """ForceActuation.drive's normal force (n,) N and grad|B| (n, 2) T/m of requested ``forces`` (n, 2) N
