@@ -8,8 +8,13 @@ gives each path's median rate and the median of the per-round ratios. With ``--b
 project at an earlier commit, e.g. ``git archive <commit> | tar -x -C DIR``, whose ``benchmarks/sim_speed.py``
 has this file's ``Runner``) a third env runs in a worker process on DIR's code (compiled path), timed in
 turn with the other two (one of the three runs at a time), and the table adds its rate and the ratio of
-the compiled path to it. Prints a Markdown table and saves it to ``benchmarks/results/sim_speed.md``. One
-core; actions are drawn once per 50 steps so the figure is the simulator's, not the sampler's.
+the compiled path to it. A second table times many worlds in one call (:class:`magman_env.vector.MagManVectorEnv`,
+``BATCHED``): per-world steps/s of B worlds stepped together against one env alone (compiled path), the two timed
+in alternating rounds (a batched chunk is ``N // B`` steps of all B worlds, about as long as one env's ``N``), each
+rate the steps over the total time of its chunks (episode resets included), and their ratio. Prints the
+Markdown tables and saves them to ``benchmarks/results/sim_speed.md``. One core; actions are drawn once per 50
+steps so the figure is the simulator's, not the sampler's. ``--only batched`` (or ``single``) times one table and
+keeps the other's rows from the saved file.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ import numpy as np
 import magman_env  # noqa: F401  (registers the ids)
 from benchmarks.table import save_table
 from magman_env.physics import kernels
+from magman_env.vector import MagManVectorEnv
 
 # (case, env kwargs, target in steps/s on one unloaded core at the default accuracy, issue 30)
 CASES: list[tuple[str, dict[str, object], float]] = [
@@ -39,6 +45,16 @@ CASES: list[tuple[str, dict[str, object], float]] = [
     ("no dynamics (coils), 20 balls", {"simulate_dynamics": False, "simulation_mode": "coils", "n_objects": 20},
      0.0),
 ]
+
+
+# (case, env kwargs, worlds in one call, target ratio per world against one env alone, issue 30)
+BATCHED: list[tuple[str, dict[str, object], int, float]] = [
+    ("16 worlds of the first case in one call (per world)", CASES[0][1], 16, 3.0),
+    ("16 worlds of the first case at 4 sub-steps (per world)", {**CASES[0][1], "physics_substeps": 4}, 16, 0.0),
+    ("16 worlds of the position task's env, forces, 1 ball (per world)", {"reward_weights": {"distance": -10.0}},
+     16, 0.0),
+]
+BATCHED_HEADER = "Many worlds in one call"  # the line above the second table (where --only finds it)
 
 
 class Runner:
@@ -67,6 +83,42 @@ class Runner:
                 if terminated or truncated:
                     env.reset()
             return steps / (time.perf_counter() - start)
+
+
+class BatchedRunner:
+    """``count`` worlds of ``MagMan/Position-v0`` in one :class:`MagManVectorEnv` (NEXT_STEP autoreset), stepped in
+    timed chunks of ``steps // count`` steps; actions drawn per world once per 50 steps."""
+
+    def __init__(self, kwargs: dict[str, object], count: int, steps: int, seed: int = 0) -> None:
+        self.env = MagManVectorEnv("MagMan/Position-v0", count, **kwargs)
+        self.env.reset(seed=seed)
+        self.env.action_space.seed(seed)
+        self.actions = np.stack([self.env.action_space.sample() for _ in range(max(1, steps // 50))])
+        self.count, self.steps, self.k = count, max(1, steps // count), 0
+        self.rate(2)  # warm-up: loads the kernels
+
+    def rate(self, steps: int | None = None) -> float:
+        """Per-world steps per second over the next ``steps`` (default: the chunk size) steps of all worlds."""
+        steps = steps or self.steps
+        env, actions = self.env, self.actions
+        start = time.perf_counter()
+        for _ in range(steps):
+            env.step(actions[(self.k // 50) % len(actions)])
+            self.k += 1
+        return self.count * steps / (time.perf_counter() - start)
+
+
+def compare_batched(kwargs: dict[str, object], count: int, steps: int, rounds: int) -> tuple[float, float, float]:
+    """Per-world steps/s of ``count`` worlds in one call and of one env alone (compiled path), timed in turn over
+    ``rounds`` rounds, each the steps of all its chunks over their total time (so both pay their episode resets,
+    every 500 steps, at their own rate: the worlds reset together, in one round of several), and their ratio."""
+    runners: list[Runner | BatchedRunner] = [BatchedRunner(kwargs, count, steps), Runner(kwargs, "numba", steps)]
+    chunk = np.array([count * runners[0].steps, steps], dtype=np.float64)
+    rates = np.array([[r.rate() for r in runners] for _ in range(rounds)])
+    for r in runners:
+        r.env.close()
+    total = chunk * rounds / (chunk / rates).sum(axis=0)
+    return float(total[0]), float(total[1]), float(total[0] / total[1])
 
 
 def measure(kwargs: dict[str, object], steps: int, seed: int = 0, path: str | None = None) -> float:
@@ -141,7 +193,23 @@ def main() -> None:
     parser.add_argument("--before", type=Path, default=None,
                         help="a copy of the project at an earlier commit to time against (see the module doc)")
     parser.add_argument("--before-name", default="before", help="what to call it in the table's header")
+    parser.add_argument("--only", choices=("single", "batched"), default=None,
+                        help="time one table only and keep the other's rows from the saved file")
     args = parser.parse_args()
+    saved = _saved_tables()
+    if args.only == "batched":
+        rows = saved[0]
+    else:
+        rows = _single_table(args)
+    if args.only == "single":
+        rows += saved[1]
+    else:
+        rows += _batched_table(args)
+    save_table(rows, "sim_speed")
+
+
+def _single_table(args: argparse.Namespace) -> list[str]:
+    """The first table: each case on the compiled and the numpy path (and ``--before``)."""
     rows = [args.note, ""] if args.note else []
     b = args.before_name
     extra = (f" {b}, steps/s | compiled / {b} |", "---:|---:|") if args.before is not None else ("", "")
@@ -154,7 +222,34 @@ def main() -> None:
         then = f" {old:,.0f} | {gain:.2f}x |" if old is not None else ""
         rows.append(f"| {name} | {fast:,.0f} | {slow:,.0f} | {ratio:.2f}x |{then} {fast * 0.02:,.1f} | {verdict} |")
         print(rows[-1], flush=True)
-    save_table(rows, "sim_speed")
+    return rows
+
+
+def _batched_table(args: argparse.Namespace) -> list[str]:
+    """The second table: B worlds in one call against one env alone, per world."""
+    rows = ["", f"{BATCHED_HEADER}: `MagManVectorEnv`, per-world steps/s of B worlds stepped together against one "
+            f"env alone (compiled path), {args.rounds} alternating rounds of {args.steps} single-env steps "
+            f"(B worlds: {args.steps} // B steps each); rates = steps / total time, ratio = their ratio; episode "
+            "resets (every 500 steps) included, so rounds x steps // B should pass 500. " + (args.note or ""),
+            "", "| case | batched, steps/s per world | one env, steps/s | batched / one env | target |",
+            "|---|---:|---:|---:|---:|"]
+    for name, kwargs, count, target in BATCHED:
+        batched, single, ratio = compare_batched(kwargs, count, args.steps, args.rounds)
+        verdict = "" if not target else (f">= {target:.0f}x " + ("ok" if ratio >= target else "MISSED"))
+        rows.append(f"| {name} | {batched:,.0f} | {single:,.0f} | {ratio:.2f}x | {verdict} |")
+        print(rows[-1], flush=True)
+    return rows
+
+
+def _saved_tables() -> tuple[list[str], list[str]]:
+    """The saved file's first table (with its note) and its batched table, as lines ([] where missing)."""
+    path = Path(__file__).parent / "results" / "sim_speed.md"
+    lines = path.read_text().splitlines() if path.exists() else []
+    cut = next((i for i, line in enumerate(lines) if line.startswith(BATCHED_HEADER)), len(lines))
+    first = lines[:cut]
+    while first and not first[-1].strip():
+        first.pop()
+    return first, ([""] + lines[cut:] if cut < len(lines) else [])
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@ env here, so the task's wrappers, the zoo's ``env_wrapper`` and ``frame_stack`` 
 are the same everywhere.
 
 ``EnvFactory(task, hyper, env_overrides).make()`` is one env (task wrappers, zoo wrappers, frame stack);
-``make_vec(seed, monitor_dir)`` the training ``DummyVecEnv`` of them, each in a Monitor; ``normalized(venv)``
+``make_vec(seed, monitor_dir)`` the training VecEnv of them, each in a Monitor (a ``DummyVecEnv``, or several worlds
+in one batched env where the task's env runs batched, :mod:`tasks.training.vec_env`); ``normalized(venv)``
 wraps it in VecNormalize when the hyperparameters ask for it. :class:`ModelPolicy` turns an SB3 model and
 those statistics into a policy on the single env's raw observations.
 """
@@ -11,6 +12,7 @@ those statistics into a policy on the single env's raw observations.
 from __future__ import annotations
 
 import importlib
+import os
 import pickle
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +26,8 @@ from tasks.catalogue.legacy import current_path
 from tasks.catalogue.tasks import get_task
 
 WRAPPER_PACKAGES = ("magman_env.", "gymnasium.", "stable_baselines3.", "sb3_contrib.")
+MONITOR_KEYWORDS = ("is_success",)  # the step info entries every monitor row records
+VEC_ENV_VARIABLE = "MAGMAN_VEC_ENV"  # "dummy": make_vec builds a DummyVecEnv even where the batched env runs
 
 
 def zoo_classes(spec: Any, key: str, packages: tuple[str, ...]) -> list[tuple[type, dict[str, Any]]]:
@@ -99,25 +103,56 @@ class EnvFactory:
 
     def make_vec(self, seed: int, monitor_dir: Path | None = None, n_envs: int | None = None,
                  append: bool = False):  # type: ignore[no-untyped-def]
-        """A ``DummyVecEnv`` of :meth:`make`, each env in a Monitor writing ``<monitor_dir>/<rank>.monitor.csv``
-        (appended to with ``append``), seeded with ``seed``."""
+        """The training VecEnv of :meth:`make`, each env in a Monitor writing ``<monitor_dir>/<rank>.monitor.csv``
+        (appended to with ``append``), seeded with ``seed`` (env k with ``seed + k``). With more than one env,
+        a task whose env runs batched (:func:`magman_env.vector.vector_support`; no zoo ``env_wrapper`` or
+        ``frame_stack``, no task wrappers) gets all of them in one :class:`~tasks.training.vec_env.BatchedVecEnv`
+        (the same episodes, one call per step; ``MAGMAN_VEC_ENV=dummy`` turns it off); otherwise a
+        ``DummyVecEnv``."""
         from stable_baselines3.common.monitor import Monitor
         from stable_baselines3.common.vec_env import DummyVecEnv
 
+        count = n_envs or self.n_envs
+        files = [None if monitor_dir is None else str(Path(monitor_dir) / f"{rank}.monitor.csv")
+                 for rank in range(count)]
+        batched = self._batched(count, files, append) if count > 1 else None
+        if batched is not None:
+            batched.seed(seed)
+            return batched
+
         def build(rank: int):  # type: ignore[no-untyped-def]
             def thunk():  # type: ignore[no-untyped-def]
-                filename = None
-                override = True
-                if monitor_dir is not None:
-                    filename = str(Path(monitor_dir) / f"{rank}.monitor.csv")
-                    override = not (append and Path(filename).exists())
-                return Monitor(self.make(), filename, info_keywords=("is_success",), override_existing=override)
+                filename = files[rank]
+                override = not (append and filename is not None and Path(filename).exists())
+                return Monitor(self.make(), filename, info_keywords=MONITOR_KEYWORDS, override_existing=override)
 
             return thunk
 
-        venv = DummyVecEnv([build(k) for k in range(n_envs or self.n_envs)])
+        venv = DummyVecEnv([build(k) for k in range(count)])
         venv.seed(seed)
         return venv
+
+    def _batched(self, count: int, files: list[str | None], append: bool) -> Any:
+        """``count`` worlds of the task's env in one :class:`~tasks.training.vec_env.BatchedVecEnv`, or None
+        where they cannot run batched (a zoo or task wrapper, a frame stack, an env configuration the batched
+        env does not take, or ``MAGMAN_VEC_ENV=dummy``)."""
+        if os.environ.get(VEC_ENV_VARIABLE, "batched").strip().lower() == "dummy":
+            return None
+        spec = get_task(self.task)
+        if spec.wrappers or zoo_wrappers(self.hyper.get("env_wrapper")) or self.frame_stack > 1:
+            return None
+        from gymnasium.vector import AutoresetMode
+
+        from magman_env.vector import MagManVectorEnv, NotBatched
+        from tasks.training.vec_env import BatchedVecEnv
+
+        try:
+            venv = MagManVectorEnv(spec.env_id, count, autoreset_mode=AutoresetMode.SAME_STEP,
+                                   **{**spec.env_kwargs, **self.env_overrides})
+        except NotBatched:
+            return None
+        return BatchedVecEnv(venv, files, [append and f is not None and Path(f).exists() for f in files],
+                             info_keywords=MONITOR_KEYWORDS)
 
     def normalized(self, venv: Any, training: bool = True, stats: Any = None):  # type: ignore[no-untyped-def]
         """``venv`` in VecNormalize when the hyperparameters ask for it (``stats``: statistics to continue
