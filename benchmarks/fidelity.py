@@ -4,9 +4,9 @@ Run: ``.venv/bin/python benchmarks/fidelity.py [--rk4-substeps N] [--speed-steps
 ``benchmarks/reference_model.py`` (1 s in coils mode; 10, 15, 20 and 30 mm balls, where the start fits the
 arena) and each scheme, the largest distance over the second between the engine's balls and the reference:
 an independent RK4 integration of model.md 2-3 (0.2 ms by default; converged to ~1 um) for a free ball, the
-engine's own model at 400 fixed sub-steps of 50 us (100 x finer than 1/200 s) where balls touch each other or a
-wall (marked "engine x100"). The last column is the scenario's conditioning: how far the reference itself moves
-when the start moves by 1 um along x. Then control steps/s of the speed benchmark's hardest case (64 coils,
+engine's own model at 1,600 fixed sub-steps of 12.5 us (100 x finer than the default 16) where balls touch each
+other or a wall (marked "engine x100"). The last column is the scenario's conditioning: how far the reference
+itself moves when the start moves by 1 um along x. Then control steps/s of the speed benchmark's hardest case (64 coils,
 20 balls, random currents) per scheme. Prints the tables and saves them to ``benchmarks/results/fidelity.md``.
 """
 

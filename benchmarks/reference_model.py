@@ -10,8 +10,9 @@ is integrated by classical RK4 (0.4 ms in the tests, 0.2 ms in the benchmark: co
 scheme at 1/12 .. 1/25 of the engine's nominal step). v/|v| is regularised as v / sqrt(|v|^2 + eps^2) with
 eps = 1e-5 m/s so that RK4 stays stable when a ball comes to rest (speeds of interest are 1e-2 .. 1 m/s).
 Free balls only, away from the walls: contacts are pymunk's. The contact scenarios (``Scenario.contact``) are
-judged against :func:`engine_reference` instead, the simulator's own model integrated 100 x finer (400 fixed
-sub-steps of 50 us per control step), which is not independent of the engine but is of its step control.
+judged against :func:`engine_reference` instead, the simulator's own model integrated 100 x finer than its
+default step (1,600 fixed sub-steps of 12.5 us per control step; 400 before the default became 16 sub-steps, and
+the two references agree to 0.06 mm), which is not independent of the engine but is of its step control.
 
 The scenarios (coils mode, 1 s) are the ones of the physics-accuracy issue (issue 30); ``benchmarks/fidelity.py``
 and ``tests/test_fidelity.py`` both use them and :func:`engine_trajectory`, which runs a scenario through the
@@ -24,6 +25,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+
+from magman_env.physics.constants import DEFAULT_COILS_SUBSTEPS  # step control only, no physics
 
 # Constants re-typed from model.md 1-3 on purpose (not imported from the simulator).
 PITCH = 0.025  # m
@@ -110,9 +113,9 @@ def rk4_trajectory(p0: np.ndarray, schedule: Callable[[int], np.ndarray], ball: 
                    v0: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
     """Positions (steps + 1, 2) at every control step; currents ``schedule(k)`` held over control step k.
 
-    ``substeps`` RK4 steps per 20 ms control step (100: 0.2 ms, 25 x finer than the engine's 5 ms; halving
-    it moves the result by under 1e-7 m, see tests/test_fidelity.py). ``velocities``, when given, receives the
-    velocity at every control step. ``v0``: the starting velocity, m/s.
+    ``substeps`` RK4 steps per 20 ms control step (100: 0.2 ms, 6 x finer than the engine's default 1.25 ms and
+    fourth order; halving it moves the result by under 1e-7 m, see tests/test_fidelity.py). ``velocities``, when
+    given, receives the velocity at every control step. ``v0``: the starting velocity, m/s.
     """
     p, v = np.array(p0, dtype=float), np.array(v0, dtype=float)
     out = [p.copy()]
@@ -208,7 +211,7 @@ def _env(scenario: Scenario, diameter: int, **params: object):  # type: ignore[n
 def _run(env, scenario: Scenario, starts: list[tuple[float, float]], fine: bool = False) -> np.ndarray:  # type: ignore[no-untyped-def]
     velocities = [scenario.velocity] + [(0.0, 0.0)] * len(scenario.others)
     env.reset(seed=0, options={"starting_positions": starts, "starting_velocities": velocities})
-    if fine:  # 400 fixed sub-steps of 50 us, past the env's own bound of 64 (config.MAX_SUBSTEPS)
+    if fine:  # FINE_SUBSTEPS fixed sub-steps, past the env's own bound of 64 (config.MAX_SUBSTEPS)
         engine = env.unwrapped.engine
         engine.tolerance, engine.dt, engine.max_substeps = None, CONTROL_DT / FINE_SUBSTEPS, FINE_SUBSTEPS
     out = [np.array(starts, dtype=float)]
@@ -219,7 +222,8 @@ def _run(env, scenario: Scenario, starts: list[tuple[float, float]], fine: bool 
     return np.array(out)
 
 
-FINE_SUBSTEPS = 400  # the engine reference's sub-steps per control step (50 us: 100 x finer than 1/200 s)
+#: the engine reference's sub-steps per control step: 100 x the default's (12.5 us)
+FINE_SUBSTEPS = 100 * DEFAULT_COILS_SUBSTEPS
 
 
 def engine_trajectory(scenario: Scenario, diameter: int, **params: object) -> np.ndarray:
@@ -229,8 +233,8 @@ def engine_trajectory(scenario: Scenario, diameter: int, **params: object) -> np
 
 
 def engine_reference(scenario: Scenario, diameter: int, shift: float = 0.0) -> np.ndarray:
-    """The simulator's model integrated 100 x finer than its nominal step (400 fixed sub-steps per control
-    step), positions (steps + 1, balls, 2) m; ``shift`` (m) moves the first ball's start along x."""
+    """The simulator's model integrated 100 x finer than its default step (``FINE_SUBSTEPS`` fixed sub-steps per
+    control step), positions (steps + 1, balls, 2) m; ``shift`` (m) moves the first ball's start along x."""
     starts = [(scenario.start[0] + shift, scenario.start[1]), *scenario.others]
     return _run(_env(scenario, diameter), scenario, starts, fine=True)
 

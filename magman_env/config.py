@@ -41,11 +41,12 @@ def platform_defaults() -> dict[str, Any]:
     control, the estimated position error in m each physics sub-step may make: sub-steps shrink where the force
     changes fast and grow where it does not, between 20 ms / 64 and the whole control step (model.md 10,
     :mod:`magman_env.engines.rigid`). ``SUBSTEP_TOLERANCE`` (1e-8 m) also keeps every fidelity scenario within
-    1 mm (benchmarks/results/fidelity.md), at about a fifth of the default's speed with 20 balls.
+    1 mm (benchmarks/results/fidelity.md), at about a sixth of the default's speed with 20 balls.
     physics_substeps: with ``substep_tolerance=None``, the fixed number of sub-steps per 20 ms control step in
     coils mode. Default 16 (1.25 ms; ``DEFAULT_COILS_SUBSTEPS``): every 1 s fidelity scenario within 1 mm of
-    the model integrated 100x finer (worst 0.92 mm). 4 is model.md 6's (the source's) 1/200 s, up to 6 mm off
-    where a ball sits near a resonance or hits another, at about 1.5x the speed. With error control, the
+    the converged model (RK4; the engine 100x finer where bodies touch; worst 0.96 mm). 4 is model.md 6's (the
+    source's) 1/200 s, up to 6 mm off where a ball sits near a resonance or hits another, at about 1.8x the
+    speed with 20 balls. With error control, the
     length of an episode's first sub-step (20 ms / n).
     start_std / start_centre: the start distribution: None (default) for the task's placement, else balls
     start normal about ``start_centre`` ((x, y) m, None: the arena's centre) with ``start_std`` m per axis

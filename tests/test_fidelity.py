@@ -21,7 +21,7 @@ TOLERANCE_M = 1e-3  # the issue's bound on the 1 s position error
 
 @functools.cache
 def reference(name: str, diameter: int) -> np.ndarray:
-    """RK4 of the model at 0.4 ms for a free ball; the engine at 400 fixed sub-steps where balls touch."""
+    """RK4 of the model at 0.4 ms for a free ball; the engine 100 x finer than its default where balls touch."""
     return ref.reference(scenario(name), diameter, substeps=50)
 
 

@@ -51,14 +51,15 @@ POLYGON_FRICTION = 0.3
 COLLISION_SLOP = 1e-4  # m; pymunk's default 0.1 would be 100 mm in metre units (model.md 5)
 
 # --- Simulation modes (model.md 6) -----------------------------------------------------------------------
-COILS_PHYSICS_DT = 1.0 / 200.0  # s, 4 sub-steps per control step in coils mode (model.md 6)
+COILS_PHYSICS_DT = 1.0 / 200.0  # s, the source's sub-step in coils mode (model.md 6; the default is finer, below)
 FORCES_PHYSICS_DT = 1.0 / 50.0  # s, the source's step in forces mode (model.md 6)
 COILS_SUBSTEPS = round(CONTROL_PERIOD / COILS_PHYSICS_DT)  # 4: the source's sub-steps per control step (model.md 6)
 # Decision: at most 64 sub-steps per control step (0.3 ms), however fast or stiff the motion.
 MAX_SUBSTEPS = 64
-# Decision (issue 30): coils mode is error-controlled by default; the estimated position error each sub-step may
-# make, m (magman_env.engines.rigid, RigidEngine._step_adaptive). Chosen so that every 1 s scenario of
-# benchmarks/fidelity.py stays within 1 mm of the model integrated 100x finer (benchmarks/results/fidelity.md).
+# Decision (issue 30): the tolerance of coils mode's error control (an option, ``substep_tolerance``; not the
+# default): the estimated position error each sub-step may make, m (magman_env.engines.rigid,
+# RigidEngine._step_adaptive). Chosen so that every 1 s scenario of benchmarks/fidelity.py stays within 1 mm of the
+# converged reference (benchmarks/results/fidelity.md).
 SUBSTEP_TOLERANCE = 1e-8
 # Decision (issue 30): the error control takes at least 16 sub-steps per control step (1.25 ms) while a body can
 # reach another or a wall within the control step: pymunk applies a contact's impulse to the positions one
@@ -66,9 +67,10 @@ SUBSTEP_TOLERANCE = 1e-8
 CONTACT_SUBSTEPS = 16
 # Decision (issue 30: accurate by default; departs from model.md 6's 1/200 s, the same model integrated finer): in
 # coils mode the default is a fixed CONTACT_SUBSTEPS sub-steps per control step (1.25 ms). Measured on every 1 s
-# scenario of benchmarks/fidelity.py (benchmarks/results/fidelity.md): worst error 0.92 mm (ball-ball contact, the
-# binding case; first order in the step) against 6.1 mm at 4 (neighbours toggled near a 15 mm ball's resonance),
-# 1.2 mm at 12; the error control at SUBSTEP_TOLERANCE is within 1 mm too but about 5x slower (not fused).
+# scenario of benchmarks/fidelity.py (benchmarks/results/fidelity.md): worst error 0.96 mm against the engine 100x
+# finer (ball-ball contact, the binding case; first order in the step), against 6.1 mm at 4 (neighbours toggled
+# near a 15 mm ball's resonance), 1.2 mm at 12; the error control at SUBSTEP_TOLERANCE is within 1 mm too but
+# about 6x slower (not fused).
 DEFAULT_COILS_SUBSTEPS = CONTACT_SUBSTEPS
 FORCE_ACTION_LIMIT = 0.2  # N per axis, position-control bound of the requested force (model.md 6, seed 4.2.2)
 VIRTUAL_COIL_DISTANCE = COIL_PITCH / 2.0  # m, l in the forces-mode resistance model (model.md 6, seed 3.1.2)
