@@ -220,10 +220,15 @@ COILS_DEFAULT = DEFAULT_COILS_SUBSTEPS
 OLD_COILS_SUBSTEPS = 4
 
 
+def _coils_dynamics(task: str) -> bool:
+    """Whether ``task`` runs coils mode with dynamics (the mode whose default sub-steps changed)."""
+    kwargs = get_task(task).env_kwargs
+    return kwargs.get("simulation_mode") == "coils" and kwargs.get("simulate_dynamics", True)
+
+
 def physics_note() -> str:
     """Which coils-mode records were trained and scored at the old default of 4 sub-steps per control step."""
-    # the hierarchy tasks (``*-hier*``) are the coils-mode ones here; the rest run forces mode or no dynamics
-    old = sorted({r["task"] for r in _records() if "hier" in r["task"]
+    old = sorted({r["task"] for r in _records() if _coils_dynamics(r["task"])
                   and int(r.get("coils_substeps", OLD_COILS_SUBSTEPS)) != COILS_DEFAULT})
     if not old:
         return ""

@@ -81,8 +81,12 @@ def test_a_residual_reach_variant_changes_only_the_wrappers_scale_and_cost(tmp_p
     study = ablation.STUDIES["residual-reach"]
     hyper = load_hyperparams(study.algo, f"MagManTask/{study.task}-v0", RECIPES[study.recipe].conf_file(study.algo))
     recipe_wrapper = hyper["env_wrapper"][0]["magman_env.residual.ResidualAction"]
-    variant = study.variants["cost-0-scale-0.3"]["env_wrapper"][0]["magman_env.residual.ResidualAction"]
-    assert {**recipe_wrapper, "scale": 0.3, "residual_cost": 0.0} == variant
+    changes = {"cost-0": {"residual_cost": 0.0}, "scale-0.3": {"scale": 0.3},
+               "cost-0-scale-0.3": {"scale": 0.3, "residual_cost": 0.0}}
+    assert set(study.variants) == {"recipe", *changes}
+    for name, change in changes.items():
+        (wrapper,) = study.variants[name]["env_wrapper"]
+        assert wrapper == {"magman_env.residual.ResidualAction": {**recipe_wrapper, **change}}, name
     smoke = _smoke(study, "cost-0-scale-0.3", {})
     ablation.run_variant(smoke, "cost-0-scale-0.3", 2000, tmp_path / "logs", tmp_path / "records")
     run = RunFolder.find(tmp_path / "logs" / study.name / "cost-0-scale-0.3-2000", "ddpg", study.task)[-1]
