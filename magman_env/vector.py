@@ -8,7 +8,9 @@ over the worlds, Gymnasium's vector convention, with their ``_key`` masks). Each
 (:attr:`MagManVectorEnv.envs`) for its resets (placement, goals, its random generator, a fresh pymunk space);
 between resets only the batch steps, so those envs' own state is the reset's. Seeds: ``reset(seed=s)`` gives
 world k the seed s + k (a list gives one per world), as Gymnasium's ``SyncVectorEnv`` does; later episodes
-draw from each world's own generator. Autoreset: ``autoreset_mode`` NEXT_STEP (Gymnasium's default: the step
+draw from each world's own generator. :meth:`MagManVectorEnv.reset_worlds` resets every world with its own seed
+and options (what a list of single envs reset one by one gives, SB3's ``DummyVecEnv`` after ``set_options``).
+Autoreset: ``autoreset_mode`` NEXT_STEP (Gymnasium's default: the step
 after an episode's end resets that world and returns its first observation with reward 0), SAME_STEP (the
 step that ends an episode resets it at once; its last observation and info are in ``info["final_obs"]``,
 ``info["final_info"]``) or DISABLED (``reset(options={"reset_mask": mask})`` resets the worlds named).
@@ -262,12 +264,38 @@ class MagManVectorEnv(gym.vector.VectorEnv):
                                  f"shape {mask.shape}, dtype {mask.dtype}")
             if not self._ready and not mask.all():
                 raise ValueError("MagManVectorEnv.reset: the first reset resets every world (no reset_mask)")
-        for name in SUBSET_OPTIONS:
-            if name in opts and opts[name] != self.n_total:
-                raise ValueError(f"MagManVectorEnv.reset: option {name!r} = {opts[name]!r} would leave fewer bodies "
-                                 f"than the batch's {self.n_total}; a random subset of the objects is not batched")
+        return self._reset(mask, seeds, [opts] * B, "reset")
+
+    def reset_worlds(self, seeds: Sequence[int | None],
+                     options: Sequence[Mapping[str, Any] | None]) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        """Reset every world, world k with its own seed ``seeds[k]`` (None: unseeded) and reset options
+        ``options[k]`` (None or empty: none): what single envs reset one by one with those arguments give (SB3's
+        ``DummyVecEnv`` after ``set_options``). The first reset may be this one; no ``reset_mask`` (every world
+        resets). Returns the observations and info of :meth:`reset`."""
+        B = self.num_envs
+        seeds, options = list(seeds), list(options)
+        if len(seeds) != B or len(options) != B:
+            raise ValueError(f"MagManVectorEnv.reset_worlds: one seed and one options entry per world ({B}), got "
+                             f"{len(seeds)} and {len(options)}")
+        per_world = [dict(o or {}) for o in options]
+        for k, opts in enumerate(per_world):
+            if "reset_mask" in opts:
+                raise ValueError(f"MagManVectorEnv.reset_worlds: world {k}'s options hold 'reset_mask'; every world "
+                                 "resets here (reset(options={'reset_mask': mask}) resets some)")
+        return self._reset(self._ones, seeds, per_world, "reset_worlds")
+
+    def _reset(self, mask: NDArray[np.bool_], seeds: Sequence[int | None], options: Sequence[Mapping[str, Any]],
+               caller: str) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        """The worlds of ``mask`` reset, world k with ``seeds[k]`` and ``options[k]`` (checked first: none may
+        choose a subset of the objects); the batch ready to step, their autoresets done."""
+        for opts in options:
+            for name in SUBSET_OPTIONS:
+                if name in opts and opts[name] != self.n_total:
+                    raise ValueError(f"MagManVectorEnv.{caller}: option {name!r} = {opts[name]!r} would leave fewer "
+                                     f"bodies than the batch's {self.n_total}; a random subset of the objects is not "
+                                     "batched")
         for k in np.flatnonzero(mask).tolist():
-            self._reset_world(k, seeds[k], opts)
+            self._reset_world(k, seeds[k], options[k])
         self._ready = True
         self._autoreset[mask] = False
         return self._obs.copy(), self._info()
@@ -307,7 +335,7 @@ class MagManVectorEnv(gym.vector.VectorEnv):
                         raise ValueError(f"world {k}: {exc}") from None
             raise ValueError(f"actions must have shape {self._action_shape} (one row per world), got {raw.shape}")
         a = raw.astype(np.float64)
-        bad = self.engine._cb.saturate_rows(a, self._low, self._high)
+        bad = self.engine._k.saturate_rows(a, self._low, self._high)
         if bad >= 0:
             try:
                 checked_action(raw[bad], self._action_shape[1:])

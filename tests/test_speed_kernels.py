@@ -3,21 +3,29 @@ fallback, the direct pymunk calls' fallback, and the scene built when first read
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 import pytest
 from conftest import make
 
+from magman_env.engines import rigid
 from magman_env.physics import kernels
 
 pytestmark = pytest.mark.skipif(not kernels._NUMBA, reason="numba is not installed")
 
 
-def _track(env: object, steps: int, fallback: bool) -> np.ndarray:
-    """True positions and velocities of a seeded rollout; ``fallback`` runs the engine without the fused
-    sub-step (as with a pymunk whose internals _BatchIO does not know)."""
-    env.reset(seed=3)
+def _track(env: object, steps: int, fallback: bool, options: dict[str, Any] | None = None,
+           after_reset: Callable[[Any], None] | None = None) -> np.ndarray:
+    """True positions and velocities of a seeded rollout (reset ``options``); ``fallback`` runs the engine
+    without the fused sub-step (as with a pymunk whose internals _BatchIO does not know); ``after_reset`` is
+    called with the engine the reset built."""
+    env.reset(seed=3, options=options)
     if fallback:
         env.unwrapped.engine._io = None
+    if after_reset is not None:
+        after_reset(env.unwrapped.engine)
     rng = np.random.default_rng(4)
     low, high = env.action_space.low, env.action_space.high
     out = []
@@ -44,37 +52,104 @@ def test_fused_substep_matches_the_per_kernel_loop(kwargs: dict[str, object]) ->
     np.testing.assert_allclose(fused, loop, rtol=0.0, atol=1e-12 * np.abs(loop).max())
 
 
-def _track_python_loop(env: object, steps: int) -> np.ndarray:
-    """:func:`_track` with the fused sub-steps driven from Python (one compiled call and ``_BatchIO.advance``
-    per sub-step), as when pymunk has bookkeeping to do, in place of one compiled call per control step."""
-    reset = env.reset
+class _CountedKernels:
+    """The compiled kernels' module as an engine's ``_kernels``, counting the calls of ``substeps`` and saying
+    whether one is running (so a pymunk callback can tell it was called from the one-call sub-steps)."""
 
-    def reset_python(*args: object, **kwargs: object) -> object:
-        out = reset(*args, **kwargs)
-        env.unwrapped.engine._io.plain = lambda: False
-        return out
+    def __init__(self, module: Any) -> None:
+        self._module, self.calls, self.inside = module, 0, False
 
-    env.reset = reset_python
-    try:
-        return _track(env, steps, fallback=False)
-    finally:
-        env.reset = reset
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._module, name)
+
+    def substeps(self, *args: Any) -> None:
+        self.calls += 1
+        self.inside = True
+        try:
+            self._module.substeps(*args)
+        finally:
+            self.inside = False
 
 
-@pytest.mark.parametrize("kwargs", [
-    {"simulation_mode": "coils", "objects": ["ball15", "ball20", "ball10"]},
-    {"simulation_mode": "coils", "objects": ["ball15", "triangle"]},  # pymunk calls our pre_solve in a step
-    {"simulation_mode": "forces", "n_objects": 3},
+def _use(counted: _CountedKernels, python_loop: bool) -> Callable[[Any], None]:
+    """An ``after_reset`` for :func:`_track`: the engine's kernels counted and, with ``python_loop``, its fused
+    sub-steps driven from Python (one compiled call and ``_BatchIO.advance`` per sub-step, as when pymunk has
+    bookkeeping to do) in place of one compiled call per control step."""
+    def setup(engine: Any) -> None:
+        engine._kernels = counted
+        if python_loop:
+            engine._io.plain = lambda: False
+
+    return setup
+
+
+# a ball driven into the triangle, the triangle towards the bottom wall: both pre_solve handlers fire
+TOUCHING = {"starting_positions": np.array([[0.05, 0.1], [0.1, 0.04]]),
+            "starting_velocities": np.array([[0.4, 0.0], [0.0, -0.1]])}
+
+
+@pytest.mark.parametrize(("kwargs", "options"), [
+    ({"simulation_mode": "coils", "objects": ["ball15", "ball20", "ball10"]}, None),
+    ({"simulation_mode": "coils", "objects": ["ball15", "triangle"]}, TOUCHING),  # pymunk calls our pre_solve
+    ({"simulation_mode": "forces", "n_objects": 3}, None),
 ])
-def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object]) -> None:
+def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], options: dict[str, Any] | None,
+                                                  monkeypatch: pytest.MonkeyPatch) -> None:
     """compiled.substeps (pymunk's C functions called from compiled code) gives the per-sub-step loop's
-    trajectory exactly."""
+    trajectory exactly: every control step after the first (whose Space.step checks the new bodies) is one
+    call, and the polygons' pre_solve callbacks run from within it."""
+    steps = 60
+    fired = {"one call": 0, "python": 0}
+    counted = _CountedKernels(kernels.kernels())
+
+    def counting(handler: Callable[[Any, Any, Any], None]) -> Callable[[Any, Any, Any], None]:
+        def counted_handler(arbiter: Any, space: Any, data: Any) -> None:
+            fired["one call" if counted.inside else "python"] += 1
+            handler(arbiter, space, data)
+
+        return counted_handler
+
+    for name in ("_higher_restitution", "_polygon_against_wall"):  # the handlers an engine's space gets
+        monkeypatch.setattr(rigid, name, counting(getattr(rigid, name)))
     with kernels.backend("numba"):
         env = make(**kwargs)
-        one_call = _track(env, 60, fallback=False)
-        loop = _track_python_loop(env, 60)
+        one_call = _track(env, steps, fallback=False, options=options, after_reset=_use(counted, False))
+        assert counted.calls == steps - 1
+        from_one_call = dict(fired)
+        loop = _track(env, steps, fallback=False, options=options, after_reset=_use(counted, True))
+        assert counted.calls == steps - 1  # none in the Python loop
     assert np.abs(one_call[-1] - one_call[0]).max() > 1e-3
     np.testing.assert_array_equal(one_call, loop)
+    in_one_call = sum(from_one_call.values())
+    assert sum(fired.values()) - in_one_call == in_one_call  # the same contacts in the Python loop
+    if "triangle" in kwargs.get("objects", ()):
+        assert from_one_call["one call"] >= 5  # called back from within compiled.substeps
+    else:
+        assert in_one_call == 0
+
+
+def test_a_handler_that_changes_the_space_is_refused() -> None:
+    """A collision handler that leaves something for Space.step's bookkeeping (here a post-step callback)
+    during the one-call sub-steps raises instead of being silently skipped."""
+    with kernels.backend("numba"):
+        env = make(simulation_mode="forces", n_objects=1)
+        radius = float(env.unwrapped.world.radius[0])
+        # 1 cm from the left wall at 0.4 m/s: it touches the wall in the second control step (the first goes
+        # through Space.step, which would run the callback)
+        env.reset(seed=0, options={"starting_positions": np.array([[radius + 0.01, 0.1]]),
+                                   "starting_velocities": np.array([[-0.4, 0.0]])})
+        calls = []
+
+        def changes_the_space(arbiter: Any, space: Any, data: Any) -> None:
+            calls.append(len(calls))
+            space.add_post_step_callback(lambda s: None, "later")
+
+        env.unwrapped.engine.space.on_collision(rigid.BALL_TYPE, rigid.WALL_TYPE, pre_solve=changes_the_space)
+        idle = np.zeros(env.action_space.shape, dtype=np.float32)
+        with pytest.raises(RuntimeError, match="a collision handler changed the space during a step"):
+            for _ in range(5):
+                env.step(idle)
+        assert calls and not env.unwrapped.engine.space._locked
 
 
 def test_engine_without_pymunk_internals_uses_pymunk_batch(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -142,3 +217,30 @@ def test_compiled_saturation_matches_numpy(mode: str) -> None:
         with pytest.raises(ValueError) as slow_error:
             slow.validate_action(bad)
         assert str(fast_error.value) == str(slow_error.value)
+
+
+def test_substep_count_matches_the_numpy_path() -> None:
+    """compiled.substep_count (the single engine's and the batch's count) gives RigidEngine.substeps_for's
+    numpy arithmetic: the nominal count, raised by the travel bound (at its edge too), capped at max_substeps."""
+    engines = []
+    for name in ("numba", "numpy"):
+        with kernels.backend(name):
+            env = make(simulation_mode="coils", n_objects=3)
+            env.reset(seed=0)
+            engines.append(env.unwrapped.engine)
+    fast, slow = engines
+    assert fast._kernels is not None and slow._kernels is None
+    rng = np.random.default_rng(1)
+    counts = set()
+    for duration in (0.02, 0.013):
+        base = max(1, round(duration / fast.dt))
+        edge = fast.max_travel * base / duration  # m/s at which a body travels max_travel in a nominal sub-step
+        for speed in (0.0, 0.01, 0.3, edge, np.nextafter(edge, np.inf), 1.5 * edge, 3.0, 1e3):
+            v = rng.uniform(-0.5, 0.5, size=(3, 2)) * speed
+            v[0] = (speed, 0.0)
+            force = np.zeros((3, 2)) if speed == edge else rng.uniform(-1e-3, 1e-3, size=(3, 2))
+            fast.velocities, slow.velocities = v, v.copy()
+            got, want = fast.substeps_for(duration, force), slow.substeps_for(duration, force)
+            assert got == want, (duration, speed)
+            counts.add((duration, got))
+    assert {(0.02, 16), (0.02, 32), (0.02, fast.max_substeps), (0.013, 10), (0.013, 20)} <= counts

@@ -3,16 +3,17 @@ conventions, SB3's VecEnv contract through EnvFactory, and bad input."""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
+import pymunk
 import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
 
 import magman_env  # noqa: F401  (registers the ids)
+from magman_env.engines import rigid
 from magman_env.engines.batched import BatchedRigidEngine
 from magman_env.vector import MagManVectorEnv, NotBatched
 
@@ -104,7 +105,7 @@ def test_termination_resets_the_world() -> None:
 
 def test_worlds_with_different_substep_counts() -> None:
     """A world whose ball starts fast splits its control step further (the travel bound) while the others do
-    not: the batch steps them in groups, each still its single env's."""
+    not: each world takes its own sub-step count within the one call, and each is still its single env's."""
     kwargs = {"n_objects": 1}
     vec = MagManVectorEnv(POSITION, 3, autoreset_mode=AutoresetMode.DISABLED, **kwargs)
     singles = [gym.make(POSITION, **kwargs) for _ in range(3)]
@@ -213,21 +214,73 @@ def test_bad_calls() -> None:
         vec.reset(options={"goals": np.zeros((2, 2))})  # a goal in the wall: the env's own check
     with pytest.raises(ValueError, match="seed"):
         vec.reset(seed=[1, 2, 3])
+    with pytest.raises(ValueError, match="one seed and one options entry per world"):
+        vec.reset_worlds([1, 2], [None])
+    with pytest.raises(ValueError, match="world 1's options hold 'reset_mask'"):
+        vec.reset_worlds([1, 2], [None, {"reset_mask": np.ones(2, dtype=bool)}])
+    with pytest.raises(ValueError, match="reset_worlds: option 'max_objects'"):
+        vec.reset_worlds([1, 2], [{"max_objects": 1}, None])
+
+
+def test_a_handler_that_changes_a_space_is_refused() -> None:
+    """What RigidEngine refuses, the batch refuses too: a space with bookkeeping for Space.step pending before
+    a step, and a collision handler that leaves some (here a post-step callback) during one."""
+    vec = MagManVectorEnv(POSITION, 2, autoreset_mode=AutoresetMode.DISABLED, n_objects=1)
+    radius = float(vec.envs[0].unwrapped.world.radius[0])
+    # 1 cm from the left wall at 0.4 m/s: the ball reaches it in the second control step
+    start = {"starting_positions": np.array([[radius + 0.01, 0.1]]), "starting_velocities": np.array([[-0.4, 0.0]])}
+    idle = np.zeros((2, 2), dtype=np.float32)
+    vec.reset(seed=0, options=start)
+    space = vec.envs[1].unwrapped.engine.space
+    calls = []
+
+    def changes_the_space(arbiter: Any, space: Any, data: Any) -> None:
+        calls.append(len(calls))
+        space.add_post_step_callback(lambda s: None, "later")
+
+    space.on_collision(rigid.BALL_TYPE, rigid.WALL_TYPE, pre_solve=changes_the_space)
+    with pytest.raises(RuntimeError, match=r"a collision handler changed the space during a step \(world 1\)"):
+        for _ in range(5):
+            vec.step(idle)
+    assert calls and not space._locked
+    vec.reset(seed=0, options=start)
+    vec.envs[0].unwrapped.engine.space.add(pymunk.Body(1.0, 1.0))
+    with pytest.raises(RuntimeError, match="world 0's space has changes pending"):
+        vec.step(idle)
+    vec.close()
 
 
 # --- SB3 through EnvFactory ----------------------------------------------------------------------------------
-def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """EnvFactory.make_vec with n_envs > 1 on a batched task gives the DummyVecEnv's episodes (observations,
-    rewards, dones, terminal observations, episode stats) and its monitor files' rows."""
+def _batched_and_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> tuple[Any, Any]:
+    """EnvFactory.make_vec of 3 position envs (20-step episodes, seed 5) as the batched VecEnv and as the
+    DummyVecEnv (MAGMAN_VEC_ENV=dummy), monitor files under ``tmp_path``."""
     from tasks.training.envs import VEC_ENV_VARIABLE, EnvFactory
     from tasks.training.vec_env import BatchedVecEnv
 
     factory = EnvFactory("position", {"n_envs": 3}, {"max_episode_steps": 20})
+    monkeypatch.delenv(VEC_ENV_VARIABLE, raising=False)
     batched = factory.make_vec(5, tmp_path / "batched")
     monkeypatch.setenv(VEC_ENV_VARIABLE, "dummy")
     dummy = factory.make_vec(5, tmp_path / "dummy")
     monkeypatch.delenv(VEC_ENV_VARIABLE)
     assert isinstance(batched, BatchedVecEnv) and type(dummy).__name__ == "DummyVecEnv"
+    return batched, dummy
+
+
+def _same_steps(batched: Any, dummy: Any, steps: int, seed: int) -> None:
+    """``steps`` random actions on both: the same observations, rewards and dones."""
+    rng = np.random.default_rng(seed)
+    for _ in range(steps):
+        actions = rng.uniform(-1.0, 1.0, size=(3, *batched.action_space.shape)).astype(np.float32)
+        got, expected = batched.step(actions), dummy.step(actions)
+        for x, y in zip(got[:3], expected[:3], strict=True):
+            assert np.array_equal(x, y)
+
+
+def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """EnvFactory.make_vec with n_envs > 1 on a batched task gives the DummyVecEnv's episodes (observations,
+    rewards, dones, terminal observations, episode stats) and its monitor files' rows."""
+    batched, dummy = _batched_and_dummy(tmp_path, monkeypatch)
     assert np.array_equal(batched.reset(), dummy.reset())
     rng = np.random.default_rng(0)
     episodes = 0
@@ -255,18 +308,68 @@ def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.Monke
                [row.split(",")[:2] + row.split(",")[3:] for row in theirs[2:]]
 
 
-def test_make_vec_appends_and_keeps_one_env(tmp_path: Path) -> None:
-    """append=True continues the monitor files; n_envs=1 and wrapped tasks stay DummyVecEnvs; t_start is set
-    per world (a resumed run's clock)."""
-    from tasks.training.envs import EnvFactory
+def test_set_options_then_reset_matches_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """SB3's ``venv.set_options(...); venv.reset()``: every world reset with its own options (a list) or the same
+    ones (a dict), at the first reset and later, as the DummyVecEnv resets its envs; the options apply once."""
+    batched, dummy = _batched_and_dummy(tmp_path, monkeypatch)
+    start, goal = np.array([[0.05, 0.07]]), np.array([[0.15, 0.12]])
+    per_world = [{"starting_positions": start}, {}, {"goals": goal, "starting_velocities": np.array([[0.2, 0.0]])}]
+    for options in (per_world, {"starting_positions": start}, None):
+        for venv in (batched, dummy):
+            if options is not None:
+                venv.set_options(options)
+        assert np.array_equal(batched.reset(), dummy.reset())
+        positions = batched.last_info["true_positions"]
+        if options is per_world:
+            np.testing.assert_array_equal(positions[0], start)
+            np.testing.assert_array_equal(batched.venv.task.goals[2], goal)
+        elif options is not None:
+            np.testing.assert_array_equal(positions, np.broadcast_to(start, positions.shape))
+        else:  # set_options' options were for one reset only
+            assert not np.isclose(positions, start).all(axis=-1).any()
+        _same_steps(batched, dummy, 5, seed=len(options or ()))
+    batched.close()
+    dummy.close()
 
+
+def test_env_method_and_set_attr_reach_the_worlds(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``env_method`` calls the named worlds' envs (a start distribution set there applies from their next
+    reset) and ``set_attr`` / ``get_attr`` reach the named worlds only, as in the DummyVecEnv."""
+    batched, dummy = _batched_and_dummy(tmp_path, monkeypatch)
+    centre, std = (0.05, 0.15), 0.002
+    for venv in (batched, dummy):
+        venv.reset()
+        venv.env_method("set_start_distribution", centre, std, indices=[1])
+        venv.set_attr("marker", 7.0, indices=[2])
+    assert batched.get_attr("start_std") == dummy.get_attr("start_std") == [None, std, None]
+    assert batched.get_attr("marker", indices=[2]) == dummy.get_attr("marker", indices=[2]) == [7.0]
+    with pytest.raises(AttributeError):
+        batched.get_attr("marker", indices=[0])
+    assert np.array_equal(batched.reset(), dummy.reset())
+    positions = batched.last_info["true_positions"]
+    assert np.abs(positions[1] - centre).max() < 5 * std
+    assert np.abs(positions[[0, 2]] - centre).max() > 5 * std
+    _same_steps(batched, dummy, 5, seed=1)
+    batched.close()
+    dummy.close()
+
+
+def test_make_vec_appends_and_keeps_one_env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """append=True continues the monitor files of the batched VecEnv; n_envs=1 and wrapped tasks stay
+    DummyVecEnvs; t_start is set per world (a resumed run's clock)."""
+    from tasks.training.envs import VEC_ENV_VARIABLE, EnvFactory
+    from tasks.training.vec_env import BatchedVecEnv
+
+    monkeypatch.delenv(VEC_ENV_VARIABLE, raising=False)
     factory = EnvFactory("position", {"n_envs": 2}, {"max_episode_steps": 5})
     venv = factory.make_vec(0, tmp_path)
+    assert isinstance(venv, BatchedVecEnv)
     venv.reset()
     for _ in range(5):
         venv.step(np.zeros((2, *venv.action_space.shape), dtype=np.float32))
     venv.close()
     again = factory.make_vec(0, tmp_path, append=True)
+    assert isinstance(again, BatchedVecEnv)
     again.set_attr("t_start", 123.0, indices=[1])
     assert again.get_attr("t_start")[1] == 123.0
     again.reset()
@@ -280,14 +383,14 @@ def test_make_vec_appends_and_keeps_one_env(tmp_path: Path) -> None:
     assert type(EnvFactory("shaping-nodyn", {"n_envs": 2}).make_vec(0)).__name__ == "DummyVecEnv"
 
 
-def test_sb3_learns_on_batched_envs(tmp_path: Path) -> None:
+def test_sb3_learns_on_batched_envs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """SB3's VecEnv contract in use: 200 steps of SAC with n_envs=4 through EnvFactory, episodes logged."""
     from stable_baselines3 import SAC
 
-    from tasks.training.envs import EnvFactory
+    from tasks.training.envs import VEC_ENV_VARIABLE, EnvFactory
     from tasks.training.vec_env import BatchedVecEnv
 
-    os.environ.pop("MAGMAN_VEC_ENV", None)
+    monkeypatch.delenv(VEC_ENV_VARIABLE, raising=False)
     venv = EnvFactory("position", {"n_envs": 4}, {"max_episode_steps": 25}).make_vec(1, tmp_path)
     assert isinstance(venv, BatchedVecEnv)
     model = SAC("MlpPolicy", venv, learning_starts=40, batch_size=32, buffer_size=1000, train_freq=1,
@@ -299,12 +402,26 @@ def test_sb3_learns_on_batched_envs(tmp_path: Path) -> None:
     assert all(len((tmp_path / f"{k}.monitor.csv").read_text().splitlines()) == 4 for k in range(4))
 
 
-def test_training_run_on_batched_envs_resumes(tmp_path: Path) -> None:
+def test_training_run_on_batched_envs_resumes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """make train's path with n_envs=2 on the batched env: both monitor files written, cut back to the
     checkpoint on a resume (a kill before the second checkpoint) and continued, their clock going on."""
     import shutil
 
+    from tasks.training.envs import VEC_ENV_VARIABLE, EnvFactory
     from tasks.training.train import train
+    from tasks.training.vec_env import BatchedVecEnv
+
+    monkeypatch.delenv(VEC_ENV_VARIABLE, raising=False)
+    built: list[Any] = []  # the training envs (n_envs=2) each run built
+    make_vec = EnvFactory.make_vec
+
+    def recording(self: EnvFactory, *args: Any, **kwargs: Any) -> Any:
+        venv = make_vec(self, *args, **kwargs)
+        if venv.num_envs == 2:
+            built.append(venv)
+        return venv
+
+    monkeypatch.setattr(EnvFactory, "make_vec", recording)
 
     fast = {"learning_starts": 100_000, "batch_size": 16, "buffer_size": 2000, "policy_kwargs": {"net_arch": [16]},
             "n_envs": 2}
@@ -314,8 +431,10 @@ def test_training_run_on_batched_envs_resumes(tmp_path: Path) -> None:
     rows = [np.genfromtxt(run / f"{k}.monitor.csv", delimiter=",", skip_header=2, usecols=(0, 1, 2), ndmin=2)
             for k in range(2)]
     assert [r[:, 1].sum() for r in rows] == [100, 100]  # 200 env steps over 2 worlds, 25-step episodes
+    assert len(built) == 1 and isinstance(built[0], BatchedVecEnv)
     shutil.rmtree(run / "checkpoints" / f"{200:010d}")  # a kill just before the last checkpoint
     train(None, steps=200, resume=run, checkpoint_freq=100, **quiet)
+    assert len(built) == 2 and isinstance(built[1], BatchedVecEnv)
     for k in range(2):
         again = np.genfromtxt(run / f"{k}.monitor.csv", delimiter=",", skip_header=2, usecols=(0, 1, 2), ndmin=2)
         assert again[:, 1].sum() == 100  # the episodes after the checkpoint logged once, not twice

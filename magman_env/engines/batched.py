@@ -2,15 +2,15 @@
 
 Each world keeps its OWN pymunk space, the one its single env's :class:`~magman_env.engines.rigid.RigidEngine`
 built at reset (:meth:`BatchedRigidEngine.attach`), so world k follows exactly what that engine would do: the
-same fixed scheme of exponential-midpoint sub-steps (rigid.py's module doc), the same compiled arithmetic
-(:mod:`magman_env.physics.compiled_batch` calls the single engine's kernels on each world's slices) and the same
-pymunk calls. What is batched is everything around them: a whole control step of all B worlds is one compiled
-call (:func:`~magman_env.physics.compiled_batch.control_step`: per world the coil gains and start force, the
-sub-step count, then per sub-step the arithmetic up to pymunk over its n bodies, driven by its own currents, and
-pymunk's exchange and ``cpSpaceStep`` on its own space through pymunk's C functions, called by address as the
-single engine's compiled sub-steps call them, then the state read back). pymunk reads the velocities from, and
-writes the state into, arrays this engine owns (one row per world, batch arrays of its own pointing at them),
-so no copy goes between the kernels and pymunk, nothing is allocated and nothing runs in Python per sub-step.
+same fixed scheme of exponential-midpoint sub-steps (rigid.py's module doc), the same compiled arithmetic and the
+same pymunk calls. What is batched is everything around them: a whole control step of all B worlds is one
+compiled call (:func:`magman_env.physics.compiled.control_step`: per world the coil gains and start force, the
+sub-step count, then the single engine's one-call sub-steps, :func:`~magman_env.physics.compiled.substeps`, on
+that world's slices: per sub-step the arithmetic up to pymunk over its n bodies, driven by its own currents, and
+pymunk's exchange and ``cpSpaceStep`` on its own space through pymunk's C functions called by address, then the
+state read back). pymunk reads the velocities from, and writes the state into, arrays this engine owns (one row
+per world, batch arrays of its own pointing at them), so no copy goes between the kernels and pymunk, nothing is
+allocated and nothing runs in Python per sub-step.
 
 Supported: the fixed sub-step scheme (``substep_tolerance=None``) on the compiled kernels, coils mode with the
 identified coil law (any ``physics_substeps``) and forces mode, balls and polygons. Anything else
@@ -20,7 +20,6 @@ dynamics) raises ``ValueError`` in one line at construction; :func:`batch_suppor
 
 from __future__ import annotations
 
-import ctypes
 import math
 from typing import Any
 
@@ -28,7 +27,7 @@ import numpy as np
 
 from magman_env.actuation import Actuation, CoilActuation, ForceActuation
 from magman_env.engines.base import Engine
-from magman_env.engines.rigid import _MOTION, _STATE, RigidEngine
+from magman_env.engines.rigid import _MOTION, _STATE, RigidEngine, address, pending, space_functions
 
 #: Floats of room past a world's state record: pymunk grows (reallocates) a record array when a push comes
 #: within two floats of its end, which must never happen to memory numpy owns.
@@ -68,16 +67,15 @@ class BatchedRigidEngine:
         if not isinstance(count, int) or count < 1:
             raise ValueError(f"BatchedRigidEngine: count must be an integer >= 1, got {count!r}")
         assert isinstance(engine, RigidEngine)
-        from magman_env.physics import compiled_batch as cb
         from magman_env.physics import kernels
 
-        self._k, self._cb = kernels.kernels(), cb
+        self._k = kernels.kernels()
         k = self._k
         B, n = count, engine.world.n
         self.count, self.n, self.duration = B, n, float(duration)
         self.coils_mode = isinstance(actuation, CoilActuation)
         self.all_balls, self.with_eddy = engine._all_balls, engine.with_eddy
-        # the single engine's settings (RigidEngine.substeps_for)
+        # the single engine's settings (RigidEngine.substeps_for, compiled.substep_count)
         self._base = max(1, round(duration / engine.dt))
         self._cap = max(1, engine.max_substeps // self._base)
         self._max_travel = float(engine.max_travel)
@@ -94,6 +92,7 @@ class BatchedRigidEngine:
         self._count_floats = self._n_rows * self._stride
         self._state = np.zeros((B, self._count_floats + RECORD_MARGIN))
         self._motion = np.zeros((B, self._n_rows, self._mstride))
+        self._motion_floats = self._n_rows * self._mstride
         self._rows = np.zeros((B, n), dtype=np.intp)
         # the drive of the sub-steps and of the step's start (force N, torque N m, normal N, grad|B| T/m)
         self._drive = (np.zeros((B, n, 2)), np.zeros((B, n)), np.zeros((B, n)), np.zeros((B, n, 2)))
@@ -135,21 +134,17 @@ class BatchedRigidEngine:
         """Per world, built once (a world's space changes at every attach, these do not): pymunk's batch
         arrays (``pmFloatArray``: num, max, data) on its state row (read; pymunk appends from num = 0, never
         past the end) and on its motion row (write; pymunk reads from num = 0), their call records, and the
-        addresses and ``num`` fields the compiled step needs; pymunk's C functions as ctypes pointers taking
-        addresses as integers (RigidEngine's compiled sub-steps call them the same way)."""
+        addresses and ``num`` fields the compiled step needs; pymunk's C functions as the single engine's
+        compiled sub-steps call them (:func:`magman_env.engines.rigid.space_functions`)."""
         from pymunk._chipmunk_cffi import ffi, lib
 
         self._ffi, self._lib = ffi, lib
         B = self.count
-
-        def address(ptr: object) -> int:
-            return int(ffi.cast("uintptr_t", ptr))
-
-        if ffi.offsetof("pmFloatArray", "num") != 0 or ffi.sizeof("int") != 4 \
-                or ffi.sizeof("pmFloatArray") % 4:
+        if ffi.sizeof("int") != 4 or any(ffi.offsetof(t, "num") != 0 or ffi.sizeof(t) % 4
+                                         for t in ("pmFloatArray", "pmIntArray")):
             raise ValueError("BatchedRigidEngine: pymunk's batch arrays are not laid out as in pymunk 7.4")
         self._arrays = ffi.new("pmFloatArray[]", 2 * B)  # read arrays, then write arrays
-        self._ints = ffi.new("pmIntArray[]", 2 * B)  # never used: no field of ours is an integer
+        self._ints = ffi.new("pmIntArray[]", 2 * B)  # stay empty: no field of ours is an integer
         self._recs = ffi.new("pmBatchedData[]", 2 * B)
         for k in range(B):
             for j, (fields, data, size) in enumerate(((_STATE, self._state[k], self._state.shape[1]),
@@ -163,16 +158,14 @@ class BatchedRigidEngine:
                 rec.intArray = ffi.addressof(self._ints, j * B + k)
         nums = np.frombuffer(ffi.buffer(self._arrays), dtype=np.int32).reshape(2 * B, -1)[:, 0]
         self._read_num, self._write_num = nums[:B], nums[B:]
+        self._read_inum = np.frombuffer(ffi.buffer(self._ints), dtype=np.int32).reshape(2 * B, -1)[:B, 0]
         self._read_recs = np.array([address(ffi.addressof(self._recs, k)) for k in range(B)], dtype=np.uint64)
         self._write_recs = np.array([address(ffi.addressof(self._recs, B + k)) for k in range(B)], dtype=np.uint64)
         self._spaces = np.zeros(B, dtype=np.uint64)
         getter = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
         setter = ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched")
         self._getter, self._get_fn, self._set_fn = getter, address(getter), address(setter)
-        self._cp_step = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_double)(
-            address(ffi.addressof(lib, "cpSpaceStep")))
-        self._cp_each = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_size_t)(
-            address(ffi.addressof(lib, "cpSpaceEachBody")))
+        self._cp_step, self._cp_each = space_functions()
         self._engines: list[RigidEngine | None] = [None] * B
         self._spaces_py: list[Any] = [None] * B
         self._attached = 0  # worlds attached so far (each must be before a step)
@@ -193,7 +186,7 @@ class BatchedRigidEngine:
         self._motion[k] = 0.0  # the static body's row stays zero (the walls must not move)
         self._rows[k] = engine._rows
         self._read_num[k] = 0
-        self._lib.cpSpaceEachBody(space._space, self._getter, ffi_addr(self._ffi, self._recs, k))
+        self._lib.cpSpaceEachBody(space._space, self._getter, self._ffi.addressof(self._recs, k))
         if self._read_num[k] != self._count_floats:
             raise RuntimeError(f"BatchedRigidEngine.attach: world {k}'s space holds other bodies than expected")
         k_ = self._k
@@ -207,7 +200,7 @@ class BatchedRigidEngine:
         self._attached += self._engines[k] is None
         self._engines[k] = engine
         self._spaces_py[k] = space
-        self._spaces[k] = int(self._ffi.cast("uintptr_t", space._space))
+        self._spaces[k] = address(space._space)
 
     # --- state -------------------------------------------------------------------------------------
     @property
@@ -244,34 +237,36 @@ class BatchedRigidEngine:
     def step(self, actions: np.ndarray, sel: np.ndarray | None = None) -> np.ndarray:
         """One control step of the worlds ``sel`` (indices, default all) under ``actions`` (B, A) float64,
         saturated: currents (A = M, A) in coils mode, forces (A = 2n, N) in forces mode; one compiled call
-        (:func:`magman_env.physics.compiled_batch.control_step`). Returns the (B, n, 2) planar coil force on
-        each body at the start of the step, N (a buffer this engine overwrites; rows outside ``sel`` are
-        stale)."""
+        (:func:`magman_env.physics.compiled.control_step`). Returns the (B, n, 2) planar coil force on each
+        body at the start of the step, N (a buffer this engine overwrites; rows outside ``sel`` are stale).
+
+        As RigidEngine's one-call sub-steps: only where no space has bookkeeping for ``Space.step`` pending
+        (:func:`~magman_env.engines.rigid.pending`; ``RuntimeError`` otherwise), the spaces locked during the
+        step as ``Space.step`` locks them for the collision handlers pymunk calls back (the polygons' pre-solve),
+        and ``RuntimeError`` where a handler left something pending."""
         sel = self._all if sel is None else sel
         if self._attached < self.count:
             raise RuntimeError("BatchedRigidEngine.step: attach every world before stepping it")
         spaces = self._spaces_py if sel is self._all else [self._spaces_py[k] for k in sel.tolist()]
-        # Python callbacks run within a step only where a polygon touches (RigidEngine's pre-solve handlers): lock
-        # the spaces for them as Space.step does, and check afterwards that they left nothing to add or remove
-        guard = not self.all_balls
-        if guard:
-            for space in spaces:
-                space._locked = True
         try:
-            self._cb.control_step(sel, actions, *self._args)
-        finally:
-            if guard:
-                for space in spaces:
-                    space._locked = False
-        if guard:
             for space in spaces:
-                if space._add_later or space._remove_later or space._post_step_callbacks:
-                    raise RuntimeError("a collision handler changed a space during a step; BatchedRigidEngine's "
-                                       "compiled step does not handle that")
+                if pending(space):
+                    raise RuntimeError(f"BatchedRigidEngine.step: world {self._spaces_py.index(space)}'s space has "
+                                       "changes pending that only Space.step makes")
+                space._locked = True
+            self._k.control_step(sel, actions, *self._args)
+        finally:
+            for space in spaces:
+                space._locked = False
+        for space in spaces:
+            if pending(space):
+                raise RuntimeError(f"a collision handler changed the space during a step (world "
+                                   f"{self._spaces_py.index(space)}); BatchedRigidEngine's compiled step does not "
+                                   "handle that")
         return self._start[0] if self.coils_mode else self._drive[0]
 
     def _kernel_args(self) -> tuple[Any, ...]:
-        """The arguments of :func:`~magman_env.physics.compiled_batch.control_step` after ``sel`` and ``actions``:
+        """The arguments of :func:`magman_env.physics.compiled.control_step` after ``sel`` and ``actions``:
         this engine's settings and arrays (written in place, so built once)."""
         force, torque, normal, grad = self._drive
         f0, t0, n0, g0 = self._start
@@ -280,20 +275,15 @@ class BatchedRigidEngine:
                 self._owner, self._body_table, self._mvec, self._msca, f0, t0, n0, g0, self._free, self._c, self._d,
                 self._weight, self._distance, self._prev_valid, self._dt_prev, self._n_sub, self._dt, self._time,
                 self._cp_step, self._cp_each, self._spaces, self._get_fn, self._read_recs, self._read_num,
-                self._set_fn, self._write_recs, self._write_num, self._state, self._stride, self._rows, self._cols,
-                self._vec, self._sca, self.all_balls, self.with_eddy, force, torque, normal, grad, self._body,
-                self._motion, self._vcol, self._wcol)
-
-
-def ffi_addr(ffi: Any, array: Any, k: int) -> Any:
-    """The address of element ``k`` of a cffi array (a pointer cdata)."""
-    return ffi.addressof(array, k)
+                self._read_inum, self._set_fn, self._write_recs, self._write_num, self._motion_floats, self._state,
+                self._stride, self._rows, self._cols, self._vec, self._sca, self.all_balls, self.with_eddy, force,
+                torque, normal, grad, self._body, self._motion, self._vcol, self._wcol)
 
 
 def _first_step_checks(space: Any) -> None:
     """What ``Space.step`` does before a space's first ``cpSpaceStep`` (pymunk 7.4): every dynamic body added
     since has a positive finite mass and a positive moment; then nothing is left for its Python bookkeeping
-    (``ValueError`` / ``RuntimeError`` otherwise)."""
+    (:func:`~magman_env.engines.rigid.pending`; ``ValueError`` / ``RuntimeError`` otherwise)."""
     import pymunk
 
     for b in space._bodies_to_check:
@@ -301,5 +291,5 @@ def _first_step_checks(space: Any) -> None:
             raise ValueError(f"Dynamic bodies must have a mass > 0 and < inf and moment > 0. {b} has mass {b.mass}, "
                              f"moment {b.moment}.")
     space._bodies_to_check.clear()
-    if space._removed_shapes or space._add_later or space._remove_later or space._post_step_callbacks:
+    if pending(space):
         raise RuntimeError("BatchedRigidEngine.attach: the space has changes pending that only Space.step makes")

@@ -41,6 +41,8 @@ from __future__ import annotations
 
 import ctypes
 import math
+from functools import cache
+from typing import Any
 
 import numpy as np
 import pymunk
@@ -104,6 +106,35 @@ def _columns(fields: pb.BodyFields) -> tuple[int, dict[pb.BodyFields, int]]:
     return layout.float_stride, {f: layout[f][0] for f in names if f in fields}
 
 
+def pending(space: pymunk.Space) -> bool:
+    """True when ``Space.step``'s Python bookkeeping has something to do on ``space`` (pymunk 7.4): bodies
+    added since its last step to check, shapes removed, additions or removals deferred during a step, post-step
+    callbacks. Direct calls of ``cpSpaceStep`` (:class:`_BatchIO`, the batched engine) are only right while
+    this is False, before and after the step."""
+    return bool(space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later
+                or space._post_step_callbacks)
+
+
+def address(ptr: object) -> int:
+    """The address of a cffi pointer of pymunk's (its C data or a C function) as an integer."""
+    from pymunk._chipmunk_cffi import ffi
+
+    return int(ffi.cast("uintptr_t", ptr))
+
+
+@cache
+def space_functions() -> tuple[Any, Any]:
+    """pymunk's ``cpSpaceStep(space, dt)`` and ``cpSpaceEachBody(space, func, data)`` as ctypes function
+    pointers taking addresses as integers, which compiled code can call
+    (:func:`magman_env.physics.compiled.substeps`); built once, shared by every engine."""
+    from pymunk._chipmunk_cffi import ffi, lib
+
+    step = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_double)(address(ffi.addressof(lib, "cpSpaceStep")))
+    each = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_size_t)(
+        address(ffi.addressof(lib, "cpSpaceEachBody")))
+    return step, each
+
+
 class _BatchIO:
     """Velocities into and state out of pymunk through the C functions behind ``pymunk.batch``, with their
     call records built once (``pymunk.batch``'s functions build them, and a cffi buffer, at every call: at
@@ -141,10 +172,7 @@ class _BatchIO:
         functions as ctypes pointers taking addresses as integers (``cpSpaceStep``, ``cpSpaceEachBody``), the
         addresses of the space, the batched getter and setter and their records, and int32 views of the ``num``
         fields of the buffers' arrays (pymunk's ``pmFloatArray``/``pmIntArray``: ``num`` first)."""
-        ffi, lib = self._ffi, self._lib
-
-        def address(ptr: object) -> int:
-            return int(ffi.cast("uintptr_t", ptr))
+        ffi = self._ffi
 
         def num_field(array: object) -> np.ndarray:
             item = ffi.typeof(array).item
@@ -152,20 +180,15 @@ class _BatchIO:
                 raise AttributeError("pymunk's batch arrays are not laid out as in pymunk 7.4")
             return np.frombuffer(ffi.buffer(ffi.cast("char *", array), 4), dtype=np.int32)
 
-        step_t = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_double)
-        self.cp_step = step_t(address(ffi.addressof(lib, "cpSpaceStep")))
-        self.cp_each = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_size_t)(
-            address(ffi.addressof(lib, "cpSpaceEachBody")))
+        self.cp_step, self.cp_each = space_functions()
         self.space_addr, self.get_addr, self.set_addr = address(self._ptr), address(self._get), address(self._set)
         self.read_addr, self.write_addr = address(self._read_rec), address(self._write_rec)
         self.read_fnum, self.read_inum = num_field(self._floats), num_field(self._buffer._int_arr)
         self.out_num = num_field(self._out)
 
     def plain(self) -> bool:
-        """True when a step has nothing for ``Space.step``'s Python bookkeeping to do (see :meth:`step`)."""
-        space = self.space
-        return not (space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later
-                    or space._post_step_callbacks)
+        """True when a step has nothing for ``Space.step``'s Python bookkeeping to do (:func:`pending`)."""
+        return not pending(self.space)
 
     def _record(self, fields: pb.BodyFields, buffer: pb.Buffer) -> object:
         rec = self._ffi.new("pmBatchedData *")
@@ -202,8 +225,7 @@ class _BatchIO:
     def step(self, dt: float) -> None:
         """``space.step(dt)``."""
         space = self.space
-        if space._bodies_to_check or space._removed_shapes or space._add_later or space._remove_later \
-                or space._post_step_callbacks:
+        if pending(space):
             space.step(dt)
             return
         space._locked = True
@@ -211,7 +233,7 @@ class _BatchIO:
             self._lib.cpSpaceStep(self._ptr, dt)
         finally:
             space._locked = False
-        if space._add_later or space._remove_later or space._post_step_callbacks:
+        if pending(space):
             raise RuntimeError("a collision handler changed the space during a step; RigidEngine's direct "
                                "step does not handle that")
 
@@ -385,10 +407,14 @@ class RigidEngine(Engine):
     def substeps_for(self, duration: float, force: np.ndarray) -> int:
         """Sub-steps needed so no body travels more than ``max_travel`` in one (at least duration / dt)."""
         base = max(1, round(duration / self.dt))
+        cap = max(1, self.max_substeps // base)
+        if self._kernels is not None:  # the batched engine's count too
+            return int(self._kernels.substep_count(self.velocities, force, self._inv_mass, duration, base,
+                                                   self.max_travel, cap))
         fastest = self._fastest(duration, force)
         travel = fastest * duration / base
         extra = math.ceil(travel / self.max_travel) if travel > self.max_travel else 1
-        return base * min(extra, max(1, self.max_substeps // base))
+        return base * min(extra, cap)
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
@@ -605,7 +631,7 @@ class RigidEngine(Engine):
                            balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion, vcol, wcol)
             finally:
                 space._locked = False
-            if not io.plain():
+            if pending(space):
                 raise RuntimeError("a collision handler changed the space during a step; RigidEngine's compiled "
                                    "sub-steps do not handle that")
         else:

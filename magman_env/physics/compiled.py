@@ -3,7 +3,10 @@ cache, on first use only). Each is a loop over balls (and coils) that writes int
 
 The coil sums (:func:`_force_sums`, :func:`_field_sums`) may reorder their additions (``SUM_FASTMATH``) so
 that they vectorise; everything else keeps the numpy path's order of operations. :func:`substep` is one whole
-sub-step of the rigid engine's fixed scheme up to pymunk, on the engine's state arrays (rows ``V_*``, ``S_*``).
+sub-step of the rigid engine's fixed scheme up to pymunk, on the engine's state arrays (rows ``V_*``, ``S_*``),
+:func:`substeps` a control step's sub-steps with pymunk's C functions called by address, and
+:func:`control_step` a whole control step of many worlds (the batched engine, calling :func:`substeps` on each
+world's slices).
 
 Units are SI throughout (m, s, N, T, A).
 """
@@ -577,3 +580,97 @@ def saturate(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> bool:
         x = x if x > low[i] else low[i]
         action[i] = x if x < high[i] else high[i]
     return True
+
+
+# --- many worlds in one call (the batched rigid engine, magman_env.engines.batched) ---------------------
+# Here, not in a module of their own: numba's on-disk cache of a function is keyed to its own file only, and
+# these compile the kernels above into themselves, so they must be invalidated whenever those change.
+@njit(cache=True, error_model="numpy")
+def substep_count(velocities: np.ndarray, force: np.ndarray, inv_mass: np.ndarray, duration: float, base: int,
+                  max_travel: float, cap: int) -> int:
+    """RigidEngine.substeps_for: ``base`` sub-steps (``duration`` s over the nominal dt) raised so no body
+    travels more than ``max_travel`` m in one (at |v| + |F| / m ``duration``, :func:`fastest_reach`; m/s, N,
+    1/kg), at most ``cap`` times as many. ``math.ceil`` of the ratio only below ``cap``: the same count as
+    ``base * min(ceil(ratio), cap)`` wherever that is finite, and ``cap`` (not an overflow) for an infinite
+    speed."""
+    travel = fastest_reach(velocities, force, inv_mass, duration) * duration / base
+    if not travel > max_travel:
+        return base
+    ratio = travel / max_travel
+    return base * (cap if ratio >= cap else int(math.ceil(ratio)))
+
+
+@njit(cache=True, error_model="numpy")
+def saturate_rows(actions: np.ndarray, low: np.ndarray, high: np.ndarray) -> int:
+    """Every row of ``actions`` (B, A) clipped in place to [low, high] (:func:`saturate`); the first row
+    holding NaN or inf (then left partly clipped), or -1 when there is none."""
+    for k in range(actions.shape[0]):
+        if not saturate(actions[k], low, high):
+            return k
+    return -1
+
+
+@njit(cache=True, error_model="numpy")
+def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: float, base: int, max_travel: float,
+                 cap: int, inv_mass: np.ndarray, coils: np.ndarray, gain: np.ndarray, gain_prev: np.ndarray,
+                 coils_t: np.ndarray, active_gain: np.ndarray, m_active: np.ndarray, balls: np.ndarray,
+                 owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray, start_force: np.ndarray,
+                 start_torque: np.ndarray, start_normal: np.ndarray, start_grad: np.ndarray, free: np.ndarray,
+                 c: np.ndarray, d: np.ndarray, weight: np.ndarray, distance: float, prev_valid: np.ndarray,
+                 dt_prev: np.ndarray, n_sub: np.ndarray, dt_out: np.ndarray, time: np.ndarray, space_step,  # noqa: ANN001
+                 each_body, spaces: np.ndarray, get_fn: int, read_recs: np.ndarray,  # noqa: ANN001
+                 read_fnum: np.ndarray, read_inum: np.ndarray, set_fn: int, write_recs: np.ndarray,
+                 out_num: np.ndarray, out_count: int, state: np.ndarray, stride: int, rows: np.ndarray,
+                 cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, all_balls: bool, with_eddy: bool,
+                 force: np.ndarray, torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray,
+                 motion: np.ndarray, vcol: int, wcol: int) -> None:
+    """One control step of ``duration`` s of every world named in ``sel`` (indices into the leading axis of
+    every per-world array) under its saturated ``actions`` (B, A): what RigidEngine.step does on the compiled
+    path with one-call sub-steps, on that world's slices, so world k does exactly its single engine's
+    arithmetic and pymunk calls.
+
+    Coils mode (``moves``): the gains of the currents (:func:`compact_gains` into ``gain``, ``coils_t``,
+    ``active_gain``, ``m_active``) and the coil force at the start of the step (:func:`coil_bodies` without the
+    field into ``start_*``); forces mode: the requested forces (actions as (n, 2) N) into ``force`` and their
+    drive (:func:`force_drive`) into ``normal``, ``grad``. Then the sub-step count ``n_sub``
+    (:func:`substep_count`) and length ``dt_out``; grad|B| of the last sub-step carries over where the gains
+    equal ``gain_prev`` (valid where ``prev_valid``) and ``dt_prev`` is the same. The sub-steps are
+    :func:`substeps` on world k's space ``spaces[k]``, records ``read_recs[k]``, ``write_recs[k]`` and ``num``
+    fields ``read_fnum[k]``, ``read_inum[k]``, ``out_num[k]`` (``out_count`` the motion record's floats);
+    addresses are integers. At the end the state pymunk left (:func:`gather_rows`), the gains and dt grad|B|
+    was taken with, and ``time`` (B,) s advanced.
+
+    Per-world arrays: ``vec`` (B, VEC_ROWS, n, 2) and ``sca`` (B, SCA_ROWS, n), ``state`` (B, capacity)
+    pymunk's state records, ``motion`` (B, rows, stride) the velocities pymunk reads, ``force``/``grad`` (B, n,
+    2) N, T/m, ``torque``/``normal`` (B, n) N m, N, coil tables (B, 2, M) m and (B, M). Nothing allocates."""
+    n_bodies = force.shape[1]
+    for k in sel:
+        if moves:
+            m_active[k] = compact_gains(actions[k], coils, gain[k], coils_t[k], active_gain[k])
+            coil_bodies(vec[k, V_POS], sca[k, S_ANG], all_balls, False, coils_t[k], active_gain[k], m_active[k],
+                        balls, owner, bodies, mvec, msca, start_force[k], start_torque[k], start_normal[k],
+                        start_grad[k])
+            first = start_force[k]
+        else:
+            fk = force[k]
+            for i in range(n_bodies):
+                fk[i, 0] = actions[k, 2 * i]
+                fk[i, 1] = actions[k, 2 * i + 1]
+            force_drive(fk, free, c, d, weight, distance, normal[k], grad[k])
+            first = fk
+        n = substep_count(vec[k, V_V], first, inv_mass, duration, base, max_travel, cap)
+        dt = duration / n
+        n_sub[k] = n
+        dt_out[k] = dt
+        use_prev = moves and prev_valid[k] and same_values(gain_prev[k], gain[k]) and dt_prev[k] == dt
+        substeps(n, space_step, each_body, spaces[k], get_fn, read_recs[k], set_fn, write_recs[k],
+                 read_fnum[k:k + 1], read_inum[k:k + 1], out_num[k:k + 1], out_count, state[k], stride, rows[k],
+                 cols, vec[k], sca[k], moves, use_prev, all_balls, with_eddy, dt, coils_t[k], active_gain[k],
+                 m_active[k], balls, owner, bodies, mvec, msca, force[k], torque[k], normal[k], grad[k], body,
+                 motion[k], vcol, wcol)
+        gather_rows(state[k], stride, rows[k], cols, vec[k], sca[k])
+        if moves:
+            gain_prev[k, :] = gain[k, :]
+            prev_valid[k] = True
+            dt_prev[k] = dt
+        time[k] += duration

@@ -1,7 +1,8 @@
 """SB3's ``VecEnv`` over :class:`magman_env.vector.MagManVectorEnv`: B worlds stepped in one call, with what
 ``DummyVecEnv`` of Monitor-wrapped envs gives SB3 (issue 30, many worlds in one call).
 
-World k is the ``DummyVecEnv``'s env k: seeded ``seed + k`` at the first reset (:meth:`VecEnv.seed`), reset as
+World k is the ``DummyVecEnv``'s env k: seeded ``seed + k`` at the first reset (:meth:`VecEnv.seed`), given its
+own ``set_options`` entry at the next reset (:meth:`~magman_env.vector.MagManVectorEnv.reset_worlds`), reset as
 soon as its episode ends (``terminal_observation`` and ``TimeLimit.truncated`` in its info), and followed by a
 Monitor equivalent: its episode's return, length and wall time in ``info["episode"]`` (``r``, ``l``, ``t``, and
 the ``info_keywords``), one row per episode in ``<rank>.monitor.csv`` (SB3's ``ResultsWriter``: the same header
@@ -67,15 +68,10 @@ class BatchedVecEnv(VecEnv):
 
     # --- the VecEnv interface ----------------------------------------------------------------------
     def reset(self) -> np.ndarray:
+        """Every world reset with its seed (:meth:`seed`) and options (:meth:`set_options`), as DummyVecEnv
+        resets each env (:meth:`MagManVectorEnv.reset_worlds`); both are used once, then cleared."""
         B = self.num_envs
-        seeds = self._seeds
-        if all(not o for o in self._options):
-            obs, info = self.venv.reset(seed=None if all(s is None for s in seeds) else list(seeds))
-        else:  # per-world options: one masked reset each
-            for k in range(B):
-                mask = np.zeros(B, dtype=bool)
-                mask[k] = True
-                obs, info = self.venv.reset(seed=list(seeds), options={**self._options[k], "reset_mask": mask})
+        obs, info = self.venv.reset_worlds(list(self._seeds), [o or None for o in self._options])
         self.last_info = info
         self.reset_infos = [{"is_success": bool(info["is_success"][k])} for k in range(B)]
         self._returns[:] = 0.0
