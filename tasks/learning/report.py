@@ -339,7 +339,9 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             "with its 95 % stratified bootstrap interval (rliable, 2,000 resamples, seed 0) and whether the target "
             "is met (on the mean, or on every seed where the target says so). Teacher: the classical controller "
             "on the same episodes. Each task's page has every row (other object counts, noise), each seed's value, "
-            "wall times and curves.\n",
+            "wall times and curves. Physics: coils mode's default became 16 sub-steps per control step in place "
+            "of 4 (issue 30, accurate by default; commit 78e4ffb); every record with coils-mode dynamics (the "
+            "hierarchy tasks, the coil tasks) was trained and scored, teachers too, at 4 and is not re-measured.\n",
             "| task | target | teacher (classical) | " + " | ".join(recipes) + " |",
             "|---|---|---|" + "---|" * len(recipes)]
     out = Path(results) / f"{name}.md"
