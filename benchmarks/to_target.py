@@ -1,7 +1,8 @@
 """Wall time to a solved ``position`` across algorithms and training settings (issue 31).
 
 Each arm trains one algorithm on ``position`` (1 ball, forces mode) from a zoo entry with a few hyperparameter
-overrides: the algorithm (SAC, DDPG, TQC, CrossQ), the replay (HER through :class:`magman_env.goal.GoalPosition`),
+overrides: the algorithm (SAC, DDPG, TQC, CrossQ), the replay (HER through :class:`magman_env.goal.GoalPosition`;
+SB3's buffer or :class:`tasks.policies.her_buffer.SlimHerReplayBuffer`, the same learning with smaller copies),
 the network width and the update-to-data ratio (``train_freq`` env steps per ``gradient_steps`` updates). The
 protocol is ``benchmarks/her.py``'s (protocol 2): every ``--eval-every`` env steps (default 2,500) training
 pauses and the live model is scored, deterministic, on 20 check episodes (seeds 3000-3019, never training,
@@ -42,6 +43,8 @@ STATE = ROOT / "logs" / "to_target"
 TARGET_WALL_S = 180.0
 W64 = {"policy_kwargs": "dict(net_arch=[64, 64])"}
 UTD_HALF = {"train_freq": 2, "gradient_steps": 1}
+#: HER storing only the info its rewards read (tasks/policies/her_buffer.py): the same learning, cheaper batches
+SLIM = {"replay_buffer_class": "tasks.policies.her_buffer.SlimHerReplayBuffer"}
 
 ARMS: dict[str, Arm] = {
     "sac": Arm(ZOO / "sac.yml", "sac", label="SAC (2x256, 1 update per step)"),
@@ -52,6 +55,8 @@ ARMS: dict[str, Arm] = {
     "her-sac-w64": Arm(HER_CONF, "sac", W64, label="HER-SAC, 2x64"),
     "her-sac-utd0.5": Arm(HER_CONF, "sac", UTD_HALF, label="HER-SAC, 1 update per 2 steps"),
     "her-sac-w64-utd0.5": Arm(HER_CONF, "sac", {**W64, **UTD_HALF}, label="HER-SAC, 2x64, 1 update per 2 steps"),
+    "her-sac-slim": Arm(HER_CONF, "sac", SLIM, label="HER-SAC, slim info (2x256)"),
+    "her-sac-w64-slim": Arm(HER_CONF, "sac", {**W64, **SLIM}, label="HER-SAC, 2x64, slim info"),
 }
 
 

@@ -274,3 +274,33 @@ def test_the_to_target_benchmark_refuses_an_unknown_arm(tmp_path: Path) -> None:
 
     with pytest.raises(UsageError, match="unknown arm 'sacc'"):
         to_target.run("sacc", 2000, steps=10, state_root=tmp_path, records=tmp_path)
+
+
+def test_the_slim_her_buffer_keeps_only_what_compute_reward_reads_and_learns_the_same(tmp_path: Path) -> None:
+    """tasks.policies.her_buffer.SlimHerReplayBuffer stores of each info only magman_env.goal.INFO_KEYS, so
+    its relabelled rewards are SB3's HerReplayBuffer's: the same seeded run gives the same weights."""
+    import torch
+
+    from magman_env.goal import INFO_KEYS
+    from tasks.policies.her_buffer import SlimHerReplayBuffer
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import train
+
+    weights, buffers = {}, {}
+    for name in ("HerReplayBuffer", "tasks.policies.her_buffer.SlimHerReplayBuffer"):
+        run = train("position", "sac", seed=2000, steps=150, log_dir=tmp_path / name, eval_freq=150,
+                    eval_episodes=1, progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, conf_file=HER_SAC,
+                    hyper_overrides={**SMOKE, "replay_buffer_class": name}, env_overrides={"max_episode_steps": 50})
+        from stable_baselines3 import SAC
+        from stable_baselines3.common.save_util import load_from_pkl
+
+        folder = RunFolder.open(run)
+        buffers[name] = load_from_pkl(folder.replay_buffer)
+        model = SAC.load(folder.model, custom_objects={"replay_buffer_class": None, "replay_buffer_kwargs": {}})
+        weights[name] = torch.cat([p.detach().flatten() for p in model.policy.parameters()])
+    slim = buffers["tasks.policies.her_buffer.SlimHerReplayBuffer"]
+    assert isinstance(slim, SlimHerReplayBuffer) and set(slim.infos[0, 0]) == set(INFO_KEYS)
+    assert len(buffers["HerReplayBuffer"].infos[0, 0]) > len(INFO_KEYS)  # SB3's keeps the whole info
+    assert torch.equal(weights["HerReplayBuffer"], weights["tasks.policies.her_buffer.SlimHerReplayBuffer"])
+    with pytest.raises(ValueError, match="info_keys must be a sequence"):
+        SlimHerReplayBuffer(10, None, None, env=None, info_keys="reward_terms")  # type: ignore[arg-type]

@@ -54,7 +54,10 @@ UNSUPPORTED = ("vec_env_wrapper",)
 ZOO_ONLY = ZOO_KEYS - {"policy_kwargs", "replay_buffer_class", "replay_buffer_kwargs", *UNSUPPORTED}
 #: the zoo's ``replay_buffer_class`` names make train takes (SB3's, as rl_zoo3 evaluates them)
 REPLAY_BUFFERS = ("ReplayBuffer", "DictReplayBuffer", "HerReplayBuffer",
-                  "tasks.policies.teacher_buffer.TeacherMixReplayBuffer")
+                  "tasks.policies.teacher_buffer.TeacherMixReplayBuffer",
+                  "tasks.policies.her_buffer.SlimHerReplayBuffer")
+#: the names of :data:`REPLAY_BUFFERS` that are hindsight buffers (SB3 builds them only with the env)
+HER_BUFFERS = ("HerReplayBuffer", "tasks.policies.her_buffer.SlimHerReplayBuffer")
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
 #: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
@@ -272,7 +275,7 @@ def _load_checkpoint(run: RunFolder, algo: str, ckpt: Checkpoint) -> tuple[Any, 
     :class:`UsageError` naming the file that does not load. Nothing in the folder is touched."""
     cls = algo_class(algo)
     # SB3 builds a HerReplayBuffer (recipe her) only with the env, which computes its relabelled rewards
-    her = run.read_hyper().get("replay_buffer_class") == "HerReplayBuffer"
+    her = run.read_hyper().get("replay_buffer_class") in HER_BUFFERS
     env = EnvFactory.from_run(run).make_vec(0) if her else None
     try:
         model = cls.load(ckpt.model, env=env, device="auto")
