@@ -20,7 +20,8 @@ the final model on the pilot episodes 2000-2019 beside the study's reference on 
 - ``residual-reach``: whether the residual's parameterisation holds the agent at its teacher (every part of
   ``residual-parts`` ended at the teacher's score, the residual near zero). Same task and recipe;
   ``cost-0``: no residual cost in the reward (the recipe subtracts 2.0 x mean(r^2) per step);
-  ``scale-0.3``: the residual bounded by 0.3 of the half-range in place of 0.1; ``cost-0-scale-0.3``: both.
+  ``scale-0.3``: the residual bounded by 0.3 of the half-range in place of 0.1; ``cost-0-scale-0.3``: both;
+  ``free``: both and no pull of the actor toward the teacher (``teacher_pull`` 0 in place of 10).
 
 Run: ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/ablation.py --study finetune-collapse --variants recipe
 ent-0.001 --seed 2000`` (a recorded variant is skipped; an unfinished run resumes from its checkpoint);
@@ -121,6 +122,7 @@ STUDIES = {s.name: s for s in (
         "cost-0": _residual(0.1, 0.0),
         "scale-0.3": _residual(0.3, 2.0),
         "cost-0-scale-0.3": _residual(0.3, 0.0),
+        "free": {**_residual(0.3, 0.0), "policy_kwargs": "dict(net_arch=[64, 64], teacher_pull=0.0)"},
     }, _teacher_reference, eval_freq=5_000),
 )}
 

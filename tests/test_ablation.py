@@ -83,7 +83,11 @@ def test_a_residual_reach_variant_changes_only_the_wrappers_scale_and_cost(tmp_p
     recipe_wrapper = hyper["env_wrapper"][0]["magman_env.residual.ResidualAction"]
     changes = {"cost-0": {"residual_cost": 0.0}, "scale-0.3": {"scale": 0.3},
                "cost-0-scale-0.3": {"scale": 0.3, "residual_cost": 0.0}}
-    assert set(study.variants) == {"recipe", *changes}
+    assert set(study.variants) == {"recipe", "free", *changes}
+    assert study.variants["free"]["env_wrapper"] == study.variants["cost-0-scale-0.3"]["env_wrapper"]
+    base = hyper["policy_kwargs"]
+    assert set(base) == {"net_arch", "teacher_pull"} and base["teacher_pull"] > 0
+    assert study.variants["free"]["policy_kwargs"] == f"dict(net_arch={base['net_arch']}, teacher_pull=0.0)"
     for name, change in changes.items():
         (wrapper,) = study.variants[name]["env_wrapper"]
         assert wrapper == {"magman_env.residual.ResidualAction": {**recipe_wrapper, **change}}, name
