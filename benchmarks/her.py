@@ -55,7 +55,9 @@ class Arm:
     label: str = ""
 
 
-ARMS = {"her": Arm(ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml", label="HER-SAC"),
+# SB3's HerReplayBuffer (the recipe's) named explicitly: the arm's records were measured with it
+ARMS = {"her": Arm(ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml",
+                   overrides={"replay_buffer_class": "HerReplayBuffer"}, label="HER-SAC"),
         "scratch": Arm(ROOT / "zoo_configs" / "sac.yml", label="SAC")}
 RESULTS = ROOT / "benchmarks" / "results"
 RECORDS = RESULTS / "her_runs"

@@ -43,18 +43,21 @@ STATE = ROOT / "logs" / "to_target"
 TARGET_WALL_S = 180.0
 W64 = {"policy_kwargs": "dict(net_arch=[64, 64])"}
 UTD_HALF = {"train_freq": 2, "gradient_steps": 1}
-#: HER storing only the info its rewards read (tasks/policies/her_buffer.py): the same learning, cheaper batches
+#: HER storing only the info its rewards read (tasks/policies/her_buffer.py): the same learning, cheaper batches;
+#: SB3's own buffer (the her recipe's) named explicitly in the other HER arms
 SLIM = {"replay_buffer_class": "tasks.policies.her_buffer.SlimHerReplayBuffer"}
+SB3_HER = {"replay_buffer_class": "HerReplayBuffer"}
 
 ARMS: dict[str, Arm] = {
     "sac": Arm(ZOO / "sac.yml", "sac", label="SAC (2x256, 1 update per step)"),
     "ddpg": Arm(ZOO / "ddpg.yml", "ddpg", label="DDPG (400-300)"),
     "tqc": Arm(ZOO / "tqc.yml", "tqc", label="TQC (2x256)"),
     "crossq": Arm(ZOO / "crossq.yml", "crossq", label="CrossQ (pi 2x256, qf 2x1024, policy delay 3)"),
-    "her-sac": Arm(HER_CONF, "sac", label="HER-SAC (2x256, 1 update per step)"),
-    "her-sac-w64": Arm(HER_CONF, "sac", W64, label="HER-SAC, 2x64"),
-    "her-sac-utd0.5": Arm(HER_CONF, "sac", UTD_HALF, label="HER-SAC, 1 update per 2 steps"),
-    "her-sac-w64-utd0.5": Arm(HER_CONF, "sac", {**W64, **UTD_HALF}, label="HER-SAC, 2x64, 1 update per 2 steps"),
+    "her-sac": Arm(HER_CONF, "sac", SB3_HER, label="HER-SAC (2x256, 1 update per step)"),
+    "her-sac-w64": Arm(HER_CONF, "sac", {**W64, **SB3_HER}, label="HER-SAC, 2x64"),
+    "her-sac-utd0.5": Arm(HER_CONF, "sac", {**UTD_HALF, **SB3_HER}, label="HER-SAC, 1 update per 2 steps"),
+    "her-sac-w64-utd0.5": Arm(HER_CONF, "sac", {**W64, **UTD_HALF, **SB3_HER},
+                              label="HER-SAC, 2x64, 1 update per 2 steps"),
     "her-sac-slim": Arm(HER_CONF, "sac", SLIM, label="HER-SAC, slim info (2x256)"),
     "her-sac-w64-slim": Arm(HER_CONF, "sac", {**W64, **SLIM}, label="HER-SAC, 2x64, slim info"),
 }

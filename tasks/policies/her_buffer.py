@@ -12,7 +12,10 @@ when the transition is added).
 
 Zoo keys: ``replay_buffer_class: tasks.policies.her_buffer.SlimHerReplayBuffer`` with the HER keys of
 ``replay_buffer_kwargs`` (``n_sampled_goal``, ``goal_selection_strategy``, ``copy_info_dict=True``) and, if the
-reward reads others, ``info_keys=(...)``.
+reward reads others, ``info_keys=(...)``; make train takes it (``make train TASK=position RECIPE=her`` with the
+key as an override, or a zoo file of one's own). Not rl_zoo3, which evaluates ``replay_buffer_class`` in its own
+module where only SB3's buffers are names: the ``her`` recipe's files keep SB3's ``HerReplayBuffer`` so that
+rl_zoo3 trains them.
 """
 
 from __future__ import annotations

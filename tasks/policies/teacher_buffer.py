@@ -9,9 +9,10 @@ seeing what the teacher does (DDPGfD's and RLPD's demonstration share, Vecerik e
 while the rest of the batch is uniform over the whole buffer, as SB3's.
 
 Zoo keys: ``replay_buffer_class: tasks.policies.teacher_buffer.TeacherMixReplayBuffer`` and
-``replay_buffer_kwargs: "dict(demo_transitions=10000, demo_fraction=0.25)"`` (make train and rl_zoo3 both take
-the dotted name). Once the buffer wraps, the first slots hold newer transitions, so the share stops (with a
-warning): give ``buffer_size`` above the run's steps.
+``replay_buffer_kwargs: "dict(demo_transitions=10000, demo_fraction=0.25)"`` (make train takes the dotted name;
+rl_zoo3 evaluates the key as a Python expression in its own module, where only SB3's buffers are names, so an
+entry with it trains through make train only). Once the buffer wraps, the first slots hold newer transitions,
+so the share stops (with a warning): give ``buffer_size`` above the run's steps.
 """
 
 from __future__ import annotations
