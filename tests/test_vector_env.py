@@ -40,6 +40,20 @@ def _difference(a: Any, b: Any, where: str) -> float:
     return float(np.abs(a.astype(np.float64) - b.astype(np.float64)).max()) if a.size else 0.0
 
 
+#: importing rl_zoo3 (other tests do) replaces Gymnasium's TimeLimit with one that adds ``TimeLimit.truncated`` to
+#: a truncated step's info (rl_zoo3/gym_patches.py), so gym.make's envs then carry the key; MagManVectorEnv keeps
+#: Gymnasium's own behaviour, and the reference drops the patch's key
+ZOO_PATCH_KEYS = ("TimeLimit.truncated", "_TimeLimit.truncated")
+
+
+def _unpatched(info: Any) -> Any:
+    """``info`` (a vector info dict, nested ``final_info`` too) without rl_zoo3's TimeLimit keys, when the patch is
+    active (otherwise as it is, so a key the batched env adds by mistake still differs)."""
+    if not isinstance(info, dict) or gym.wrappers.TimeLimit.__name__ != "PatchedTimeLimit":
+        return info
+    return {k: _unpatched(v) for k, v in info.items() if k not in ZOO_PATCH_KEYS}
+
+
 def _compare(kwargs: dict[str, Any], steps: int, mode: AutoresetMode = AutoresetMode.NEXT_STEP, count: int = 3,
              seed: int = 11, options: dict[str, Any] | None = None, action_scale: float = 1.2) -> tuple[float, int]:
     """Worst difference of MagManVectorEnv against Gymnasium's SyncVectorEnv of ``gym.make`` envs over ``steps``
@@ -55,6 +69,7 @@ def _compare(kwargs: dict[str, Any], steps: int, mode: AutoresetMode = Autoreset
         if t % 20 == 0:  # actions held for a while, so balls travel and touch
             actions = (action_scale * rng.uniform(space.low, space.high, size=(count, *space.shape))).astype(np.float32)
         expected, got = ref.step(actions), vec.step(actions)
+        expected = (*expected[:4], _unpatched(expected[4]))
         for name, x, y in zip(("obs", "reward", "terminated", "truncated", "info"), expected, got, strict=True):
             worst = max(worst, _difference(x, y, f"{name}@{t}"))
         ends += int((expected[2] | expected[3]).sum())
