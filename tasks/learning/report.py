@@ -340,8 +340,9 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             "is met (on the mean, or on every seed where the target says so). Teacher: the classical controller "
             "on the same episodes. Each task's page has every row (other object counts, noise), each seed's value, "
             "wall times and curves. Physics: coils mode's default became 16 sub-steps per control step in place "
-            "of 4 (issue 30, accurate by default; commit 78e4ffb); every record with coils-mode dynamics (the "
-            "hierarchy tasks, the coil tasks) was trained and scored, teachers too, at 4 and is not re-measured.\n",
+            "of 4 (issue 30, accurate by default; commit 78e4ffb). The records with coils-mode dynamics written "
+            "before it (the hierarchy tasks, the coil tasks) were trained and scored, teachers too, at 4 and are "
+            "not re-measured; shaping-20-hier's residual runs are the first at 16.\n",
             "| task | target | teacher (classical) | " + " | ".join(recipes) + " |",
             "|---|---|---|" + "---|" * len(recipes)]
     out = Path(results) / f"{name}.md"
