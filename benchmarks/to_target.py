@@ -60,6 +60,8 @@ ARMS: dict[str, Arm] = {
                               label="HER-SAC, 2x64, 1 update per 2 steps"),
     "her-sac-slim": Arm(HER_CONF, "sac", SLIM, label="HER-SAC, slim info (2x256)"),
     "her-sac-w64-slim": Arm(HER_CONF, "sac", {**W64, **SLIM}, label="HER-SAC, 2x64, slim info"),
+    # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
+    "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }
 
 
