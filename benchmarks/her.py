@@ -184,6 +184,11 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
     return record
 
 
+def score_text(score: dict[str, Any]) -> str:
+    """``success, median error`` of a check or held-out score, as the tables print it."""
+    return f"{score['success_rate']:.0%}, {score['median_error_m'] * 1e3:.2f} mm"
+
+
 def fmt_minutes(seconds: float | None) -> str:
     return "-" if seconds is None else f"{seconds / 60:.1f} min"
 
@@ -209,13 +214,13 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
         hit = r.get("to_target")
         protocol = int(r.get("protocol", 1))
         held = r.get("held_out")
-        held_text = (f"{held['success_rate']:.0%}, {held['median_error_m'] * 1e3:.2f} mm" if held else
+        held_text = (score_text(held) if held else
                      ("as checked (protocol 1)" if hit and protocol == 1 else "-"))
         lines.append(
             f"| {r['arm']} | {r['seed']} | {protocol} | {hit['steps']:,} | {fmt_minutes(hit['wall_s'])} | "
             f"{held_text} |" if hit else
             f"| {r['arm']} | {r['seed']} | {protocol} | not reached in {r['steps']:,} | - | - |")
-        lines[-1] += (f" {last['steps']:,}: {last['success_rate']:.0%}, {last['median_error_m'] * 1e3:.2f} mm |"
+        lines[-1] += (f" {last['steps']:,}: {score_text(last)} |"
                       if last else " - |")
         load = np.mean([e["load_avg_1min"] for e in evals]) if evals else float("nan")
         lines[-1] += f" {r.get('steps_per_s') or '-'} | {load:.1f} |"
@@ -237,25 +242,33 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
     return text
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def command_line(argv: list[str] | None, description: str, arms: Mapping[str, Arm], train: Any, write: Any,
+                 table: Path, steps: int, eval_every: int, full: bool = False) -> int:
+    """``run --arm A --seed K [--steps N] [--eval-every N] [--full]`` (``train(arm, seed, steps, eval_every[,
+    full])``, then the table) or ``report`` (``write()``, printed); a :class:`UsageError` is one line, exit 2."""
+    parser = argparse.ArgumentParser(description=description)
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("run", help="train one arm and seed (continues its state)")
-    p.add_argument("--arm", required=True, choices=sorted(ARMS))
+    p = sub.add_parser("run", help="train one arm and seed to the target (continues its state)")
+    p.add_argument("--arm", required=True, choices=list(arms))
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--steps", type=int, default=MAX_STEPS)
-    p.add_argument("--eval-every", type=int, default=5000)
-    p.add_argument("--full", action="store_true", help="train on after the target is met")
-    sub.add_parser("report", help=f"write {TABLE.relative_to(ROOT)}")
+    p.add_argument("--steps", type=int, default=steps)
+    p.add_argument("--eval-every", type=int, default=eval_every)
+    if full:
+        p.add_argument("--full", action="store_true", help="train on after the target is met")
+    sub.add_parser("report", help=f"write {table.relative_to(ROOT)}")
     args = parser.parse_args(argv)
     try:
         if args.command == "run":
-            run(args.arm, args.seed, args.steps, args.eval_every, args.full)
-        print(report())
+            train(args.arm, args.seed, args.steps, args.eval_every, *([args.full] if full else []))
+        print(write())
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    return command_line(argv, __doc__.split("\n\n")[0], ARMS, run, report, TABLE, MAX_STEPS, 5000, full=True)
 
 
 if __name__ == "__main__":

@@ -21,8 +21,6 @@ ones; pilots use 2000 and up.
 
 from __future__ import annotations
 
-import argparse
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -31,7 +29,6 @@ import yaml
 
 from benchmarks import her
 from benchmarks.her import Arm
-from tasks.errors import UsageError
 
 ROOT = her.ROOT
 ZOO = ROOT / "zoo_configs"
@@ -127,8 +124,8 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
         lines.append(
             f"| {ARMS[r['arm']].label} | {r['seed']} | "
             + (f"{hit['steps']:,} | {hit['wall_s'] / 60:.1f} min | " if hit else f"not in {r['steps']:,} | - | ")
-            + (f"{held['success_rate']:.0%}, {held['median_error_m'] * 1e3:.2f} mm" if held else "-") + " | "
-            + (f"{last['steps']:,}: {last['success_rate']:.0%}, {last['median_error_m'] * 1e3:.2f} mm" if last else "-")
+            + (her.score_text(held) if held else "-") + " | "
+            + (f"{last['steps']:,}: {her.score_text(last)}" if last else "-")
             + f" | {r.get('steps_per_s') or '-'} | {load:.1f} |")
     text = "\n".join(lines) + "\n"
     Path(table).write_text(text)
@@ -136,23 +133,7 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("run", help="train one arm and seed to the target (continues its state)")
-    p.add_argument("--arm", required=True, choices=list(ARMS))
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--steps", type=int, default=30_000)
-    p.add_argument("--eval-every", type=int, default=2500)
-    sub.add_parser("report", help=f"write {TABLE.relative_to(ROOT)}")
-    args = parser.parse_args(argv)
-    try:
-        if args.command == "run":
-            run(args.arm, args.seed, args.steps, args.eval_every)
-        print(report())
-    except UsageError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    return 0
+    return her.command_line(argv, __doc__.split("\n\n")[0], ARMS, run, report, TABLE, 30_000, 2500)
 
 
 if __name__ == "__main__":
