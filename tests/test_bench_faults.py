@@ -283,8 +283,11 @@ def _queue(tmp_path: Path) -> JobQueue:
 def _scheduler(tmp_path: Path) -> tuple[subprocess.Popen, int]:
     """A scheduler with one long worker; returns it and its worker's pid once the worker trains its cell."""
     hyper = HYPER.replace(f'"n_timesteps": {BUDGET}', '"n_timesteps": 1000000')
+    # SIGINT's default disposition, as from a terminal: pytest run as a background job has it ignored, children
+    # inherit that, and Python then installs no KeyboardInterrupt handler (as in test_training's Ctrl-C test)
     proc = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "learning.py"), *_argv(tmp_path, hyper=hyper)],
-                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     log = tmp_path / "logs" / "seed_0" / "scratch" / "sac" / "position.log"
     deadline = time.time() + 120
     worker = None
