@@ -97,7 +97,8 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
                                                   monkeypatch: pytest.MonkeyPatch) -> None:
     """compiled.substeps (pymunk's C functions called from compiled code) gives the per-sub-step loop's
     trajectory exactly: every control step after the first (whose Space.step checks the new bodies) is one
-    call, and the polygons' pre_solve callbacks run from within it."""
+    call, and the polygons' pre_solve callbacks (here the Python ones) run from within it."""
+    monkeypatch.setattr(rigid, "C_PRE_SOLVE", False)
     steps = 60
     fired = {"one call": 0, "python": 0}
     counted = _CountedKernels(kernels.kernels())
@@ -126,6 +127,59 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
         assert from_one_call["one call"] >= 5  # called back from within compiled.substeps
     else:
         assert in_one_call == 0
+
+
+def test_compiled_pre_solve_matches_the_python_callbacks(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The compiled pre-solve callback (callbacks.restitution_pre_solve) gives the Python callbacks'
+    trajectory exactly, with a ball and a triangle bouncing into each other and the triangle into a wall,
+    and pymunk calls no Python handler while it is installed; a world of balls alone keeps the Python ones
+    (they never fire there)."""
+    calls = {"python": 0}
+
+    def counting(handler: Callable[[Any, Any, Any], None]) -> Callable[[Any, Any, Any], None]:
+        def counted_handler(arbiter: Any, space: Any, data: Any) -> None:
+            calls["python"] += 1
+            handler(arbiter, space, data)
+
+        return counted_handler
+
+    for name in ("_higher_restitution", "_polygon_against_wall"):
+        monkeypatch.setattr(rigid, name, counting(getattr(rigid, name)))
+    with kernels.backend("numba"):
+        env = make(simulation_mode="coils", objects=["ball15", "triangle"])
+        compiled = _track(env, 80, fallback=False, options=TOUCHING)
+        cells = env.unwrapped.engine._c_pre_solve
+        assert cells is not None and calls["python"] == 0
+        np.testing.assert_array_equal(cells, [rigid.BALL_POLYGON_RESTITUTION, rigid.POLYGON_RESTITUTION])
+        monkeypatch.setattr(rigid, "C_PRE_SOLVE", False)
+        python = _track(env, 80, fallback=False, options=TOUCHING)
+        assert env.unwrapped.engine._c_pre_solve is None and calls["python"] >= 10
+        assert make(simulation_mode="coils", n_objects=2).unwrapped.engine._c_pre_solve is None
+    assert np.abs(compiled[-1] - compiled[0]).max() > 1e-3
+    np.testing.assert_array_equal(compiled, python)
+    # the restitution matters here: the polygons' own value on every contact moves the bodies elsewhere
+    monkeypatch.setattr(rigid, "PRE_SOLVE_RESTITUTION", dict.fromkeys(rigid.PRE_SOLVE_RESTITUTION,
+                                                                      rigid.POLYGON_RESTITUTION))
+    monkeypatch.setattr(rigid, "C_PRE_SOLVE", True)
+    with kernels.backend("numba"):
+        other = _track(env, 80, fallback=False, options=TOUCHING)
+    assert np.abs(other - compiled).max() > 1e-4
+
+
+def test_compiled_pre_solve_falls_back_where_pymunk_differs(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Where the layout check fails (another pymunk), the engine keeps the Python callbacks."""
+    def missing(*args: object) -> None:
+        raise AttributeError("no such pymunk internal")
+
+    monkeypatch.setattr(rigid, "_set_c_pre_solve", missing)
+    rigid._c_pre_solve_works.cache_clear()
+    try:
+        with kernels.backend("numba"):
+            env = make(simulation_mode="coils", objects=["ball15", "triangle"])
+            env.reset(seed=0)
+            assert env.unwrapped.engine._c_pre_solve is None
+    finally:
+        rigid._c_pre_solve_works.cache_clear()
 
 
 def test_a_handler_that_changes_the_space_is_refused() -> None:

@@ -100,6 +100,63 @@ def _polygon_against_wall(arbiter: pymunk.Arbiter, space: pymunk.Space, data: ob
     arbiter.restitution = POLYGON_RESTITUTION
 
 
+#: the restitution each pre-solve handler of an engine's space sets, by its pair of collision types
+PRE_SOLVE_RESTITUTION = {(BALL_TYPE, POLYGON_TYPE): BALL_POLYGON_RESTITUTION,
+                         (POLYGON_TYPE, WALL_TYPE): POLYGON_RESTITUTION}
+#: False: the compiled path keeps the Python callbacks (tests compare the two)
+C_PRE_SOLVE = True
+
+
+@cache
+def _c_pre_solve_works() -> bool:
+    """True when :func:`magman_env.physics.callbacks.restitution_pre_solve`, installed on a pymunk handler,
+    sets the restitution pymunk reads back (``cpArbiter.e`` is the struct's first field, as in pymunk 7.4):
+    checked once per process on two touching circles; otherwise the engines keep the Python callbacks."""
+    space = pymunk.Space()
+    bodies = []
+    for x, kind in ((0.0, BALL_TYPE), (1.5, POLYGON_TYPE)):
+        body = pymunk.Body(1.0, 1.0)
+        body.position = (x, 0.0)
+        shape = pymunk.Circle(body, 1.0)
+        shape.collision_type = kind
+        space.add(body, shape)
+        bodies.append(body)
+    space.on_collision(BALL_TYPE, POLYGON_TYPE, pre_solve=_higher_restitution)
+    cell = np.array([0.123])
+    try:
+        _set_c_pre_solve(space, (BALL_TYPE, POLYGON_TYPE), cell)
+    except (AttributeError, ImportError, KeyError):
+        return False
+    space.step(1e-3)
+    seen: list[float] = []
+    bodies[0].each_arbiter(lambda arbiter: seen.append(arbiter.restitution))
+    return seen == [0.123]
+
+
+def _set_c_pre_solve(space: pymunk.Space, pair: tuple[int, int], cell: np.ndarray) -> None:
+    """Point ``space``'s handler for ``pair`` at the compiled callback, with ``cell`` (one float64 the caller
+    keeps alive) as its data."""
+    from pymunk._chipmunk_cffi import ffi
+
+    from magman_env.physics import callbacks
+
+    handler = space._handlers[pair]._handler
+    handler.preSolveFunc = ffi.cast(ffi.typeof(handler.preSolveFunc), callbacks.restitution_pre_solve.address)
+    handler.userData = ffi.cast("void *", cell.ctypes.data)
+
+
+def install_c_pre_solve(space: pymunk.Space) -> np.ndarray | None:
+    """Replace the Python pre-solve callbacks of an engine's ``space`` (``_higher_restitution``,
+    ``_polygon_against_wall``) by the compiled one setting the same restitutions; returns the array the
+    callbacks read (keep it as long as the space), or None where the check fails or ``C_PRE_SOLVE`` is off."""
+    if not C_PRE_SOLVE or not _c_pre_solve_works():
+        return None
+    cells = np.array([PRE_SOLVE_RESTITUTION[pair] for pair in PRE_SOLVE_RESTITUTION])
+    for k, pair in enumerate(PRE_SOLVE_RESTITUTION):
+        _set_c_pre_solve(space, pair, cells[k:k + 1])
+    return cells
+
+
 def _columns(fields: pb.BodyFields) -> tuple[int, dict[pb.BodyFields, int]]:
     layout = pb.get_body_layout(fields)
     names = [pb.BodyFields.POSITION, pb.BodyFields.ANGLE, pb.BodyFields.VELOCITY, pb.BodyFields.ANGULAR_VELOCITY]
@@ -296,8 +353,11 @@ class RigidEngine(Engine):
         self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
         self._kernels = kernels.kernels() if kernels.compiled() else None
         self._io: _BatchIO | None = None  # pymunk's C functions (compiled path; see _init_compiled)
+        self._c_pre_solve: np.ndarray | None = None  # the compiled pre-solve callbacks' data (restitutions)
         if self._kernels is not None:
             self._init_compiled()
+            if not world.all_balls:  # only polygons' contacts have pre-solve handlers
+                self._c_pre_solve = install_c_pre_solve(self.space)
 
     # --- construction ------------------------------------------------------------------------------
     def _add_walls(self) -> None:
