@@ -148,7 +148,7 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
                   "conf_file": str(Path(spec.conf_file).relative_to(ROOT)),
                   "hyper_overrides": {**spec.overrides, **(hyper_overrides or {})},
                   "env_overrides": dict(env_overrides or {}),
-                  "protocol": PROTOCOL,
+                  "protocol": PROTOCOL, "eval_every": eval_every,
                   "target": f"success >= {TARGET_SUCCESS:.0%} and median final distance <= "
                             f"{TARGET_MEDIAN_ERROR * 1e3:g} mm on check seeds {seeds.start}-{seeds.stop - 1}, "
                             f"then scored on held-out seeds {HELD_OUT.start}-{HELD_OUT.stop - 1}",

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from gymnasium.utils.env_checker import check_env
 
 from magman_env.control.registry import make_controller
@@ -264,8 +265,32 @@ def test_the_to_target_benchmark_trains_each_arms_algorithm(tmp_path: Path) -> N
         assert record["algo"] == to_target.ARMS[arm].algo and [e["steps"] for e in record["evaluations"]] == [60]
     assert record["hyper_overrides"]["train_freq"] == 2 and "64, 64" in record["hyper_overrides"]["policy_kwargs"]
     text = to_target.report(tmp_path / "records", tmp_path / "table.md")
-    assert "| TQC (2x256) | 2000 |" in text and "| HER-SAC, 2x64, 1 update per 2 steps | 2000 |" in text
-    assert "| SAC (2x256, 1 update per step) | - | not run |" in text
+    assert "| TQC (2x256) | 60 | 2000 |" in text and "| HER-SAC, 2x64, 1 update per 2 steps | 60 | 2000 |" in text
+    assert "| SAC (2x256, 1 update per step) | - | - | not run |" in text
+
+
+def test_the_to_target_table_counts_a_seed_within_the_time_only_when_held_out_meets_the_target(
+        tmp_path: Path) -> None:
+    """A seed that met the target on the check episodes in time but scores below it held out is not "within"."""
+    from benchmarks import to_target
+
+    def write(held: dict[str, float]) -> str:
+        for seed in (0, 1, 2):
+            record = {"arm": "sac", "seed": seed, "eval_every": 1250, "steps": 5000, "steps_per_s": 90.0,
+                      "to_target": {"steps": 5000, "wall_s": 60.0}, "held_out": held if seed == 1 else
+                      {"success_rate": 1.0, "median_error_m": 0.001},
+                      "evaluations": [{"steps": 5000, "success_rate": 1.0, "median_error_m": 0.001,
+                                       "load_avg_1min": 1.0}]}
+            path = tmp_path / "records" / "sac" / f"seed_{seed}.yml"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(yaml.safe_dump(record))
+        row = [line for line in to_target.report(tmp_path / "records", tmp_path / "t.md").splitlines()
+               if line.startswith("| SAC (2x256, 1 update per step) | 1,250 |")]
+        assert len(row) == 4  # the summary, then each run
+        return row[0].split(" | ")[6]
+
+    assert write({"success_rate": 1.0, "median_error_m": 0.0015}) == "yes"
+    assert write({"success_rate": 0.9, "median_error_m": 0.0015}) == "no (held out below the target)"
 
 
 def test_the_to_target_benchmark_refuses_an_unknown_arm(tmp_path: Path) -> None:
