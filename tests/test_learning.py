@@ -389,3 +389,28 @@ def test_the_committed_report_is_what_the_committed_records_give(tmp_path: Path)
                                if line.startswith("| ")] for path in (results / "learning" / name,
                                                                       results / "rebuilt" / name))
         assert rebuilt == committed, name
+
+
+def test_fastest_to_target_names_the_quickest_result_whose_seeds_all_met_it() -> None:
+    """The summary's "fastest to target" cell (issue 31): among results that meet the target with every seed
+    timed, the least mean wall time; a result with a seed that never reached it is not ranked; DAgger is timed
+    by its whole run; score targets are not timed."""
+    from tasks.learning.matrix import Row
+    from tasks.learning.report import Result, fastest_text
+
+    def result(algo: str, to_target: list[float | None], demo_steps: int = 0, recipe: str = "scratch") -> Result:
+        r = Result(Row("r", "coil-arena", recipe, "label", "force", 0.1), algo, 3, 100,
+                   values=[0.04, 0.05, 0.04], errors=[np.nan] * 3, seeds=[0, 1, 2], walls=[600.0] * 3,
+                   to_target=to_target)
+        r.demo_steps = demo_steps
+        return r
+
+    fast_but_one_missed = result("tqc", [60.0, None, 60.0])
+    text = fastest_text([result("sac", [300.0, 360.0, 330.0]), result("ddpg", [240.0, 300.0, 270.0]),
+                         fast_but_one_missed])
+    assert text == "DDPG scratch 4.5 min, 3/3 seeds; then SAC scratch 5.5 min"
+    assert fastest_text([result("sac", [30.0] * 3, demo_steps=1000, recipe="dagger")]) == \
+        "SAC dagger 10.0 min (whole run), 3/3 seeds"
+    assert fastest_text([fast_but_one_missed]) == "none"
+    score = Result(Row("s", "shaping", "scratch", "label", "score", 0.9), "sac", 3, 100, values=[0.95])
+    assert fastest_text([score]) == "not timed (score target)"

@@ -278,6 +278,36 @@ def summary_cells(results: list[Result], task_target: str) -> str:
     return "<br>".join(summary_cell(r, task_target) for r in done) if done else "not run"
 
 
+def fastest_text(results: list[Result]) -> str:
+    """The learning table's "fastest to target" cell (issue 31): of the (recipe, algorithm) results of one task
+    that meet their target with every seed done reaching it in the periodic evaluations, the one with the least
+    mean wall time to it, ``DDPG scratch 4.5 min (3/3 seeds)``; ``not timed`` for score targets (the periodic
+    evaluations do not compute the normalised score), ``none`` when no result qualifies. A recipe that imitates
+    first (DAgger) is timed by its whole run: its curve starts after the imitation phase."""
+    from tasks.catalogue.configs import algo_name
+
+    if results and all(r.row.kind == "score" for r in results):
+        return "not timed (score target)"
+    def wall(r: Result) -> float | None:
+        if r.demo_steps:  # the curve starts after the imitation phase: the whole run's time is the honest figure
+            return float(np.mean(r.walls)) if r.walls and all(w is not None for w in r.walls) else None
+        return float(np.mean(r.to_target)) if r.to_target and all(t is not None for t in r.to_target) else None
+
+    timed = sorted(((w, r) for r in results if r.values and r.met() and (w := wall(r)) is not None),
+                   key=lambda item: item[0])
+    if not timed:
+        return "none"
+
+    def label(w: float, r: Result) -> str:
+        return f"{algo_name(r.algo)} {r.row.recipe} {fmt_wall(w)}" + (" (whole run)" if r.demo_steps else "")
+
+    seen: set[tuple[str, str]] = set()  # a task's rows of one target (e.g. 1 to 5 balls): each pair once, its fastest
+    timed = [(w, r) for w, r in timed if (r.algo, r.row.recipe) not in seen and not seen.add((r.algo, r.row.recipe))]
+    (w, best), others = timed[0], timed[1:3]
+    text = f"{label(w, best)}, {len(best.values)}/{best.n_seeds} seeds"
+    return text + ("; then " + ", ".join(label(w, r) for w, r in others) if others else "")
+
+
 def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, budget: int | None, log_dir: Path,
                  results: Path, episodes: int = EPISODES, first_seed: int = FIRST_SEED, figures: bool = True,
                  score_missing: bool = True, name: str = "learning", running: set[str] | None = None) -> Path:
@@ -302,6 +332,7 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
         labels: dict[tuple[str, str], str] = {}
         main: dict[str, list[Result]] = {}
         main_ref: dict[str, str] = {}
+        task_results: list[Result] = []
         first_target = next((r.target_text() for r in task_rows if not r.variant), task_rows[0].target_text())
         for row in task_rows:
             ref = reference(row, results, episodes, first_seed)
@@ -312,6 +343,8 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
                               score_missing, running)
                 lines.append(page_line(res, ref_text))
                 row_results.append(res)
+                if row.target_text() == first_target:
+                    task_results.append(res)
                 if res.curves and (row.recipe, algo) not in curves:
                     curves[(row.recipe, algo)] = res.curves
                     labels[(row.recipe, algo)] = res.policy
@@ -331,7 +364,8 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
         atomic_write_text(pages / f"{task}.md", "\n".join(lines) + "\n")
         teacher = next(iter(main_ref.values()), "-")
         cells = [summary_cells(main[r], first_target) if r in main else "" for r in recipes]
-        summary_lines.append(f"| [{task}]({name}/{task}.md) | {first_target} | {teacher} | " + " | ".join(cells) + " |")
+        summary_lines.append(f"| [{task}]({name}/{task}.md) | {first_target} | {teacher} | "
+                             f"{fastest_text(task_results)} | " + " | ".join(cells) + " |")
     head = ["# Learning benchmark\n",
             f"The matrix of `benchmarks/learning_matrix.yml`: each task (row) learned with each recipe (column), each "
             f"algorithm over its seeds, final models scored by the evaluation harness on {episodes} held-out episodes "
@@ -342,9 +376,14 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             "wall times and curves. Physics: coils mode's default became 16 sub-steps per control step in place "
             "of 4 (issue 30, accurate by default; commit 78e4ffb). The records with coils-mode dynamics written "
             "before it (the hierarchy tasks, the coil tasks) were trained and scored, teachers too, at 4 and are "
-            "not re-measured; shaping-20-hier's residual runs are the first at 16.\n",
-            "| task | target | teacher (classical) | " + " | ".join(recipes) + " |",
-            "|---|---|---|" + "---|" * len(recipes)]
+            "not re-measured; shaping-20-hier's residual runs are the first at 16. Fastest to target (issue "
+            "31): of the task's rows with its target, the recipe and algorithm whose seeds all met it with the "
+            "least mean wall time to the first periodic evaluation (10 callback episodes) that met it, one "
+            "thread (DAgger recipes: the whole run, imitation included); wall times were measured with other "
+            "work on the second core, so close ones do not rank. Position across SAC, DDPG, TQC, CrossQ and HER, "
+            "run to the target: [to_target.md](to_target.md).\n",
+            "| task | target | teacher (classical) | fastest to target | " + " | ".join(recipes) + " |",
+            "|---|---|---|---|" + "---|" * len(recipes)]
     out = Path(results) / f"{name}.md"
     from tasks.training.run_folder import atomic_write_text
 
