@@ -17,6 +17,11 @@ the final model on the pilot episodes 2000-2019 beside the study's reference on 
 - ``residual-parts``: what the demonstration share, LayerNorm critics and a decaying pull do on top of the
   ``residual`` recipe (DDPG on ``mixing-nodyn``, 30,000 steps, where the teacher is not the optimum: 0.880).
   Reference: the teacher (the arrangement controller) on the same episodes.
+- ``residual-jam``: mixing-hier at 16 sub-steps, where the teacher (the arrangement planner) leaves a ball stuck
+  60-80 mm from its place in 3 of the 20 held-out episodes (benchmarks/results/headroom.md: 0.840 played
+  against 0.880 at its destination); the recipe's residual, 0.1 of a decision's 5 mm reach, cannot push a
+  stuck ball aside. ``scale-1``: the residual bounded by the whole reach; ``scale-1-cost-0-pull-decay``: that,
+  no residual cost, and the pull toward the teacher decayed to 0 over the 10k steps after the warm-up.
 - ``residual-reach``: whether the residual's parameterisation holds the agent at its teacher (every part of
   ``residual-parts`` ended at the teacher's score, the residual near zero). Same task and recipe;
   ``cost-0``: no residual cost in the reward (the recipe subtracts 2.0 x mean(r^2) per step);
@@ -103,6 +108,12 @@ def _residual(scale: float, cost: float) -> dict[str, Any]:
     return {"env_wrapper": [{"magman_env.residual.ResidualAction": {"teacher": "arrangement", "scale": scale,
                                                                     "residual_cost": cost}}]}
 
+def _hier_residual(scale: float, cost: float) -> dict[str, Any]:
+    """The residual recipe's wrapper on mixing-hier (the arrangement planner) with ``scale`` and ``cost``."""
+    return {"env_wrapper": [{"magman_env.residual.ResidualAction": {"teacher": "arrangement-planner",
+                                                                    "scale": scale, "residual_cost": cost}}]}
+
+
 STUDIES = {s.name: s for s in (
     Study("finetune-collapse", "shaping-hier-mean", "finetune", "sac", 10_000, {
         "recipe": {},
@@ -123,6 +134,10 @@ STUDIES = {s.name: s for s in (
         "scale-0.3": _residual(0.3, 2.0),
         "cost-0-scale-0.3": _residual(0.3, 0.0),
         "free": {**_residual(0.3, 0.0), "policy_kwargs": "dict(net_arch=[64, 64], teacher_pull=0.0)"},
+    }, _teacher_reference, eval_freq=5_000),
+    Study("residual-jam", "mixing-hier", "residual", "ddpg", 30_000, {
+        "scale-1": _hier_residual(1.0, 2.0),
+        "scale-1-cost-0-pull-decay": {**_hier_residual(1.0, 0.0), **_DECAY},
     }, _teacher_reference, eval_freq=5_000),
 )}
 
