@@ -235,8 +235,10 @@ def physics_note() -> str:
     return (f"\nPhysics: coils mode now takes {COILS_DEFAULT} sub-steps per control step by default (issue 30, "
             f"accurate by default); the records of {', '.join(old)} (coils-mode dynamics through the hierarchy) "
             f"were trained and scored, agent and teacher alike, at the old default of {OLD_COILS_SUBSTEPS}, the "
-            "source's 1/200 s. Their scores are not re-measured at the new default. The other tasks run forces "
-            "mode or no dynamics, which the change does not touch.\n")
+            "source's 1/200 s. Their shipped seed-0 agents are scored again at the new default, without "
+            "retraining, beside their teachers in [residual_rescored.md](residual_rescored.md) "
+            "(`benchmarks/residual_rescore.py`). The other tasks run forces mode or no dynamics, which the change "
+            "does not touch.\n")
 
 
 #: the strongest classical controller known per task (issue 29's comparison), scored by ``--best-classical``

@@ -375,13 +375,14 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             "on the same episodes. Each task's page has every row (other object counts, noise), each seed's value, "
             "wall times and curves. Physics: coils mode's default became 16 sub-steps per control step in place "
             "of 4 (issue 30, accurate by default; commit 78e4ffb). The records with coils-mode dynamics written "
-            "before it (the hierarchy tasks, the coil tasks) were trained and scored, teachers too, at 4 and are "
-            "not re-measured; shaping-20-hier's residual runs are the first at 16. Fastest to target (issue "
-            "31): of the task's rows with its target, the recipe and algorithm whose seeds all met it with the "
-            "least mean wall time to the first periodic evaluation (10 callback episodes) that met it, one "
-            "thread (DAgger recipes: the whole run, imitation included); wall times were measured with other "
-            "work on the second core, so close ones do not rank. Position across SAC, DDPG, TQC, CrossQ and HER, "
-            "run to the target: [to_target.md](to_target.md).\n",
+            "before it (the hierarchy tasks, the coil tasks) were trained and scored, teachers too, at 4; the "
+            "shipped residual agents of the hierarchy tasks are scored again at 16 in "
+            "[residual_rescored.md](residual_rescored.md); shaping-20-hier's residual runs are the first at 16. "
+            "Fastest to target (issue 31): of the task's rows with its target, the recipe and algorithm whose "
+            "seeds all met it with the least mean wall time to the first periodic evaluation (10 callback "
+            "episodes) that met it, one thread (DAgger recipes: the whole run, imitation included); wall times "
+            "were measured with other work on the second core, so close ones do not rank. Position across SAC, "
+            "DDPG, TQC, CrossQ and HER, run to the target: [to_target.md](to_target.md).\n",
             "| task | target | teacher (classical) | fastest to target | " + " | ".join(recipes) + " |",
             "|---|---|---|---|" + "---|" * len(recipes)]
     out = Path(results) / f"{name}.md"
