@@ -69,10 +69,14 @@ MagManTask/position-5-v0:
 MagManTask/coil-v0:
   <<: *crossq-coil
 # A contextual bandit: gamma 0, as SAC's entry.
+# Decision (issue 31): coil-arena's critics are 2x256, not the published 2x1024: at 2x1024 one update costs
+# 100-160 ms on one core here (benchmarks/results/policy_cost.md), so the row's 100k steps would take 3-4.5 h, over
+# the hour a run has; 2x256 is SAC's and TQC's width on this task.
 MagManTask/coil-arena-v0:
   <<: *crossq-coil
   gamma: 0.0
   normalize: "dict(norm_obs=True, norm_reward=False)"
+  policy_kwargs: "dict(net_arch=dict(pi=[256, 256], qf=[256, 256]))"
 MagManTask/coil-arena-full-v0:
   <<: *crossq-coil
   gamma: 0.0
