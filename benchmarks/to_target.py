@@ -61,6 +61,12 @@ ARMS: dict[str, Arm] = {
     # pilots toward 3 min on every seed (issue 31): a larger step size on the 2x64 slim arm
     "her-sac-w64-slim-lr1e3": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3},
                                   label="HER-SAC, 2x64, slim info, learning rate 1e-3"),
+    # ... and two steadier variants of it (declared seed 1 of lr 1e-3 oscillated between 2 and 5 mm): a batch of
+    # 512 (less gradient noise), and gamma 0.95 (a shorter horizon, as goal-reaching HER setups use)
+    "her-sac-w64-slim-lr1e3-b512": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3, "batch_size": 512},
+                                       label="HER-SAC, 2x64, slim info, learning rate 1e-3, batch 512"),
+    "her-sac-w64-slim-lr1e3-g95": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3, "gamma": 0.95},
+                                      label="HER-SAC, 2x64, slim info, learning rate 1e-3, gamma 0.95"),
     "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }
 
@@ -91,9 +97,9 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
              "training only, one torch thread, on a 2-core machine that ran other work: the mean load column says "
              "how much (two training runs at once each run at about half speed), and the steps to the target do "
              "not depend on it.", "",
-             "| arm | check every | seeds | reached | steps to target, mean (min - max) | wall to target, mean (min - max) | "
-             f"every seed within {TARGET_WALL_S / 60:.0f} min | held-out success / median error at the target | "
-             "training steps/s | mean load |",
+             "| arm | check every | seeds | reached | steps to target, mean (min - max) | wall to target, mean "
+             f"(min - max) | every seed within {TARGET_WALL_S / 60:.0f} min | held-out success / median error at "
+             "the target | training steps/s | mean load |",
              "|---|---:|---|---|---|---|---|---|---:|---:|"]
     runs: list[dict[str, Any]] = []
     for arm, spec in ARMS.items():
