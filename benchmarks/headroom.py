@@ -2,14 +2,15 @@
 
 Shaping's and mixing's normalised score of an episode is (L0 - L_final) / (L0 - L_opt)
 (:func:`tasks.evaluation.evaluate.normalised_score`), where L_opt is the loss minimised over ball positions
-*with overlapping balls allowed* (:func:`~tasks.evaluation.evaluate.optimal_loss`): no ball arrangement reaches
-1. The arrangement teachers (:class:`magman_env.control.planners.ArrangementController`) send the balls to a
-planned arrangement, the loss minimised with every pair at least their radii plus a clearance apart, from a
-checkerboard start. This script measures, for each task of ``benchmarks/residual.py``, on the held-out
-episodes (seeds 1000-1019):
+*with overlapping balls allowed* (:func:`~tasks.evaluation.evaluate.optimal_loss`): for mixing no arrangement of
+balls apart reaches 1 (red on blue is its optimum); for uniform shaping one does. The arrangement teachers
+(:class:`magman_env.control.planners.ArrangementController`) send the balls to a planned arrangement, the
+loss minimised with every pair at least their radii plus a clearance apart, from a checkerboard start. This
+script measures, for each task of ``benchmarks/residual.py``, on the held-out episodes (seeds 1000-1019):
 
 - the teacher's score through the harness (the episodes as played, the current physics);
-- the score of the teacher's destination reached exactly (the planned arrangement's loss as L_final);
+- the score of the planned arrangement reached exactly (its loss as L_final): the arrangement teachers'
+  destination; for a teacher that plans none (shaping's gradient flow), the arrangement controller's;
 - the score of the best non-overlapping arrangement found: the same constrained minimisation from the
   checkerboard and ``--starts`` uniform random starts, at the teacher's clearance and at 0.1 mm
   (``NEAR_TOUCHING``: balls all but touching, the physical limit; at zero clearance the penalty method leaves
@@ -17,8 +18,9 @@ episodes (seeds 1000-1019):
 
 The losses of these tasks (uniform density, mixing of two groups) are unchanged by the arena's mirror images
 and by swapping two balls of a group, so an arrangement's loss is the same for every episode; only L0 changes.
-"Best found - teacher" bounds what a controller that ends at rest, balls not overlapping, can add, up to the
-search being local (more starts can only find lower losses; the table says how many were tried).
+"Best found (0.1 mm) - teacher" is what a controller that ends with the balls apart could add by the
+arrangements found; the search is local (more starts can only find lower losses; the table says how many
+were tried), so it is a lower bound on the true headroom, not a proof that none is left.
 
 Run: ``.venv/bin/python benchmarks/headroom.py [--tasks ...] [--starts 30]``; prints the table and writes
 ``benchmarks/results/headroom.md``. One core, minutes per task (the teachers' episodes dominate).
@@ -103,9 +105,9 @@ def table(rows: list[dict[str, object]], starts: int) -> str:
              f"Held-out episodes (seeds {HELD_OUT.start}-{HELD_OUT.stop - 1}), mean normalised score. The teacher "
              "is the residual recipe's (the task's `residual` entry), played through the harness at the current "
              f"physics; the arrangements are minimised from the checkerboard and {starts} random starts.", "",
-             "| task | teacher | teacher's score (played) | its destination reached exactly | best arrangement "
+             "| task | teacher | teacher's score (played) | planned arrangement reached exactly | best arrangement "
              f"found ({ARRANGEMENT_CLEARANCE * 1e3:g} mm clearance) | best, {NEAR_TOUCHING * 1e3:g} mm clearance | "
-             "headroom above the teacher (best - played) | starts without overlap (of each search's) |",
+             "headroom above the teacher (best at 0.1 mm - played) | starts without overlap (of each search's) |",
              "|---|---|---:|---:|---:|---:|---:|---|"]
     for r in rows:
         lines.append(f"| {r['task']} | {r['teacher']} | {r['teacher_score']:.4f} | {r['planned']:.4f} | "

@@ -128,6 +128,9 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
     record: dict[str, Any] = yaml.safe_load(path.read_text()) if path.exists() and (state / "model.zip").exists() \
         else {}
     done = int(record.get("steps", 0))
+    if record and int(record.get("eval_every", eval_every)) != eval_every:
+        raise UsageError(f"{arm} seed {seed} was checked every {record['eval_every']} steps; continue it with "
+                         f"--eval-every {record['eval_every']} (got {eval_every})")
     if record and done >= steps and (record.get("to_target") or not full):
         return record
     state.mkdir(parents=True, exist_ok=True)

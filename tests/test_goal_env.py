@@ -240,6 +240,8 @@ def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Pa
     record = her.run("her", 2000, steps=120, **kwargs)
     assert [e["steps"] for e in record["evaluations"]] == [60, 120]
     assert "held_out" not in record or record["to_target"] is not None
+    with pytest.raises(her.UsageError, match="checked every 60 steps"):  # the record's check interval is one
+        her.run("her", 2000, steps=180, **{**kwargs, "eval_every": 30})
 
 
 def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:

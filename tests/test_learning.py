@@ -414,3 +414,7 @@ def test_fastest_to_target_names_the_quickest_result_whose_seeds_all_met_it() ->
     assert fastest_text([fast_but_one_missed]) == "none"
     score = Result(Row("s", "shaping", "scratch", "label", "score", 0.9), "sac", 3, 100, values=[0.95])
     assert fastest_text([score]) == "not timed (score target)"
+    precise = Result(Row("p", "position", "scratch", "label", "success", 0.95, max_median_error=0.002), "sac", 3,
+                     100, values=[1.0] * 3, errors=[0.001] * 3, seeds=[0, 1, 2], to_target=[60.0] * 3)
+    assert fastest_text([precise]) == "not timed (median error target)"  # its curve times the success alone
+    assert fastest_text([Result(row=score.row, algo="sac", n_seeds=3, budget=100)]) == "not run"

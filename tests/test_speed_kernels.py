@@ -130,56 +130,71 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
 
 
 def test_compiled_pre_solve_matches_the_python_callbacks(monkeypatch: pytest.MonkeyPatch) -> None:
-    """The compiled pre-solve callback (callbacks.restitution_pre_solve) gives the Python callbacks'
-    trajectory exactly, with a ball and a triangle bouncing into each other and the triangle into a wall,
-    and pymunk calls no Python handler while it is installed; a world of balls alone keeps the Python ones
-    (they never fire there)."""
-    calls = {"python": 0}
+    """The compiled pre-solve callbacks (callbacks.restitution_pre_solve) give the Python callbacks' trajectory
+    exactly, with a ball and a triangle bouncing into each other and the triangle into a wall; pymunk calls no
+    Python handler while they are installed (both handlers fire without them); each one's restitution moves
+    the bodies; a world of balls alone keeps the Python ones (they never fire there)."""
+    names = {"_higher_restitution": (rigid.BALL_TYPE, rigid.POLYGON_TYPE),
+             "_polygon_against_wall": (rigid.POLYGON_TYPE, rigid.WALL_TYPE)}
+    calls = dict.fromkeys(names, 0)
 
-    def counting(handler: Callable[[Any, Any, Any], None]) -> Callable[[Any, Any, Any], None]:
+    def counting(name: str, handler: Callable[[Any, Any, Any], None]) -> Callable[[Any, Any, Any], None]:
         def counted_handler(arbiter: Any, space: Any, data: Any) -> None:
-            calls["python"] += 1
+            calls[name] += 1
             handler(arbiter, space, data)
 
         return counted_handler
 
-    for name in ("_higher_restitution", "_polygon_against_wall"):
-        monkeypatch.setattr(rigid, name, counting(getattr(rigid, name)))
+    for name in names:
+        monkeypatch.setattr(rigid, name, counting(name, getattr(rigid, name)))
     with kernels.backend("numba"):
         env = make(simulation_mode="coils", objects=["ball15", "triangle"])
         compiled = _track(env, 80, fallback=False, options=TOUCHING)
-        cells = env.unwrapped.engine._c_pre_solve
-        assert cells is not None and calls["python"] == 0
-        np.testing.assert_array_equal(cells, [rigid.BALL_POLYGON_RESTITUTION, rigid.POLYGON_RESTITUTION])
+        assert env.unwrapped.engine._c_pre_solve == rigid.PRE_SOLVE_RESTITUTION
+        assert sum(calls.values()) == 0
         monkeypatch.setattr(rigid, "C_PRE_SOLVE", False)
         python = _track(env, 80, fallback=False, options=TOUCHING)
-        assert env.unwrapped.engine._c_pre_solve is None and calls["python"] >= 10
+        assert env.unwrapped.engine._c_pre_solve is None and min(calls.values()) >= 3  # both pairs touched
         assert make(simulation_mode="coils", n_objects=2).unwrapped.engine._c_pre_solve is None
     assert np.abs(compiled[-1] - compiled[0]).max() > 1e-3
     np.testing.assert_array_equal(compiled, python)
-    # the restitution matters here: the polygons' own value on every contact moves the bodies elsewhere
-    monkeypatch.setattr(rigid, "PRE_SOLVE_RESTITUTION", dict.fromkeys(rigid.PRE_SOLVE_RESTITUTION,
-                                                                      rigid.POLYGON_RESTITUTION))
+    # each compiled callback's value reaches the contacts: changing either one moves the bodies elsewhere
     monkeypatch.setattr(rigid, "C_PRE_SOLVE", True)
-    with kernels.backend("numba"):
-        other = _track(env, 80, fallback=False, options=TOUCHING)
-    assert np.abs(other - compiled).max() > 1e-4
+    for pair in names.values():
+        changed = {**rigid.PRE_SOLVE_RESTITUTION, pair: 0.45}
+        monkeypatch.setattr(rigid, "PRE_SOLVE_RESTITUTION", changed)
+        with kernels.backend("numba"):
+            other = _track(env, 80, fallback=False, options=TOUCHING)
+        assert env.unwrapped.engine._c_pre_solve == changed
+        assert np.abs(other - compiled).max() > 1e-5, pair
+    monkeypatch.undo()
 
 
 def test_compiled_pre_solve_falls_back_where_pymunk_differs(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Where the layout check fails (another pymunk), the engine keeps the Python callbacks."""
+    """Where the check cannot install the callback (another pymunk's internals), where it installs one whose
+    value pymunk does not read back (another arbiter layout), or on another pymunk release, the engine keeps
+    the Python callbacks."""
     def missing(*args: object) -> None:
         raise AttributeError("no such pymunk internal")
 
-    monkeypatch.setattr(rigid, "_set_c_pre_solve", missing)
-    rigid._c_pre_solve_works.cache_clear()
-    try:
-        with kernels.backend("numba"):
-            env = make(simulation_mode="coils", objects=["ball15", "triangle"])
-            env.reset(seed=0)
-            assert env.unwrapped.engine._c_pre_solve is None
-    finally:
-        rigid._c_pre_solve_works.cache_clear()
+    def reads_back_wrong(space: Any, pair: tuple[int, int], restitution: float) -> None:
+        pass  # the Python callback stays: pymunk reads back _higher_restitution's value, not the probe's
+
+    for patch in ({"_set_c_pre_solve": missing}, {"_set_c_pre_solve": reads_back_wrong},
+                  {"C_PRE_SOLVE_PYMUNK": "6."}):
+        with monkeypatch.context() as m:
+            for name, value in patch.items():
+                m.setattr(rigid, name, value)
+            rigid._c_pre_solve_works.cache_clear()
+            try:
+                assert not rigid._c_pre_solve_works()
+                with kernels.backend("numba"):
+                    env = make(simulation_mode="coils", objects=["ball15", "triangle"])
+                    env.reset(seed=0)
+                    assert env.unwrapped.engine._c_pre_solve is None
+            finally:
+                rigid._c_pre_solve_works.cache_clear()
+    assert rigid._c_pre_solve_works()
 
 
 def test_a_handler_that_changes_the_space_is_refused() -> None:

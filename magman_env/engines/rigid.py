@@ -107,11 +107,18 @@ PRE_SOLVE_RESTITUTION = {(BALL_TYPE, POLYGON_TYPE): BALL_POLYGON_RESTITUTION,
 C_PRE_SOLVE = True
 
 
+#: the pymunk releases whose arbiter layout the compiled callback was checked against (constraints.txt pins 7.4)
+C_PRE_SOLVE_PYMUNK = "7."
+
+
 @cache
 def _c_pre_solve_works() -> bool:
-    """True when :func:`magman_env.physics.callbacks.restitution_pre_solve`, installed on a pymunk handler,
-    sets the restitution pymunk reads back (``cpArbiter.e`` is the struct's first field, as in pymunk 7.4):
-    checked once per process on two touching circles; otherwise the engines keep the Python callbacks."""
+    """True when a compiled pre-solve callback (:func:`magman_env.physics.callbacks.restitution_pre_solve`),
+    installed on a pymunk handler, sets the restitution pymunk reads back (``cpArbiter.e`` is the struct's first
+    field, as in pymunk 7.4): checked once per process, on pymunk 7 only, on two touching circles; otherwise,
+    or when numba fails to build the callback, the engines keep the Python callbacks."""
+    if not pymunk.version.startswith(C_PRE_SOLVE_PYMUNK):
+        return False
     space = pymunk.Space()
     bodies = []
     for x, kind in ((0.0, BALL_TYPE), (1.5, POLYGON_TYPE)):
@@ -122,10 +129,9 @@ def _c_pre_solve_works() -> bool:
         space.add(body, shape)
         bodies.append(body)
     space.on_collision(BALL_TYPE, POLYGON_TYPE, pre_solve=_higher_restitution)
-    cell = np.array([0.123])
     try:
-        _set_c_pre_solve(space, (BALL_TYPE, POLYGON_TYPE), cell)
-    except (AttributeError, ImportError, KeyError):
+        _set_c_pre_solve(space, (BALL_TYPE, POLYGON_TYPE), 0.123)
+    except Exception:  # noqa: BLE001 -- another pymunk's internals, or numba unable to build the callback
         return False
     space.step(1e-3)
     seen: list[float] = []
@@ -133,28 +139,29 @@ def _c_pre_solve_works() -> bool:
     return seen == [0.123]
 
 
-def _set_c_pre_solve(space: pymunk.Space, pair: tuple[int, int], cell: np.ndarray) -> None:
-    """Point ``space``'s handler for ``pair`` at the compiled callback, with ``cell`` (one float64 the caller
-    keeps alive) as its data."""
+def _set_c_pre_solve(space: pymunk.Space, pair: tuple[int, int], restitution: float) -> None:
+    """Point ``space``'s handler for ``pair`` at the compiled callback setting ``restitution`` (the handler's
+    data, pymunk's handle for its other callbacks, is left as it is)."""
     from pymunk._chipmunk_cffi import ffi
 
     from magman_env.physics import callbacks
 
     handler = space._handlers[pair]._handler
-    handler.preSolveFunc = ffi.cast(ffi.typeof(handler.preSolveFunc), callbacks.restitution_pre_solve.address)
-    handler.userData = ffi.cast("void *", cell.ctypes.data)
+    handler.preSolveFunc = ffi.cast(ffi.typeof(handler.preSolveFunc),
+                                    callbacks.restitution_pre_solve(restitution).address)
 
 
-def install_c_pre_solve(space: pymunk.Space) -> np.ndarray | None:
+def install_c_pre_solve(space: pymunk.Space) -> dict[tuple[int, int], float] | None:
     """Replace the Python pre-solve callbacks of an engine's ``space`` (``_higher_restitution``,
-    ``_polygon_against_wall``) by the compiled one setting the same restitutions; returns the array the
-    callbacks read (keep it as long as the space), or None where the check fails or ``C_PRE_SOLVE`` is off."""
+    ``_polygon_against_wall``) by compiled ones setting the same restitutions (:data:`PRE_SOLVE_RESTITUTION`);
+    returns what was installed, or None where the check fails or ``C_PRE_SOLVE`` is off. A handler set again
+    later through ``space.on_collision(..., pre_solve=...)`` takes that Python callback back; ``Space.copy``
+    and pickling restore the Python callbacks."""
     if not C_PRE_SOLVE or not _c_pre_solve_works():
         return None
-    cells = np.array([PRE_SOLVE_RESTITUTION[pair] for pair in PRE_SOLVE_RESTITUTION])
-    for k, pair in enumerate(PRE_SOLVE_RESTITUTION):
-        _set_c_pre_solve(space, pair, cells[k:k + 1])
-    return cells
+    for pair, restitution in PRE_SOLVE_RESTITUTION.items():
+        _set_c_pre_solve(space, pair, restitution)
+    return dict(PRE_SOLVE_RESTITUTION)
 
 
 def _columns(fields: pb.BodyFields) -> tuple[int, dict[pb.BodyFields, int]]:
@@ -353,7 +360,7 @@ class RigidEngine(Engine):
         self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
         self._kernels = kernels.kernels() if kernels.compiled() else None
         self._io: _BatchIO | None = None  # pymunk's C functions (compiled path; see _init_compiled)
-        self._c_pre_solve: np.ndarray | None = None  # the compiled pre-solve callbacks' data (restitutions)
+        self._c_pre_solve: dict[tuple[int, int], float] | None = None  # the compiled pre-solve callbacks' values
         if self._kernels is not None:
             self._init_compiled()
             if not world.all_balls:  # only polygons' contacts have pre-solve handlers

@@ -282,12 +282,18 @@ def fastest_text(results: list[Result]) -> str:
     """The learning table's "fastest to target" cell (issue 31): of the (recipe, algorithm) results of one task
     that meet their target with every seed done reaching it in the periodic evaluations, the one with the least
     mean wall time to it, ``DDPG scratch 4.5 min (3/3 seeds)``; ``not timed`` for score targets (the periodic
-    evaluations do not compute the normalised score), ``none`` when no result qualifies. A recipe that imitates
+    evaluations do not compute the normalised score) and for targets on the median final error too (the
+    periodic evaluations keep only successes, so their time would be to the success rate alone), ``not run``
+    when no result has a seed done, ``none`` when no result qualifies. A recipe that imitates
     first (DAgger) is timed by its whole run: its curve starts after the imitation phase."""
     from tasks.catalogue.configs import algo_name
 
-    if results and all(r.row.kind == "score" for r in results):
+    if not any(r.values for r in results):
+        return "not run"
+    if all(r.row.kind == "score" for r in results):
         return "not timed (score target)"
+    if all(r.row.max_median_error is not None for r in results):  # the curves keep no final error
+        return "not timed (median error target)"
     def wall(r: Result) -> float | None:
         if r.demo_steps:  # the curve starts after the imitation phase: the whole run's time is the honest figure
             return float(np.mean(r.walls)) if r.walls and all(w is not None for w in r.walls) else None

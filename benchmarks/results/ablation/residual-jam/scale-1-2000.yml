@@ -1,0 +1,34 @@
+study: residual-jam
+variant: scale-1
+seed: 2000
+task: mixing-hier
+recipe: residual
+algo: ddpg
+hyperparameters:
+  env_wrapper:
+  - magman_env.residual.ResidualAction:
+      teacher: arrangement-planner
+      scale: 1.0
+      residual_cost: 2.0
+steps: 30000
+wall_s: 1399.4
+episodes: 20 (pilot seeds 2000-2019)
+score: 0.8424
+reference: teacher arrangement-planner
+reference_score: 0.8421
+final_ent_coef: null
+curve:
+  timesteps:
+  - 5000
+  - 10000
+  - 15000
+  - 20000
+  - 25000
+  - 30000
+  mean_score:
+  - 0.8696
+  - 0.8696
+  - 0.8691
+  - 0.8695
+  - 0.8695
+  - 0.8695
