@@ -53,6 +53,9 @@ class Arm:
     algo: str = "sac"
     overrides: Mapping[str, Any] = field(default_factory=dict)
     label: str = ""
+    #: (env steps, learning rate): from that step on, the learning rate is this one (a step drop, fixed in
+    #: advance; the run's chunks restart SB3's schedule progress at every check, so a zoo schedule cannot do it)
+    lr_after: tuple[int, float] | None = None
 
 
 # SB3's HerReplayBuffer (the recipe's) named explicitly: the arm's records were measured with it
@@ -157,8 +160,16 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
                             f"then scored on held-out seeds {HELD_OUT.start}-{HELD_OUT.stop - 1}",
                   "steps": 0, "wall_s": 0.0, "to_target": None, "evaluations": []}
     wall = float(record["wall_s"])
+    if spec.lr_after is not None:
+        record["lr_after"] = list(spec.lr_after)
     while done < steps:
         chunk = min(eval_every - done % eval_every, steps - done)
+        if spec.lr_after is not None:
+            drop_at, late_rate = spec.lr_after
+            if done >= drop_at:
+                _set_learning_rate(model, late_rate)
+            else:
+                chunk = min(chunk, drop_at - done)
         start = time.perf_counter()
         model.learn(chunk, reset_num_timesteps=False, progress_bar=False)
         wall += time.perf_counter() - start
@@ -185,6 +196,14 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
             break
     venv.close()
     return record
+
+
+def _set_learning_rate(model: Any, rate: float) -> None:
+    """Every later update of ``model`` (an SB3 off-policy algorithm) at learning rate ``rate``."""
+    from stable_baselines3.common.utils import get_schedule_fn
+
+    model.learning_rate = rate
+    model.lr_schedule = get_schedule_fn(rate)
 
 
 def score_text(score: dict[str, Any]) -> str:

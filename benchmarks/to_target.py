@@ -67,6 +67,11 @@ ARMS: dict[str, Arm] = {
                                        label="HER-SAC, 2x64, slim info, learning rate 1e-3, batch 512"),
     "her-sac-w64-slim-lr1e3-g95": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3, "gamma": 0.95},
                                       label="HER-SAC, 2x64, slim info, learning rate 1e-3, gamma 0.95"),
+    # learning rate 1e-3 for the first 5,000 steps (where the lr-1e-3 pilots were at 50-100 % success), then
+    # the recipe's 3e-4 (its steadier precision); fixed in advance, not triggered by a check
+    "her-sac-w64-slim-lr1e3-drop": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3},
+                                       label="HER-SAC, 2x64, slim info, learning rate 1e-3 then 3e-4 from 5,000 steps",
+                                       lr_after=(5000, 3e-4)),
     "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }
 

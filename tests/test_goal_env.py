@@ -331,3 +331,27 @@ def test_the_slim_her_buffer_keeps_only_what_compute_reward_reads_and_learns_the
     assert torch.equal(weights["HerReplayBuffer"], weights["tasks.policies.her_buffer.SlimHerReplayBuffer"])
     with pytest.raises(ValueError, match="info_keys must be a sequence"):
         SlimHerReplayBuffer(10, None, None, env=None, info_keys="reward_terms")  # type: ignore[arg-type]
+
+
+def test_an_arms_learning_rate_drops_at_its_step(tmp_path: Path) -> None:
+    """Arm.lr_after: the updates after its step use its learning rate (the optimisers' own rate), and a chunk
+    ends at that step so none of the updates before it does."""
+    from stable_baselines3.common.save_util import load_from_zip_file
+
+    from benchmarks import her
+
+    def rates() -> list[float]:  # the actor's and the critic's optimiser rates saved with the model
+        _, params, _ = load_from_zip_file(tmp_path / "state" / "drop" / "seed_2000" / "model.zip", device="cpu")
+        return [g["lr"] for name in ("actor.optimizer", "critic.optimizer") for g in params[name]["param_groups"]]
+
+    arm = her.Arm(her.ROOT / "zoo_configs" / "recipes" / "her" / "sac.yml",
+                  overrides={"replay_buffer_class": "HerReplayBuffer", "learning_rate": 1e-3},
+                  lr_after=(90, 2e-5))
+    tiny = {"learning_starts": 40, "batch_size": 16, "policy_kwargs": "dict(net_arch=[16, 16])"}
+    kwargs = {"state_root": tmp_path / "state", "records": tmp_path / "records", "hyper_overrides": tiny,
+              "env_overrides": {"max_episode_steps": 30}, "seeds": range(3000, 3001), "arms": {"drop": arm}}
+    record = her.run("drop", 2000, steps=60, eval_every=60, **kwargs)
+    assert record["lr_after"] == [90, 2e-5] and rates() == pytest.approx([1e-3, 1e-3])
+    record = her.run("drop", 2000, steps=150, eval_every=60, **kwargs)
+    assert [e["steps"] for e in record["evaluations"]] == [60, 90, 120, 150]  # a chunk ends at the drop
+    assert rates() == pytest.approx([2e-5, 2e-5])
