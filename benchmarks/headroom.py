@@ -34,12 +34,13 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.residual import teacher_of
+from benchmarks.residual import EPISODES, FIRST_SEED, teacher_of
 from magman_env.control.planners import (
     ARRANGEMENT_CLEARANCE,
     ArrangementController,
     checkerboard,
     loss_and_gradient,
+    overlap_penalty,
     plan_arrangement,
 )
 from tasks.catalogue.tasks import get_task
@@ -48,16 +49,15 @@ from tasks.evaluation.evaluate import build_env, evaluate, normalised_score
 ROOT = Path(__file__).resolve().parent.parent
 
 TASKS = ("mixing-nodyn", "mixing", "mixing-hier", "shaping", "shaping-hier", "shaping-hier-real", "shaping-20-hier")
-HELD_OUT = range(1000, 1020)
+HELD_OUT = range(FIRST_SEED, FIRST_SEED + EPISODES)  # the residual benchmark's held-out episodes
 TABLE = ROOT / "benchmarks" / "results" / "headroom.md"
 OVERLAP_TOLERANCE = 1e-6  # m: a pair closer than r_i + r_j by more than this counts as overlapping
 NEAR_TOUCHING = 1e-4  # m: the clearance of the "balls touching" search
 
 
 def _overlaps(p: np.ndarray, radius: np.ndarray) -> bool:
-    d = np.hypot(*(p[:, None, :] - p[None, :, :]).transpose(2, 0, 1))
-    np.fill_diagonal(d, np.inf)
-    return bool((d < radius[:, None] + radius[None, :] - OVERLAP_TOLERANCE).any())
+    """Whether two of the balls at ``p`` (n, 2) m overlap by more than OVERLAP_TOLERANCE (the planner's penalty)."""
+    return overlap_penalty(p, radius[:, None] + radius[None, :] - OVERLAP_TOLERANCE)[0] > 0.0
 
 
 def best_arrangement(task: str, starts: int, clearance: float, seed: int = 0) -> tuple[float, float, int]:
@@ -89,8 +89,7 @@ def measure(task: str, starts: int) -> dict[str, object]:
     summary = evaluate(task, controller=controller, seeds=HELD_OUT)
     l0 = np.array([e["initial_loss"] for e in summary["episodes_detail"]], dtype=float)
     l_opt = float(summary["l_opt"])
-    teacher = float(np.mean([normalised_score(a, float(e["final_loss"]), l_opt)
-                             for a, e in zip(l0, summary["episodes_detail"], strict=True)]))
+    teacher = float(summary["normalised_score"])  # the mean of the episodes' scores
     planned, best, valid = best_arrangement(task, starts, ARRANGEMENT_CLEARANCE)
     _, touching, valid0 = best_arrangement(task, starts, NEAR_TOUCHING)
     score = lambda loss: float(np.mean([normalised_score(a, loss, l_opt) for a in l0]))  # noqa: E731

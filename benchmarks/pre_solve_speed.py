@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import argparse
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -24,25 +26,27 @@ TABLE = ROOT / "benchmarks" / "results" / "pre_solve_speed.md"
 NAME, KWARGS, _ = CASES[1]
 
 
+@contextmanager
+def _compiled_callback(on: bool) -> Iterator[None]:
+    """Engines built inside take the compiled callback (``on``) or keep the Python ones."""
+    saved, rigid.C_PRE_SOLVE = rigid.C_PRE_SOLVE, on
+    try:
+        yield
+    finally:
+        rigid.C_PRE_SOLVE = saved
+
+
 class CallbackRunner(Runner):
     """A :class:`Runner` whose engines (built at every reset) take the compiled callback or not."""
 
     def __init__(self, compiled_callback: bool, steps: int) -> None:
         self.compiled_callback = compiled_callback
-        saved = rigid.C_PRE_SOLVE
-        rigid.C_PRE_SOLVE = compiled_callback
-        try:
+        with _compiled_callback(compiled_callback):
             super().__init__(KWARGS, "numba", steps)
-        finally:
-            rigid.C_PRE_SOLVE = saved
 
     def rate(self, steps: int | None = None) -> float:
-        saved = rigid.C_PRE_SOLVE
-        rigid.C_PRE_SOLVE = self.compiled_callback
-        try:
+        with _compiled_callback(self.compiled_callback):
             return super().rate(steps)
-        finally:
-            rigid.C_PRE_SOLVE = saved
 
 
 def main(argv: list[str] | None = None) -> int:

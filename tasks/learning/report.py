@@ -299,16 +299,18 @@ def fastest_text(results: list[Result]) -> str:
             return float(np.mean(r.walls)) if r.walls and all(w is not None for w in r.walls) else None
         return float(np.mean(r.to_target)) if r.to_target and all(t is not None for t in r.to_target) else None
 
-    timed = sorted(((w, r) for r in results if r.values and r.met() and (w := wall(r)) is not None),
-                   key=lambda item: item[0])
+    ranked = sorted(((w, r) for r in results if r.values and r.met() and (w := wall(r)) is not None),
+                    key=lambda item: item[0])
+    timed: list[tuple[float, Result]] = []  # rows of one target (1 to 5 balls): each pair once, at its fastest
+    for w, r in ranked:
+        if all((r.algo, r.row.recipe) != (o.algo, o.row.recipe) for _, o in timed):
+            timed.append((w, r))
     if not timed:
         return "none"
 
     def label(w: float, r: Result) -> str:
         return f"{algo_name(r.algo)} {r.row.recipe} {fmt_wall(w)}" + (" (whole run)" if r.demo_steps else "")
 
-    seen: set[tuple[str, str]] = set()  # a task's rows of one target (e.g. 1 to 5 balls): each pair once, its fastest
-    timed = [(w, r) for w, r in timed if (r.algo, r.row.recipe) not in seen and not seen.add((r.algo, r.row.recipe))]
     (w, best), others = timed[0], timed[1:3]
     text = f"{label(w, best)}, {len(best.values)}/{best.n_seeds} seeds"
     return text + ("; then " + ", ".join(label(w, r) for w, r in others) if others else "")
