@@ -22,6 +22,11 @@ the final model on the pilot episodes 2000-2019 beside the study's reference on 
   against 0.880 at its destination); the recipe's residual, 0.1 of a decision's 5 mm reach, cannot push a
   stuck ball aside. ``scale-1``: the residual bounded by the whole reach; ``scale-1-cost-0-pull-decay``: that,
   no residual cost, and the pull toward the teacher decayed to 0 over the 10k steps after the warm-up.
+- ``residual-mined``: the same task, 60,000 decisions, with half of the training and check episodes replaying one
+  where the teacher jams (``benchmarks/jam_seeds.py``, training seeds from 200,000; the pilot episodes stay the
+  task's own). The scale-1 residual of ``residual-jam`` (the residual cost 2, the pull 10) plus: ``mined``: that
+  only; ``mined-ou``: Ornstein-Uhlenbeck exploration (std 0.3 of the residual's range), a push held over many
+  decisions as a stuck ball needs; ``mined-ou-pull-decay``: that, and the pull decayed to 0 after the warm-up.
 - ``residual-reach``: whether the residual's parameterisation holds the agent at its teacher (every part of
   ``residual-parts`` ended at the teacher's score, the residual near zero). Same task and recipe;
   ``cost-0``: no residual cost in the reward (the recipe subtracts 2.0 x mean(r^2) per step);
@@ -114,6 +119,20 @@ def _hier_residual(scale: float, cost: float) -> dict[str, Any]:
                                                                     "scale": scale, "residual_cost": cost}}]}
 
 
+JAM_SEEDS = RESULTS_DIR / "jam_seeds.yml"  # benchmarks/jam_seeds.py: training seeds where the teacher jams
+
+
+def _mined(share: float, scale: float, cost: float) -> dict[str, Any]:
+    """:func:`_hier_residual` with a ``share`` of the unseeded resets (training and periodic checks) replaying an
+    episode where the teacher jams (:class:`magman_env.wrappers.ReplayStarts` on the seeds of ``JAM_SEEDS``)."""
+    seeds = load_file(JAM_SEEDS)["seeds"] if JAM_SEEDS.exists() else []
+    inner = _hier_residual(scale, cost)["env_wrapper"]
+    return {"env_wrapper": [{"magman_env.wrappers.ReplayStarts": {"seeds": seeds, "share": share}}, *inner]}
+
+
+_OU = {"noise_type": "ornstein-uhlenbeck", "noise_std": 0.3}  # exploration that holds a push over many decisions
+
+
 STUDIES = {s.name: s for s in (
     Study("finetune-collapse", "shaping-hier-mean", "finetune", "sac", 10_000, {
         "recipe": {},
@@ -138,6 +157,11 @@ STUDIES = {s.name: s for s in (
     Study("residual-jam", "mixing-hier", "residual", "ddpg", 30_000, {
         "scale-1": _hier_residual(1.0, 2.0),
         "scale-1-cost-0-pull-decay": {**_hier_residual(1.0, 0.0), **_DECAY},
+    }, _teacher_reference, eval_freq=5_000),
+    Study("residual-mined", "mixing-hier", "residual", "ddpg", 60_000, {
+        "mined-ou": {**_mined(0.5, 1.0, 2.0), **_OU},
+        "mined": _mined(0.5, 1.0, 2.0),
+        "mined-ou-pull-decay": {**_mined(0.5, 1.0, 2.0), **_OU, **_DECAY},
     }, _teacher_reference, eval_freq=5_000),
 )}
 
@@ -195,10 +219,21 @@ def run_variant(study: Study, variant: str, seed: int, log_dir: Path = LOG_DIR,
     return record
 
 
+def _short(value: Any) -> Any:
+    """``value`` with every list longer than six items written as its first three and a count (the seed lists)."""
+    if isinstance(value, dict):
+        return {k: _short(v) for k, v in value.items()}
+    if isinstance(value, list):
+        if len(value) > 6 and all(isinstance(v, int) for v in value):
+            return f"[{', '.join(map(str, value[:3]))}, ... ({len(value)} seeds)]"
+        return [_short(v) for v in value]
+    return value
+
+
 def _changed(hyper: dict[str, Any]) -> str:
     if not hyper:
         return "nothing (the recipe)"
-    return "; ".join(f"{k}={v}" for k, v in hyper.items()).replace("|", "/")
+    return "; ".join(f"{k}={_short(v)}" for k, v in hyper.items()).replace("|", "/")
 
 
 def report(records: Path = RECORDS) -> str:

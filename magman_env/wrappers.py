@@ -243,3 +243,47 @@ class CoilPatch(gym.Wrapper, RecordConstructorArgs):
         obs, reward, terminated, truncated, info = self.env.step(self.currents(a))
         info["coil_patch"] = self.patch.copy()
         return self._observe(obs), reward, terminated, truncated, info
+
+
+#: where :class:`ReplayStarts` draws its fresh episodes' seeds: [FRESH_SEEDS_FROM, FRESH_SEEDS_FROM + 10**9), far
+#: from the seeds kept for scoring (1000-1019) and for periodic checks (3000-3019)
+FRESH_SEEDS_FROM = 10**7
+
+
+class ReplayStarts(gym.Wrapper, RecordConstructorArgs):
+    """Hard-episode mining: a ``share`` of the resets that give no seed start one of the episodes of ``seeds`` again
+    (the env reset with that seed: the same start, goals and groups), the others a fresh episode (reset with a seed
+    drawn from [``FRESH_SEEDS_FROM``, + 10**9)). A reset that gives a seed is passed on as it is and seeds the
+    wrapper's own draws, so a scoring harness that resets with its seeds sees exactly the task's episodes, and a
+    seeded training run draws the same sequence every time.
+
+    For a training set rich in the episodes where a teacher fails (``benchmarks/jam_seeds.py`` finds those of the
+    arrangement planner on mixing-hier); the ``seeds`` must be disjoint from the scoring seeds (1000-1019)."""
+
+    def __init__(self, env: gym.Env, seeds: list[int], share: float = 0.5) -> None:
+        RecordConstructorArgs.__init__(self, seeds=seeds, share=share)
+        gym.Wrapper.__init__(self, env)
+        if not seeds or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
+            raise ValueError(f"ReplayStarts seeds must be a non-empty list of integers >= 0, got {seeds!r}")
+        if not (isinstance(share, int | float) and 0.0 <= float(share) <= 1.0):
+            raise ValueError(f"ReplayStarts share must be in [0, 1], got {share!r}")
+        self.seeds = [int(s) for s in seeds]
+        self.share = float(share)
+        self._rng: np.random.Generator | None = None
+        self.replayed: int | None = None  # the seed the current episode replays (None: a fresh one or a given seed)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
+        self.replayed = None
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+            return self.env.reset(seed=seed, options=options)
+        if self._rng is None:  # never seeded: the wrapper's draws from fresh entropy
+            self._rng = np.random.default_rng()
+        if self._rng.random() < self.share:
+            self.replayed = self.seeds[int(self._rng.integers(len(self.seeds)))]
+            episode = self.replayed
+        else:
+            episode = FRESH_SEEDS_FROM + int(self._rng.integers(10**9))
+        obs, info = self.env.reset(seed=episode, options=options)
+        info["replayed_seed"] = self.replayed
+        return obs, info

@@ -8,7 +8,14 @@ import pytest
 from conftest import make
 from gymnasium.utils.env_checker import check_env
 
-from magman_env.wrappers import CoilPatch, HistoryStack, MeasurementNoise, StartCurriculum, VariableObjects
+from magman_env.wrappers import (
+    CoilPatch,
+    HistoryStack,
+    MeasurementNoise,
+    ReplayStarts,
+    StartCurriculum,
+    VariableObjects,
+)
 
 
 def stacks(env_id: str) -> list[gym.Env]:
@@ -18,6 +25,7 @@ def stacks(env_id: str) -> list[gym.Env]:
         HistoryStack(make(env_id, share_velocity=False), k=2),
         MeasurementNoise(make(env_id), std=0.0007),
         StartCurriculum(make(env_id), sigma=0.03),
+        ReplayStarts(make(env_id), seeds=[7, 11], share=0.5),
         HistoryStack(MeasurementNoise(VariableObjects(make(env_id, share_velocity=False, **many), 1, 3)), k=3),
     ]
 
@@ -72,6 +80,34 @@ def test_curriculum_widens_on_success_and_on_request() -> None:
     assert env.unwrapped.start_std == 0.05 and env.unwrapped.config["start_std"] is None  # set by method
     env.set_sigma(10.0)
     assert env.sigma == pytest.approx(0.1)  # capped at sigma_max
+
+
+def test_replay_starts_replays_its_seeds_and_passes_given_ones_on() -> None:
+    plain = make(n_objects=3)
+    start = {s: plain.reset(seed=s)[0] for s in (5, 7, 11)}
+    always = ReplayStarts(make(n_objects=3), seeds=[7, 11], share=1.0)
+    obs, info = always.reset(seed=5)  # a given seed: the task's own episode
+    np.testing.assert_array_equal(obs, start[5])
+    replayed = []
+    for _ in range(6):
+        obs, info = always.reset()
+        replayed.append(info["replayed_seed"])
+        np.testing.assert_array_equal(obs, start[info["replayed_seed"]])
+    assert set(replayed) == {7, 11}
+    never = ReplayStarts(make(n_objects=3), seeds=[7], share=0.0)
+    never.reset(seed=5)
+    fresh = [never.reset() for _ in range(3)]
+    assert all(info["replayed_seed"] is None for _, info in fresh)
+    assert not np.array_equal(fresh[0][0], fresh[1][0])
+    again = ReplayStarts(make(n_objects=3), seeds=[7], share=0.0)
+    again.reset(seed=5)  # the same given seed: the same fresh episodes after it
+    np.testing.assert_array_equal(again.reset()[0], fresh[0][0])
+
+
+@pytest.mark.parametrize("kwargs", [{"seeds": []}, {"seeds": [1, -2]}, {"seeds": [1], "share": 1.5}])
+def test_replay_starts_rejects_bad_arguments(kwargs: dict) -> None:
+    with pytest.raises(ValueError, match="ReplayStarts"):
+        ReplayStarts(make(n_objects=1), **kwargs)
 
 
 def test_variable_objects_rejects_bad_bounds() -> None:
