@@ -265,6 +265,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._action_shape = tuple(self.action_space.shape)
         self._bounds_flat = (self._low.reshape(-1), self._high.reshape(-1))
         self._saturate = kernels.kernels().saturate if kernels.compiled() else None
+        self._frame_kernel = kernels.kernels().measured_frame if kernels.compiled() else None
         self._upper = np.array([self.width, self.height])
         columns = POSITION_COLUMNS + (VELOCITY_COLUMNS if c["share_velocity"] else ()) + tuple(self.task_columns)
         frame = ObservationLayout.frame(self.n_total, columns)
@@ -454,6 +455,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.world = World.build([self.objects[i] for i in active_idx])
         # the arena's upper corner per active body: a bound of the bodies' shape clips without broadcasting
         self._upper_rows = np.tile(np.array([self.width, self.height]), (len(active_idx), 1))
+        self._no_columns = np.zeros((len(active_idx), 0))
         c = self.config
         self.actuation: CoilActuation | ForceActuation
         if self.coils_mode:
@@ -679,6 +681,16 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _measure(self) -> FloatArray:
         """One raw frame w: every object's columns, -1 for absent ones (flat, float64)."""
         c = self.config
+        if self._frame_kernel is not None and len(self.active_idx) == self.n_total:  # one compiled call
+            true = self.engine.positions
+            mean, std = c["position_error_mean"], c["position_error_std"]
+            noisy = not (std == 0.0 and mean == 0.0)  # noisy_positions' draw, the same numbers
+            noise = self.np_random.normal(mean, std, size=true.shape) if noisy else true
+            columns = self._task_columns() if self.task_columns else self._no_columns
+            out = np.empty((self.n_total, self.observation_layout.per_object))
+            self._frame_kernel(true, noise, noisy, self._upper_rows, self.engine.velocities, c["share_velocity"],
+                               columns, out)
+            return out.reshape(-1)
         pos = noisy_positions(self.engine.positions, c["position_error_mean"], c["position_error_std"],
                               self._upper_rows, self.np_random)
         if c["share_velocity"]:

@@ -312,6 +312,51 @@ def test_small_kernels_match_numpy() -> None:
     assert k.same_values(z, -z) and not k.same_values(np.array([np.nan]), np.array([np.nan]))
 
 
+def test_position_progress_kernel_matches_the_reward_functions() -> None:
+    from magman_env.physics import compiled as k
+    from rewards.position import GOAL_TOLERANCE, SPEED_TOLERANCE, balls_done, goal_distances
+
+    rng = np.random.default_rng(3)
+    n = 40
+    goals = rng.uniform(0.0, 0.2, size=(n, 2))
+    pos = goals + rng.normal(0.0, 0.006, size=(n, 2))  # about half within the 5 mm
+    vel = rng.normal(0.0, 0.01, size=(n, 2))
+    pos[0] = goals[0] + [GOAL_TOLERANCE, 0.0]  # exactly at the tolerance: not done
+    vel[1] = [SPEED_TOLERANCE, 0.0]
+    dist, done = np.empty(n), np.empty(n, dtype=bool)
+    k.goal_progress(pos, vel, goals, GOAL_TOLERANCE, SPEED_TOLERANCE, dist, done)
+    want = goal_distances(pos, goals)
+    np.testing.assert_allclose(dist, want, rtol=1e-15, atol=0.0)
+    np.testing.assert_array_equal(done, balls_done(pos, vel, goals, distances=want))
+    assert 0 < done.sum() < n and not done[0] and not done[1]
+
+
+@pytest.mark.parametrize("noisy", [False, True])
+@pytest.mark.parametrize("with_velocities", [False, True])
+def test_measured_frame_kernel_matches_noisy_positions_and_the_join(noisy: bool, with_velocities: bool) -> None:
+    from magman_env.physics import compiled as k
+    from magman_env.sensing import noisy_positions
+
+    rng = np.random.default_rng(5)
+    n = 7
+    upper = np.tile([0.2, 0.15], (n, 1))
+    pos = rng.uniform(-0.01, 0.21, size=(n, 2))  # some off the glass either side: clipped
+    pos[0, 0], pos[1, 1], pos[2, 0] = 0.0, 0.15, np.nan  # ties with the bounds, a NaN kept
+    vel, cols = rng.normal(size=(n, 2)), rng.normal(size=(n, 3))
+    noise = rng.normal(0.0, 0.001, size=(n, 2))
+    width = 2 + 2 * with_velocities + 3
+    out = np.empty((n, width))
+    k.measured_frame(pos, noise, noisy, upper, vel, with_velocities, cols, out)
+
+    class Fixed:  # the draw noisy_positions makes, as the numbers above
+        def normal(self, mean: float, std: float, size: tuple[int, int]) -> np.ndarray:
+            return noise
+
+    clipped = noisy_positions(pos, 0.0, 0.001 if noisy else 0.0, upper, Fixed())  # type: ignore[arg-type]
+    want = np.concatenate([clipped, vel, cols] if with_velocities else [clipped, cols], axis=1)
+    np.testing.assert_array_equal(out, want)
+
+
 @pytest.mark.parametrize("objects", [["ball15"] * 6, ["ball15", "ball15", "triangle"]])
 def test_direct_pymunk_io_matches_pymunk_batch(objects: list[str]) -> None:
     """RigidEngine's _BatchIO (pymunk's C functions, records built once) reads, writes and steps as
@@ -354,11 +399,15 @@ def test_direct_pymunk_io_matches_pymunk_batch(objects: list[str]) -> None:
     {"simulate_dynamics": False, "n_objects": 4},
     {"simulate_dynamics": False, "simulation_mode": "coils", "objects": ["ball10", "ball15", "ball30"]},
     {"simulate_dynamics": False, "simulation_mode": "coils", "n_objects": 3, "kinematic_law": "seed"},
+    {"simulate_dynamics": False, "n_objects": 4, "position_error_std": 0.0007, "position_error_mean": 0.0002,
+     "delay": 2},
+    {"simulate_dynamics": False, "n_objects": 4, "share_velocity": False},
 ])
 def test_kinematic_rollout_on_compiled_kernels_matches_numpy(kwargs: dict[str, object]) -> None:
     """No dynamics: the compiled move (kinematic_move) and the numpy one give the same trajectory, walls
-    included (large actions push balls into them)."""
-    results = []
+    included (large actions push balls into them), and the same observations (the measured frame, noise and
+    delay included)."""
+    results, observations = [], []
     for name in ("numba", "numpy"):
         with kernels.backend(name):
             env = make(**kwargs)
@@ -366,13 +415,16 @@ def test_kinematic_rollout_on_compiled_kernels_matches_numpy(kwargs: dict[str, o
             assert (env.unwrapped.engine._kernels is not None) == (name == "numba")
             rng = np.random.default_rng(3)
             low, high = env.action_space.low, env.action_space.high
-            track = []
+            track, seen = [], []
             for _ in range(40):
-                *_, info = env.step(rng.uniform(low, high).astype(np.float32))
+                obs, *_, info = env.step(rng.uniform(low, high).astype(np.float32))
                 track.append(np.concatenate([info["true_positions"].ravel(), info["true_velocities"].ravel()]))
+                seen.append(obs)
             results.append(np.array(track))
+            observations.append(np.array(seen))
     assert np.abs(results[1][-1] - results[1][0]).max() > 1e-3
     np.testing.assert_allclose(results[0], results[1], rtol=0.0, atol=RTOL * np.abs(results[1]).max())
+    np.testing.assert_allclose(observations[0], observations[1], rtol=0.0, atol=RTOL * np.abs(results[1]).max())
 
 
 def test_import_does_not_load_numba() -> None:

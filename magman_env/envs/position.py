@@ -8,7 +8,8 @@ from typing import Any, ClassVar
 import numpy as np
 
 from magman_env.core import MagManEnv
-from rewards.position import PositionReward, balls_done, goal_distances
+from magman_env.physics import kernels
+from rewards.position import GOAL_TOLERANCE, SPEED_TOLERANCE, PositionReward, balls_done, goal_distances
 
 #: Decision (issue 27): goals of different balls are at least their two radii apart, so every pair can rest on
 #: its goals (seed 4.2 draws them uniformly; 3.5 % of 5-ball episodes had two goals under 5 mm apart, which no
@@ -50,6 +51,7 @@ class PositionEnv(MagManEnv):
         return {**super().default_config(), "goal_margin": 0.02}
 
     def __init__(self, render_mode: str | None = None, **config: Any) -> None:
+        self._progress_kernel = kernels.kernels().goal_progress if kernels.compiled() else None
         super().__init__(render_mode=render_mode, **config)
         m = float(self.config["goal_margin"])
         if not 2.0 * m < min(self.width, self.height):
@@ -92,6 +94,12 @@ class PositionEnv(MagManEnv):
     def _task_update(self) -> None:
         """Which balls are done: within 5 mm of their goal and slower than 1 cm/s (and the goal distances, m,
         which the reward reads too)."""
+        if self._progress_kernel is not None:  # the same test in one compiled call (new arrays each step)
+            n = len(self.goals)
+            self.distances, self.done = np.empty(n), np.empty(n, dtype=bool)
+            self._progress_kernel(self.engine.positions, self.engine.velocities, self.goals, GOAL_TOLERANCE,
+                                  SPEED_TOLERANCE, self.distances, self.done)
+            return
         self.distances = goal_distances(self.engine.positions, self.goals)
         self.done = balls_done(self.engine.positions, self.engine.velocities, self.goals, distances=self.distances)
 

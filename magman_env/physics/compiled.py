@@ -582,6 +582,38 @@ def saturate(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> bool:
     return True
 
 
+@njit(cache=True, error_model="numpy")
+def goal_progress(positions: np.ndarray, velocities: np.ndarray, goals: np.ndarray, tolerance: float,
+                  speed_tolerance: float, distances: np.ndarray, done: np.ndarray) -> None:
+    """The position task's per-step test (``rewards.position.goal_distances`` and ``balls_done``): each ball's
+    distance to its goal (m) into ``distances`` and, into ``done``, whether it is under ``tolerance`` m with a
+    speed under ``speed_tolerance`` m/s."""
+    for i in range(positions.shape[0]):
+        d = math.hypot(positions[i, 0] - goals[i, 0], positions[i, 1] - goals[i, 1])
+        distances[i] = d
+        done[i] = d < tolerance and math.hypot(velocities[i, 0], velocities[i, 1]) < speed_tolerance
+
+
+@njit(cache=True, error_model="numpy")
+def measured_frame(positions: np.ndarray, noise: np.ndarray, noisy: bool, upper: np.ndarray, velocities: np.ndarray,
+                   with_velocities: bool, columns: np.ndarray, out: np.ndarray) -> None:
+    """``MagManEnv._measure``'s frame of objects all present, as one (n, c) block in ``out``: the positions plus
+    ``noise`` (where ``noisy``) clipped to [0, upper] (m; ``sensing.noisy_positions``), then the velocities
+    (m/s, where ``with_velocities``), then the task's ``columns``. The clip is numpy's: ``np.maximum`` and
+    ``np.minimum`` keep their first argument on a tie or a NaN."""
+    k = 4 if with_velocities else 2
+    for i in range(positions.shape[0]):
+        for j in range(2):
+            x = positions[i, j] + noise[i, j] if noisy else positions[i, j]
+            x = x if (x >= 0.0 or math.isnan(x)) else 0.0
+            h = upper[i, j]
+            out[i, j] = x if (x <= h or math.isnan(x)) else h
+            if with_velocities:
+                out[i, 2 + j] = velocities[i, j]
+        for j in range(columns.shape[1]):
+            out[i, k + j] = columns[i, j]
+
+
 # --- many worlds in one call (the batched rigid engine, magman_env.engines.batched) ---------------------
 # Here, not in a module of their own: numba's on-disk cache of a function is keyed to its own file only, and
 # these compile the kernels above into themselves, so they must be invalidated whenever those change.
