@@ -57,7 +57,6 @@ ARMS: dict[str, Arm] = {
                               label="HER-SAC, 2x64, 1 update per 2 steps"),
     "her-sac-slim": Arm(HER_CONF, "sac", SLIM, label="HER-SAC, slim info (2x256)"),
     "her-sac-w64-slim": Arm(HER_CONF, "sac", {**W64, **SLIM}, label="HER-SAC, 2x64, slim info"),
-    # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
     # pilots toward 3 min on every seed (issue 31): a larger step size on the 2x64 slim arm
     "her-sac-w64-slim-lr1e3": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3},
                                   label="HER-SAC, 2x64, slim info, learning rate 1e-3"),
@@ -72,6 +71,12 @@ ARMS: dict[str, Arm] = {
     "her-sac-w64-slim-lr1e3-drop": Arm(HER_CONF, "sac", {**W64, **SLIM, "learning_rate": 1e-3},
                                        label="HER-SAC, 2x64, slim info, learning rate 1e-3 then 3e-4 from 5,000 steps",
                                        lr_after=(5000, 3e-4)),
+    # the steady 2x64 slim arm (held out 1.0-1.65 mm) with torch's fused Adam (the same update, one kernel per
+    # optimiser step in place of one per tensor: about 7 % more steps/s here), checked every 1,250 steps
+    "her-sac-w64-slim-fused": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
+                                                    "optimizer_kwargs=dict(fused=True))"},
+                                  label="HER-SAC, 2x64, slim info, fused Adam"),
+    # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
     "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }
 

@@ -328,6 +328,16 @@ def test_the_slim_her_buffer_keeps_only_what_compute_reward_reads_and_learns_the
     slim = buffers["tasks.policies.her_buffer.SlimHerReplayBuffer"]
     assert isinstance(slim, SlimHerReplayBuffer) and set(slim.infos[0, 0]) == set(INFO_KEYS)
     assert len(buffers["HerReplayBuffer"].infos[0, 0]) > len(INFO_KEYS)  # SB3's keeps the whole info
+    import copy
+
+    stored = slim.infos[0, 0]  # read-only, so SB3's deep copy of a batch's infos returns them as they are
+    assert copy.deepcopy(slim.infos[[0, 1], [0, 0]])[0] is stored
+    with pytest.raises(TypeError, match="read-only"):
+        stored["reward_terms"] = {}
+    with pytest.raises(TypeError, match="read-only"):
+        stored["reward_terms"]["distance"] = 0.0
+    with pytest.raises(ValueError, match="read-only"):
+        stored["true_velocities"][0] = 1.0
     assert torch.equal(weights["HerReplayBuffer"], weights["tasks.policies.her_buffer.SlimHerReplayBuffer"])
     with pytest.raises(ValueError, match="info_keys must be a sequence"):
         SlimHerReplayBuffer(10, None, None, env=None, info_keys="reward_terms")  # type: ignore[arg-type]

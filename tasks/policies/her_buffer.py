@@ -6,9 +6,12 @@ relabelled goals. A MagMan step's info holds the true state, coil forces, the re
 ``position`` (HER-SAC, 2x64 networks, batch 256), those copies took about half of a training step's time.
 :class:`SlimHerReplayBuffer` stores, of each info, only ``info_keys`` (default
 :data:`magman_env.goal.INFO_KEYS`, what :meth:`magman_env.goal.GoalPosition.compute_reward` reads: the true
-velocities and the reward terms), so the relabelled rewards are the same numbers and the copies are small.
-Everything else is SB3's: the episode bookkeeping, the goal selection, the timeouts (read from the full info
-when the transition is added).
+velocities and the reward terms), so the relabelled rewards are the same numbers, and stores them read-only
+(:class:`FrozenInfo`, arrays not writeable), so SB3's deep copy at every batch returns each stored info itself
+instead of copying it: profiled again with the kept keys (HER-SAC, 2x64, batch 256), the copies of the 205
+relabelled infos of a batch, about 3,000 Python calls, were still a third of a training step. Everything else
+is SB3's: the episode bookkeeping, the goal selection, the timeouts (read from the full info when the
+transition is added).
 
 Zoo keys: ``replay_buffer_class: tasks.policies.her_buffer.SlimHerReplayBuffer`` with the HER keys of
 ``replay_buffer_kwargs`` (``n_sampled_goal``, ``goal_selection_strategy``, ``copy_info_dict=True``) and, if the
@@ -29,6 +32,33 @@ from stable_baselines3 import HerReplayBuffer
 from magman_env.goal import INFO_KEYS
 
 
+def _frozen(value: Any) -> Any:
+    """``value`` as read-only: a dict as :class:`FrozenInfo`, an array as a non-writeable copy."""
+    if isinstance(value, dict):
+        return FrozenInfo({k: _frozen(v) for k, v in value.items()})
+    if isinstance(value, np.ndarray):
+        out = value.copy()
+        out.setflags(write=False)
+        return out
+    return value
+
+
+class FrozenInfo(dict):  # type: ignore[type-arg]
+    """A stored transition's info that cannot change: assignment and deletion raise, and ``copy.deepcopy``
+    returns it as it is (its arrays are read-only, so nothing a copy would protect can happen to it)."""
+
+    def _refuse(self, *args: Any, **kwargs: Any) -> None:
+        raise TypeError("a replay buffer's stored info is read-only")
+
+    __setitem__ = __delitem__ = update = pop = popitem = clear = setdefault = _refuse  # type: ignore[assignment]
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> FrozenInfo:
+        return self
+
+    def __reduce__(self) -> tuple[type, tuple[dict[str, Any]]]:  # pickled by value, rebuilt by the constructor
+        return FrozenInfo, (dict(self),)
+
+
 class SlimHerReplayBuffer(HerReplayBuffer):
     """:class:`~stable_baselines3.her.HerReplayBuffer` storing only ``info_keys`` of each transition's info."""
 
@@ -44,4 +74,4 @@ class SlimHerReplayBuffer(HerReplayBuffer):
         super().add(obs, next_obs, action, reward, done, infos)
         if self.copy_info_dict:
             keys = self.info_keys
-            self.infos[at] = [{k: info[k] for k in keys if k in info} for info in infos]  # type: ignore[assignment]
+            self.infos[at] = [_frozen({k: info[k] for k in keys if k in info}) for info in infos]  # type: ignore[assignment]
