@@ -9,7 +9,8 @@ relabelled goals. A MagMan step's info holds the true state, coil forces, the re
 velocities and the reward terms), so the relabelled rewards are the same numbers, and stores them read-only
 (:class:`FrozenInfo`, arrays not writeable), so SB3's deep copy at every batch returns each stored info itself
 instead of copying it: profiled again with the kept keys (HER-SAC, 2x64, batch 256), the copies of the 205
-relabelled infos of a batch, about 3,000 Python calls, were still a third of a training step. Everything else
+relabelled infos of a batch, about 3,000 Python calls, were still a third of a profiled training step (timed
+without the profiler: about 7 % more steps/s without them, with two trainings beside). Everything else
 is SB3's: the episode bookkeeping, the goal selection, the timeouts (read from the full info when the
 transition is added).
 
