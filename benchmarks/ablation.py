@@ -26,7 +26,9 @@ the final model on the pilot episodes 2000-2019 beside the study's reference on 
   where the teacher jams (``benchmarks/jam_seeds.py``, training seeds from 200,000; the pilot episodes stay the
   task's own). The scale-1 residual of ``residual-jam`` (the residual cost 2, the pull 10) plus: ``mined``: that
   only; ``mined-ou``: Ornstein-Uhlenbeck exploration (std 0.3 of the residual's range), a push held over many
-  decisions as a stuck ball needs; ``mined-ou-pull-decay``: that, and the pull decayed to 0 after the warm-up.
+  decisions as a stuck ball needs; ``mined-ou-pull-decay``: that, and the pull decayed to 0 after the warm-up;
+  ``mined-ou-pull-1``: OU exploration and a pull of 1 throughout (between the pull that holds the agent at its
+  teacher and none, which collapsed).
 - ``residual-reach``: whether the residual's parameterisation holds the agent at its teacher (every part of
   ``residual-parts`` ended at the teacher's score, the residual near zero). Same task and recipe;
   ``cost-0``: no residual cost in the reward (the recipe subtracts 2.0 x mean(r^2) per step);
@@ -162,6 +164,8 @@ STUDIES = {s.name: s for s in (
         "mined-ou": {**_mined(0.5, 1.0, 2.0), **_OU},
         "mined": _mined(0.5, 1.0, 2.0),
         "mined-ou-pull-decay": {**_mined(0.5, 1.0, 2.0), **_OU, **_DECAY},
+        "mined-ou-pull-1": {**_mined(0.5, 1.0, 2.0), **_OU,
+                            "policy_kwargs": "dict(net_arch=[64, 64], teacher_pull=1.0)"},
     }, _teacher_reference, eval_freq=5_000),
 )}
 
