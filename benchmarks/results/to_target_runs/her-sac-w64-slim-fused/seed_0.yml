@@ -1,0 +1,107 @@
+task: position
+algo: sac
+arm: her-sac-w64-slim-fused
+seed: 0
+conf_file: zoo_configs/recipes/her/sac.yml
+hyper_overrides:
+  replay_buffer_class: tasks.policies.her_buffer.SlimHerReplayBuffer
+  policy_kwargs: dict(net_arch=[64, 64], optimizer_kwargs=dict(fused=True))
+env_overrides: {}
+protocol: 2
+eval_every: 1250
+target: success >= 95% and median final distance <= 2 mm on check seeds 3000-3019,
+  then scored on held-out seeds 1000-1019
+steps: 17500
+wall_s: 125.8
+to_target:
+  steps: 17500
+  wall_s: 125.8
+evaluations:
+- steps: 1250
+  wall_s: 2.8
+  success_rate: 0.0
+  median_error_m: 0.10456098768936588
+  eval_wall_s: 5.6
+  load_avg_1min: 1.62
+- steps: 2500
+  wall_s: 12.4
+  success_rate: 0.0
+  median_error_m: 0.06918479883630085
+  eval_wall_s: 5.8
+  load_avg_1min: 1.71
+- steps: 3750
+  wall_s: 22.2
+  success_rate: 0.0
+  median_error_m: 0.03965223685748182
+  eval_wall_s: 5.8
+  load_avg_1min: 1.77
+- steps: 5000
+  wall_s: 31.4
+  success_rate: 0.0
+  median_error_m: 0.01716502036262426
+  eval_wall_s: 5.7
+  load_avg_1min: 1.82
+- steps: 6250
+  wall_s: 40.6
+  success_rate: 0.55
+  median_error_m: 0.004875752904200625
+  eval_wall_s: 2.8
+  load_avg_1min: 1.86
+- steps: 7500
+  wall_s: 50.1
+  success_rate: 0.6
+  median_error_m: 0.0032633666101478413
+  eval_wall_s: 2.5
+  load_avg_1min: 1.89
+- steps: 8750
+  wall_s: 59.8
+  success_rate: 0.75
+  median_error_m: 0.003318812621450222
+  eval_wall_s: 1.7
+  load_avg_1min: 1.9
+- steps: 10000
+  wall_s: 69.3
+  success_rate: 0.85
+  median_error_m: 0.004517112050355255
+  eval_wall_s: 1.1
+  load_avg_1min: 1.93
+- steps: 11250
+  wall_s: 78.7
+  success_rate: 0.7
+  median_error_m: 0.004338150109499499
+  eval_wall_s: 2.0
+  load_avg_1min: 1.94
+- steps: 12500
+  wall_s: 88.2
+  success_rate: 0.55
+  median_error_m: 0.004727494442482777
+  eval_wall_s: 2.8
+  load_avg_1min: 1.95
+- steps: 13750
+  wall_s: 97.5
+  success_rate: 0.7
+  median_error_m: 0.003965092925499177
+  eval_wall_s: 1.9
+  load_avg_1min: 1.96
+- steps: 15000
+  wall_s: 106.8
+  success_rate: 0.95
+  median_error_m: 0.0027270330763342395
+  eval_wall_s: 0.6
+  load_avg_1min: 1.97
+- steps: 16250
+  wall_s: 116.3
+  success_rate: 0.95
+  median_error_m: 0.0021070816151162043
+  eval_wall_s: 0.6
+  load_avg_1min: 1.97
+- steps: 17500
+  wall_s: 125.8
+  success_rate: 0.95
+  median_error_m: 0.0014998902493263988
+  eval_wall_s: 0.6
+  load_avg_1min: 1.98
+steps_per_s: 139.1
+held_out:
+  success_rate: 1.0
+  median_error_m: 0.001953260724688685
