@@ -56,6 +56,9 @@ class Arm:
     #: (env steps, learning rate): from that step on, the learning rate is this one (a step drop, fixed in
     #: advance; the run's chunks restart SB3's schedule progress at every check, so a zoo schedule cannot do it)
     lr_after: tuple[int, float] | None = None
+    #: the target counts as met at the ``confirm``-th check in a row that meets it (1: the first that does); a
+    #: stricter stopping rule on the same check episodes, for arms whose first pass was a lucky 19 of 20
+    confirm: int = 1
 
 
 # SB3's HerReplayBuffer (the recipe's) named explicitly: the arm's records were measured with it
@@ -162,6 +165,11 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
     wall = float(record["wall_s"])
     if spec.lr_after is not None:
         record["lr_after"] = list(spec.lr_after)
+    if spec.confirm > 1:
+        record["confirm"] = spec.confirm
+    passes = 0  # checks in a row, up to the last one recorded, that met the target
+    for entry in record["evaluations"]:
+        passes = passes + 1 if meets(entry["success_rate"], entry["median_error_m"]) else 0
     while done < steps:
         chunk = min(eval_every - done % eval_every, steps - done)
         if spec.lr_after is not None:
@@ -181,7 +189,8 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
         record["evaluations"].append(entry)
         record["steps"], record["wall_s"] = done, round(wall, 1)
         record["steps_per_s"] = round(done / wall, 1) if wall else None
-        if record["to_target"] is None and meets(score["success_rate"], score["median_error_m"]):
+        passes = passes + 1 if meets(score["success_rate"], score["median_error_m"]) else 0
+        if record["to_target"] is None and passes >= spec.confirm:
             record["to_target"] = {"steps": done, "wall_s": round(wall, 1)}
             record["held_out"] = held_out(model, factory.make, HELD_OUT)  # the result, never a stopping rule
         model.save(state / "model.zip")

@@ -76,6 +76,11 @@ ARMS: dict[str, Arm] = {
     "her-sac-w64-slim-fused": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
                                                     "optimizer_kwargs=dict(fused=True))"},
                                   label="HER-SAC, 2x64, slim info, fused Adam"),
+    # the same, the target counting only at the second check in a row that meets it (its seed 1 met the first
+    # check at 19 of 20 episodes and scored 90 % held out; piloted on seeds 2000-2002 before the declared seeds)
+    "her-sac-w64-slim-fused-2x": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
+                                                       "optimizer_kwargs=dict(fused=True))"},
+                                     label="HER-SAC, 2x64, slim info, fused Adam, two checks in a row", confirm=2),
     # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
     "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }

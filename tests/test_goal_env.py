@@ -244,6 +244,29 @@ def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Pa
         her.run("her", 2000, steps=180, **{**kwargs, "eval_every": 30})
 
 
+def test_an_arm_that_confirms_counts_the_target_at_its_second_passing_check_in_a_row(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Arm.confirm = 2: a passing check after a failing one does not count, two in a row do (the second), and a
+    continued run counts the passes already recorded."""
+    from benchmarks import her
+
+    checks = iter([0.96, 0.5, 0.96, 0.96, 0.96])  # success rates of the checks in turn (median error 1 mm)
+    held = {"success_rate": 1.0, "median_error_m": 0.001}
+
+    def fake(model: object, make_env: object, seeds: range = her.HELD_OUT) -> dict[str, float]:
+        return held if seeds == her.HELD_OUT else {"success_rate": next(checks), "median_error_m": 0.001}
+
+    monkeypatch.setattr(her, "held_out", fake)
+    arms = {"twice": her.Arm(her.ARMS["her"].conf_file, overrides=dict(her.ARMS["her"].overrides), confirm=2)}
+    tiny = {"learning_starts": 50, "batch_size": 16, "policy_kwargs": "dict(net_arch=[16, 16])"}
+    kwargs = {"state_root": tmp_path / "state", "records": tmp_path / "records", "hyper_overrides": tiny,
+              "env_overrides": {"max_episode_steps": 30}, "arms": arms, "full": True}
+    record = her.run("twice", 2000, steps=60, eval_every=20, **kwargs)  # checks at 20 (pass), 40 (fail), 60 (pass)
+    assert record["to_target"] is None and record["confirm"] == 2
+    record = her.run("twice", 2000, steps=80, eval_every=20, **kwargs)  # resumed: 80 passes, the second in a row
+    assert record["to_target"]["steps"] == 80 and record["held_out"] == held
+
+
 def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:
     from benchmarks import her
     from tasks.errors import UsageError
