@@ -72,6 +72,9 @@ STATE = ROOT / "logs" / "her"
 HELD_OUT = range(1000, 1020)
 #: the episodes the target is checked on during a run (disjoint from training, callback and held-out seeds)
 CHECK = range(3000, 3020)
+#: pilots only (``validate=True``): a second set of episodes scored at every check, standing in for the held-out
+#: ones when a stopping rule is chosen on pilot runs (so the held-out episodes never choose it)
+VALIDATION = range(4000, 4020)
 #: 1: the target checked on the held-out seeds (the first records); 2: on CHECK, confirmed on the held-out seeds
 PROTOCOL = 2
 TARGET_SUCCESS = 0.95
@@ -110,9 +113,10 @@ def held_out(model: Any, make_env: Any, seeds: range = HELD_OUT) -> dict[str, An
 def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, full: bool = False,
         state_root: Path = STATE, records: Path = RECORDS, hyper_overrides: dict[str, Any] | None = None,
         env_overrides: dict[str, Any] | None = None, seeds: range = CHECK,
-        arms: Mapping[str, Arm] = ARMS) -> dict[str, Any]:
+        arms: Mapping[str, Arm] = ARMS, validate: bool = False) -> dict[str, Any]:
     """Train arm ``arm`` (of ``arms``) with ``seed`` to ``steps`` env steps (or to the target, unless ``full``),
-    scoring it every ``eval_every`` steps; continues a run whose state exists. Returns the record."""
+    scoring it every ``eval_every`` steps; continues a run whose state exists. Returns the record. ``validate``
+    (pilot seeds only): every check also scores the ``VALIDATION`` episodes, kept as the entry's ``validation``."""
     from tasks.catalogue.configs import algo_class, task_hyperparams, validate_hyperparams
     from tasks.training.envs import EnvFactory
     from tasks.training.threads import set_threads
@@ -121,6 +125,8 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
     if arm not in arms:
         raise UsageError(f"unknown arm {arm!r}; valid: {', '.join(arms)}")
     check_seed(seed)
+    if validate and seed < PILOT_SEEDS:
+        raise UsageError(f"seed {seed}: validation scores are for pilot runs (seeds {PILOT_SEEDS} and up)")
     if not 1 <= steps <= MAX_STEPS or eval_every < 1:
         raise UsageError(f"steps must be 1..{MAX_STEPS} and eval_every >= 1 (got {steps}, {eval_every})")
     set_threads(1)
@@ -186,6 +192,8 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
         score = held_out(model, factory.make, seeds)
         entry = {"steps": done, "wall_s": round(wall, 1), **score, "eval_wall_s": round(time.perf_counter() - start, 1),
                  "load_avg_1min": round(os.getloadavg()[0], 2)}
+        if validate:
+            entry["validation"] = held_out(model, factory.make, VALIDATION)
         record["evaluations"].append(entry)
         record["steps"], record["wall_s"] = done, round(wall, 1)
         record["steps_per_s"] = round(done / wall, 1) if wall else None
@@ -286,11 +294,14 @@ def command_line(argv: list[str] | None, description: str, arms: Mapping[str, Ar
     p.add_argument("--eval-every", type=int, default=eval_every)
     if full:
         p.add_argument("--full", action="store_true", help="train on after the target is met")
+    p.add_argument("--validate", action="store_true",
+                   help=f"pilots: score episodes {VALIDATION.start}-{VALIDATION.stop - 1} at every check too")
     sub.add_parser("report", help=f"write {table.relative_to(ROOT)}")
     args = parser.parse_args(argv)
     try:
         if args.command == "run":
-            train(args.arm, args.seed, args.steps, args.eval_every, *([args.full] if full else []))
+            train(args.arm, args.seed, args.steps, args.eval_every, *([args.full] if full else []),
+                  validate=args.validate)
         print(write())
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)

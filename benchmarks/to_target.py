@@ -86,11 +86,12 @@ ARMS: dict[str, Arm] = {
 }
 
 
-def run(arm: str, seed: int, steps: int = 30_000, eval_every: int = 2500, **kwargs: Any) -> dict[str, Any]:
+def run(arm: str, seed: int, steps: int = 30_000, eval_every: int = 2500, full: bool = False,
+        **kwargs: Any) -> dict[str, Any]:
     """One arm and seed to the target (``benchmarks/her.py``'s :func:`~benchmarks.her.run` on these arms)."""
     kwargs.setdefault("state_root", STATE)
     kwargs.setdefault("records", RECORDS)
-    return her.run(arm, seed, steps, eval_every, arms=ARMS, **kwargs)
+    return her.run(arm, seed, steps, eval_every, full, arms=ARMS, **kwargs)
 
 
 def _minutes(values: list[float]) -> str:
@@ -164,7 +165,7 @@ def report(records: Path = RECORDS, table: Path = TABLE) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return her.command_line(argv, __doc__.split("\n\n")[0], ARMS, run, report, TABLE, 30_000, 2500)
+    return her.command_line(argv, __doc__.split("\n\n")[0], ARMS, run, report, TABLE, 30_000, 2500, full=True)
 
 
 if __name__ == "__main__":

@@ -275,6 +275,9 @@ def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:
     for seed in (3, 1000, 1999):  # 1000-1019 are the held-out episodes' seeds
         with pytest.raises(UsageError, match="declared seeds are 0, 1, 2"):
             her.check_seed(seed)
+    assert not set(her.VALIDATION) & (set(her.CHECK) | set(her.HELD_OUT))
+    with pytest.raises(UsageError, match="validation scores are for pilot runs"):  # never on a declared seed
+        her.run("her", 0, steps=10, validate=True)
 
 
 def test_the_to_target_benchmark_trains_each_arms_algorithm(tmp_path: Path) -> None:
