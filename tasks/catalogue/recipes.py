@@ -54,6 +54,9 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
     Recipe(SCRATCH, "SB3 from scratch: the task's entry in zoo_configs/<algo>.yml"),
     Recipe("residual", "residual RL: the task's classical teacher plus a learned residual that starts at zero "
                        "(ResidualAction, ResidualPolicy), critics warmed up on the teacher first"),
+    Recipe("residual-mined", "residual on a training set rich in the teacher's failures: half the episodes "
+                             "start where it jams (ReplayStarts), a residual of the whole reach, OU exploration, "
+                             "a light pull toward the teacher"),
     Recipe("dagger", "imitation: the relation set policy's actor taught by DAgger on the task's classical "
                      "planner, no RL update (zoo key demonstrations); on the hierarchy, the shipped no-dynamics "
                      "dagger agent taught again through it (trained_agent)"),
