@@ -59,6 +59,9 @@ class Arm:
     #: the target counts as met at the ``confirm``-th check in a row that meets it (1: the first that does); a
     #: stricter stopping rule on the same check episodes, for arms whose first pass was a lucky 19 of 20
     confirm: int = 1
+    #: (success rate, median final distance in m) a check must reach to count: the target itself by default; a
+    #: stricter one leaves a margin for the check episodes' luck (the held-out episodes are judged on the target)
+    check_target: tuple[float, float] | None = None
 
 
 # SB3's HerReplayBuffer (the recipe's) named explicitly: the arm's records were measured with it
@@ -173,9 +176,18 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
         record["lr_after"] = list(spec.lr_after)
     if spec.confirm > 1:
         record["confirm"] = spec.confirm
+    if spec.check_target is not None:
+        record["check_target"] = list(spec.check_target)
+
+    def counts(entry: Mapping[str, Any]) -> bool:
+        if spec.check_target is None:
+            return meets(entry["success_rate"], entry["median_error_m"])
+        rate, error = spec.check_target
+        return entry["success_rate"] >= rate - 1e-9 and entry["median_error_m"] <= error
+
     passes = 0  # checks in a row, up to the last one recorded, that met the target
     for entry in record["evaluations"]:
-        passes = passes + 1 if meets(entry["success_rate"], entry["median_error_m"]) else 0
+        passes = passes + 1 if counts(entry) else 0
     while done < steps:
         chunk = min(eval_every - done % eval_every, steps - done)
         if spec.lr_after is not None:
@@ -197,7 +209,7 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
         record["evaluations"].append(entry)
         record["steps"], record["wall_s"] = done, round(wall, 1)
         record["steps_per_s"] = round(done / wall, 1) if wall else None
-        passes = passes + 1 if meets(score["success_rate"], score["median_error_m"]) else 0
+        passes = passes + 1 if counts(score) else 0
         if record["to_target"] is None and passes >= spec.confirm:
             record["to_target"] = {"steps": done, "wall_s": round(wall, 1)}
             record["held_out"] = held_out(model, factory.make, HELD_OUT)  # the result, never a stopping rule

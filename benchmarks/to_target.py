@@ -81,6 +81,14 @@ ARMS: dict[str, Arm] = {
     "her-sac-w64-slim-fused-2x": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
                                                        "optimizer_kwargs=dict(fused=True))"},
                                      label="HER-SAC, 2x64, slim info, fused Adam, two checks in a row", confirm=2),
+    # the same, a check counting only at 100 % success and a median of at most 1.5 mm (a margin under the target):
+    # chosen on pilots 2003-2005, where every first check meeting it was also met on validation episodes
+    # 4000-4019 (100 %, 1.26-1.34 mm), after declared seed 1 of her-sac-w64-slim-fused (first check 95 %, 1.95
+    # mm) scored 90 % held out and pilot 2000 of the two-in-a-row arm 90 %, 2.04 mm
+    "her-sac-w64-slim-fused-margin": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
+                                                           "optimizer_kwargs=dict(fused=True))"},
+                                         label="HER-SAC, 2x64, slim info, fused Adam, check at 100 % and 1.5 mm",
+                                         check_target=(1.0, 0.0015)),
     # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
     "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }

@@ -244,7 +244,7 @@ def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Pa
         her.run("her", 2000, steps=180, **{**kwargs, "eval_every": 30})
 
 
-def test_an_arm_that_confirms_counts_the_target_at_its_second_passing_check_in_a_row(
+def test_an_arms_stopping_rule_counts_checks_in_a_row_and_its_own_check_target(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """Arm.confirm = 2: a passing check after a failing one does not count, two in a row do (the second), and a
     continued run counts the passes already recorded."""
@@ -265,6 +265,11 @@ def test_an_arm_that_confirms_counts_the_target_at_its_second_passing_check_in_a
     assert record["to_target"] is None and record["confirm"] == 2
     record = her.run("twice", 2000, steps=80, eval_every=20, **kwargs)  # resumed: 80 passes, the second in a row
     assert record["to_target"]["steps"] == 80 and record["held_out"] == held
+    checks = iter([0.96, 1.0])  # an arm with a stricter check: 96 % does not count, 100 % at 1 mm does
+    arms["strict"] = her.Arm(her.ARMS["her"].conf_file, overrides=dict(her.ARMS["her"].overrides),
+                             check_target=(1.0, 0.0015))
+    record = her.run("strict", 2000, steps=40, eval_every=20, **kwargs)
+    assert record["to_target"]["steps"] == 40 and record["check_target"] == [1.0, 0.0015]
 
 
 def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:
