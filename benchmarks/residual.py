@@ -5,8 +5,10 @@ the task's default classical controller on the same episodes, and write the tabl
     .venv/bin/python benchmarks/residual.py --run shaping sac 0       # one run (resumes an unfinished one)
     .venv/bin/python benchmarks/residual.py --queue shaping:sac:0 mixing:sac:0 ...   # several, one after another
     .venv/bin/python benchmarks/residual.py --report                 # the table from the records
+    .venv/bin/python benchmarks/residual.py --recipe residual-mined --run mixing-hier ddpg 0   # the variant recipe
 
-A finished run leaves a record ``benchmarks/results/residual_runs/<task>-<algo>-<seed>.yml`` (committed), so a
+A finished run leaves a record ``benchmarks/results/residual_runs/<task>-<algo>-<seed>.yml`` (committed; the
+``residual-mined`` recipe's in ``residual_runs/residual-mined/``, its runs in ``logs/residual/residual-mined/``), so a
 fresh clone keeps every row and ``--run`` skips recorded seeds. Runs live under ``logs/residual/``. The shipped
 agent of each row is seed 0, declared here in advance; seeds 1000-1019 are never used for training, periodic
 evaluation (the run's own callback seeds) or any choice of the recipe (piloted on seeds 2000+).
@@ -34,6 +36,9 @@ from tasks.yaml_io import load_file
 
 ROOT = Path(__file__).resolve().parent.parent
 RECIPE = "residual"
+#: the recipes this benchmark trains and reports: the residual one (the table's main rows) and its variant on a
+#: training set rich in the teacher's failures (its records, runs and agents under their own names)
+RESIDUAL_RECIPES = (RECIPE, "residual-mined")
 LOG_DIR = ROOT / "logs" / "residual"
 RECORDS = ROOT / "benchmarks" / "results" / "residual_runs"
 TABLE = ROOT / "benchmarks" / "results" / "residual.md"
@@ -53,38 +58,51 @@ SEEDS = (0, 1, 2)
 WARMUP = 10_000
 
 
-def teacher_of(task: str, algo: str) -> str:
+def teacher_of(task: str, algo: str, recipe: str = RECIPE) -> str:
     """The controller the recipe's ResidualAction runs for ``task``."""
-    teacher = entry_teacher(load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo)))
+    teacher = entry_teacher(load_hyperparams(algo, get_task(task).gym_id, RECIPES[recipe].conf_file(algo)))
     if teacher is None:
-        raise ValueError(f"{task}: the {RECIPE} recipe's {algo} entry has no ResidualAction")
+        raise ValueError(f"{task}: the {recipe} recipe's {algo} entry has no ResidualAction")
     return teacher
 
 
-def record_path(task: str, algo: str, seed: int) -> Path:
-    return RECORDS / f"{task}-{algo}-{seed}.yml"
+def _sub(recipe: str) -> str:
+    """The folder of ``recipe``'s records and runs inside the residual recipe's ('' for that recipe itself)."""
+    if recipe not in RESIDUAL_RECIPES:
+        raise UsageError(f"recipe {recipe!r}: this benchmark runs {', '.join(RESIDUAL_RECIPES)}")
+    return "" if recipe == RECIPE else recipe
+
+
+def record_path(task: str, algo: str, seed: int, recipe: str = RECIPE) -> Path:
+    return RECORDS / _sub(recipe) / f"{task}-{algo}-{seed}.yml"
+
+
+def run_dir(task: str, algo: str, seed: int, recipe: str = RECIPE) -> Path:
+    """Where the run of ``task``, ``algo``, ``seed`` with ``recipe`` trains (its run folder is inside)."""
+    return LOG_DIR / _sub(recipe) / f"{task}-{algo}-{seed}"
 
 
 def _score(summary: dict[str, Any]) -> float:
     return round(float(summary["normalised_score"]), 4)
 
 
-def budget(task: str, algo: str) -> int:
+def budget(task: str, algo: str, recipe: str = RECIPE) -> int:
     """The recipe's ``n_timesteps`` for ``task`` and ``algo`` (env steps; decisions on the hierarchy)."""
-    return int(load_hyperparams(algo, get_task(task).gym_id, RECIPES[RECIPE].conf_file(algo))["n_timesteps"])
+    return int(load_hyperparams(algo, get_task(task).gym_id, RECIPES[recipe].conf_file(algo))["n_timesteps"])
 
 
-def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[str, Any]:
-    """Train (or resume) one run to ``steps`` (default: the recipe's budget), score it and its teachers, write
-    and return its record."""
+def run_one(task: str, algo: str, seed: int, steps: int | None = None, recipe: str = RECIPE) -> dict[str, Any]:
+    """Train (or resume) one run of ``recipe`` to ``steps`` (default: the recipe's budget), score it and its
+    teachers, write and return its record."""
     from tasks.training.train import env_seed, train_to
 
-    steps = budget(task, algo) if steps is None else steps
-    if record_path(task, algo, seed).exists():
-        print(f"{task} {algo} seed {seed}: recorded, skipped", flush=True)
-        return load_file(record_path(task, algo, seed))
+    steps = budget(task, algo, recipe) if steps is None else steps
+    out = record_path(task, algo, seed, recipe)
+    if out.exists():
+        print(f"{task} {algo} seed {seed} ({recipe}): recorded, skipped", flush=True)
+        return load_file(out)
     start = time.perf_counter()
-    path = train_to(LOG_DIR / f"{task}-{algo}-{seed}", task, algo, seed, steps, recipe=RECIPE, progress_bar=False,
+    path = train_to(run_dir(task, algo, seed, recipe), task, algo, seed, steps, recipe=recipe, progress_bar=False,
                     rerun=False)
     run = RunFolder.open(path)
     timing = run.read_timing()
@@ -92,7 +110,7 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[s
         raise SystemExit(f"{task} {algo} seed {seed}: stopped at {timing.get('num_timesteps')} of {steps} steps")
     seeds = range(FIRST_SEED, FIRST_SEED + EPISODES)
     agent = evaluate_agent(run.path, episodes=EPISODES, first_seed=FIRST_SEED)
-    teacher = teacher_of(task, algo)
+    teacher = teacher_of(task, algo, recipe)
     classical = default_controller(get_task(task))
     with np.load(run.evaluations) as ev:
         curve = {"timesteps": [int(t) for t in ev["timesteps"]],
@@ -102,8 +120,8 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[s
             n = int(ev["scores"].shape[1])
             score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + n)
             curve["score_seeds"] = f"{score_seeds.start}-{score_seeds.stop - 1}"
-            curve["teacher_score"] = _score(evaluate(task, controller=teacher_of(task, algo), seeds=score_seeds))
-    record = {"task": task, "algo": algo, "seed": seed, "recipe": RECIPE, "steps": steps,
+            curve["teacher_score"] = _score(evaluate(task, controller=teacher, seeds=score_seeds))
+    record = {"task": task, "algo": algo, "seed": seed, "recipe": recipe, "steps": steps,
               "wall_s": round(float(timing.get("wall_s", time.perf_counter() - start)), 1),
               "episodes": f"{EPISODES} (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1})",
               "score": _score(agent), "teacher": teacher,
@@ -112,8 +130,8 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None) -> dict[s
               "classical_score": _score(evaluate(task, controller=classical, seeds=seeds)),
               "episode_scores": [round(float(x), 4) for x in episode_scores(agent)],
               "curve": curve, "coils_substeps": COILS_DEFAULT}
-    RECORDS.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(record_path(task, algo, seed), yaml.safe_dump(record, sort_keys=False, width=120))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out, yaml.safe_dump(record, sort_keys=False, width=120))
     ship_agent(record)
     print(f"{task} {algo} seed {seed}: {record['score']} (teacher {teacher} {record['teacher_score']}, "
           f"{classical} {record['classical_score']}) in {record['wall_s'] / 60:.1f} min", flush=True)
@@ -125,33 +143,35 @@ SHIPPED_SEED = 0
 
 
 def ship_agent(record: dict[str, Any], log_dirs: tuple[Path, ...] = ()) -> Path | None:
-    """Copy the seed-0 run of ``record`` to ``benchmarks/agents/<task>/residual/<algo>/`` with its held-out
+    """Copy the seed-0 run of ``record`` to ``benchmarks/agents/<task>/<recipe>/<algo>/`` with its held-out
     score and its teacher's on the same episodes (``score.yml``); None when the record is not seed 0 or its run
-    folder is not here (searched in :data:`LOG_DIR`, then ``log_dirs``)."""
+    folder is not here (searched in :func:`run_dir`, then ``log_dirs``)."""
     from tasks.training.agent import agent_dir, ship
 
     task, algo, seed = record["task"], record["algo"], int(record["seed"])
+    recipe = record.get("recipe", RECIPE)
     if seed != SHIPPED_SEED:
         return None
-    for log_dir in (LOG_DIR, *log_dirs):
-        runs = RunFolder.find(Path(log_dir) / f"{task}-{algo}-{seed}", algo, task)
+    for folder in (run_dir(task, algo, seed, recipe), *(Path(d) / f"{task}-{algo}-{seed}" for d in log_dirs)):
+        runs = RunFolder.find(folder, algo, task)
         if runs:
             break
     else:
         return None
     first, count = FIRST_SEED, EPISODES
-    score = {"task": task, "recipe": RECIPE, "algo": algo, "seed": seed, "steps": int(record["steps"]),
+    score = {"task": task, "recipe": recipe, "algo": algo, "seed": seed, "steps": int(record["steps"]),
              "episodes": count, "first_seed": first, "normalised_score": record["score"],
              "teacher": {"policy": record["teacher"], "normalised_score": record["teacher_score"]},
              "classical": {"policy": record["classical"], "normalised_score": record["classical_score"]}}
-    dest = agent_dir(task, RECIPE, algo)
+    dest = agent_dir(task, recipe, algo)
     if (dest / "score.yml").is_file() and load_file(dest / "score.yml") == score:
         return None  # shipped already (a model saved again would change only the zip's bytes)
     return ship(runs[-1].path, dest, score)
 
 
-def _records() -> list[dict[str, Any]]:
-    return [load_file(p) for p in sorted(RECORDS.glob("*.yml"))] if RECORDS.is_dir() else []
+def _records(recipe: str = RECIPE) -> list[dict[str, Any]]:
+    folder = RECORDS / _sub(recipe)
+    return [load_file(p) for p in sorted(folder.glob("*.yml"))] if folder.is_dir() else []
 
 
 #: issue 29's no-collapse rule: after the first 10 % of the budget, no periodic evaluation more than 0.02 below
@@ -180,13 +200,13 @@ def collapse_text(rs: list[dict[str, Any]]) -> str:
     return f"{verdict}: worst {max(drops):+.3f} below the teacher ({len(drops)} of {len(rs)} runs with curves)"
 
 
-def report() -> str:
-    """The table: one row per task and algorithm, every recorded seed."""
+def _rows(records: list[dict[str, Any]]) -> list[str]:
+    """The table of ``records``: one row per task and algorithm, every recorded seed."""
     rows = ["| task | algorithm | seeds | env steps | score, mean (min - max; per seed) | teacher (same episodes) | "
             "task's classical | target | met | no collapse | wall per run |",
             "|---|---|---|---:|---|---|---|---|---|---|---|"]
     by: dict[tuple[str, str], list[dict[str, Any]]] = {}
-    for r in _records():
+    for r in records:
         by.setdefault((r["task"], r["algo"]), []).append(r)
     for (task, algo), rs in sorted(by.items()):
         rs.sort(key=lambda r: r["seed"])
@@ -202,6 +222,26 @@ def report() -> str:
                     f"{rs[0]['classical']} {rs[0]['classical_score']:.3f} | "
                     f"{'-' if target is None else f'>= {target}'} | {met} | {collapse_text(rs)} | "
                     f"{np.mean([r['wall_s'] for r in rs]) / 60:.1f} min |")
+    return rows
+
+
+def mined_section() -> str:
+    """The rows of the residual-mined recipe (its own records), below the main table."""
+    rs = _records("residual-mined")
+    if not rs:
+        return ""
+    return ("\n## Recipe `residual-mined` (zoo_configs/recipes/residual-mined/)\n\nThe residual recipe trained on a "
+            "set rich in its teacher's failures: half the unseeded resets (training and the callback's returns) "
+            "start one of the 28 training episodes where the arrangement planner jams (benchmarks/jam_seeds.py), "
+            "a residual of the whole reach, Ornstein-Uhlenbeck exploration and a pull of 1 toward the teacher "
+            "(the decisions and their pilots: the zoo file and the residual-mined study of ablation.md). Scored "
+            "as above, on the same held-out episodes; the callback's scored episodes are the task's own. Figure: "
+            "[residual-mined_mixing-hier.png](residual-mined_mixing-hier.png).\n\n" + "\n".join(_rows(rs)) + "\n")
+
+
+def report() -> str:
+    """The main table (recipe residual), the notes and the other recipe's rows."""
+    rows = _rows(_records())
     head = (f"# Residual RL against its teacher (issue 29)\n\nRecipe `{RECIPE}` (zoo_configs/recipes/{RECIPE}/), "
             f"{STEPS:,} env steps per run (decisions on the hierarchy; 20,000 on shaping-hier and "
             "shaping-hier-real, for time), the actor held at the teacher for the first 10,000. Each final model "
@@ -212,7 +252,7 @@ def report() -> str:
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
-    return head + "\n".join(rows) + "\n" + physics_note() + best_section() + ablation()
+    return head + "\n".join(rows) + "\n" + physics_note() + mined_section() + best_section() + ablation()
 
 
 #: coils mode's default sub-steps per control step when a record was written (records without the key: 4)
@@ -288,7 +328,7 @@ def ablation() -> str:
     return "\n".join(rows) + "\n"
 
 
-def figure(task: str) -> Path | None:
+def figure(task: str, recipe: str = RECIPE) -> Path | None:
     """``benchmarks/results/residual_<task>.png``: each recorded run's periodic evaluation (mean return of its
     callback episodes) against the teacher's line, the mean of the evaluations while the actor was held at a
     zero residual (the teacher exactly, the recipe's warm-up)."""
@@ -297,12 +337,12 @@ def figure(task: str) -> Path | None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rs = [r for r in _records() if r["task"] == task]
+    rs = [r for r in _records(recipe) if r["task"] == task]
     if not rs:
         return None
     scored = [r for r in rs if "mean_score" in (r.get("curve") or {})]
     if scored:
-        return _score_figure(task, scored, plt)
+        return _score_figure(task, scored, plt, recipe)
     fig, ax = plt.subplots(figsize=(7, 4))
     held = []
     for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
@@ -316,7 +356,7 @@ def figure(task: str) -> Path | None:
     return _save(fig, ax, task, "mean return, periodic evaluation", "residual recipe against its teacher", plt)
 
 
-def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any) -> Path:
+def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any, recipe: str = RECIPE) -> Path:
     """The normalised score of each run's periodic evaluations against its teacher's on the same callback
     episodes, with the no-collapse band (teacher - 0.02) after the first 10 % of the budget."""
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -329,16 +369,16 @@ def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any) -> Path:
     ax.axvline(COLLAPSE_AFTER * int(rs[0]["steps"]), color="grey", lw=0.8)
     ax.axvline(WARMUP, color="grey", lw=0.8, ls=":")
     return _save(fig, ax, task, "normalised score, periodic evaluation (5 callback episodes)",
-                 "residual recipe against its teacher (dotted; dashed: -0.02)", plt)
+                 f"{recipe} recipe against its teacher (dotted; dashed: -0.02)", plt, recipe)
 
 
-def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any) -> Path:
-    """Label, save as ``residual_<task>.png`` beside the table and close one figure."""
+def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any, recipe: str = RECIPE) -> Path:
+    """Label, save as ``<recipe>_<task>.png`` beside the table and close one figure."""
     ax.set_xlabel("env steps")
     ax.set_ylabel(ylabel)
     ax.set_title(f"{task}: {title}")
     ax.legend(fontsize=7)
-    out = TABLE.parent / f"residual_{task}.png"
+    out = TABLE.parent / f"{recipe}_{task}.png"
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -350,6 +390,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--run", nargs=3, metavar=("TASK", "ALGO", "SEED"))
     parser.add_argument("--queue", nargs="+", metavar="TASK:ALGO:SEED")
     parser.add_argument("--steps", type=int, default=None, help="default: the recipe's n_timesteps per task")
+    parser.add_argument("--recipe", choices=RESIDUAL_RECIPES, default=RECIPE, help="the recipe --run and --queue train")
     parser.add_argument("--report", action="store_true")
     parser.add_argument("--ship", nargs="*", type=Path, metavar="LOG_DIR",
                         help="ship every recorded seed-0 run found under logs/residual (and these folders)")
@@ -360,14 +401,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.best_classical:
         best_classical(args.best_classical)
     if args.ship is not None:
-        for record in _records():
+        for record in _records() + _records("residual-mined"):
             if (dest := ship_agent(record, tuple(args.ship))) is not None:
                 print(f"shipped {dest}")
     jobs = [tuple(args.run)] if args.run else [tuple(j.split(":")) for j in args.queue or []]
     failed = []
     for task, algo, seed in jobs:
         try:
-            run_one(task, algo, int(seed), args.steps)
+            run_one(task, algo, int(seed), args.steps, args.recipe)
         except UsageError as err:  # one run's failure does not stop the queue (a signal's stop does: SystemExit)
             if not args.queue:
                 raise
@@ -376,8 +417,9 @@ def main(argv: list[str] | None = None) -> int:
         TABLE.write_text(report())
     if args.report or jobs or args.best_classical:
         TABLE.write_text(report())
-        for task in sorted({r["task"] for r in _records()}):
-            figure(task)
+        for recipe in RESIDUAL_RECIPES:
+            for task in sorted({r["task"] for r in _records(recipe)}):
+                figure(task, recipe)
         print(TABLE.read_text())
     if failed:
         print(f"not finished: {' '.join(failed)}", flush=True)
