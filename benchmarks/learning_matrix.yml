@@ -537,6 +537,14 @@ rows:
     target: {kind: score, threshold: 0.8, every_seed: true}
     thesis: '-'
     records: residual
+  - name: mixing-hier-residual-mined
+    task: mixing-hier
+    recipe: residual-mined
+    algos: [ddpg]  # piloted with DDPG only (benchmarks/results/ablation.md, study residual-mined)
+    label: 'mixing, 5 + 5, coils mode: residual on a training set rich in the teacher''s jams (issue 29)'
+    target: {kind: score, threshold: 0.8, every_seed: true}
+    thesis: '-'
+    records: residual
   - name: shaping-20-hier-residual
     task: shaping-20-hier
     recipe: residual

@@ -213,16 +213,19 @@ def _plain(value: Any) -> Any:
 RESIDUAL_DIR = "residual_runs"
 
 
-def residual_path(results: Path, task: str, algo: str, seed: int) -> Path:
-    """``<results>/residual_runs/<task>-<algo>-<seed>.yml``: where ``benchmarks/residual.py`` records a run."""
-    return Path(results) / RESIDUAL_DIR / f"{task}-{algo}-{seed}.yml"
+def residual_path(results: Path, task: str, algo: str, seed: int, recipe: str = "residual") -> Path:
+    """``<results>/residual_runs/<task>-<algo>-<seed>.yml``: where ``benchmarks/residual.py`` records a run of the
+    residual recipe (another recipe's, such as ``residual-mined``: in ``residual_runs/<recipe>/``)."""
+    folder = Path(results) / RESIDUAL_DIR
+    return (folder if recipe == "residual" else folder / recipe) / f"{task}-{algo}-{seed}.yml"
 
 
-def read_residual(results: Path, task: str, algo: str, seed: int, key: str) -> dict[str, Any] | None:
+def read_residual(results: Path, task: str, algo: str, seed: int, key: str,
+                  recipe: str = "residual") -> dict[str, Any] | None:
     """A residual run's record (``benchmarks/residual.py``'s format) as a learning record whose one score is
     ``key``'s (a normalised score on its held-out episodes); its curve is the periodic evaluations' mean return.
     None when there is none; :class:`RecordError` when it does not read or lacks a field."""
-    path = residual_path(results, task, algo, seed)
+    path = residual_path(results, task, algo, seed, recipe)
     if not path.exists():
         return None
     raw = _read_mapping(path)
@@ -232,7 +235,7 @@ def read_residual(results: Path, task: str, algo: str, seed: int, key: str) -> d
         first_seed = int(episodes_text.split("seeds ")[1].split("-")[0]) if "seeds " in episodes_text else 1000
         steps, score = int(raw["steps"]), float(raw["score"])
         curve = raw.get("curve") or {}
-        record = {"task": task, "recipe": "residual", "algo": algo, "seed": seed, "steps": steps, "total": steps,
+        record = {"task": task, "recipe": recipe, "algo": algo, "seed": seed, "steps": steps, "total": steps,
                   "budget": steps, "demo_steps": 0, "policy": f"residual on {raw.get('teacher', '?')}",
                   "wall_s": float(raw["wall_s"]), "source": str(path.relative_to(Path(results).parent.parent))
                   if Path(results).parent.parent in path.parents else str(path),

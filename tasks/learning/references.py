@@ -23,7 +23,7 @@ def reference_key(row: Row, episodes: int, first_seed: int) -> str:
 def _residual_reference(row: Row, results: Path) -> dict[str, Any] | None:
     for algo in row.algos:
         for seed in range(row.seeds):
-            record = read_residual(results, row.task, algo, seed, row.name)
+            record = read_residual(results, row.task, algo, seed, row.name, row.recipe)
             if record is not None and record["teacher"].get("normalised_score") is not None:
                 return {"policy": record["teacher"]["policy"], "success_rate": None, "final_loss_median": None,
                         "normalised_score": float(record["teacher"]["normalised_score"]),

@@ -135,7 +135,7 @@ def collect(row: Row, algo: str, n_seeds: int, budget: int | None, log_dir: Path
     for seed in range(n_seeds):
         cell = Cell(row.task, row.recipe, algo, seed)
         where = record_path(results, row.task, row.recipe, algo, seed) if row.records == "learning" \
-            else residual_path(results, row.task, algo, seed)
+            else residual_path(results, row.task, algo, seed, row.recipe)
         try:
             state, run = status_of(log_dir, cell, total, results, running, row)
         except RecordError as exc:

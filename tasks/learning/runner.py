@@ -214,7 +214,7 @@ def read_cache(path: Path) -> dict[str, Any]:
 def cell_record(results: Path, cell: Cell, row: Row | None = None) -> dict[str, Any] | None:
     """The cell's record: the learning record, or (a ``records: residual`` row) the residual run's, adapted."""
     if row is not None and row.records == "residual":
-        return read_residual(results, cell.task, cell.algo, cell.seed, row.name)
+        return read_residual(results, cell.task, cell.algo, cell.seed, row.name, row.recipe)
     return read_record(results, cell.task, cell.recipe, cell.algo, cell.seed)
 
 
