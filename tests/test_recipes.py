@@ -21,7 +21,9 @@ ROOT = Path(__file__).resolve().parent.parent
 ENTRIES = [(recipe.name, algo, gym_id) for recipe in RECIPES.values() if recipe.name != SCRATCH
            for algo in ALGOS if recipe.conf_file(algo).is_file() for gym_id in read_zoo_file(recipe.conf_file(algo))]
 #: tiny budgets: a smoke run, not a result
-SMOKE = {"n_timesteps": 60, "learning_starts": 20, "batch_size": 16,
+# buffer_size: SB3 allocates the whole buffer and pickles it at every checkpoint (the zoo's 300,000 transitions wrote
+# 9 GB into the test run's temporary folders)
+SMOKE = {"n_timesteps": 60, "learning_starts": 20, "batch_size": 16, "buffer_size": 1000,
          "callback": [{"tasks.training.callbacks.ActorWarmup": {"steps": 30}}],
          "policy_kwargs": "dict(net_arch=[16, 16])"}
 
