@@ -540,7 +540,7 @@ rows:
   - name: mixing-hier-residual-mined
     task: mixing-hier
     recipe: residual-mined
-    algos: [ddpg]  # piloted with DDPG only (benchmarks/results/ablation.md, study residual-mined)
+    algos: [sac, ddpg]  # piloted with DDPG (ablation.md, study residual-mined); SAC takes its settings
     label: 'mixing, 5 + 5, coils mode: residual on a training set rich in the teacher''s jams (issue 29)'
     target: {kind: score, threshold: 0.8, every_seed: true}
     thesis: '-'
