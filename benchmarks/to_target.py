@@ -44,6 +44,8 @@ UTD_HALF = {"train_freq": 2, "gradient_steps": 1}
 #: SB3's own buffer (the her recipe's) named explicitly in the other HER arms
 SLIM = {"replay_buffer_class": "tasks.policies.her_buffer.SlimHerReplayBuffer"}
 SB3_HER = {"replay_buffer_class": "HerReplayBuffer"}
+#: the 2x64 slim arm with torch's fused Adam (one kernel per optimiser step in place of one per tensor)
+FUSED_W64_SLIM = {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], optimizer_kwargs=dict(fused=True))"}
 
 ARMS: dict[str, Arm] = {
     "sac": Arm(ZOO / "sac.yml", "sac", label="SAC (2x256, 1 update per step)"),
@@ -73,20 +75,17 @@ ARMS: dict[str, Arm] = {
                                        lr_after=(5000, 3e-4)),
     # the steady 2x64 slim arm (held out 1.0-1.65 mm) with torch's fused Adam (the same update, one kernel per
     # optimiser step in place of one per tensor: about 7 % more steps/s here), checked every 1,250 steps
-    "her-sac-w64-slim-fused": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
-                                                    "optimizer_kwargs=dict(fused=True))"},
+    "her-sac-w64-slim-fused": Arm(HER_CONF, "sac", FUSED_W64_SLIM,
                                   label="HER-SAC, 2x64, slim info, fused Adam"),
     # the same, the target counting only at the second check in a row that meets it (its seed 1 met the first
     # check at 19 of 20 episodes and scored 90 % held out; piloted on seeds 2000-2002 before the declared seeds)
-    "her-sac-w64-slim-fused-2x": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
-                                                       "optimizer_kwargs=dict(fused=True))"},
+    "her-sac-w64-slim-fused-2x": Arm(HER_CONF, "sac", FUSED_W64_SLIM,
                                      label="HER-SAC, 2x64, slim info, fused Adam, two checks in a row", confirm=2),
     # the same, a check counting only at 100 % success and a median of at most 1.5 mm (a margin under the target):
     # chosen on pilots 2003-2005, where every first check meeting it was also met on validation episodes
     # 4000-4019 (100 %, 1.26-1.34 mm), after declared seed 1 of her-sac-w64-slim-fused (first check 95 %, 1.95
     # mm) scored 90 % held out and pilot 2000 of the two-in-a-row arm 90 %, 2.04 mm
-    "her-sac-w64-slim-fused-margin": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[64, 64], "
-                                                           "optimizer_kwargs=dict(fused=True))"},
+    "her-sac-w64-slim-fused-margin": Arm(HER_CONF, "sac", FUSED_W64_SLIM,
                                          label="HER-SAC, 2x64, slim info, fused Adam, check at 100 % and 1.5 mm",
                                          check_target=(1.0, 0.0015)),
     # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
