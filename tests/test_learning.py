@@ -394,7 +394,7 @@ def test_the_committed_report_is_what_the_committed_records_give(tmp_path: Path)
 def test_fastest_to_target_names_the_quickest_result_whose_seeds_all_met_it() -> None:
     """The summary's "fastest to target" cell (issue 31): among results that meet the target with every seed
     timed, the least mean wall time; a result with a seed that never reached it is not ranked; DAgger is timed
-    by its whole run; score targets are not timed."""
+    by its whole run; score targets are timed where every seed has a score curve."""
     from tasks.learning.matrix import Row
     from tasks.learning.report import Result, fastest_text
 
@@ -412,9 +412,39 @@ def test_fastest_to_target_names_the_quickest_result_whose_seeds_all_met_it() ->
     assert fastest_text([result("sac", [30.0] * 3, demo_steps=1000, recipe="dagger")]) == \
         "SAC dagger 10.0 min (whole run), 3/3 seeds"
     assert fastest_text([fast_but_one_missed]) == "none"
-    score = Result(Row("s", "shaping", "scratch", "label", "score", 0.9), "sac", 3, 100, values=[0.95])
-    assert fastest_text([score]) == "not timed (score target)"
+    score = Result(Row("s", "shaping", "scratch", "label", "score", 0.9), "sac", 3, 100, values=[0.95],
+                   errors=[np.nan], seeds=[0], walls=[600.0], to_target=[None])
+    assert fastest_text([score]) == "not timed (no score curve)"
+    timed = Result(Row("s", "shaping", "residual", "label", "score", 0.9), "ddpg", 3, 100, values=[0.95] * 3,
+                   errors=[np.nan] * 3, seeds=[0, 1, 2], walls=[600.0] * 3, to_target=[90.0, 120.0, 150.0])
+    assert fastest_text([score, timed]) == "DDPG residual 2.0 min, 3/3 seeds"
     precise = Result(Row("p", "position", "scratch", "label", "success", 0.95, max_median_error=0.002), "sac", 3,
                      100, values=[1.0] * 3, errors=[0.001] * 3, seeds=[0, 1, 2], to_target=[60.0] * 3)
     assert fastest_text([precise]) == "not timed (median error target)"  # its curve times the success alone
     assert fastest_text([Result(row=score.row, algo="sac", n_seeds=3, budget=100)]) == "not run"
+
+
+def test_a_residual_record_is_timed_to_a_score_target_from_its_score_curve(tmp_path: Path) -> None:
+    """A residual run's record (benchmarks/residual.py) keeps its periodic evaluations' mean normalised score;
+    the learning table times a score target at the first that reaches it, the run's wall time taken as linear in
+    its steps, and a record without a score curve (or one that never reaches it) is not timed."""
+    import yaml
+
+    from tasks.learning.records import read_residual, residual_path, score_time_to_target
+
+    raw = {"task": "mixing-hier", "algo": "ddpg", "seed": 0, "steps": 60000, "wall_s": 1200.0,
+           "episodes": "20 (seeds 1000-1019)", "score": 0.86, "teacher": "arrangement-planner",
+           "teacher_score": 0.84, "curve": {"timesteps": [5000, 10000, 15000], "mean_return": [-1.0, -1.0, -0.5],
+                                            "mean_score": [0.79, 0.78, 0.83]}}
+    path = residual_path(tmp_path, "mixing-hier", "ddpg", 0, "residual-mined")
+    path.parent.mkdir(parents=True)
+    path.write_text(yaml.safe_dump(raw))
+    record = read_residual(tmp_path, "mixing-hier", "ddpg", 0, "mixing-hier-residual-mined", "residual-mined")
+    assert record["score_curve"] == {"steps": [5000, 10000, 15000], "score": [0.79, 0.78, 0.83]}
+    assert score_time_to_target(record, 0.8) == pytest.approx(1200.0 * 15000 / 60000)
+    assert score_time_to_target(record, 0.79) == pytest.approx(100.0)
+    assert score_time_to_target(record, 0.9) is None
+    del raw["curve"]["mean_score"]
+    path.write_text(yaml.safe_dump(raw))
+    record = read_residual(tmp_path, "mixing-hier", "ddpg", 0, "mixing-hier-residual-mined", "residual-mined")
+    assert record["score_curve"] is None and score_time_to_target(record, 0.5) is None

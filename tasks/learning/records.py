@@ -209,6 +209,20 @@ def _plain(value: Any) -> Any:
     return value
 
 
+def score_time_to_target(record: dict[str, Any], threshold: float) -> float | None:
+    """Wall time (s) at the first periodic evaluation of ``record``'s ``score_curve`` whose mean normalised score
+    is at least ``threshold``, the run's wall time taken as linear in its env steps; None when the record has no
+    score curve or the curve never reaches it."""
+    curve = record.get("score_curve")
+    if not curve:
+        return None
+    steps, score = np.asarray(curve["steps"], dtype=float), np.asarray(curve["score"], dtype=float)
+    hits = np.flatnonzero(score >= threshold - 1e-9)
+    if not hits.size or not record.get("total"):
+        return None
+    return float(record["wall_s"]) * float(steps[hits[0]]) / float(record["total"])
+
+
 # --- residual RL's records (benchmarks/residual.py), read as they are -----------------------------------------
 RESIDUAL_DIR = "residual_runs"
 
@@ -223,8 +237,10 @@ def residual_path(results: Path, task: str, algo: str, seed: int, recipe: str = 
 def read_residual(results: Path, task: str, algo: str, seed: int, key: str,
                   recipe: str = "residual") -> dict[str, Any] | None:
     """A residual run's record (``benchmarks/residual.py``'s format) as a learning record whose one score is
-    ``key``'s (a normalised score on its held-out episodes); its curve is the periodic evaluations' mean return.
-    None when there is none; :class:`RecordError` when it does not read or lacks a field."""
+    ``key``'s (a normalised score on its held-out episodes); its curve is the periodic evaluations' mean return,
+    and ``score_curve`` their mean normalised score (the callback's scored episodes; None for runs recorded before
+    the callback kept it), which :func:`score_time_to_target` reads. None when there is none; :class:`RecordError`
+    when it does not read or lacks a field."""
     path = residual_path(results, task, algo, seed, recipe)
     if not path.exists():
         return None
@@ -242,6 +258,8 @@ def read_residual(results: Path, task: str, algo: str, seed: int, key: str,
                   "curve": {"steps": [int(s) for s in curve["timesteps"]],
                             "reward": [float(r) for r in curve["mean_return"]]} if curve else None,
                   "curve_kind": "evaluation mean return",
+                  "score_curve": {"steps": [int(s) for s in curve["timesteps"]],
+                                  "score": [float(x) for x in curve["mean_score"]]} if "mean_score" in curve else None,
                   "teacher": {"policy": str(raw.get("teacher", "?")), "normalised_score": raw.get("teacher_score")},
                   "scores": {key: {"setting": key, "steps": steps, "episodes": episodes, "first_seed": first_seed,
                                    "params": {}, "n_objects": None, "success_rate": None, "final_loss": None,

@@ -19,7 +19,15 @@ from typing import Any
 import numpy as np
 
 from tasks.learning.matrix import Cell, Row
-from tasks.learning.records import RecordError, budget_of, curve_of, read_record, record_path, residual_path
+from tasks.learning.records import (
+    RecordError,
+    budget_of,
+    curve_of,
+    read_record,
+    record_path,
+    residual_path,
+    score_time_to_target,
+)
 from tasks.learning.references import reference
 from tasks.learning.runner import (
     EPISODES,
@@ -194,7 +202,10 @@ def collect(row: Row, algo: str, n_seeds: int, budget: int | None, log_dir: Path
         out.errors.append(float("nan") if error is None else float(error))
         out.seeds.append(seed)
         out.walls.append(record.get("wall_s"))
-        out.to_target.append(score.get("to_target_s"))
+        to_target = score.get("to_target_s")
+        if to_target is None and row.kind == "score":  # a residual record: timed from its score curve
+            to_target = score_time_to_target(record, row.threshold)
+        out.to_target.append(to_target)
         if not total:
             out.budget = int(record["budget"])
     out.demo_steps = int(label_record.get("demo_steps", 0)) if label_record else demonstration_steps(label_run)
@@ -236,8 +247,8 @@ def page_line(res: Result, ref_text: str) -> str:
         if row.max_median_error is not None:
             result += f"; median error {mean_error_text(res.seeds, res.errors)}"
         reached = [t for t in res.to_target if t is not None]
-        target_wall = "-" if row.kind == "score" else (
-            f"{fmt_wall(float(np.mean(reached)))} ({len(reached)}/{done_n})" if reached else "not reached")
+        target_wall = (f"{fmt_wall(float(np.mean(reached)))} ({len(reached)}/{done_n})" if reached else
+                       "-" if row.kind == "score" else "not reached")  # score: no curve, or never reached
         timed = [w for w in res.walls if w is not None]
         wall = f"{fmt_wall(float(np.mean(timed)))} per run" if timed else "-"
     else:
@@ -281,8 +292,9 @@ def summary_cells(results: list[Result], task_target: str) -> str:
 def fastest_text(results: list[Result]) -> str:
     """The learning table's "fastest to target" cell (issue 31): of the (recipe, algorithm) results of one task
     that meet their target with every seed done reaching it in the periodic evaluations, the one with the least
-    mean wall time to it, ``DDPG scratch 4.5 min (3/3 seeds)``; ``not timed`` for score targets (the periodic
-    evaluations do not compute the normalised score) and for targets on the median final error too (the
+    mean wall time to it, ``DDPG scratch 4.5 min (3/3 seeds)``. Score targets are timed where the periodic
+    evaluations kept the normalised score (the callback's scored episodes); ``not timed (no score curve)`` when
+    no result of the task has one for every seed. ``not timed`` too for targets on the median final error (the
     periodic evaluations keep only successes, so their time would be to the success rate alone), ``not run``
     when no result has a seed done, ``none`` when no result qualifies. A recipe that imitates
     first (DAgger) is timed by its whole run: its curve starts after the imitation phase."""
@@ -290,8 +302,9 @@ def fastest_text(results: list[Result]) -> str:
 
     if not any(r.values for r in results):
         return "not run"
-    if all(r.row.kind == "score" for r in results):
-        return "not timed (score target)"
+    if all(r.row.kind == "score" for r in results) and not any(
+            r.to_target and all(t is not None for t in r.to_target) for r in results):
+        return "not timed (no score curve)"
     if all(r.row.max_median_error is not None for r in results):  # the curves keep no final error
         return "not timed (median error target)"
     def wall(r: Result) -> float | None:
@@ -388,7 +401,10 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
             "[residual_rescored.md](residual_rescored.md); shaping-20-hier's residual runs are the first at 16. "
             "Fastest to target (issue 31): of the task's rows with its target, the recipe and algorithm whose "
             "seeds all met it with the least mean wall time to the first periodic evaluation (10 callback "
-            "episodes) that met it, one thread (DAgger recipes: the whole run, imitation included); wall times "
+            "episodes; for a score target, the mean normalised score of the callback's scored episodes, where the "
+            "run kept it: residual runs, their wall time taken as linear in steps) that met it, one thread "
+            "(DAgger recipes: the whole run, imitation included); a residual run starts at its teacher, so where "
+            "the teacher meets the target it is timed at its first evaluation; wall times "
             "were measured with other work on the second core, so close ones do not rank. Position across SAC, "
             "DDPG, TQC, CrossQ and HER, run to the target: [to_target.md](to_target.md).\n",
             "| task | target | teacher (classical) | fastest to target | " + " | ".join(recipes) + " |",

@@ -266,15 +266,16 @@ def wall_at(timing: dict[str, Any], step: float) -> float:
 def time_to_target(run: Any, row: Row) -> float | None:
     """Wall time at the first periodic evaluation (10 episodes, the callback's own seeds) that meets the
     target: success rate >= threshold (coil control: half the episodes' median error within it, i.e. the
-    median episode meets it). None for score targets (the callback does not compute the normalised score)
-    or when it was not reached."""
-    if row.kind == "score" or not run.evaluations.exists():
+    median episode meets it); for score targets, the mean normalised score of the callback's scored episodes
+    >= threshold. None when it was not reached, or the run's evaluations do not keep what the target reads."""
+    if not run.evaluations.exists():
         return None
     data = np.load(run.evaluations)
-    if "successes" not in data or not len(data["successes"]):
+    key = "scores" if row.kind == "score" else "successes"
+    if key not in data or not len(data[key]):
         return None
     need = 0.5 if row.kind == "force" else row.threshold
-    rates = np.asarray(data["successes"], dtype=float).mean(axis=1)
+    rates = np.asarray(data[key], dtype=float).mean(axis=1)
     hits = np.flatnonzero(rates >= need - 1e-9)
     if not hits.size:
         return None
