@@ -66,20 +66,29 @@ def teacher_of(task: str, algo: str, recipe: str = RECIPE) -> str:
     return teacher
 
 
-def _sub(recipe: str) -> str:
-    """The folder of ``recipe``'s records and runs inside the residual recipe's ('' for that recipe itself)."""
+#: the callback's scored episodes per periodic evaluation (training's default). A run given more is the same
+#: training measured more finely (the callback's policy is deterministic and its env its own, so the training
+#: draws the same numbers): its record and run folder sit in ``callback-<n>/`` of its recipe's, and it is not
+#: shipped
+CALLBACK_EPISODES = 5
+
+
+def _sub(recipe: str, callback: int = CALLBACK_EPISODES) -> str:
+    """The folder of ``recipe``'s records and runs inside the residual recipe's ('' for that recipe itself), with
+    ``callback`` episodes per periodic evaluation."""
     if recipe not in RESIDUAL_RECIPES:
         raise UsageError(f"recipe {recipe!r}: this benchmark runs {', '.join(RESIDUAL_RECIPES)}")
-    return "" if recipe == RECIPE else recipe
+    base = "" if recipe == RECIPE else recipe
+    return base if callback == CALLBACK_EPISODES else str(Path(base) / f"callback-{callback}")
 
 
-def record_path(task: str, algo: str, seed: int, recipe: str = RECIPE) -> Path:
-    return RECORDS / _sub(recipe) / f"{task}-{algo}-{seed}.yml"
+def record_path(task: str, algo: str, seed: int, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> Path:
+    return RECORDS / _sub(recipe, callback) / f"{task}-{algo}-{seed}.yml"
 
 
-def run_dir(task: str, algo: str, seed: int, recipe: str = RECIPE) -> Path:
+def run_dir(task: str, algo: str, seed: int, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> Path:
     """Where the run of ``task``, ``algo``, ``seed`` with ``recipe`` trains (its run folder is inside)."""
-    return LOG_DIR / _sub(recipe) / f"{task}-{algo}-{seed}"
+    return LOG_DIR / _sub(recipe, callback) / f"{task}-{algo}-{seed}"
 
 
 def _score(summary: dict[str, Any]) -> float:
@@ -91,19 +100,20 @@ def budget(task: str, algo: str, recipe: str = RECIPE) -> int:
     return int(load_hyperparams(algo, get_task(task).gym_id, RECIPES[recipe].conf_file(algo))["n_timesteps"])
 
 
-def run_one(task: str, algo: str, seed: int, steps: int | None = None, recipe: str = RECIPE) -> dict[str, Any]:
-    """Train (or resume) one run of ``recipe`` to ``steps`` (default: the recipe's budget), score it and its
-    teachers, write and return its record."""
+def run_one(task: str, algo: str, seed: int, steps: int | None = None, recipe: str = RECIPE,
+            callback: int = CALLBACK_EPISODES) -> dict[str, Any]:
+    """Train (or resume) one run of ``recipe`` to ``steps`` (default: the recipe's budget), with ``callback``
+    episodes per periodic evaluation, score it and its teachers, write and return its record."""
     from tasks.training.train import env_seed, train_to
 
     steps = budget(task, algo, recipe) if steps is None else steps
-    out = record_path(task, algo, seed, recipe)
+    out = record_path(task, algo, seed, recipe, callback)
     if out.exists():
         print(f"{task} {algo} seed {seed} ({recipe}): recorded, skipped", flush=True)
         return load_file(out)
     start = time.perf_counter()
-    path = train_to(run_dir(task, algo, seed, recipe), task, algo, seed, steps, recipe=recipe, progress_bar=False,
-                    rerun=False)
+    path = train_to(run_dir(task, algo, seed, recipe, callback), task, algo, seed, steps, recipe=recipe,
+                    progress_bar=False, rerun=False, eval_episodes=callback)
     run = RunFolder.open(path)
     timing = run.read_timing()
     if int(timing.get("num_timesteps", 0)) < steps:
@@ -129,10 +139,11 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None, recipe: s
               "classical": classical,
               "classical_score": _score(evaluate(task, controller=classical, seeds=seeds)),
               "episode_scores": [round(float(x), 4) for x in episode_scores(agent)],
-              "curve": curve, "coils_substeps": COILS_DEFAULT}
+              "curve": curve, "callback_episodes": callback, "coils_substeps": COILS_DEFAULT}
     out.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out, yaml.safe_dump(record, sort_keys=False, width=120))
-    ship_agent(record)
+    if callback == CALLBACK_EPISODES:
+        ship_agent(record)
     print(f"{task} {algo} seed {seed}: {record['score']} (teacher {teacher} {record['teacher_score']}, "
           f"{classical} {record['classical_score']}) in {record['wall_s'] / 60:.1f} min", flush=True)
     return record
@@ -169,8 +180,8 @@ def ship_agent(record: dict[str, Any], log_dirs: tuple[Path, ...] = ()) -> Path 
     return ship(runs[-1].path, dest, score)
 
 
-def _records(recipe: str = RECIPE) -> list[dict[str, Any]]:
-    folder = RECORDS / _sub(recipe)
+def _records(recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> list[dict[str, Any]]:
+    folder = RECORDS / _sub(recipe, callback)
     return [load_file(p) for p in sorted(folder.glob("*.yml"))] if folder.is_dir() else []
 
 
@@ -236,7 +247,44 @@ def mined_section() -> str:
             "a residual of the whole reach, Ornstein-Uhlenbeck exploration and a pull of 1 toward the teacher "
             "(the decisions and their pilots: the zoo file and the residual-mined study of ablation.md). Scored "
             "as above, on the same held-out episodes; the callback's scored episodes are the task's own. Figure: "
-            "[residual-mined_mixing-hier.png](residual-mined_mixing-hier.png).\n\n" + "\n".join(_rows(rs)) + "\n")
+            "[residual-mined_mixing-hier.png](residual-mined_mixing-hier.png).\n\n" + "\n".join(_rows(rs)) + "\n"
+            + remeasured_section("residual-mined"))
+
+
+#: the finer periodic evaluation the declared runs were trained again with (issue 29's no-collapse rule)
+REMEASURED_EPISODES = 20
+
+
+def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
+    """The runs of ``recipe`` trained again with ``callback`` episodes per periodic evaluation: each one's
+    held-out score beside the first run's (equal where the training reproduced) and its worst periodic
+    evaluation below the teacher at both resolutions."""
+    again = _records(recipe, callback)
+    if not again:
+        return ""
+    first = {(r["task"], r["algo"], r["seed"]): r for r in _records(recipe)}
+    figures = ", ".join(f"[{name}]({name})" for name in
+                        (f"{recipe}_{task}_callback-{callback}.png" for task in sorted({r["task"] for r in again})))
+    rows = [f"\n### No collapse on {callback} callback episodes (the same training, measured again)\n",
+            f"With {CALLBACK_EPISODES} scored episodes a periodic evaluation moves by about 0.05 when one episode "
+            f"jams, more than the rule's {COLLAPSE_MARGIN} band, so the rule cannot be read at that resolution. "
+            f"Each declared run was trained again with {callback} scored episodes per evaluation (the callback "
+            f"seeds' first {CALLBACK_EPISODES} are the first run's), `benchmarks/residual.py --recipe {recipe} "
+            f"--callback-episodes {callback} --run <task> <algo> <seed>`. The callback's policy is deterministic "
+            "and its env its own, so the training draws the same numbers: the rerun's held-out score equals the "
+            f"first run's where it reproduced. Not shipped (the shipped agents are the first runs). "
+            f"Figure: {figures}.\n",
+            f"| task | algorithm | seed | held out (this run) | held out (first run) | worst periodic below the "
+            f"teacher, {callback} episodes | the same, {CALLBACK_EPISODES} episodes (first run) | no collapse | "
+            "wall |", "|---|---|---:|---:|---:|---:|---:|---|---:|"]
+    for r in sorted(again, key=lambda r: (r["task"], r["algo"], r["seed"])):
+        f = first.get((r["task"], r["algo"], r["seed"]))
+        drop, old = worst_drop(r), worst_drop(f) if f else None
+        verdict = "-" if drop is None else ("held" if drop <= COLLAPSE_MARGIN else "**fell**")
+        rows.append(f"| {r['task']} | {r['algo']} | {r['seed']} | {r['score']:.4f} | "
+                    f"{f['score'] if f else float('nan'):.4f} | {'-' if drop is None else f'{drop:+.3f}'} | "
+                    f"{'-' if old is None else f'{old:+.3f}'} | {verdict} | {r['wall_s'] / 60:.1f} min |")
+    return "\n".join(rows) + "\n"
 
 
 def report() -> str:
@@ -328,7 +376,7 @@ def ablation() -> str:
     return "\n".join(rows) + "\n"
 
 
-def figure(task: str, recipe: str = RECIPE) -> Path | None:
+def figure(task: str, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> Path | None:
     """``benchmarks/results/residual_<task>.png``: each recorded run's periodic evaluation (mean return of its
     callback episodes) against the teacher's line, the mean of the evaluations while the actor was held at a
     zero residual (the teacher exactly, the recipe's warm-up)."""
@@ -337,12 +385,12 @@ def figure(task: str, recipe: str = RECIPE) -> Path | None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rs = [r for r in _records(recipe) if r["task"] == task]
+    rs = [r for r in _records(recipe, callback) if r["task"] == task]
     if not rs:
         return None
     scored = [r for r in rs if "mean_score" in (r.get("curve") or {})]
     if scored:
-        return _score_figure(task, scored, plt, recipe)
+        return _score_figure(task, scored, plt, recipe, callback)
     fig, ax = plt.subplots(figsize=(7, 4))
     held = []
     for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
@@ -356,7 +404,8 @@ def figure(task: str, recipe: str = RECIPE) -> Path | None:
     return _save(fig, ax, task, "mean return, periodic evaluation", "residual recipe against its teacher", plt)
 
 
-def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any, recipe: str = RECIPE) -> Path:
+def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any, recipe: str = RECIPE,
+                  callback: int = CALLBACK_EPISODES) -> Path:
     """The normalised score of each run's periodic evaluations against its teacher's on the same callback
     episodes, with the no-collapse band (teacher - 0.02) after the first 10 % of the budget."""
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -368,17 +417,19 @@ def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any, recipe: str = R
         ax.axhline(curve["teacher_score"] - COLLAPSE_MARGIN, color=line.get_color(), ls="--", lw=0.6)
     ax.axvline(COLLAPSE_AFTER * int(rs[0]["steps"]), color="grey", lw=0.8)
     ax.axvline(WARMUP, color="grey", lw=0.8, ls=":")
-    return _save(fig, ax, task, "normalised score, periodic evaluation (5 callback episodes)",
-                 f"{recipe} recipe against its teacher (dotted; dashed: -0.02)", plt, recipe)
+    return _save(fig, ax, task, f"normalised score, periodic evaluation ({callback} callback episodes)",
+                 f"{recipe} recipe against its teacher (dotted; dashed: -0.02)", plt, recipe,
+                 "" if callback == CALLBACK_EPISODES else f"_callback-{callback}")
 
 
-def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any, recipe: str = RECIPE) -> Path:
-    """Label, save as ``<recipe>_<task>.png`` beside the table and close one figure."""
+def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any, recipe: str = RECIPE,
+          suffix: str = "") -> Path:
+    """Label, save as ``<recipe>_<task><suffix>.png`` beside the table and close one figure."""
     ax.set_xlabel("env steps")
     ax.set_ylabel(ylabel)
     ax.set_title(f"{task}: {title}")
     ax.legend(fontsize=7)
-    out = TABLE.parent / f"{recipe}_{task}.png"
+    out = TABLE.parent / f"{recipe}_{task}{suffix}.png"
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -391,6 +442,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--queue", nargs="+", metavar="TASK:ALGO:SEED")
     parser.add_argument("--steps", type=int, default=None, help="default: the recipe's n_timesteps per task")
     parser.add_argument("--recipe", choices=RESIDUAL_RECIPES, default=RECIPE, help="the recipe --run and --queue train")
+    parser.add_argument("--callback-episodes", type=int, default=CALLBACK_EPISODES, metavar="N",
+                        help="episodes per periodic evaluation of --run and --queue (a run given another count than "
+                             f"{CALLBACK_EPISODES} is recorded in callback-N/ and not shipped)")
     parser.add_argument("--report", action="store_true")
     parser.add_argument("--ship", nargs="*", type=Path, metavar="LOG_DIR",
                         help="ship every recorded seed-0 run found under logs/residual (and these folders)")
@@ -398,6 +452,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.steps is not None and args.steps < 1:
         parser.error("--steps must be >= 1")
+    if args.callback_episodes < 1:
+        parser.error("--callback-episodes must be >= 1")
     if args.best_classical:
         best_classical(args.best_classical)
     if args.ship is not None:
@@ -408,7 +464,7 @@ def main(argv: list[str] | None = None) -> int:
     failed = []
     for task, algo, seed in jobs:
         try:
-            run_one(task, algo, int(seed), args.steps, args.recipe)
+            run_one(task, algo, int(seed), args.steps, args.recipe, args.callback_episodes)
         except UsageError as err:  # one run's failure does not stop the queue (a signal's stop does: SystemExit)
             if not args.queue:
                 raise
@@ -420,6 +476,8 @@ def main(argv: list[str] | None = None) -> int:
         for recipe in RESIDUAL_RECIPES:
             for task in sorted({r["task"] for r in _records(recipe)}):
                 figure(task, recipe)
+            for task in sorted({r["task"] for r in _records(recipe, REMEASURED_EPISODES)}):
+                figure(task, recipe, REMEASURED_EPISODES)
         print(TABLE.read_text())
     if failed:
         print(f"not finished: {' '.join(failed)}", flush=True)
