@@ -30,3 +30,31 @@ def test_a_row_lists_every_seed_and_the_target(tmp_path: Path, monkeypatch) -> N
         (tmp_path / f"shaping-sac-{seed}.yml").write_text(yaml.safe_dump(rec))
     row = next(line for line in bench.report().splitlines() if line.startswith("| shaping | sac"))
     assert "0.980, 0.960" in row and "above it: 1 of 2" in row and "met on the mean" in row
+
+
+def test_a_run_measured_again_on_more_callback_episodes_is_kept_apart_and_reported_beside_the_first(
+        tmp_path: Path, monkeypatch) -> None:  # noqa: ANN001
+    """--callback-episodes N (issue 29's no-collapse rule at a finer resolution): the rerun's record and run
+    folder sit in callback-N/ of its recipe's, and the recipe's section lists each rerun's held-out score beside
+    the first run's with the worst periodic evaluation below the teacher at both resolutions."""
+    bench = _bench()
+    monkeypatch.setattr(bench, "RECORDS", tmp_path)
+    assert bench.record_path("mixing-hier", "ddpg", 1, "residual-mined", 20) == \
+        tmp_path / "residual-mined" / "callback-20" / "mixing-hier-ddpg-1.yml"
+    assert bench.run_dir("mixing-hier", "ddpg", 1, "residual-mined", 20).parent.name == "callback-20"
+    assert bench.record_path("mixing-hier", "ddpg", 1, "residual-mined") == \
+        tmp_path / "residual-mined" / "mixing-hier-ddpg-1.yml"
+    for callback, scores in ((5, [0.85, 0.78, 0.86]), (20, [0.85, 0.835, 0.86])):
+        rec = {"task": "mixing-hier", "algo": "ddpg", "seed": 1, "steps": 60000, "score": 0.852,
+               "teacher": "arrangement-planner", "teacher_score": 0.84, "classical": "planner",
+               "classical_score": 0.70, "wall_s": 600.0, "callback_episodes": callback,
+               "curve": {"timesteps": [5000, 30000, 60000], "mean_return": [-1.0] * 3, "mean_score": scores,
+                         "teacher_score": 0.85}}
+        path = bench.record_path("mixing-hier", "ddpg", 1, "residual-mined", callback)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(yaml.safe_dump(rec))
+    assert [r["callback_episodes"] for r in bench._records("residual-mined")] == [5]
+    row = next(line for line in bench.remeasured_section("residual-mined").splitlines()
+               if line.startswith("| mixing-hier | ddpg | 1 |"))
+    assert row.split(" | ")[3:8] == ["0.8520", "0.8520", "+0.015", "+0.070", "held"]
+    assert bench.remeasured_section("residual") == ""
