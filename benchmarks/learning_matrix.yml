@@ -498,6 +498,7 @@ rows:
   - name: shaping-residual
     task: shaping
     recipe: residual
+    algos: [sac, ddpg, tqc, crossq]  # issue 31: one shaping recipe across SAC, DDPG and sb3-contrib's TQC, CrossQ
     label: 'shaping, 10 balls, dynamics, forces mode: the gradient controller plus a learned residual (issue 29)'
     target: {kind: score, threshold: 0.97, every_seed: true}
     thesis: '-'

@@ -68,7 +68,7 @@ def test_every_zoo_entry_validates(algo: str) -> None:
 
 @pytest.mark.parametrize(("algo", "params", "match"), [
     ("tqc", {"policy": "SetPolicy"}, "policy 'SetPolicy' .* is built for sac, ddpg only, not tqc"),
-    ("crossq", {"policy": "ResidualPolicy"}, "policy 'ResidualPolicy' .* is built for sac, ddpg only, not crossq"),
+    ("crossq", {"policy": "SetPolicy"}, "policy 'SetPolicy' .* is built for sac, ddpg only, not crossq"),
     ("tqc", {"policy": "NoSuch"}, "unknown policy 'NoSuch' for tqc"),
     ("crossq", {"tau": 0.005}, r"unknown hyperparameter\(s\) \['tau'\] for crossq"),
     ("crossq", {"top_quantiles_to_drop_per_net": 2}, r"unknown hyperparameter\(s\) \['top_quantiles_to_drop"),

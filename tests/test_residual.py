@@ -100,41 +100,56 @@ def test_bad_scale_and_teacher() -> None:
         ResidualAction(base, teacher="nosuch")
 
 
-@pytest.mark.parametrize("algo", ["sac", "ddpg"])
-def test_residual_policy_starts_at_zero(algo: str, tmp_path) -> None:  # noqa: ANN001
-    """The deterministic action of a fresh ResidualPolicy is exactly 0 on any observation, and the model saves
-    and loads."""
-    import stable_baselines3 as sb3
+#: the algorithms ResidualPolicy is built for (SB3's and sb3-contrib's, issue 31)
+RESIDUAL_ALGOS = ["sac", "ddpg", "tqc", "crossq"]
+#: the squashed-Gaussian ones (a log-std started at the residual std, the pull on tanh of the mean)
+GAUSSIAN_ALGOS = ["sac", "tqc", "crossq"]
 
-    import tasks.policies.residual_policy  # noqa: F401
+
+def _algo_class(algo: str) -> type:
+    from tasks.catalogue.configs import algo_class
+
+    return algo_class(algo)
+
+
+@pytest.mark.parametrize("algo", RESIDUAL_ALGOS)
+def test_residual_policy_starts_at_zero(algo: str, tmp_path) -> None:  # noqa: ANN001
+    """The deterministic action of a fresh ResidualPolicy is exactly 0 on any observation, SAC's, TQC's and
+    CrossQ's first std is the residual std, and the model saves and loads."""
+    import torch as th
+
+    from tasks.policies.residual_policy import RESIDUAL_STD
 
     env = _short("shaping")
-    cls = getattr(sb3, algo.upper())
+    cls = _algo_class(algo)
     model = cls("ResidualPolicy", env, learning_starts=10, buffer_size=100, seed=0,
                 policy_kwargs={"net_arch": [16, 16]})
     obs = np.stack([env.observation_space.sample() for _ in range(5)])
     action, _ = model.predict(obs, deterministic=True)
     assert np.array_equal(action, np.zeros_like(action))
+    if algo in GAUSSIAN_ALGOS:
+        model.policy.set_training_mode(False)
+        with th.no_grad():
+            _, log_std, _ = model.actor.get_action_dist_params(th.as_tensor(obs))
+        th.testing.assert_close(log_std, th.full_like(log_std, float(np.log(RESIDUAL_STD))))
     model.learn(30)
     model.save(tmp_path / "m.zip")
     loaded = cls.load(tmp_path / "m.zip")
     np.testing.assert_array_equal(loaded.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0])
 
 
-@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+@pytest.mark.parametrize("algo", RESIDUAL_ALGOS)
 def test_teacher_pull_is_the_gradient_of_its_term(algo: str) -> None:
     """The actor update's extra gradient is exactly that of teacher_pull x mean(r^2) (r = tanh(mean) for SAC,
-    the output for DDPG), and nothing is added outside a gradient pass."""
-    import stable_baselines3 as sb3
+    TQC and CrossQ, the output for DDPG), and nothing is added outside a gradient pass."""
     import torch as th
-
-    import tasks.policies.residual_policy  # noqa: F401
 
     env = _short("shaping")
     weight = 0.7
-    model = getattr(sb3, algo.upper())("ResidualPolicy", env, buffer_size=100, seed=0,
-                                       policy_kwargs={"net_arch": [8], "teacher_pull": weight})
+    model = _algo_class(algo)("ResidualPolicy", env, buffer_size=100, seed=0,
+                              policy_kwargs={"net_arch": [8], "teacher_pull": weight})
     actor = model.policy.actor
+    actor.set_training_mode(False)  # CrossQ's batch renormalisation: the same statistics in every pass
     with th.no_grad():  # move off the zero start so the pull is not zero
         for p in actor.parameters():
             p.add_(0.3 * th.randn_like(p))
@@ -147,7 +162,7 @@ def test_teacher_pull_is_the_gradient_of_its_term(algo: str) -> None:
         loss_of().backward()
         return [p.grad.clone() for p in actor.parameters() if p.grad is not None]
 
-    if algo == "sac":
+    if algo in GAUSSIAN_ALGOS:
         def residual() -> th.Tensor:
             return th.tanh(actor.get_action_dist_params(obs)[0])
         base = lambda: actor.action_log_prob(obs)[1].sum()  # noqa: E731
@@ -207,15 +222,12 @@ def test_teacher_buffer_bad_settings_are_one_line(kwargs: dict, match: str) -> N
         _filled_buffer(0, **kwargs)
 
 
-@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+@pytest.mark.parametrize("algo", ["sac", "ddpg", "tqc"])
 def test_layer_norm_critics_and_their_targets_save_and_load(algo: str, tmp_path) -> None:  # noqa: ANN001
-    import stable_baselines3 as sb3
     import torch as th
 
-    import tasks.policies.residual_policy  # noqa: F401
-
     env = _short("shaping")
-    cls = getattr(sb3, algo.upper())
+    cls = _algo_class(algo)
     model = cls("ResidualPolicy", env, learning_starts=10, buffer_size=100, seed=0,
                 policy_kwargs={"net_arch": [16, 16], "critic_layer_norm": True})
     for critic in (model.policy.critic, model.policy.critic_target):
@@ -236,6 +248,13 @@ def test_layer_norm_critics_and_their_targets_save_and_load(algo: str, tmp_path)
     assert not any(isinstance(m, th.nn.LayerNorm) for m in plain.policy.critic.modules())
     with pytest.raises(ValueError, match="critic_layer_norm must be True or False"):
         cls("ResidualPolicy", env, buffer_size=100, policy_kwargs={"critic_layer_norm": "yes"})
+
+
+def test_crossq_residual_policy_refuses_layer_norm_critics() -> None:
+    """CrossQ's critics normalise with batch renormalisation: a LayerNorm on top is refused in one line."""
+    with pytest.raises(ValueError, match="critic_layer_norm is not for ResidualCrossQPolicy"):
+        _algo_class("crossq")("ResidualPolicy", _short("shaping"), buffer_size=100,
+                              policy_kwargs={"critic_layer_norm": True})
 
 
 def test_teacher_pull_decays_to_zero_on_the_run_steps() -> None:

@@ -22,7 +22,8 @@ ALGOS = ("sac", "ddpg", "tqc", "crossq")
 ALGO_NAMES = {"sac": "SAC", "ddpg": "DDPG", "tqc": "TQC", "crossq": "CrossQ"}
 #: the algorithms the project's own policies (SetPolicy, ResidualPolicy) are registered for
 CUSTOM_POLICY_ALGOS = ("sac", "ddpg")
-CUSTOM_POLICIES = ("SetPolicy", "ResidualPolicy")
+#: the project's policies, by name, and the algorithms each is built for
+CUSTOM_POLICIES = {"SetPolicy": CUSTOM_POLICY_ALGOS, "ResidualPolicy": ("sac", "ddpg", "tqc", "crossq")}
 #: the sb3-contrib algorithms, by name
 CONTRIB = {"tqc": "TQC", "crossq": "CrossQ"}
 #: keys the zoo handles itself rather than passing to the algorithm
@@ -111,7 +112,7 @@ def check_policy(algo: str, policy: Any, where: str = "hyperparameters") -> None
     if policy in cls.policy_aliases:
         return
     if policy in CUSTOM_POLICIES:
-        raise ValueError(f"policy {policy!r} in {where} is built for {', '.join(CUSTOM_POLICY_ALGOS)} only, not "
+        raise ValueError(f"policy {policy!r} in {where} is built for {', '.join(CUSTOM_POLICIES[policy])} only, not "
                          f"{algo}; valid for {algo}: {', '.join(sorted(cls.policy_aliases))}")
     raise ValueError(f"unknown policy {policy!r} for {algo} in {where}; valid: {', '.join(sorted(cls.policy_aliases))}")
 

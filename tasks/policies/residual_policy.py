@@ -15,7 +15,12 @@ SAC pilots (seed 2000, shaping and mixing) fell 30 % in return within 5,000 step
 ``critic_layer_norm`` (default False) puts a LayerNorm after each hidden layer of every critic and its target
 (before the activation), the critics of RLPD (Ball et al. 2023) that keep Q from extrapolating far off the data.
 
-Importing the module adds the name to ``SAC.policy_aliases`` and ``TD3.policy_aliases`` (which DDPG shares);
+sb3-contrib's TQC and CrossQ (issue 31) take it too: their actors are SAC's squashed Gaussian (the same zeroed
+mean, first std and pull); ``critic_layer_norm`` works on TQC's quantile critics and is refused for CrossQ, whose
+critics normalise with batch renormalisation already.
+
+Importing the module adds the name to ``SAC.policy_aliases``, ``TD3.policy_aliases`` (which DDPG shares),
+``TQC.policy_aliases`` and ``CrossQ.policy_aliases``;
 :mod:`tasks.catalogue.configs` imports it with the algorithms, so ``make train`` and sweeps know it, and ``python -m
 rl_zoo3.train --gym-packages tasks.catalogue.tasks tasks.policies.residual_policy`` does. Its models save and load as
 SB3's own (``SAC.load`` in a fresh process needs the import only for training on, not for ``predict``).
@@ -28,6 +33,11 @@ import math
 from typing import Any
 
 import torch as th
+from sb3_contrib import TQC, CrossQ
+from sb3_contrib.crossq.policies import Actor as CrossQActor
+from sb3_contrib.crossq.policies import CrossQPolicy
+from sb3_contrib.tqc.policies import Actor as TQCActor
+from sb3_contrib.tqc.policies import TQCPolicy
 from stable_baselines3 import DDPG, SAC, TD3
 from stable_baselines3.sac.policies import Actor as SACActor
 from stable_baselines3.sac.policies import SACPolicy
@@ -54,10 +64,13 @@ def _pull(residual: th.Tensor, weight: float) -> None:
         residual.register_hook(add_pull)
 
 
-class PulledSACActor(SACActor):
-    """SAC's actor whose mean residual tanh(mu) is pulled toward 0 in its update (see the module)."""
+class _PulledSquashedGaussian:
+    """A squashed-Gaussian actor (SAC's, TQC's, CrossQ's) whose mean residual tanh(mu) is pulled toward 0 in its
+    update (see the module)."""
 
     teacher_pull: float = TEACHER_PULL
+    get_action_dist_params: Any
+    action_dist: Any
 
     def action_log_prob(self, obs: Any) -> tuple[th.Tensor, th.Tensor]:
         mean_actions, log_std, kwargs = self.get_action_dist_params(obs)
@@ -67,6 +80,18 @@ class PulledSACActor(SACActor):
             # route the hook's gradient into mean_actions: squashed feeds nothing else, so add it as a zero term
             mean_actions = mean_actions + 0.0 * squashed
         return self.action_dist.log_prob_from_params(mean_actions, log_std, **kwargs)
+
+
+class PulledSACActor(_PulledSquashedGaussian, SACActor):
+    """SAC's actor, pulled toward a zero residual."""
+
+
+class PulledTQCActor(_PulledSquashedGaussian, TQCActor):
+    """TQC's actor (sb3-contrib; SAC's), pulled toward a zero residual."""
+
+
+class PulledCrossQActor(_PulledSquashedGaussian, CrossQActor):
+    """CrossQ's actor (sb3-contrib; SAC's with batch renormalisation), pulled toward a zero residual."""
 
 
 class PulledTD3Actor(TD3Actor):
@@ -128,16 +153,21 @@ def _with_keywords(cls: type, base: type, **defaults: Any) -> None:
     cls.__init__.__signature__ = inspect.signature(base.__init__).replace(parameters=params)  # type: ignore[attr-defined]
 
 
-class ResidualSACPolicy(_PulledActor, SACPolicy):
-    """SAC's ``MlpPolicy`` with the actor's mean layer zeroed and log-std started at log(``residual_std``)."""
+class _ResidualGaussian(_PulledActor):
+    """What the squashed-Gaussian residual policies (SAC, TQC, CrossQ) share: the actor's mean layer zeroed and
+    log-std started at log(``residual_std``), the pull, the critics' LayerNorm where ``layer_norm_ok``."""
 
-    actor_class = PulledSACActor
+    layer_norm_ok = True
+    actor: Any
 
     def __init__(self, *args: Any, residual_std: float = RESIDUAL_STD, teacher_pull: float = TEACHER_PULL,
                  critic_layer_norm: bool = False, **kwargs: Any) -> None:
         self.residual_std = float(residual_std)
         self.teacher_pull = _check_pull(teacher_pull)
         self.critic_layer_norm = _check_flag(critic_layer_norm)
+        if self.critic_layer_norm and not self.layer_norm_ok:
+            raise ValueError(f"critic_layer_norm is not for {type(self).__name__}: its critics normalise with "
+                             "batch renormalisation already")
         super().__init__(*args, **kwargs)
 
     def _build(self, lr_schedule: Any) -> None:
@@ -148,12 +178,32 @@ class ResidualSACPolicy(_PulledActor, SACPolicy):
             self.actor.log_std.bias.fill_(math.log(self.residual_std))
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
-        return {**super()._get_constructor_parameters(), "residual_std": self.residual_std,
+        return {**super()._get_constructor_parameters(), "residual_std": self.residual_std,  # type: ignore[misc]
                 "teacher_pull": self.teacher_pull, "critic_layer_norm": self.critic_layer_norm}
 
 
-_with_keywords(ResidualSACPolicy, SACPolicy, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL,
-               critic_layer_norm=False)
+class ResidualSACPolicy(_ResidualGaussian, SACPolicy):
+    """SAC's ``MlpPolicy`` with the actor's mean layer zeroed and log-std started at log(``residual_std``)."""
+
+    actor_class = PulledSACActor
+
+
+class ResidualTQCPolicy(_ResidualGaussian, TQCPolicy):
+    """TQC's ``MlpPolicy`` (sb3-contrib), started and pulled as :class:`ResidualSACPolicy`."""
+
+    actor_class = PulledTQCActor
+
+
+class ResidualCrossQPolicy(_ResidualGaussian, CrossQPolicy):
+    """CrossQ's ``MlpPolicy`` (sb3-contrib), started and pulled as :class:`ResidualSACPolicy`; no critic LayerNorm."""
+
+    actor_class = PulledCrossQActor
+    layer_norm_ok = False
+
+
+for _cls, _base in ((ResidualSACPolicy, SACPolicy), (ResidualTQCPolicy, TQCPolicy),
+                    (ResidualCrossQPolicy, CrossQPolicy)):
+    _with_keywords(_cls, _base, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL, critic_layer_norm=False)
 
 
 class ResidualTD3Policy(_PulledActor, TD3Policy):
@@ -198,6 +248,8 @@ def register() -> None:
     """Add ``ResidualPolicy`` to the algorithms' ``policy_aliases``."""
     SAC.policy_aliases[POLICY_NAME] = ResidualSACPolicy
     TD3.policy_aliases[POLICY_NAME] = ResidualTD3Policy
+    TQC.policy_aliases[POLICY_NAME] = ResidualTQCPolicy
+    CrossQ.policy_aliases[POLICY_NAME] = ResidualCrossQPolicy
     if POLICY_NAME not in DDPG.policy_aliases:
         DDPG.policy_aliases = {**DDPG.policy_aliases, POLICY_NAME: ResidualTD3Policy}
 
