@@ -6,6 +6,8 @@ the task's default classical controller on the same episodes, and write the tabl
     .venv/bin/python benchmarks/residual.py --queue shaping:sac:0 mixing:sac:0 ...   # several, one after another
     .venv/bin/python benchmarks/residual.py --report                 # the table from the records
     .venv/bin/python benchmarks/residual.py --recipe residual-mined --run mixing-hier ddpg 0   # the variant recipe
+    .venv/bin/python benchmarks/residual.py --recipe residual-mined --callback-episodes 20 --run mixing-hier ddpg 0
+        # the same training again, its periodic evaluations on 20 scored episodes (the no-collapse rule's resolution)
 
 A finished run leaves a record ``benchmarks/results/residual_runs/<task>-<algo>-<seed>.yml`` (committed; the
 ``residual-mined`` recipe's in ``residual_runs/residual-mined/``, its runs in ``logs/residual/residual-mined/``), so a
