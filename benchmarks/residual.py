@@ -302,7 +302,25 @@ def report() -> str:
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
-    return head + "\n".join(rows) + "\n" + physics_note() + mined_section() + best_section() + ablation()
+    return (head + "\n".join(rows) + "\n" + figure_links(_records()) + physics_note() + mined_section()
+            + best_section() + ablation())
+
+
+def _has_score_curve(record: dict[str, Any]) -> bool:
+    return "mean_score" in (record.get("curve") or {})
+
+
+def figure_links(records: list[dict[str, Any]]) -> str:
+    """The line naming each task's figures (:func:`figure`): the normalised score against the teacher where every
+    run kept it; else the mean return of every run, and the score of the runs that kept it (``_score``)."""
+    names = []
+    for task in sorted({r["task"] for r in records}):
+        rs = [r for r in records if r["task"] == task]
+        names.append(f"{RECIPE}_{task}.png")
+        if any(map(_has_score_curve, rs)) and not all(map(_has_score_curve, rs)):
+            names.append(f"{RECIPE}_{task}_score.png")
+    return ("\nFigures (periodic evaluations against the teacher's line; `_score`: the normalised score of the runs "
+            "that kept it, with the no-collapse band): " + ", ".join(f"[{n}]({n})" for n in names) + ".\n")
 
 
 #: coils mode's default sub-steps per control step when a record was written (records without the key: 4)
@@ -390,9 +408,11 @@ def figure(task: str, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -
     rs = [r for r in _records(recipe, callback) if r["task"] == task]
     if not rs:
         return None
-    scored = [r for r in rs if "mean_score" in (r.get("curve") or {})]
-    if scored:
+    scored = [r for r in rs if _has_score_curve(r)]
+    if len(scored) == len(rs):
         return _score_figure(task, scored, plt, recipe, callback)
+    if scored:  # runs recorded before the score curves stay in the return figure; the others get both
+        _score_figure(task, scored, plt, recipe, callback, "_score")
     fig, ax = plt.subplots(figsize=(7, 4))
     held = []
     for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
@@ -407,9 +427,10 @@ def figure(task: str, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -
 
 
 def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any, recipe: str = RECIPE,
-                  callback: int = CALLBACK_EPISODES) -> Path:
+                  callback: int = CALLBACK_EPISODES, suffix: str = "") -> Path:
     """The normalised score of each run's periodic evaluations against its teacher's on the same callback
-    episodes, with the no-collapse band (teacher - 0.02) after the first 10 % of the budget."""
+    episodes, with the no-collapse band (teacher - 0.02) after the first 10 % of the budget; saved with
+    ``suffix`` (and ``_callback-<n>`` for another count than the default) after the task's name."""
     fig, ax = plt.subplots(figsize=(7, 4))
     for r in sorted(rs, key=lambda r: (r["algo"], r["seed"])):
         curve = r["curve"]
@@ -421,7 +442,7 @@ def _score_figure(task: str, rs: list[dict[str, Any]], plt: Any, recipe: str = R
     ax.axvline(WARMUP, color="grey", lw=0.8, ls=":")
     return _save(fig, ax, task, f"normalised score, periodic evaluation ({callback} callback episodes)",
                  f"{recipe} recipe against its teacher (dotted; dashed: -0.02)", plt, recipe,
-                 "" if callback == CALLBACK_EPISODES else f"_callback-{callback}")
+                 suffix + ("" if callback == CALLBACK_EPISODES else f"_callback-{callback}"))
 
 
 def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any, recipe: str = RECIPE,

@@ -58,3 +58,28 @@ def test_a_run_measured_again_on_more_callback_episodes_is_kept_apart_and_report
                if line.startswith("| mixing-hier | ddpg | 1 |"))
     assert row.split(" | ")[3:8] == ["0.8520", "0.8520", "+0.015", "+0.070", "held"]
     assert bench.remeasured_section("residual") == ""
+
+
+def test_a_task_with_runs_before_and_after_the_score_curves_keeps_every_run_in_its_figures(
+        tmp_path: Path, monkeypatch) -> None:  # noqa: ANN001
+    """Runs recorded before the periodic evaluations kept the normalised score stay in the return figure
+    (residual_<task>.png); the ones with a score curve are drawn again against the no-collapse band in
+    residual_<task>_score.png. A task whose runs all have the score gets the score figure only."""
+    bench = _bench()
+    monkeypatch.setattr(bench, "RECORDS", tmp_path / "records")
+    monkeypatch.setattr(bench, "TABLE", tmp_path / "out" / "residual.md")
+    (tmp_path / "records").mkdir()
+    (tmp_path / "out").mkdir()
+    curve = {"timesteps": [5000, 30000], "mean_return": [-1.0, -0.9]}
+    for algo, extra in (("sac", {}), ("tqc", {"mean_score": [0.98, 0.97], "teacher_score": 0.98})):
+        rec = {"task": "shaping", "algo": algo, "seed": 0, "steps": 30000, "score": 0.97, "teacher": "gradient",
+               "teacher_score": 0.97, "classical": "gradient", "classical_score": 0.97, "wall_s": 60.0,
+               "curve": {**curve, **extra}}
+        (tmp_path / "records" / f"shaping-{algo}-0.yml").write_text(yaml.safe_dump(rec))
+    assert bench.figure("shaping") == tmp_path / "out" / "residual_shaping.png"
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["residual_shaping.png",
+                                                                    "residual_shaping_score.png"]
+    (tmp_path / "records" / "shaping-sac-0.yml").unlink()
+    (tmp_path / "out" / "residual_shaping_score.png").unlink()
+    bench.figure("shaping")
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["residual_shaping.png"]
