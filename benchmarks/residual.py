@@ -257,6 +257,23 @@ def mined_section() -> str:
 REMEASURED_EPISODES = 20
 
 
+#: first runs resumed from a checkpoint part-way (commit 5bd8730: the disk filled): a resumed run draws other
+#: numbers after the resume (SB3's checkpoints keep no random-number state: replay sampling, exploration noise and
+#: the envs' resets start new streams), so its rerun with more
+#: callback episodes is another training of the same seed, not the same one measured again
+RESUMED_FIRST_RUNS = {("residual-mined", "mixing-hier", "sac", 0), ("residual-mined", "mixing-hier", "sac", 1)}
+
+
+def reproduced(recipe: str, rerun: dict[str, Any], first: dict[str, Any] | None) -> str:
+    """Whether ``rerun`` (more callback episodes) reproduced ``first``'s training: its held-out score equal."""
+    if first is None:
+        return "-"
+    if rerun["score"] == first["score"]:
+        return "yes"
+    resumed = (recipe, first["task"], first["algo"], first["seed"]) in RESUMED_FIRST_RUNS
+    return "no (the first run was resumed)" if resumed else "**no**"
+
+
 def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
     """The runs of ``recipe`` trained again with ``callback`` episodes per periodic evaluation: each one's
     held-out score beside the first run's (equal where the training reproduced) and its worst periodic
@@ -267,25 +284,28 @@ def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
     first = {(r["task"], r["algo"], r["seed"]): r for r in _records(recipe)}
     figures = ", ".join(f"[{name}]({name})" for name in
                         (f"{recipe}_{task}_callback-{callback}.png" for task in sorted({r["task"] for r in again})))
-    rows = [f"\n### No collapse on {callback} callback episodes (the same training, measured again)\n",
+    rows = [f"\n### No collapse on {callback} callback episodes (each declared run trained again)\n",
             f"With {CALLBACK_EPISODES} scored episodes a periodic evaluation moves by about 0.05 when one episode "
             f"jams, more than the rule's {COLLAPSE_MARGIN} band, so the rule cannot be read at that resolution. "
             f"Each declared run was trained again with {callback} scored episodes per evaluation (the callback "
             f"seeds' first {CALLBACK_EPISODES} are the first run's), `benchmarks/residual.py --recipe {recipe} "
             f"--callback-episodes {callback} --run <task> <algo> <seed>`. The callback's policy is deterministic "
             "and its env its own, so the training draws the same numbers: the rerun's held-out score equals the "
-            f"first run's where it reproduced. Not shipped (the shipped agents are the first runs). "
+            "first run's where it reproduced. A first run resumed from a checkpoint part-way draws other numbers "
+            "after the resume, so its rerun is another training of the same seed, checked by the same rule. Not "
+            "shipped (the shipped agents are the first runs). "
             f"Figure: {figures}.\n",
             f"| task | algorithm | seed | held out (this run) | held out (first run) | worst periodic below the "
             f"teacher, {callback} episodes | the same, {CALLBACK_EPISODES} episodes (first run) | no collapse | "
-            "wall |", "|---|---|---:|---:|---:|---:|---:|---|---:|"]
+            "wall | reproduced |", "|---|---|---:|---:|---:|---:|---:|---|---:|---|"]
     for r in sorted(again, key=lambda r: (r["task"], r["algo"], r["seed"])):
         f = first.get((r["task"], r["algo"], r["seed"]))
         drop, old = worst_drop(r), worst_drop(f) if f else None
         verdict = "-" if drop is None else ("held" if drop <= COLLAPSE_MARGIN else "**fell**")
         rows.append(f"| {r['task']} | {r['algo']} | {r['seed']} | {r['score']:.4f} | "
                     f"{f['score'] if f else float('nan'):.4f} | {'-' if drop is None else f'{drop:+.3f}'} | "
-                    f"{'-' if old is None else f'{old:+.3f}'} | {verdict} | {r['wall_s'] / 60:.1f} min |")
+                    f"{'-' if old is None else f'{old:+.3f}'} | {verdict} | {r['wall_s'] / 60:.1f} min | "
+                    f"{reproduced(recipe, r, f)} |")
     return "\n".join(rows) + "\n"
 
 

@@ -83,3 +83,12 @@ def test_a_task_with_runs_before_and_after_the_score_curves_keeps_every_run_in_i
     (tmp_path / "out" / "residual_shaping_score.png").unlink()
     bench.figure("shaping")
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["residual_shaping.png"]
+
+
+def test_a_rerun_of_a_resumed_first_run_is_reported_as_another_training() -> None:
+    bench = _bench()
+    first = {"task": "mixing-hier", "algo": "sac", "seed": 1, "score": 0.8634}
+    assert bench.reproduced("residual-mined", {"score": 0.8634}, first) == "yes"
+    assert bench.reproduced("residual-mined", {"score": 0.87}, first) == "no (the first run was resumed)"
+    assert bench.reproduced("residual-mined", {"score": 0.87}, {**first, "algo": "ddpg"}) == "**no**"
+    assert bench.reproduced("residual-mined", {"score": 0.87}, None) == "-"
