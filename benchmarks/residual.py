@@ -311,7 +311,8 @@ def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
 
 def report() -> str:
     """The main table (recipe residual), the notes and the other recipe's rows."""
-    rows = _rows(_records())
+    records = _records()
+    rows = _rows(records)
     head = (f"# Residual RL against its teacher (issue 29)\n\nRecipe `{RECIPE}` (zoo_configs/recipes/{RECIPE}/), "
             f"{STEPS:,} env steps per run (decisions on the hierarchy; 20,000 on shaping-hier and "
             "shaping-hier-real, for time), the actor held at the teacher for the first 10,000. Each final model "
@@ -322,7 +323,7 @@ def report() -> str:
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
-    return (head + "\n".join(rows) + "\n" + figure_links(_records()) + physics_note() + mined_section()
+    return (head + "\n".join(rows) + "\n" + figure_links(records) + physics_note() + mined_section()
             + best_section() + ablation())
 
 
@@ -417,9 +418,11 @@ def ablation() -> str:
 
 
 def figure(task: str, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> Path | None:
-    """``benchmarks/results/residual_<task>.png``: each recorded run's periodic evaluation (mean return of its
-    callback episodes) against the teacher's line, the mean of the evaluations while the actor was held at a
-    zero residual (the teacher exactly, the recipe's warm-up)."""
+    """``benchmarks/results/<recipe>_<task>.png``: where every recorded run kept the normalised score of its
+    periodic evaluations, that score against the teacher's (:func:`_score_figure`); else each run's periodic
+    evaluation (mean return of its callback episodes) against the teacher's line, the mean of the evaluations
+    while the actor was held at a zero residual (the teacher exactly, the recipe's warm-up), and the runs that
+    kept the score drawn again in ``<recipe>_<task>_score.png``."""
     import matplotlib
 
     matplotlib.use("Agg")
