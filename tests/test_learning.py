@@ -424,6 +424,32 @@ def test_fastest_to_target_names_the_quickest_result_whose_seeds_all_met_it() ->
     assert fastest_text([Result(row=score.row, algo="sac", n_seeds=3, budget=100)]) == "not run"
 
 
+def test_the_fastest_cell_falls_back_to_a_stricter_target_of_the_same_kind_and_says_so() -> None:
+    """Where no result with the task's own target is timed, the cell times the results of a stricter target of the
+    same kind (a result meeting it meets the task's too) and names that target; a laxer target, another kind or
+    a median-error condition is never used."""
+    from tasks.learning.matrix import Row
+    from tasks.learning.report import Result, fastest_cell, stricter_target
+
+    def result(threshold: float, to_target: list[float | None], kind: str = "score") -> Result:
+        return Result(Row("s", "shaping", "residual", "label", kind, threshold, every_seed=True), "crossq", 3, 100,
+                      values=[0.98] * 3, errors=[np.nan] * 3, seeds=[0, 1, 2], walls=[600.0] * 3,
+                      to_target=to_target)
+
+    own = result(0.85, [None] * 3)
+    strict = result(0.97, [100.0, 110.0, 120.0])
+    assert stricter_target(strict.row, own.row) and not stricter_target(own.row, strict.row)
+    assert not stricter_target(result(0.97, [1.0] * 3, kind="success").row, own.row)
+    assert not stricter_target(Row("p", "position", "scratch", "label", "success", 0.99, max_median_error=0.002),
+                               Row("q", "position", "scratch", "label", "success", 0.95))
+    assert fastest_cell([own], [strict]) == ("CrossQ residual 1.8 min, 3/3 seeds (to normalised score >= 0.97 over "
+                                             "every seed, stricter than the task's)")
+    assert fastest_cell([own], [result(0.97, [None] * 3)]) == "not timed (no score curve)"
+    assert fastest_cell([own], []) == "not timed (no score curve)"
+    timed_own = result(0.85, [300.0] * 3)
+    assert fastest_cell([timed_own], [strict]) == "CrossQ residual 5.0 min, 3/3 seeds"
+
+
 def test_a_residual_record_is_timed_to_a_score_target_from_its_score_curve(tmp_path: Path) -> None:
     """A residual run's record (benchmarks/residual.py) keeps its periodic evaluations' mean normalised score;
     the learning table times a score target at the first that reaches it, the run's wall time taken as linear in

@@ -289,6 +289,31 @@ def summary_cells(results: list[Result], task_target: str) -> str:
     return "<br>".join(summary_cell(r, task_target) for r in done) if done else "not run"
 
 
+def stricter_target(row: Row, task_row: Row) -> bool:
+    """Whether ``row``'s target is of ``task_row``'s kind (success rate or score, where higher is stricter) with a
+    higher threshold and no other condition, so a result meeting it meets the task's too."""
+    return (row.kind == task_row.kind and row.kind in ("success", "score") and row.threshold > task_row.threshold
+            and row.max_median_error is None and task_row.max_median_error is None)
+
+
+def fastest_cell(results: list[Result], stricter: list[Result]) -> str:
+    """:func:`fastest_text` of the results with the task's own target; where none of them is timed, that of the
+    first target (in row order) among the stricter ones of the same kind whose results are timed, said as timed to
+    it (an upper bound on the time to the task's): ``CrossQ residual 1.8 min, 3/3 seeds (to normalised score >=
+    0.97 over every seed, stricter than the task's)``."""
+    own = fastest_text(results)
+    if own not in ("not timed (no score curve)", "none"):
+        return own
+    by_target: dict[str, list[Result]] = {}
+    for r in stricter:
+        by_target.setdefault(r.row.target_text(), []).append(r)
+    for target, group in by_target.items():
+        other = fastest_text(group)
+        if other not in ("not run", "none") and not other.startswith("not timed"):
+            return f"{other} (to {target}, stricter than the task's)"
+    return own
+
+
 def fastest_text(results: list[Result]) -> str:
     """The learning table's "fastest to target" cell (issue 31): of the (recipe, algorithm) results of one task
     that meet their target with every seed done reaching it in the periodic evaluations, the one with the least
@@ -354,7 +379,9 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
         main: dict[str, list[Result]] = {}
         main_ref: dict[str, str] = {}
         task_results: list[Result] = []
-        first_target = next((r.target_text() for r in task_rows if not r.variant), task_rows[0].target_text())
+        stricter: list[Result] = []  # results of rows with a stricter target of the same kind (timed to theirs)
+        first_row = next((r for r in task_rows if not r.variant), task_rows[0])
+        first_target = first_row.target_text()
         for row in task_rows:
             ref = reference(row, results, episodes, first_seed)
             ref_text = reference_text(row, ref)
@@ -366,6 +393,8 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
                 row_results.append(res)
                 if row.target_text() == first_target:
                     task_results.append(res)
+                elif stricter_target(row, first_row):
+                    stricter.append(res)
                 if res.curves and (row.recipe, algo) not in curves:
                     curves[(row.recipe, algo)] = res.curves
                     labels[(row.recipe, algo)] = res.policy
@@ -386,7 +415,7 @@ def write_report(rows: list[Row], algos: list[str] | None, n_seeds: int | None, 
         teacher = next(iter(main_ref.values()), "-")
         cells = [summary_cells(main[r], first_target) if r in main else "" for r in recipes]
         summary_lines.append(f"| [{task}]({name}/{task}.md) | {first_target} | {teacher} | "
-                             f"{fastest_text(task_results)} | " + " | ".join(cells) + " |")
+                             f"{fastest_cell(task_results, stricter)} | " + " | ".join(cells) + " |")
     head = ["# Learning benchmark\n",
             f"The matrix of `benchmarks/learning_matrix.yml`: each task (row) learned with each recipe (column), each "
             f"algorithm over its seeds, final models scored by the evaluation harness on {episodes} held-out episodes "
