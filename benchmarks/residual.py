@@ -306,6 +306,10 @@ def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
                     f"{f['score'] if f else float('nan'):.4f} | {'-' if drop is None else f'{drop:+.3f}'} | "
                     f"{'-' if old is None else f'{old:+.3f}'} | {verdict} | {r['wall_s'] / 60:.1f} min | "
                     f"{reproduced(recipe, r, f)} |")
+    drops = [d for d in map(worst_drop, again) if d is not None]
+    held = sum(d <= COLLAPSE_MARGIN for d in drops)
+    rows.append(f"\nOn {callback} episodes per evaluation {held} of {len(drops)} reruns hold the no-collapse rule "
+                f"(worst {max(drops):+.3f} below the teacher).\n" if drops else "")
     return "\n".join(rows) + "\n"
 
 
