@@ -327,7 +327,8 @@ def report() -> str:
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
-    return (head + "\n".join(rows) + "\n" + figure_links(records) + physics_note() + mined_section()
+    return (head + "\n".join(rows) + "\n" + figure_links(records) + remeasured_section(RECIPE) + physics_note()
+            + mined_section()
             + best_section() + ablation())
 
 
