@@ -265,10 +265,12 @@ RESUMED_FIRST_RUNS = {("residual-mined", "mixing-hier", "sac", 0), ("residual-mi
 
 
 def reproduced(recipe: str, rerun: dict[str, Any], first: dict[str, Any] | None) -> str:
-    """Whether ``rerun`` (more callback episodes) reproduced ``first``'s training: its held-out score equal."""
+    """Whether ``rerun`` (more callback episodes) reproduced ``first``'s training: its held-out score equal, to the
+    decimals ``first`` was recorded with (older records kept 3)."""
     if first is None:
         return "-"
-    if rerun["score"] == first["score"]:
+    decimals = len(repr(float(first["score"])).partition(".")[2])
+    if round(float(rerun["score"]), decimals) == first["score"]:
         return "yes"
     resumed = (recipe, first["task"], first["algo"], first["seed"]) in RESUMED_FIRST_RUNS
     return "no (the first run was resumed)" if resumed else "**no**"

@@ -92,3 +92,6 @@ def test_a_rerun_of_a_resumed_first_run_is_reported_as_another_training() -> Non
     assert bench.reproduced("residual-mined", {"score": 0.87}, first) == "no (the first run was resumed)"
     assert bench.reproduced("residual-mined", {"score": 0.87}, {**first, "algo": "ddpg"}) == "**no**"
     assert bench.reproduced("residual-mined", {"score": 0.87}, None) == "-"
+    older = {"task": "shaping", "algo": "sac", "seed": 0, "score": 0.976}  # a record of 3 decimals
+    assert bench.reproduced("residual", {"score": 0.9762}, older) == "yes"
+    assert bench.reproduced("residual", {"score": 0.9768}, older) == "**no**"
