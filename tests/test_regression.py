@@ -11,7 +11,8 @@ trajectory, so a value that passes through zero does not demand an impossible re
 - float64 entries (SI units: metres, m/s, newtons, rewards): ``RTOL_64 = 1e-8``. Measured (2026-12-17, an x86
   CPU other than the recording's): this machine against the fixture, at most 0.003 of the tolerance; every
   constant one ulp larger, at most 0.003 (float32 obs 0.13); a 1e-6 relative change of the constants, 230x the
-  tolerance and more in every perturbed case (``test_tolerance_catches_a_real_change``).
+  tolerance and more in every perturbed case (``test_tolerance_catches_a_real_change``). Other compilations
+  of the same code (2026-12-23, ``tests/tolerance.py``, which holds the constants): at most 0.18 of it.
 - float32 observations: four float32 ulps of scale (``RTOL_32 = 4 * 2**-23``), the resolution they are stored at.
 
 The horizon is ``STEPS`` control steps, shorter for the polygon case (``Case.steps``): with a triangle among the
@@ -44,6 +45,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import pytest
+from tolerance import ATOL, RTOL_32, RTOL_64  # the tests' one tolerance for rounding (tests/tolerance.py)
 
 import magman_env
 from magman_env.control import BrownianController, ForceToCurrent, GradientFlowController, PIDController
@@ -53,9 +55,6 @@ from magman_env.wrappers import HistoryStack, MeasurementNoise, StartCurriculum,
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data" / "trajectories.npz"
 STEPS = 30
-RTOL_64 = 1e-8
-RTOL_32 = 4.0 * 2.0**-23
-ATOL = 1e-15  # absolute floor, in the entry's SI unit, for entries that are zero throughout
 INFO_ARRAYS = ("true_positions", "true_velocities", "true_angles", "coil_forces", "active")
 INFO_SCALARS = ("time", "is_success")
 

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 import pytest
 from conftest import make
+from tolerance import assert_same
 
 from magman_env.engines import rigid
 from magman_env.physics import kernels
@@ -96,8 +97,9 @@ TOUCHING = {"starting_positions": np.array([[0.05, 0.1], [0.1, 0.04]]),
 def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], options: dict[str, Any] | None,
                                                   monkeypatch: pytest.MonkeyPatch) -> None:
     """compiled.substeps (pymunk's C functions called from compiled code) gives the per-sub-step loop's
-    trajectory exactly: every control step after the first (whose Space.step checks the new bodies) is one
-    call, and the polygons' pre_solve callbacks (here the Python ones) run from within it."""
+    trajectory (to rounding, tests/tolerance.py; bit for bit on the machine it was written on): every control
+    step after the first (whose Space.step checks the new bodies) is one call, and the polygons' pre_solve
+    callbacks (here the Python ones) run from within it."""
     monkeypatch.setattr(rigid, "C_PRE_SOLVE", False)
     steps = 60
     fired = {"one call": 0, "python": 0}
@@ -120,7 +122,7 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
         loop = _track(env, steps, fallback=False, options=options, after_reset=_use(counted, True))
         assert counted.calls == steps - 1  # none in the Python loop
     assert np.abs(one_call[-1] - one_call[0]).max() > 1e-3
-    np.testing.assert_array_equal(one_call, loop)
+    assert_same(one_call, loop, "one call against the loop")  # bit-equal here; the same code inlined elsewhere
     in_one_call = sum(from_one_call.values())
     assert sum(fired.values()) - in_one_call == in_one_call  # the same contacts in the Python loop
     if "triangle" in kwargs.get("objects", ()):
@@ -131,9 +133,9 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
 
 def test_compiled_pre_solve_matches_the_python_callbacks(monkeypatch: pytest.MonkeyPatch) -> None:
     """The compiled pre-solve callbacks (callbacks.restitution_pre_solve) give the Python callbacks' trajectory
-    exactly, with a ball and a triangle bouncing into each other and the triangle into a wall; pymunk calls no
-    Python handler while they are installed (both handlers fire without them); each one's restitution moves
-    the bodies; a world of balls alone keeps the Python ones (they never fire there)."""
+    (to rounding, tests/tolerance.py), with a ball and a triangle bouncing into each other and the triangle into
+    a wall; pymunk calls no Python handler while they are installed (both handlers fire without them); each one's
+    restitution moves the bodies; a world of balls alone keeps the Python ones (they never fire there)."""
     names = {"_higher_restitution": (rigid.BALL_TYPE, rigid.POLYGON_TYPE),
              "_polygon_against_wall": (rigid.POLYGON_TYPE, rigid.WALL_TYPE)}
     calls = dict.fromkeys(names, 0)
@@ -157,7 +159,7 @@ def test_compiled_pre_solve_matches_the_python_callbacks(monkeypatch: pytest.Mon
         assert env.unwrapped.engine._c_pre_solve is None and min(calls.values()) >= 3  # both pairs touched
         assert make(simulation_mode="coils", n_objects=2).unwrapped.engine._c_pre_solve is None
     assert np.abs(compiled[-1] - compiled[0]).max() > 1e-3
-    np.testing.assert_array_equal(compiled, python)
+    assert_same(compiled, python, "compiled against Python callbacks")  # bit-equal on this machine
     # each compiled callback's value reaches the contacts: changing either one moves the bodies elsewhere
     monkeypatch.setattr(rigid, "C_PRE_SOLVE", True)
     for pair in names.values():

@@ -11,6 +11,7 @@ import numpy as np
 import pymunk
 import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
+from tolerance import assert_same
 
 import magman_env  # noqa: F401  (registers the ids)
 from magman_env.engines import rigid
@@ -31,9 +32,7 @@ def _difference(a: Any, b: Any, where: str) -> float:
     if a.dtype == object:  # final_obs: the ended worlds' arrays, None elsewhere
         for x, y in zip(a, b, strict=True):
             assert (x is None) == (y is None), where
-            if x is not None:
-                assert np.array_equal(x, y), where
-        return 0.0
+        return max([_difference(x, y, where) for x, y in zip(a, b, strict=True) if x is not None] or [0.0])
     if a.dtype == bool or b.dtype == bool:
         assert np.array_equal(a, b), where
         return 0.0
@@ -283,13 +282,14 @@ def _batched_and_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> tuple
 
 
 def _same_steps(batched: Any, dummy: Any, steps: int, seed: int) -> None:
-    """``steps`` random actions on both: the same observations, rewards and dones."""
+    """``steps`` random actions on both: the same observations and rewards (to rounding, tests/tolerance.py)
+    and dones."""
     rng = np.random.default_rng(seed)
     for _ in range(steps):
         actions = rng.uniform(-1.0, 1.0, size=(3, *batched.action_space.shape)).astype(np.float32)
         got, expected = batched.step(actions), dummy.step(actions)
-        for x, y in zip(got[:3], expected[:3], strict=True):
-            assert np.array_equal(x, y)
+        for x, y, what in zip(got[:3], expected[:3], ("obs", "rewards", "dones"), strict=True):
+            assert_same(x, y, what)
 
 
 def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -302,15 +302,16 @@ def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.Monke
     for _ in range(45):
         actions = rng.uniform(-1.0, 1.0, size=(3, *batched.action_space.shape)).astype(np.float32)
         got, expected = batched.step(actions), dummy.step(actions)
-        for x, y in zip(got[:3], expected[:3], strict=True):
-            assert np.array_equal(x, y)
+        for x, y, what in zip(got[:3], expected[:3], ("obs", "rewards", "dones"), strict=True):
+            assert_same(x, y, what)
         for a, b in zip(got[3], expected[3], strict=True):
             assert (a["is_success"], a["TimeLimit.truncated"]) == (b["is_success"], b["TimeLimit.truncated"])
             assert ("episode" in a) == ("episode" in b)
             if "episode" in b:
                 episodes += 1
-                assert (a["episode"]["r"], a["episode"]["l"]) == (b["episode"]["r"], b["episode"]["l"])
-                assert np.array_equal(a["terminal_observation"], b["terminal_observation"])
+                assert a["episode"]["l"] == b["episode"]["l"]
+                assert_same(a["episode"]["r"], b["episode"]["r"], "episode return")
+                assert_same(a["terminal_observation"], b["terminal_observation"], "terminal observation")
     assert episodes == 6
     batched.close()
     dummy.close()
@@ -319,8 +320,11 @@ def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.Monke
         theirs = (tmp_path / "dummy" / f"{rank}.monitor.csv").read_text().splitlines()
         assert ours[0].startswith('#{"t_start": ') and '"env_id": "MagMan/Position-v0"' in ours[0]
         assert ours[1] == theirs[1] == "r,l,t,is_success"
-        assert [row.split(",")[:2] + row.split(",")[3:] for row in ours[2:]] == \
-               [row.split(",")[:2] + row.split(",")[3:] for row in theirs[2:]]
+        mine, want = ([row.split(",") for row in rows[2:]] for rows in (ours, theirs))
+        assert [row[1:2] + row[3:] for row in mine] == [row[1:2] + row[3:] for row in want]  # l, is_success
+        # r: the monitor keeps 6 decimals, so rounding may move the last one
+        np.testing.assert_allclose([float(row[0]) for row in mine], [float(row[0]) for row in want], rtol=0,
+                                   atol=1.5e-6)
 
 
 def test_set_options_then_reset_matches_dummy(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
