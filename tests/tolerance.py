@@ -20,6 +20,13 @@ passes through zero does not demand an impossible relative accuracy).
 - float32 (observations): :data:`RTOL_32`, four float32 ulps of scale, the resolution they are stored at.
 
 Flags, counts and other integers must be equal.
+
+To run the suite as a machine that rounds differently would (numba for a generic x86-64 CPU, numpy without its
+AVX2 kernels; about twice the time, the kernels compiled again into their own cache)::
+
+    NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR=/tmp/numba-generic NPY_DISABLE_CPU_FEATURES=X86_V3 make test
+
+2026-12-23: 1,265 passed, 2 skipped (24 min beside two training runs).
 """
 
 from __future__ import annotations
