@@ -289,3 +289,28 @@ def test_make_train_takes_the_demo_share_layer_norm_and_decay(tmp_path) -> None:
     assert model.policy.critic_layer_norm and model.policy.teacher_pull == 1.0
     assert model.replay_buffer_class is TeacherMixReplayBuffer
     assert model.replay_buffer_kwargs == {"demo_transitions": 30, "demo_fraction": 0.5}
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_periodic_evaluations_leave_the_training_as_it_is(algo: str, tmp_path) -> None:  # noqa: ANN001
+    """A run trained with 1 or 3 episodes per periodic evaluation (and none) ends at the same weights, bit for bit
+    (the same code twice): the evaluations draw from their own env and a deterministic policy, nothing of the
+    training's random state (benchmarks/residual.py --callback-episodes relies on it)."""
+    import torch as th
+    from stable_baselines3 import DDPG, SAC
+
+    from tasks.training.run_folder import RunFolder
+    from tasks.training.train import train
+
+    hyper = {"n_timesteps": 80, "learning_starts": 20, "batch_size": 16, "buffer_size": 1000,
+             "policy_kwargs": "dict(net_arch=[16, 16])"}
+    weights = []
+    for episodes, freq in ((1, 20), (3, 20), (1, 1000)):
+        path = train("mixing-nodyn", algo, seed=3, log_dir=tmp_path / f"{episodes}-{freq}", eval_freq=freq,
+                     eval_episodes=episodes, progress_bar=False, rerun=False, checkpoint_freq=0, threads=1,
+                     hyper_overrides=hyper, recipe="residual", env_overrides={"max_episode_steps": 10})
+        model = (SAC if algo == "sac" else DDPG).load(RunFolder.open(path).model, device="cpu")
+        weights.append(th.cat([p.detach().reshape(-1) for p in model.policy.parameters()]))
+    assert weights[0].abs().sum() > 0
+    for other in weights[1:]:
+        assert th.equal(weights[0], other)
