@@ -294,7 +294,11 @@ def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
             f"--callback-episodes {callback} --run <task> <algo> <seed>`. The callback's policy is deterministic "
             "and its env its own, so the training draws the same numbers: the rerun's held-out score equals the "
             "first run's where it reproduced. A first run resumed from a checkpoint part-way draws other numbers "
-            "after the resume, so its rerun is another training of the same seed, checked by the same rule. Not "
+            "after the resume, so its rerun is another training of the same seed, checked by the same rule. That "
+            "the callback's episode count leaves the training as it is, bit for bit, is tested (tests/"
+            "test_residual.py::test_periodic_evaluations_leave_the_training_as_it_is, SAC and DDPG); so a rerun "
+            "marked **no** whose first run was not resumed differs because its first run was trained on older "
+            "code, and what in between moved its numbers is not known. Not "
             "shipped (the shipped agents are the first runs). "
             f"Figure: {figures}.\n",
             f"| task | algorithm | seed | held out (this run) | held out (first run) | worst periodic below the "
