@@ -266,9 +266,14 @@ RESUMED_FIRST_RUNS = {("residual-mined", "mixing-hier", "sac", 0), ("residual-mi
 
 def reproduced(recipe: str, rerun: dict[str, Any], first: dict[str, Any] | None) -> str:
     """Whether ``rerun`` (more callback episodes) reproduced ``first``'s training: its held-out score equal, to the
-    decimals ``first`` was recorded with (older records kept 3)."""
+    decimals ``first`` was recorded with (older records kept 3); not asked where the two ran coils mode at other
+    sub-steps per control step."""
     if first is None:
         return "-"
+    if _coils_dynamics(first["task"]):
+        then, now = (int(r.get("coils_substeps", OLD_COILS_SUBSTEPS)) for r in (first, rerun))
+        if then != now:  # other physics: a new training, not the first one measured again
+            return f"no (first run at {then} sub-steps, this one at {now})"
     decimals = len(repr(float(first["score"])).partition(".")[2])
     if round(float(rerun["score"]), decimals) == first["score"]:
         return "yes"

@@ -95,3 +95,8 @@ def test_a_rerun_of_a_resumed_first_run_is_reported_as_another_training() -> Non
     older = {"task": "shaping", "algo": "sac", "seed": 0, "score": 0.976}  # a record of 3 decimals
     assert bench.reproduced("residual", {"score": 0.9762}, older) == "yes"
     assert bench.reproduced("residual", {"score": 0.9768}, older) == "**no**"
+    at_4 = {"task": "shaping-hier-real", "algo": "ddpg", "seed": 2, "score": 0.9972}  # before the key: 4 sub-steps
+    assert bench.reproduced("residual", {"score": 0.9978, "coils_substeps": 16}, at_4) == \
+        "no (first run at 4 sub-steps, this one at 16)"
+    assert bench.reproduced("residual", {"score": 0.9972, "coils_substeps": 4}, at_4) == "yes"
+    assert bench.reproduced("residual", {"score": 0.9768, "coils_substeps": 16}, older) == "**no**"  # forces mode
