@@ -45,7 +45,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import pytest
-from tolerance import ATOL, RTOL_32, RTOL_64  # the tests' one tolerance for rounding (tests/tolerance.py)
+from tolerance import RTOL_64, difference  # the tests' one tolerance for rounding (tests/tolerance.py)
 
 import magman_env
 from magman_env.control import BrownianController, ForceToCurrent, GradientFlowController, PIDController
@@ -193,15 +193,9 @@ def mismatches(name: str, got: dict[str, np.ndarray], want: dict[str, np.ndarray
                 out.append(f"{name}: {key} differs at {np.argwhere(new != old)[:3].tolist()}")
         elif not np.array_equal(np.isnan(new), np.isnan(old)):
             out.append(f"{name}: {key} has NaN where the recording has none (or the reverse)")
-        else:
-            rtol = RTOL_32 if old.dtype == np.float32 else RTOL_64
-            finite = ~np.isnan(old)
-            scale = float(np.abs(old[finite]).max()) if finite.any() else 0.0
-            err = float(np.abs(new[finite].astype(np.float64) - old[finite].astype(np.float64)).max()) \
-                if finite.any() else 0.0
-            if err > rtol * scale + ATOL:
-                out.append(f"{name}: {key} off by {err:.3g} ({err / max(scale, 1e-300):.2g} of its scale "
-                           f"{scale:.3g}; tolerance {rtol:.1g})")
+        elif (share := difference(new, old)) > 1.0:
+            out.append(f"{name}: {key} off by {share:.3g} of the tolerance (float64 {RTOL_64:g} of its scale, "
+                       "float32 4 ulps)")
     new_keys = {k for k in got if not k.startswith("terms/")} - set(want)
     if new_keys:
         out.append(f"{name}: unrecorded entries {sorted(new_keys)}")

@@ -48,13 +48,13 @@ def difference(got: Any, want: Any) -> float:
         return float("inf")
     if old.dtype.kind != "f" and new.dtype.kind != "f":
         return 0.0 if np.array_equal(new, old) else float("inf")
+    rtol = RTOL_32 if np.float32 in (old.dtype, new.dtype) else RTOL_64
     new, old = new.astype(np.float64), old.astype(np.float64)
     nan = np.isnan(old)
     if not np.array_equal(np.isnan(new), nan):
         return float("inf")
     if nan.all():
         return 0.0
-    rtol = RTOL_32 if np.asarray(want).dtype == np.float32 or np.asarray(got).dtype == np.float32 else RTOL_64
     scale = float(np.abs(old[~nan]).max())
     return float(np.abs(new[~nan] - old[~nan]).max()) / (rtol * scale + ATOL)
 
