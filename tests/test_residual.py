@@ -268,6 +268,47 @@ def test_teacher_pull_decays_to_zero_on_the_run_steps() -> None:
             TeacherPullDecay(**bad)
 
 
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_actor_ramp_scales_the_actor_step_and_restores_the_rate(algo: str) -> None:
+    """``ActorWarmup(ramp=...)``: after the warm-up, one step of the actor's optimiser moves its weights by the
+    ramp's share of a full step (Adam's first step moves each weight by about lr), the critics' by a full one,
+    and the rate SB3 set is back after the step."""
+    import torch as th
+    from stable_baselines3 import DDPG, SAC
+
+    from tasks.training.callbacks import ActorWarmup
+
+    env = _short("shaping")
+    model = (SAC if algo == "sac" else DDPG)("MlpPolicy", env, learning_rate=1e-3, buffer_size=100, seed=0,
+                                            policy_kwargs={"net_arch": [8]})
+    warm = ActorWarmup(steps=100, ramp=400)
+    assert [warm.lr_factor(t) for t in (0, 99, 100, 200, 500, 10**6)] == [0.0, 0.0, 0.0, 0.25, 1.0, 1.0]
+    assert ActorWarmup(steps=100).lr_factor(100) == 1.0
+    warm.init_callback(model)
+    warm.on_training_start(locals(), globals())
+
+    def step_size(optimizer: th.optim.Optimizer, params: list[th.nn.Parameter]) -> float:
+        optimizer.state.clear()
+        before = [p.detach().clone() for p in params]
+        for p in params:
+            p.grad = th.ones_like(p)
+        optimizer.step()
+        return float(max((p.detach() - b).abs().max() for p, b in zip(params, before, strict=True)))
+
+    actor, critic = model.policy.actor, model.policy.critic
+    for done, share in ((200, 0.25), (300, 0.5), (50, 0.0), (1000, 1.0)):
+        model.num_timesteps = done
+        assert step_size(actor.optimizer, list(actor.parameters())) == pytest.approx(1e-3 * share, rel=1e-3)
+        assert actor.optimizer.param_groups[0]["lr"] == 1e-3
+    assert step_size(critic.optimizer, list(critic.parameters())) == pytest.approx(1e-3, rel=1e-3)
+    warm.on_training_end()
+    model.num_timesteps = 200
+    assert step_size(actor.optimizer, list(actor.parameters())) == pytest.approx(1e-3, rel=1e-3)
+    for bad in ({"steps": -1}, {"steps": 10, "ramp": -5}, {"steps": 10, "ramp": 2.5}):
+        with pytest.raises(ValueError, match="ActorWarmup"):
+            ActorWarmup(**bad)
+
+
 def test_make_train_takes_the_demo_share_layer_norm_and_decay(tmp_path) -> None:  # noqa: ANN001
     """The three parts as zoo keys of the residual recipe, through make train's path (smoke budget)."""
     from stable_baselines3 import SAC

@@ -171,12 +171,28 @@ class ActorWarmup(BaseCallback):
     the actor (and DDPG's target actor) is put back to its weights at the start of training before every
     rollout, so the data are collected and the critics learn the value of the trained policy, on the new env,
     before the actor follows them. After it the actor's optimiser starts afresh (its moments were taken on
-    gradients that were thrown away). SAC's entropy coefficient trains throughout."""
+    gradients that were thrown away). SAC's entropy coefficient trains throughout.
 
-    def __init__(self, steps: int) -> None:
+    ``ramp`` (env steps, default 0: released at once): a slow release. After the warm-up the actor's learning
+    rate rises linearly from 0 to its schedule's value over ``ramp`` env steps (:meth:`lr_factor`; the factor
+    is applied around each step of the actor's optimiser, after SB3 has set the schedule's rate, and taken off
+    after it). It follows the run's step count, so a resumed run continues it."""
+
+    def __init__(self, steps: int, ramp: int = 0) -> None:
         super().__init__()
-        self.steps = int(steps)
+        for name, value in (("steps", steps), ("ramp", ramp)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise ValueError(f"ActorWarmup {name} must be an integer >= 0, got {value!r}")
+        self.steps, self.ramp = steps, ramp
         self.frozen = True
+        self._hooks: list[Any] = []
+
+    def lr_factor(self, num_timesteps: int) -> float:
+        """The share of the actor's learning rate after ``num_timesteps`` env steps: 0 inside the warm-up (whose
+        actor updates are thrown away), then rising linearly to 1 over ``ramp`` steps (1 at once without)."""
+        if num_timesteps < self.steps:
+            return 0.0
+        return 1.0 if self.ramp == 0 else min(1.0, (num_timesteps - self.steps) / self.ramp)
 
     def _on_training_start(self) -> None:
         import copy
@@ -185,6 +201,23 @@ class ActorWarmup(BaseCallback):
         self._nets = [net for net in (policy.actor, getattr(policy, "actor_target", None)) if net is not None]
         self._saved = [copy.deepcopy(net.state_dict()) for net in self._nets]
         self.frozen = self.num_timesteps < self.steps
+        if self.ramp:
+            self._ramp_optimizer(policy.actor.optimizer)
+
+    def _ramp_optimizer(self, optimizer: Any) -> None:
+        rates: list[float] = []
+
+        def scale(opt: Any, args: Any, kwargs: Any) -> None:
+            rates[:] = [group["lr"] for group in opt.param_groups]
+            factor = self.lr_factor(self.model.num_timesteps)
+            for group in opt.param_groups:
+                group["lr"] = group["lr"] * factor
+
+        def restore(opt: Any, args: Any, kwargs: Any) -> None:
+            for group, rate in zip(opt.param_groups, rates, strict=True):
+                group["lr"] = rate
+
+        self._hooks = [optimizer.register_step_pre_hook(scale), optimizer.register_step_post_hook(restore)]
 
     def _on_rollout_start(self) -> None:
         if not self.frozen:
@@ -200,6 +233,9 @@ class ActorWarmup(BaseCallback):
         if self.frozen:
             for net, state in zip(self._nets, self._saved, strict=True):
                 net.load_state_dict(state)
+        for hook in self._hooks:
+            hook.remove()
+        self._hooks = []
 
     def _on_step(self) -> bool:
         return True
