@@ -340,7 +340,7 @@ def report() -> str:
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
     return (head + "\n".join(rows) + "\n" + figure_links(records) + remeasured_section(RECIPE) + physics_note()
             + mined_section()
-            + best_section() + ablation())
+            + best_section() + ablation() + release_pilots())
 
 
 def _has_score_curve(record: dict[str, Any]) -> bool:
@@ -430,6 +430,39 @@ def ablation() -> str:
         drop = (after.min() - before.mean()) / abs(before.mean())
         rows.append(f"| {r['run']} | {r['task']} | {r['algo']} | {r['variant']} | {before.mean():,.0f} | "
                     f"{after.min():,.0f} | {'fell ' + format(-drop, '.0%') if drop < -0.05 else 'held'} |")
+    return "\n".join(rows) + "\n"
+
+
+#: pilots against the dip after the actor's release (normalised score of each periodic evaluation minus the
+#: teacher's on the same 20 callback episodes)
+RELEASE_PILOTS = TABLE.parent / "residual_release_pilots.yml"
+
+
+def release_pilots() -> str:
+    """The pilots of ``residual_release_pilots.yml`` (seeds 2000+): each variant's periodic score minus its
+    teacher's on the run's 20 callback episodes, after the warm-up."""
+    if not RELEASE_PILOTS.exists():
+        return ""
+    runs = load_file(RELEASE_PILOTS)
+    rows = ["", "## Pilots against the dip after the actor's release (seeds 2000+, 20 callback episodes)", "",
+            "Each run's periodic normalised score minus its teacher's on the same 20 callback episodes (seeds 40000 + "
+            "seed ...), after the warm-up's end (before it the agent is the teacher: 0.000). The dip: where the "
+            "teacher plays its callback episodes near perfectly (as on the declared seeds, 0.995), every declared "
+            "shaping-hier-real run ends below it. Pilot seeds 2018 and 2042 were chosen for callback episodes the "
+            "teacher plays as well (0.994: one mildly bad episode in 20, as the declared seeds'); 2000 and 2001 "
+            "hold two episodes it jams (0.962).", "",
+            "| task | algorithm | seed | teacher, callback episodes | variant | minus the teacher after the warm-up "
+            "(env steps: value) | worst | wall |", "|---|---|---:|---:|---|---|---:|---:|"]
+    for r in sorted(runs, key=lambda r: (r["task"], r["algo"], r["seed"], r["run"] != f"base{r['seed']}",
+                                         r["variant"])):
+        t, d = np.asarray(r["timesteps"]), np.asarray(r["minus_teacher"])
+        after = [(int(x), float(v)) for x, v in zip(t, d, strict=True) if x > WARMUP]
+        curve = ", ".join(f"{x // 1000}k: {v:+.3f}" for x, v in after)
+        rows.append(f"| {r['task']} | {r['algo']} | {r['seed']} | {r['teacher']:.3f} | {r['variant']} | {curve} | "
+                    f"{min(v for _, v in after):+.3f} | {r['wall_s'] / 60:.1f} min |")
+    rows += ["", "Neither lever removes the dip where the teacher plays near perfectly: a pull of 30 ends where the "
+             "recipe's 10 ends, and the slow release (`ActorWarmup: {steps: 10000, ramp: 10000}`) no higher. Both "
+             "stay out of the recipe. Where the teacher jams (2000, 2001) every variant climbs above it."]
     return "\n".join(rows) + "\n"
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -100,3 +101,28 @@ def test_a_rerun_of_a_resumed_first_run_is_reported_as_another_training() -> Non
         "no (first run at 4 sub-steps, this one at 16)"
     assert bench.reproduced("residual", {"score": 0.9972, "coils_substeps": 4}, at_4) == "yes"
     assert bench.reproduced("residual", {"score": 0.9768, "coils_substeps": 16}, older) == "**no**"  # forces mode
+
+
+def test_the_wide_comparison_pairs_episodes_and_counts_the_lost_ones() -> None:
+    """benchmarks/residual_wide.py: the paired difference and its interval from the per-episode differences, and
+    the episodes lost or won by more than the jam gap."""
+    import numpy as np
+
+    from benchmarks import residual_wide
+
+    agent, teacher = [0.99, 0.90, 0.995, 0.97], [0.98, 0.99, 0.995, 0.95]
+    d = np.array(agent) - np.array(teacher)
+    p = residual_wide.paired(agent, teacher)
+    assert p["mean"] == pytest.approx(d.mean())
+    assert p["half_width"] == pytest.approx(1.96 * d.std(ddof=1) / 2.0)
+    assert residual_wide.losses(agent, teacher, 5000) == ([5001], [5003])
+    assert residual_wide.paired([0.5], [0.4])["half_width"] == 0.0
+
+
+def test_the_wide_comparison_refuses_the_held_out_seeds(monkeypatch, capsys) -> None:  # noqa: ANN001
+    from benchmarks import residual_wide
+
+    monkeypatch.setattr("sys.argv", ["residual_wide.py", "--first-seed", "990", "--episodes", "20"])
+    with pytest.raises(SystemExit):
+        residual_wide.main()
+    assert "held-out seeds 1000-1019" in capsys.readouterr().err
