@@ -12,7 +12,9 @@ matrix products of forward and backward passes, actor and critics; elementwise o
 (:class:`~tasks.policies.set_policy.SetCritic`), so their rows count fewer products than the same networks in
 SB3's critic would. The matmul rate is the best of float32 ``n x n`` products (n = 256, 512,
 1024) on one thread, measured in the same process; the compute bound of a row is its FLOPs at that rate, and
-"x bound" its measured time over that bound (1 would be the matmuls alone at the machine's rate). Prints a
+"x bound" its measured time over that bound (1 would be the matmuls alone at the machine's rate). The last two
+columns split it (:func:`time_shares`): the rate the products reach inside the update (small and skinny products
+run below the n x n rate) and the share of the update's time that is not matrix products. Prints a
 Markdown table, saved to ``benchmarks/results/policy_cost.md`` (``--no-save``: print only). Every row runs with
 glibc's malloc keeping freed memory (:func:`tasks.policies.set_policy.retain_freed_memory`, which a set policy
 sets when it is built; before the first row, so the flat rows get it too and the rows compare alike). Run it on
@@ -70,7 +72,32 @@ def update_flops(model, batch_size: int, steps: int = FLOP_STEPS) -> float:  # t
     return counter.get_total_flops() / steps
 
 
-def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "meanmax") -> dict[str, float]:
+#: the profiler's names of the matrix products (their own time: addmm's copy of the bias into its output is not
+#: in it)
+MATMUL_OPS = ("aten::mm", "aten::addmm", "aten::bmm", "aten::baddbmm", "aten::matmul", "aten::addmv", "aten::mv")
+#: updates the time breakdown is profiled over
+PROFILE_STEPS = 30
+
+
+def time_shares(model, batch_size: int, steps: int = PROFILE_STEPS) -> dict[str, float]:  # type: ignore[no-untyped-def]
+    """Where an update's time goes (``torch.profiler`` over ``steps`` updates; the profiler's own cost inflates
+    the many small operations a little): the matrix products' own time, the optimisers' steps (everything under
+    ``Optimizer.step``), and the rest (activations, losses, copies, autograd, SB3's Python), as shares of the
+    profiled total, and the matrix products' time per update in seconds."""
+    from torch.profiler import ProfilerActivity, profile
+
+    with profile(activities=[ProfilerActivity.CPU]) as prof:
+        model.train(gradient_steps=steps, batch_size=batch_size)
+    events = prof.key_averages()
+    total = sum(e.self_cpu_time_total for e in events)
+    matmul = sum(e.self_cpu_time_total for e in events if e.key in MATMUL_OPS)
+    optimizer = sum(e.cpu_time_total for e in events if e.key.startswith("Optimizer.step#"))
+    return {"matmul": matmul / total, "optimizer": optimizer / total, "rest": 1 - (matmul + optimizer) / total,
+            "matmul_s": matmul * 1e-6 / steps}
+
+
+def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "meanmax",
+            profiled: bool = False) -> dict[str, float]:
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     env = DummyVecEnv([lambda: get_task(task).make()])
@@ -84,7 +111,10 @@ def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "mea
     model.train(gradient_steps=updates, batch_size=int(hyper["batch_size"]))
     ms = (time.perf_counter() - start) / updates * 1e3
     critic = model.critic if hasattr(model, "critic") else model.policy.critic
-    return {"actor": parameters(model.actor), "critic": parameters(critic), "ms": ms, "flops": flops}
+    out = {"actor": parameters(model.actor), "critic": parameters(critic), "ms": ms, "flops": flops}
+    if profiled:
+        out.update(time_shares(model, int(hyper["batch_size"])))
+    return out
 
 
 def main() -> None:
@@ -106,10 +136,15 @@ def main() -> None:
     rows = [f"Matmul rate here: {rate / 1e9:.1f} GFLOP/s (float32, one thread, best of n x n products, n = "
             f"{', '.join(map(str, MATMUL_SIZES))}); compute bound = FLOPs per update at that rate. Load at the "
             f"start: {load:.1f} runnable processes per core (1-minute load average; above 1, every row is slowed "
-            "and the rate is measured low).", "",
+            "and the rate is measured low). Where the time goes (torch.profiler over "
+            f"{PROFILE_STEPS} more updates): the matrix products' own time, the optimisers' steps and the rest "
+            "(activations, losses, copies, autograd, SB3's Python), as shares of the profiled update; the rate the "
+            "products reach inside the update is the FLOPs over their own time, so x bound = (machine's rate / that "
+            "rate) / the products' share.", "",
             "| task | algorithm | policy | actor parameters | critic parameters (all Q nets) | MFLOP per update | "
-            "ms per update (batch 256) | updates/s | compute bound (ms) | x bound |",
-            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+            "ms per update (batch 256) | updates/s | compute bound (ms) | x bound | matmul GFLOP/s in the update | "
+            "time: matmuls / optimisers / rest |",
+            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     print(rows[0], flush=True)
     for task in args.tasks:
         for algo in args.algos:
@@ -117,7 +152,7 @@ def main() -> None:
             if algo in CUSTOM_POLICY_ALGOS:  # the set policy is built for SAC and DDPG (TD3) only
                 policies += [("SetPolicy", "meanmax"), ("SetPolicy", "relation")]
             for policy, pooling in policies:
-                r = measure(task, algo, policy, args.updates, pooling or "meanmax")
+                r = measure(task, algo, policy, args.updates, pooling or "meanmax", profiled=True)
                 mlp = task_hyperparams(algo, task, None)["policy_kwargs"]["net_arch"]
                 arch = SET_ARCH if policy == "SetPolicy" else mlp
                 shown = arch if isinstance(arch, list) else arch_label(algo, arch)[len(algo_name(algo)) + 1:]
@@ -125,7 +160,8 @@ def main() -> None:
                 bound_ms = r["flops"] / rate * 1e3
                 rows.append(f"| {task} | {algo_name(algo)} | {name} | {r['actor']:,} | {r['critic']:,} | "
                             f"{r['flops'] / 1e6:,.1f} | {r['ms']:.1f} | {1e3 / r['ms']:.0f} | {bound_ms:.2f} | "
-                            f"{r['ms'] / bound_ms:.1f} |")
+                            f"{r['ms'] / bound_ms:.1f} | {r['flops'] / r['matmul_s'] / 1e9:.1f} | "
+                            f"{r['matmul']:.0%} / {r['optimizer']:.0%} / {r['rest']:.0%} |")
                 print(rows[-1], flush=True)
     if args.no_save:
         print("\n" + "\n".join(rows))

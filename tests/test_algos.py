@@ -203,3 +203,22 @@ def test_policy_cost_counts_the_flops_of_an_update() -> None:
         model.learn(40)
         flops.append(policy_cost.update_flops(model, 16, steps=3))
     assert 0 < flops[0] < flops[1]
+
+
+def test_policy_cost_splits_an_update_time() -> None:
+    """benchmarks/policy_cost.py's breakdown: the three shares add up to 1, the products take a real part of a
+    SAC update, and their time per update is positive."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from benchmarks import policy_cost
+    from tasks.catalogue.tasks import get_task
+    from tasks.training.train import build_model
+
+    hyper = {**task_hyperparams("sac", "position"), "learning_starts": 20, "batch_size": 16, "buffer_size": 500,
+             "normalize": False, "policy_kwargs": {"net_arch": [64, 64]}}
+    model = build_model("sac", validate_hyperparams("sac", hyper), DummyVecEnv([lambda: get_task("position").make()]),
+                        seed=0, tb_dir=None)
+    model.learn(40)
+    shares = policy_cost.time_shares(model, 16, steps=3)
+    assert shares["matmul"] + shares["optimizer"] + shares["rest"] == pytest.approx(1.0)
+    assert 0 < shares["matmul"] < 1 and 0 < shares["optimizer"] < 1 and shares["matmul_s"] > 0
