@@ -338,9 +338,19 @@ def report() -> str:
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
-    return (head + "\n".join(rows) + "\n" + figure_links(records) + remeasured_section(RECIPE) + physics_note()
+    return (head + "\n".join(rows) + "\n" + figure_links(records) + wide_note() + remeasured_section(RECIPE)
+            + physics_note()
             + mined_section()
             + best_section() + ablation() + release_pilots())
+
+
+def wide_note() -> str:
+    """A pointer to the check on 100 more episodes (``benchmarks/residual_wide.py``), where it was run."""
+    if not (TABLE.parent / "residual_wide.md").exists():
+        return ""
+    return ("\nTwenty held-out episodes are few where one jam moves a mean by 0.005-0.01: the runs measured again on "
+            "100 more episodes (seeds 5000-5099), each paired per episode with its teacher, are in "
+            "[residual_wide.md](residual_wide.md) (`benchmarks/residual_wide.py`).\n")
 
 
 def _has_score_curve(record: dict[str, Any]) -> bool:

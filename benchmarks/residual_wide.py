@@ -26,7 +26,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from benchmarks.residual import run_dir, teacher_of  # noqa: E402
+from benchmarks.residual import RECIPE, RESIDUAL_RECIPES, run_dir, teacher_of  # noqa: E402
 from benchmarks.table import save_table  # noqa: E402
 from tasks.evaluation.evaluate import episode_scores, evaluate  # noqa: E402
 from tasks.training.agent import evaluate_agent  # noqa: E402
@@ -67,10 +67,10 @@ def _teacher_scores(task: str, teacher: str, seeds: range, cache: dict[tuple[str
     return cache[key]
 
 
-def score_run(task: str, algo: str, seed: int, callback: int, first_seed: int, episodes: int,
+def score_run(task: str, algo: str, seed: int, callback: int, recipe: str, first_seed: int, episodes: int,
               cache: dict[tuple[str, str, int, int], list[float]]) -> dict[str, Any]:
     """One run's record: its and its teacher's per-episode scores on ``first_seed ..``."""
-    folder = run_dir(task, algo, seed, callback=callback)
+    folder = run_dir(task, algo, seed, recipe, callback)
     runs = RunFolder.find(folder, algo, task) if folder.exists() else []
     if not runs:
         raise SystemExit(f"{task} {algo} seed {seed}: no run in {folder} (train it with benchmarks/residual.py)")
@@ -78,11 +78,16 @@ def score_run(task: str, algo: str, seed: int, callback: int, first_seed: int, e
     seeds = range(first_seed, first_seed + episodes)
     start = time.perf_counter()
     agent = [round(float(x), 4) for x in episode_scores(evaluate_agent(run.path, task, episodes, first_seed))]
-    teacher = teacher_of(task, algo)
+    teacher = teacher_of(task, algo, recipe)
     t = _teacher_scores(task, teacher, seeds, cache)
-    return {"task": task, "algo": algo, "seed": seed, "callback_episodes": callback, "run": str(run.path),
+    return {"task": task, "algo": algo, "seed": seed, "recipe": recipe, "callback_episodes": callback,
+            "run": str(run.path),
             "seeds": f"{seeds.start}-{seeds.stop - 1}", "teacher": teacher, "agent_scores": agent,
             "teacher_scores": t, "wall_s": round(time.perf_counter() - start, 1)}
+
+
+def _recipe(record: dict[str, Any]) -> str:
+    return str(record.get("recipe", RECIPE))
 
 
 def report(records: list[dict[str, Any]]) -> list[str]:
@@ -92,15 +97,16 @@ def report(records: list[dict[str, Any]]) -> list[str]:
             "the per-episode differences agent - teacher, with its 95 % interval (1.96 standard errors). Lost / "
             f"won: episodes where the agent is more than {JAM_GAP} below / above the teacher (a jam: a ball left "
             "away from its place).", "",
-            "| task | algorithm | seed | run (callback episodes) | episodes | agent | teacher | agent - teacher "
-            "(95 % interval) | lost | won | agent's worst episode |",
-            "|---|---|---:|---|---|---:|---:|---|---:|---:|---:|"]
-    for r in sorted(records, key=lambda r: (r["task"], r["algo"], r["seed"], r["callback_episodes"])):
+            "| task | recipe | algorithm | seed | run (callback episodes) | episodes | agent | teacher | "
+            "agent - teacher (95 % interval) | lost | won | agent's worst episode |",
+            "|---|---|---|---:|---|---|---:|---:|---|---:|---:|---:|"]
+    for r in sorted(records, key=lambda r: (r["task"], _recipe(r), r["algo"], r["seed"], r["callback_episodes"])):
         a, t = r["agent_scores"], r["teacher_scores"]
         p = paired(a, t)
         first = int(r["seeds"].split("-")[0])
         worse, better = losses(a, t, first)
-        rows.append(f"| {r['task']} | {r['algo']} | {r['seed']} | {r['callback_episodes']} | {r['seeds']} | "
+        rows.append(f"| {r['task']} | {_recipe(r)} | {r['algo']} | {r['seed']} | {r['callback_episodes']} | "
+                    f"{r['seeds']} | "
                     f"{np.mean(a):.4f} | {r['teacher']} {np.mean(t):.4f} | {p['mean']:+.4f} "
                     f"({p['mean'] - p['half_width']:+.4f} to {p['mean'] + p['half_width']:+.4f}) | {len(worse)} | "
                     f"{len(better)} | {min(a):.3f} |")
@@ -112,6 +118,7 @@ def main() -> None:
     parser.add_argument("--runs", nargs="*", default=[], metavar="TASK:ALGO:SEED")
     parser.add_argument("--callback-episodes", type=int, default=20,
                         help="which runs of benchmarks/residual.py (their callback episodes; default 20)")
+    parser.add_argument("--recipe", default=RECIPE, choices=RESIDUAL_RECIPES)
     parser.add_argument("--first-seed", type=int, default=FIRST_SEED)
     parser.add_argument("--episodes", type=int, default=EPISODES)
     parser.add_argument("--report", action="store_true", help="the table from the records only")
@@ -128,11 +135,12 @@ def main() -> None:
     for spec in args.runs if not args.report else []:
         try:
             task, algo, seed = spec.split(":")
-            key = (task, algo, int(seed), args.callback_episodes)
+            key = (task, algo, int(seed), args.callback_episodes, args.recipe)
         except ValueError:
             parser.error(f"--runs takes TASK:ALGO:SEED, got {spec!r}")
         rec = score_run(*key, args.first_seed, args.episodes, cache)
-        records = [r for r in records if (r["task"], r["algo"], r["seed"], r["callback_episodes"]) != key] + [rec]
+        records = [r for r in records
+                   if (r["task"], r["algo"], r["seed"], r["callback_episodes"], _recipe(r)) != key] + [rec]
         atomic_write_text(RECORDS, yaml.safe_dump(records, sort_keys=False, width=120))
         print(f"{spec}: agent {np.mean(rec['agent_scores']):.4f}, teacher {np.mean(rec['teacher_scores']):.4f} "
               f"in {rec['wall_s'] / 60:.1f} min", flush=True)
