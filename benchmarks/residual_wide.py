@@ -6,11 +6,12 @@ teacher on the 20 held-out episodes (seeds 1000-1019) still there on 100 others,
 
 Each run (a finished run folder of ``benchmarks/residual.py``; ``--callback-episodes`` picks which set of them) and
 its teacher play the same ``--episodes`` episodes (default seeds 5000-5099: used for no training, periodic
-evaluation, pilot or choice of any recipe; the issue's author checked the learning table on 5000-5019). Per run:
-both means, the paired difference agent - teacher with its 95 % interval (1.96 standard errors of the
-per-episode differences), and the episodes where one is more than 0.01 below the other (a jam: a ball left away
-from its place). Records go to ``benchmarks/results/residual_wide.yml`` (one entry per run, kept across calls),
-the table to ``benchmarks/results/residual_wide.md``. Nothing here feeds back into a recipe.
+evaluation, pilot or choice of any recipe; the issue's author checked the learning table on 5000-5019; refused
+where they overlap the held-out range 1000-1999). Per run: both means, the paired difference agent - teacher with
+its 95 % interval (1.96 standard errors of the per-episode differences), and the episodes where one is more
+than 0.01 below the other (a jam: a ball left away from its place). Records go to
+``benchmarks/results/residual_wide.yml`` (one entry per run, kept across calls), the table to
+``benchmarks/results/residual_wide.md``. Nothing here feeds back into a recipe.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from benchmarks.table import save_table  # noqa: E402
 from tasks.evaluation.evaluate import episode_scores, evaluate  # noqa: E402
 from tasks.training.agent import evaluate_agent  # noqa: E402
 from tasks.training.run_folder import RunFolder, atomic_write_text  # noqa: E402
+from tasks.training.train import HELD_OUT_SEEDS  # noqa: E402
 from tasks.yaml_io import load_file  # noqa: E402
 
 RECORDS = Path(__file__).resolve().parent / "results" / "residual_wide.yml"
@@ -125,8 +127,9 @@ def main() -> None:
     args = parser.parse_args()
     if args.callback_episodes < 1 or args.episodes < 2 or args.first_seed < 0:
         parser.error("--callback-episodes >= 1, --episodes >= 2 and --first-seed >= 0")
-    if 1000 <= args.first_seed + args.episodes - 1 and args.first_seed <= 1019:
-        parser.error("the episodes must not overlap the held-out seeds 1000-1019")
+    if args.first_seed < HELD_OUT_SEEDS.stop and args.first_seed + args.episodes > HELD_OUT_SEEDS.start:
+        held = f"{HELD_OUT_SEEDS.start}-{HELD_OUT_SEEDS.stop - 1}"
+        parser.error(f"the episodes must not overlap the held-out seeds {held}")
     records = _load()
     cache: dict[tuple[str, str, int, int], list[float]] = {}
     for r in records:

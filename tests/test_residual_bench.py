@@ -122,7 +122,8 @@ def test_the_wide_comparison_pairs_episodes_and_counts_the_lost_ones() -> None:
 def test_the_wide_comparison_refuses_the_held_out_seeds(monkeypatch, capsys) -> None:  # noqa: ANN001
     from benchmarks import residual_wide
 
-    monkeypatch.setattr("sys.argv", ["residual_wide.py", "--first-seed", "990", "--episodes", "20"])
-    with pytest.raises(SystemExit):
-        residual_wide.main()
-    assert "held-out seeds 1000-1019" in capsys.readouterr().err
+    for first, episodes in ((990, 20), (1999, 5), (1500, 2)):
+        monkeypatch.setattr("sys.argv", ["residual_wide.py", "--first-seed", str(first), "--episodes", str(episodes)])
+        with pytest.raises(SystemExit):
+            residual_wide.main()
+        assert "held-out seeds 1000-1999" in capsys.readouterr().err
