@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from typing import Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -80,24 +81,20 @@ PROFILE_STEPS = 30
 
 
 def time_shares(model, batch_size: int, steps: int = PROFILE_STEPS) -> dict[str, float]:  # type: ignore[no-untyped-def]
-    """Where an update's time goes (``torch.profiler`` over ``steps`` updates; the profiler's own cost inflates
-    the many small operations a little): the matrix products' own time, the optimisers' steps (everything under
-    ``Optimizer.step``), and the rest (activations, losses, copies, autograd, SB3's Python), as shares of the
-    profiled total, and the matrix products' time per update in seconds."""
+    """Where an update's time goes (``torch.profiler`` over ``steps`` updates): seconds per update of the matrix
+    products' own time and of the optimisers' steps (everything under ``Optimizer.step``; the profiler's own cost
+    inflates its many small operations a little)."""
     from torch.profiler import ProfilerActivity, profile
 
     with profile(activities=[ProfilerActivity.CPU]) as prof:
         model.train(gradient_steps=steps, batch_size=batch_size)
     events = prof.key_averages()
-    total = sum(e.self_cpu_time_total for e in events)
     matmul = sum(e.self_cpu_time_total for e in events if e.key in MATMUL_OPS)
     optimizer = sum(e.cpu_time_total for e in events if e.key.startswith("Optimizer.step#"))
-    return {"matmul": matmul / total, "optimizer": optimizer / total, "rest": 1 - (matmul + optimizer) / total,
-            "matmul_s": matmul * 1e-6 / steps}
+    return {"matmul_s": matmul * 1e-6 / steps, "optimizer_s": optimizer * 1e-6 / steps}
 
 
-def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "meanmax",
-            profiled: bool = False) -> dict[str, float]:
+def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "meanmax") -> dict[str, Any]:
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     env = DummyVecEnv([lambda: get_task(task).make()])
@@ -111,10 +108,8 @@ def measure(task: str, algo: str, policy: str, updates: int, pooling: str = "mea
     model.train(gradient_steps=updates, batch_size=int(hyper["batch_size"]))
     ms = (time.perf_counter() - start) / updates * 1e3
     critic = model.critic if hasattr(model, "critic") else model.policy.critic
-    out = {"actor": parameters(model.actor), "critic": parameters(critic), "ms": ms, "flops": flops}
-    if profiled:
-        out.update(time_shares(model, int(hyper["batch_size"])))
-    return out
+    return {"actor": parameters(model.actor), "critic": parameters(critic), "ms": ms, "flops": flops, "model": model,
+            "batch_size": int(hyper["batch_size"])}
 
 
 def main() -> None:
@@ -138,7 +133,7 @@ def main() -> None:
             f"start: {load:.1f} runnable processes per core (1-minute load average; above 1, every row is slowed "
             "and the rate is measured low). Where the time goes (torch.profiler over "
             f"{PROFILE_STEPS} more updates): the matrix products' own time, the optimisers' steps and the rest "
-            "(activations, losses, copies, autograd, SB3's Python), as shares of the profiled update; the rate the "
+            "(activations, losses, copies, autograd, SB3's Python), as shares of the timed update; the rate the "
             "products reach inside the update is the FLOPs over their own time, so x bound = (machine's rate / that "
             "rate) / the products' share.", "",
             "| task | algorithm | policy | actor parameters | critic parameters (all Q nets) | MFLOP per update | "
@@ -146,23 +141,29 @@ def main() -> None:
             "time: matmuls / optimisers / rest |",
             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     print(rows[0], flush=True)
+    timed: list[tuple[str, str, str, str, dict[str, Any]]] = []
     for task in args.tasks:
         for algo in args.algos:
             policies = [("MlpPolicy", "")]
             if algo in CUSTOM_POLICY_ALGOS:  # the set policy is built for SAC and DDPG (TD3) only
                 policies += [("SetPolicy", "meanmax"), ("SetPolicy", "relation")]
             for policy, pooling in policies:
-                r = measure(task, algo, policy, args.updates, pooling or "meanmax", profiled=True)
-                mlp = task_hyperparams(algo, task, None)["policy_kwargs"]["net_arch"]
-                arch = SET_ARCH if policy == "SetPolicy" else mlp
-                shown = arch if isinstance(arch, list) else arch_label(algo, arch)[len(algo_name(algo)) + 1:]
-                name = f"{policy} {shown}" + (f", {pooling}" if pooling else "")
-                bound_ms = r["flops"] / rate * 1e3
-                rows.append(f"| {task} | {algo_name(algo)} | {name} | {r['actor']:,} | {r['critic']:,} | "
-                            f"{r['flops'] / 1e6:,.1f} | {r['ms']:.1f} | {1e3 / r['ms']:.0f} | {bound_ms:.2f} | "
-                            f"{r['ms'] / bound_ms:.1f} | {r['flops'] / r['matmul_s'] / 1e9:.1f} | "
-                            f"{r['matmul']:.0%} / {r['optimizer']:.0%} / {r['rest']:.0%} |")
-                print(rows[-1], flush=True)
+                timed.append((task, algo, policy, pooling,
+                              measure(task, algo, policy, args.updates, pooling or "meanmax")))
+    # the breakdowns after every timing: a profiler once started slows the updates timed after it
+    for task, algo, policy, pooling, r in timed:
+        r.update(time_shares(r.pop("model"), r["batch_size"]))
+        mlp = task_hyperparams(algo, task, None)["policy_kwargs"]["net_arch"]
+        arch = SET_ARCH if policy == "SetPolicy" else mlp
+        shown = arch if isinstance(arch, list) else arch_label(algo, arch)[len(algo_name(algo)) + 1:]
+        name = f"{policy} {shown}" + (f", {pooling}" if pooling else "")
+        bound_ms = r["flops"] / rate * 1e3
+        matmul, optimizer = r["matmul_s"] * 1e3 / r["ms"], r["optimizer_s"] * 1e3 / r["ms"]
+        rows.append(f"| {task} | {algo_name(algo)} | {name} | {r['actor']:,} | {r['critic']:,} | "
+                    f"{r['flops'] / 1e6:,.1f} | {r['ms']:.1f} | {1e3 / r['ms']:.0f} | {bound_ms:.2f} | "
+                    f"{r['ms'] / bound_ms:.1f} | {r['flops'] / r['matmul_s'] / 1e9:.1f} | "
+                    f"{matmul:.0%} / {optimizer:.0%} / {1 - matmul - optimizer:.0%} |")
+        print(rows[-1], flush=True)
     if args.no_save:
         print("\n" + "\n".join(rows))
     else:
