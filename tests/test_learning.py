@@ -418,9 +418,13 @@ def test_fastest_to_target_names_the_quickest_result_whose_seeds_all_met_it() ->
     timed = Result(Row("s", "shaping", "residual", "label", "score", 0.9), "ddpg", 3, 100, values=[0.95] * 3,
                    errors=[np.nan] * 3, seeds=[0, 1, 2], walls=[600.0] * 3, to_target=[90.0, 120.0, 150.0])
     assert fastest_text([score, timed]) == "DDPG residual 2.0 min, 3/3 seeds"
-    precise = Result(Row("p", "position", "scratch", "label", "success", 0.95, max_median_error=0.002), "sac", 3,
-                     100, values=[1.0] * 3, errors=[0.001] * 3, seeds=[0, 1, 2], to_target=[60.0] * 3)
-    assert fastest_text([precise]) == "not timed (median error target)"  # its curve times the success alone
+    precise_row = Row("p", "position", "scratch", "label", "success", 0.95, max_median_error=0.002)
+    untimed = Result(precise_row, "sac", 3, 100, values=[1.0] * 3, errors=[0.001] * 3, seeds=[0, 1, 2],
+                     to_target=[None] * 3)  # records whose curves kept no final errors
+    assert fastest_text([untimed]) == "not timed (median error target)"
+    precise = Result(precise_row, "ddpg", 3, 100, values=[1.0] * 3, errors=[0.001] * 3, seeds=[0, 1, 2],
+                     to_target=[60.0, 90.0, 120.0])
+    assert fastest_text([untimed, precise]) == "DDPG scratch 1.5 min, 3/3 seeds"
     assert fastest_text([Result(row=score.row, algo="sac", n_seeds=3, budget=100)]) == "not run"
 
 

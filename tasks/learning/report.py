@@ -31,6 +31,7 @@ from tasks.learning.records import (
 from tasks.learning.references import reference
 from tasks.learning.runner import (
     EPISODES,
+    ERROR_TIMED,
     FIRST_SEED,
     budget_of_cell,
     cell_record,
@@ -118,6 +119,8 @@ class Result:
     seeds: list[int] = field(default_factory=list)
     walls: list[float | None] = field(default_factory=list)
     to_target: list[float | None] = field(default_factory=list)
+    #: median-error targets, records from before the final errors were kept: their time to the success rate alone
+    to_success: list[float] = field(default_factory=list)
     states: list[str] = field(default_factory=list)
     curves: list[Any] = field(default_factory=list)
     policy: str = ""
@@ -203,6 +206,10 @@ def collect(row: Row, algo: str, n_seeds: int, budget: int | None, log_dir: Path
         out.seeds.append(seed)
         out.walls.append(record.get("wall_s"))
         to_target = score.get("to_target_s")
+        if row.max_median_error is not None and not score.get(ERROR_TIMED):  # timed by the success rate alone
+            if to_target is not None:
+                out.to_success.append(to_target)
+            to_target = None
         if to_target is None and row.kind == "score":  # a residual record: timed from its score curve
             to_target = score_time_to_target(record, row.threshold)
         out.to_target.append(to_target)
@@ -248,6 +255,8 @@ def page_line(res: Result, ref_text: str) -> str:
             result += f"; median error {mean_error_text(res.seeds, res.errors)}"
         reached = [t for t in res.to_target if t is not None]
         target_wall = (f"{fmt_wall(float(np.mean(reached)))} ({len(reached)}/{done_n})" if reached else
+                       f"{fmt_wall(float(np.mean(res.to_success)))} ({len(res.to_success)}/{done_n}) to the "
+                       "success rate; the final error not timed" if res.to_success else
                        "-" if row.kind == "score" else "not reached")  # score: no curve, or never reached
         timed = [w for w in res.walls if w is not None]
         wall = f"{fmt_wall(float(np.mean(timed)))} per run" if timed else "-"
@@ -319,8 +328,8 @@ def fastest_text(results: list[Result]) -> str:
     that meet their target with every seed done reaching it in the periodic evaluations, the one with the least
     mean wall time to it, ``DDPG scratch 4.5 min (3/3 seeds)``. Score targets are timed where the periodic
     evaluations kept the normalised score (the callback's scored episodes); ``not timed (no score curve)`` when
-    no result of the task has one for every seed. ``not timed`` too for targets on the median final error (the
-    periodic evaluations keep only successes, so their time would be to the success rate alone), ``not run``
+    no result of the task has one for every seed. ``not timed`` too for targets on the median final error where no
+    result's periodic evaluations kept the episodes' final errors (runs before they did), ``not run``
     when no result has a seed done, ``none`` when no result qualifies. A recipe that imitates
     first (DAgger) is timed by its whole run: its curve starts after the imitation phase."""
     from tasks.catalogue.configs import algo_name
@@ -330,7 +339,8 @@ def fastest_text(results: list[Result]) -> str:
     if all(r.row.kind == "score" for r in results) and not any(
             r.to_target and all(t is not None for t in r.to_target) for r in results):
         return "not timed (no score curve)"
-    if all(r.row.max_median_error is not None for r in results):  # the curves keep no final error
+    if all(r.row.max_median_error is not None for r in results) and not any(
+            r.to_target and any(t is not None for t in r.to_target) for r in results):  # no curve kept final errors
         return "not timed (median error target)"
     def wall(r: Result) -> float | None:
         if r.demo_steps:  # the curve starts after the imitation phase: the whole run's time is the honest figure

@@ -248,7 +248,8 @@ def record_run(run: Any, cell: Cell, scores: dict[str, dict[str, Any]], rows: li
               "source": f"run folder {'/'.join(run.path.parts[-4:])}",
               "curve": curve}
     kept = {name: {k: v for k, v in score.items() if k != "final_losses"} | {
-        "to_target_s": time_to_target(run, by_name[name])} for name, score in scores.items()}
+        "to_target_s": time_to_target(run, by_name[name])} | (
+        {ERROR_TIMED: True} if by_name[name].max_median_error is not None else {}) for name, score in scores.items()}
     return write_record(results, cell.task, cell.recipe, cell.algo, cell.seed, fields, kept)
 
 
@@ -263,11 +264,17 @@ def wall_at(timing: dict[str, Any], step: float) -> float:
     return wall
 
 
+#: A score's flag: its ``to_target_s`` is to the whole target, median final error included (records written
+#: before the periodic evaluations kept final errors timed such targets by the success rate alone).
+ERROR_TIMED = "to_target_with_error"
+
+
 def time_to_target(run: Any, row: Row) -> float | None:
     """Wall time at the first periodic evaluation (10 episodes, the callback's own seeds) that meets the
     target: success rate >= threshold (coil control: half the episodes' median error within it, i.e. the
     median episode meets it); for score targets, the mean normalised score of the callback's scored episodes
-    >= threshold. None when it was not reached, or the run's evaluations do not keep what the target reads."""
+    >= threshold; with a ``max_median_error``, also the median of the episodes' final metric (``final_losses``,
+    m) at most it. None when it was not reached, or the run's evaluations do not keep what the target reads."""
     if not run.evaluations.exists():
         return None
     data = np.load(run.evaluations)
@@ -275,8 +282,12 @@ def time_to_target(run: Any, row: Row) -> float | None:
     if key not in data or not len(data[key]):
         return None
     need = 0.5 if row.kind == "force" else row.threshold
-    rates = np.asarray(data[key], dtype=float).mean(axis=1)
-    hits = np.flatnonzero(rates >= need - 1e-9)
+    met = np.asarray(data[key], dtype=float).mean(axis=1) >= need - 1e-9
+    if row.max_median_error is not None:
+        if "final_losses" not in data or len(data["final_losses"]) != len(met):
+            return None
+        met &= np.median(np.asarray(data["final_losses"], dtype=float), axis=1) <= row.max_median_error
+    hits = np.flatnonzero(met)
     if not hits.size:
         return None
     return wall_at(run.read_timing(), float(data["timesteps"][hits[0]]))

@@ -36,16 +36,23 @@ class RunEvalCallback(EvalCallback):
     - :meth:`restore` continues the record (and best score) of earlier sessions;
     - ``scorer`` (optional): a function of the model giving one normalised score per episode (shaping and
       mixing: :func:`tasks.training.train.score_episodes`), run after each evaluation and kept as ``scores`` (one row
-      per evaluation) in ``evaluations.npz``: the curve the no-collapse criterion reads, on the task's own scale."""
+      per evaluation) in ``evaluations.npz``: the curve the no-collapse criterion reads, on the task's own scale;
+    - ``metric`` (optional): a reward term's name (the task's metric, e.g. the position tasks' ``distance``, m)
+      whose value at each evaluation episode's last step is kept as ``final_losses`` (one row per evaluation):
+      what a target on the median final error reads."""
 
     def __init__(self, eval_env: Any, evaluations: Path, best_model: Path, eval_freq: int,
-                 n_eval_episodes: int, scorer: Callable[[Any], list[float]] | None = None) -> None:
+                 n_eval_episodes: int, scorer: Callable[[Any], list[float]] | None = None,
+                 metric: str | None = None) -> None:
         super().__init__(eval_env, n_eval_episodes=n_eval_episodes, eval_freq=eval_freq, log_path=None,
                          best_model_save_path=None, deterministic=True, verbose=0)
         self.evaluations_file = Path(evaluations)
         self.best_model_file = Path(best_model)
         self.scorer = scorer
+        self.metric = metric
         self.evaluations_scores: list[list[float]] = []
+        self.evaluations_final_losses: list[list[float]] = []
+        self._final_losses: list[float] = []
         # SB3 writes its record here after each evaluation; it is renamed over ``evaluations`` at once
         self.log_path = str(temporary_for(self.evaluations_file, ".npz"))
 
@@ -58,6 +65,8 @@ class RunEvalCallback(EvalCallback):
             self.evaluations_successes = [list(r) for r in history["successes"]]
         if "scores" in history and len(history["scores"]) == len(self.evaluations_timesteps):
             self.evaluations_scores = [list(r) for r in history["scores"]]
+        if "final_losses" in history and len(history["final_losses"]) == len(self.evaluations_timesteps):
+            self.evaluations_final_losses = [list(r) for r in history["final_losses"]]
         if self.evaluations_results:
             self.best_mean_reward = float(max(np.mean(r) for r in self.evaluations_results))
 
@@ -65,16 +74,30 @@ class RunEvalCallback(EvalCallback):
         super()._on_training_start()
         self.n_calls = int(self.model.num_timesteps) // int(self.model.n_envs)  # the run's steps so far
 
+    def _log_success_callback(self, locals_: dict[str, Any], globals_: dict[str, Any]) -> None:
+        super()._log_success_callback(locals_, globals_)
+        if self.metric is not None and locals_["done"]:
+            terms = locals_["info"].get("reward_terms") or {}
+            self._final_losses.append(float(terms.get(self.metric, float("nan"))))
+
     def _on_step(self) -> bool:
         evaluated, best = len(self.evaluations_timesteps), self.best_mean_reward
+        self._final_losses = []
         go_on = super()._on_step()
         if len(self.evaluations_timesteps) > evaluated:
+            extra: dict[str, np.ndarray] = {}
             if self.scorer is not None:
                 self.evaluations_scores.append([float(x) for x in self.scorer(self.model)])
                 if len(self.evaluations_scores) == len(self.evaluations_timesteps):  # a record that has them all
-                    with np.load(self.log_path) as data:
-                        arrays = {key: np.array(data[key]) for key in data.files}
-                    np.savez(self.log_path, **arrays, scores=np.array(self.evaluations_scores))
+                    extra["scores"] = np.array(self.evaluations_scores)
+            if self.metric is not None:
+                self.evaluations_final_losses.append(self._final_losses[-self.n_eval_episodes:])
+                if len(self.evaluations_final_losses) == len(self.evaluations_timesteps):
+                    extra["final_losses"] = np.array(self.evaluations_final_losses)
+            if extra:
+                with np.load(self.log_path) as data:
+                    arrays = {key: np.array(data[key]) for key in data.files}
+                np.savez(self.log_path, **arrays, **extra)
             os.replace(self.log_path, self.evaluations_file)
         if self.best_mean_reward > best:
             with atomic_path(self.best_model_file, ".zip") as tmp:

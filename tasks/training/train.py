@@ -572,7 +572,8 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
         if spec.env_id in SCORED_ENVS:
             score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + s.eval_episodes)
             scorer = functools.partial(score_episodes, s.task, score_seeds, factory.make)
-        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, s.eval_episodes, scorer)
+        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, s.eval_episodes, scorer,
+                                  metric=None if spec.metric == "is_success" else spec.metric)
         if s.history is not None:
             eval_cb.restore(s.history)
     except BaseException:
