@@ -52,6 +52,11 @@ ARMS: dict[str, Arm] = {
     "ddpg": Arm(ZOO / "ddpg.yml", "ddpg", label="DDPG (400-300)"),
     "tqc": Arm(ZOO / "tqc.yml", "tqc", label="TQC (2x256)"),
     "crossq": Arm(ZOO / "crossq.yml", "crossq", label="CrossQ (pi 2x256, qf 2x1024, policy delay 3)"),
+    # CrossQ at coil-arena's width (its 2x1024 critics cost 100-160 ms an update here: 30,000 steps would take
+    # over an hour); no HER arm for CrossQ: sb3-contrib's CrossQ has no policy for dict observations
+    "crossq-qf256": Arm(ZOO / "crossq.yml", "crossq", {"policy_kwargs": "dict(net_arch=dict(pi=[256, 256], "
+                                                                        "qf=[256, 256]))"},
+                        label="CrossQ (pi 2x256, qf 2x256, policy delay 3)"),
     "her-sac": Arm(HER_CONF, "sac", SB3_HER, label="HER-SAC (2x256, 1 update per step)"),
     "her-sac-w64": Arm(HER_CONF, "sac", {**W64, **SB3_HER}, label="HER-SAC, 2x64"),
     "her-sac-utd0.5": Arm(HER_CONF, "sac", {**UTD_HALF, **SB3_HER}, label="HER-SAC, 1 update per 2 steps"),

@@ -287,13 +287,14 @@ def test_the_her_benchmark_runs_only_declared_or_pilot_seeds() -> None:
 
 def test_the_to_target_benchmark_trains_each_arms_algorithm(tmp_path: Path) -> None:
     """benchmarks/to_target.py (issue 31) runs benchmarks/her.py's protocol on arms of other algorithms and
-    settings: a TQC arm and a narrow, half-update HER-SAC arm each write a record, and the report lists them."""
+    settings: a TQC arm, a CrossQ arm and a narrow, half-update HER-SAC arm each write a record, and the report lists
+    them."""
     from benchmarks import to_target
 
     tiny = {"learning_starts": 40, "batch_size": 16}
     kwargs = {"state_root": tmp_path / "state", "records": tmp_path / "records", "hyper_overrides": tiny,
               "env_overrides": {"max_episode_steps": 20}, "seeds": range(3000, 3002)}
-    for arm in ("tqc", "her-sac-w64-utd0.5"):
+    for arm in ("tqc", "crossq-qf256", "her-sac-w64-utd0.5"):
         record = to_target.run(arm, 2000, steps=60, eval_every=60, **kwargs)
         assert record["algo"] == to_target.ARMS[arm].algo and [e["steps"] for e in record["evaluations"]] == [60]
     assert record["hyper_overrides"]["train_freq"] == 2 and "64, 64" in record["hyper_overrides"]["policy_kwargs"]
