@@ -31,6 +31,13 @@ rows:
     label: position, 1 ball, velocities
     target: {kind: success, threshold: 0.95, max_median_error: 0.002}
     thesis: learned
+  - name: position-her-fast
+    task: position
+    recipe: her-fast
+    algos: [sac]
+    label: position, 1 ball, velocities, HER with 2x64 networks, stopped at the first evaluation meeting the target
+    target: {kind: success, threshold: 0.95, max_median_error: 0.002}
+    thesis: learned
   - name: position-precise
     task: position-precise
     recipe: scratch

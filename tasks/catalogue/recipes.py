@@ -73,6 +73,8 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
                        "its value first (actor_warmup)"),
     Recipe("her", "goal-conditioned: the position task as a goal env (magman_env.goal.GoalPosition) with SB3's "
                   "HerReplayBuffer"),
+    Recipe("her-fast", "her with 2x64 networks, the slim HER buffer and fused Adam, stopped at the first periodic "
+                       "evaluation that meets the target (StopAtTarget: 100 % success, median error <= 1.5 mm)"),
 ]}
 
 #: The recipe ``make train TASK=<task>`` trains when none is given: the best measured for the task (the learning

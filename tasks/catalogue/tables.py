@@ -110,11 +110,13 @@ class Budget:
     steps: int
     iterations: int | None = None
     episodes: int | None = None
+    #: the entry stops at its target (a StopAtTarget callback): ``steps`` is a cap
+    stops: bool = False
 
     def text(self) -> str:
-        """``100,000`` or ``1,000 + DAgger 12 x 20 episodes``."""
+        """``100,000``, ``at most 30,000`` or ``1,000 + DAgger 12 x 20 episodes``."""
         if self.iterations is None:
-            return fmt_steps(self.steps)
+            return f"at most {fmt_steps(self.steps)}" if self.stops else fmt_steps(self.steps)
         return f"{fmt_steps(self.steps)} + DAgger {self.iterations} x {self.episodes} episodes"
 
 
@@ -129,7 +131,8 @@ def budget(task: str, algo: str, recipe: str | None = None) -> tuple[Recipe, Bud
         return chosen, None
     demos = entry.get("demonstrations")
     if demos is None:
-        return chosen, Budget(int(entry["n_timesteps"]))
+        stops = any("StopAtTarget" in str(c) for c in (entry.get("callback") or []))
+        return chosen, Budget(int(entry["n_timesteps"]), stops=stops)
     d = Demonstrations.parse(parse_python_literal(demos) if isinstance(demos, str) else demos)
     return chosen, Budget(int(entry["n_timesteps"]), d.iterations, d.episodes)
 
@@ -177,7 +180,7 @@ def recorded_wall(task: str, algo: str, recipe: str = SCRATCH, runs_dir: Path = 
     records = [r for r in run_records(task, recipe, algo, runs_dir) if isinstance(r.get("wall_s"), int | float)]
     if not records:
         return None
-    steps = int(records[0].get("total") or records[0].get("steps") or 0)
+    steps = int(records[0].get("budget") or records[0].get("total") or records[0].get("steps") or 0)
     return Wall(statistics.fmean(float(r["wall_s"]) for r in records), steps, len(records))
 
 
@@ -362,9 +365,10 @@ def main_job_text() -> str:
     else:
         took = "not yet timed on this machine"
     budget_text = steps.text() if steps is not None else "the zoo's default number of"
+    stop_text = " (it stops at the first periodic evaluation that meets the target)" if steps and steps.stops else ""
     return (f"`make train` trains the default task, `{task}` ({short_description(TASKS[task].description)}), "
             f"with {algo_name(algo)} and the task's default recipe, `{recipe.name}` ({recipe.description}): "
-            f"{budget_text} env steps, {took}.")
+            f"{budget_text} env steps{stop_text}, {took}.")
 
 
 #: the README's generated blocks, by marker name

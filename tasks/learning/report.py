@@ -40,7 +40,7 @@ from tasks.learning.runner import (
     policy_label,
     read_cache,
     record_run,
-    run_total,
+    run_budget,
     score_run,
     status_of,
 )
@@ -154,7 +154,7 @@ def collect(row: Row, algo: str, n_seeds: int, budget: int | None, log_dir: Path
             out.states.append(f"seed {seed} corrupt record ({where})")
             continue
         if state == "off budget":
-            out.states.append(f"seed {seed} trained to {run_total(run, total):,} steps, not the budget of "
+            out.states.append(f"seed {seed} trained to {run_budget(run, total):,} steps, not the budget of "
                               f"{total:,}: not counted")
             continue
         if state == "recorded off budget":

@@ -111,11 +111,30 @@ def checkpoint_steps(run: Any) -> int:
 
 
 def run_total(run: Any, default: int) -> int:
-    """The env steps ``run`` was started (or last resumed) for."""
+    """The env steps ``run`` was started (or last resumed) for (a run stopped at its target: the steps it
+    stopped at)."""
     try:
         return int(run.read_args().get("steps", default))
     except Exception:  # an unreadable args file: the benchmark's own target
         return default
+
+
+def stopped_at_target(run: Any) -> bool:
+    """Whether ``run`` ended at its target before its budget (:class:`tasks.training.callbacks.StopAtTarget`):
+    complete, not to be resumed."""
+    try:
+        return bool(run.read_args().get("stopped_at_target"))
+    except Exception:
+        return False
+
+
+def run_budget(run: Any, default: int) -> int:
+    """The env steps ``run`` was given: :func:`run_total`, or the budget of a run stopped at its target."""
+    try:
+        stop = run.read_args().get("stopped_at_target")
+    except Exception:
+        stop = None
+    return int(stop["budget"]) if stop else run_total(run, default)
 
 
 # --- one job ------------------------------------------------------------------------------------------------
@@ -145,7 +164,7 @@ def run_job(cell: Cell, steps: int | None, log_dir: Path, rows: list[Row], episo
         path = train(cell.task, cell.algo, seed=cell.seed, steps=total, log_dir=cell_dir(log_dir, cell),
                      eval_freq=eval_freq, eval_episodes=eval_episodes, progress_bar=False, rerun=rerun, threads=1,
                      hyper_overrides=hyper_overrides, recipe=cell.recipe)
-    elif done < total:  # from its newest checkpoint, or (none yet) from its last finished DAgger iteration
+    elif done < total and not stopped_at_target(run):  # from its newest checkpoint, or its last DAgger iteration
         print(f"{run.path}: " + (f"resuming from {done} to {total} env steps" if done else
                                  "stopped during its demonstrations, continuing them"), flush=True)
         path = train(None, steps=total, resume=run.path, eval_freq=eval_freq, progress_bar=False, rerun=rerun,
@@ -154,10 +173,10 @@ def run_job(cell: Cell, steps: int | None, log_dir: Path, rows: list[Row], episo
         print(f"{run.path}: complete ({done} env steps), skipped", flush=True)
         path = run.path
     run = find_run(log_dir, cell)
-    if checkpoint_steps(run) < total:  # stopped by a signal: resumed next time
+    if checkpoint_steps(run) < total and not stopped_at_target(run):  # stopped by a signal: resumed next time
         return Path(path)
     scores = {row.name: score_run(run, row, episodes, first_seed) for row in rows}
-    trained = run_total(run, total)
+    trained = run_budget(run, total)
     if trained != budget:
         print(f"{run.path}: trained to {trained:,} env steps, not the setting's budget of {budget:,}: scored "
               "in its folder, not recorded nor shipped", flush=True)
@@ -242,7 +261,7 @@ def record_run(run: Any, cell: Cell, scores: dict[str, dict[str, Any]], rows: li
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # a monitor file without a finished episode
             curve = thin_curve(*monitor_curve(run.path))
-    fields = {"steps": steps, "total": run_total(run, steps), "budget": run_total(run, steps),
+    fields = {"steps": steps, "total": run_total(run, steps), "budget": run_budget(run, steps),
               "demo_steps": demonstration_steps(run), "policy": policy_label(cell, run),
               "wall_s": float(run.read_timing().get("wall_s", 0.0)),
               "source": f"run folder {'/'.join(run.path.parts[-4:])}",
@@ -346,7 +365,7 @@ def status_of(log_dir: Path, cell: Cell, budget: int, results: Path | None = Non
         return ("recorded" if record is not None else "not started"), None
     run = find_run(log_dir, cell)
     finished = run is not None and checkpoint_steps(run) >= run_total(run, budget)
-    if finished and run_total(run, budget) == budget:
+    if finished and run_budget(run, budget) == budget:
         return "complete", run
     if running and cell.key in running:
         return "running", run

@@ -12,7 +12,8 @@ from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
 
 from tasks.training.run_folder import RECORDING_NAME, atomic_path, temporary_for
 
-__all__ = ["RECORDING_NAME", "RunEvalCallback", "RerunCallback", "ActorWarmup", "read_evaluations", "zoo_callbacks"]
+__all__ = ["RECORDING_NAME", "RunEvalCallback", "RerunCallback", "ActorWarmup", "StopAtTarget", "read_evaluations",
+           "zoo_callbacks"]
 
 
 def read_evaluations(path: Path) -> dict[str, np.ndarray]:
@@ -74,6 +75,11 @@ class RunEvalCallback(EvalCallback):
         super()._on_training_start()
         self.n_calls = int(self.model.num_timesteps) // int(self.model.n_envs)  # the run's steps so far
 
+    @property
+    def last_final_losses(self) -> list[float]:
+        """The final metric of each episode of the latest evaluation (inside ``callback_after_eval`` too)."""
+        return self._final_losses[-self.n_eval_episodes:]
+
     def _log_success_callback(self, locals_: dict[str, Any], globals_: dict[str, Any]) -> None:
         super()._log_success_callback(locals_, globals_)
         if self.metric is not None and locals_["done"]:
@@ -91,7 +97,7 @@ class RunEvalCallback(EvalCallback):
                 if len(self.evaluations_scores) == len(self.evaluations_timesteps):  # a record that has them all
                     extra["scores"] = np.array(self.evaluations_scores)
             if self.metric is not None:
-                self.evaluations_final_losses.append(self._final_losses[-self.n_eval_episodes:])
+                self.evaluations_final_losses.append(self.last_final_losses)
                 if len(self.evaluations_final_losses) == len(self.evaluations_timesteps):
                     extra["final_losses"] = np.array(self.evaluations_final_losses)
             if extra:
@@ -261,6 +267,50 @@ class ActorWarmup(BaseCallback):
         self._hooks = []
 
     def _on_step(self) -> bool:
+        return True
+
+
+class StopAtTarget(BaseCallback):
+    """Training stops at the first periodic evaluation that meets the task's target (zoo ``callback:
+    [tasks.training.callbacks.StopAtTarget: {success: 1.0, median_error: 0.0015, eval_freq: 1250,
+    eval_episodes: 20}]``): mean success at least ``success`` and, where ``median_error`` (m) is given, the median
+    of the episodes' final metric (the position tasks' goal distance) at most it. ``eval_freq`` (env steps) and
+    ``eval_episodes`` set the run's periodic evaluations (the callback's own seeds, disjoint from the held-out
+    ones), which this callback reads as SB3's ``callback_after_eval`` of :class:`RunEvalCallback`
+    (``tasks.training.train`` attaches it; elsewhere, as under ``rl_zoo3.train``, it has no evaluations to read
+    and never stops a run). The model at the stop is the run's final model; the run counts as complete
+    (``tasks.training.train`` records the stop in the run's args)."""
+
+    def __init__(self, success: float, median_error: float | None = None, eval_freq: int = 5000,
+                 eval_episodes: int = 5) -> None:
+        super().__init__()
+        if isinstance(success, bool) or not isinstance(success, int | float) or not 0.0 <= success <= 1.0:
+            raise ValueError(f"StopAtTarget success must be a number in [0, 1], got {success!r}")
+        if median_error is not None and (isinstance(median_error, bool) or not isinstance(median_error, int | float)
+                                         or not median_error > 0.0):
+            raise ValueError(f"StopAtTarget median_error must be a positive number of metres, got {median_error!r}")
+        for name, value in (("eval_freq", eval_freq), ("eval_episodes", eval_episodes)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"StopAtTarget {name} must be an integer >= 1, got {value!r}")
+        self.success, self.median_error = float(success), median_error
+        self.eval_freq, self.eval_episodes = eval_freq, eval_episodes
+        #: env steps of the evaluation that met the target (None until one does)
+        self.met_at: int | None = None
+
+    def met(self, successes: list[float], final_losses: list[float]) -> bool:
+        """Whether one evaluation's episodes (successes 0/1, final metric values) meet the target."""
+        if not successes or float(np.mean(successes)) < self.success - 1e-9:
+            return False
+        return self.median_error is None or (bool(final_losses) and
+                                             float(np.median(final_losses)) <= self.median_error)
+
+    def _on_step(self) -> bool:
+        parent = self.parent
+        if not isinstance(parent, RunEvalCallback) or not parent.evaluations_successes:
+            return True
+        if self.met(parent.evaluations_successes[-1], parent.last_final_losses):
+            self.met_at = int(self.model.num_timesteps)
+            return False
         return True
 
 

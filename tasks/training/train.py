@@ -533,7 +533,7 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
                    on_stop: Callable[[str], None] | None) -> Path:
     """Build the envs and the model of session ``s``, write the run's metadata, then train (DAgger first where
     the run has ``demonstrations``) and save; the run folder is locked by the caller."""
-    from tasks.training.callbacks import RunEvalCallback
+    from tasks.training.callbacks import RunEvalCallback, StopAtTarget, zoo_callbacks
 
     run, seed, done = s.run, s.seed, s.done
     spec = get_task(s.task)
@@ -567,13 +567,18 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
             model = fine_tune_model(s.agent, s.algo, s.hyper, env, seed, run.tb)
         else:
             model = build_model(s.algo, s.hyper, env, seed, run.tb)
-        freq = max(1, min(eval_freq, s.total))
+        zoo_cbs = zoo_callbacks(s.hyper.get("callback"))
+        stop_cb = next((c for c in zoo_cbs if isinstance(c, StopAtTarget)), None)
+        eval_episodes = s.eval_episodes if stop_cb is None else stop_cb.eval_episodes  # the recipe's checks
+        freq = max(1, min(eval_freq if stop_cb is None else stop_cb.eval_freq, s.total))
         scorer = None
         if spec.env_id in SCORED_ENVS:
-            score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + s.eval_episodes)
+            score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + eval_episodes)
             scorer = functools.partial(score_episodes, s.task, score_seeds, factory.make)
-        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, s.eval_episodes, scorer,
+        eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, eval_episodes, scorer,
                                   metric=None if spec.metric == "is_success" else spec.metric)
+        if stop_cb is not None:  # SB3's callback_after_eval: it reads each evaluation as it ends
+            eval_cb.callback, stop_cb.parent = stop_cb, eval_cb
         if s.history is not None:
             eval_cb.restore(s.history)
     except BaseException:
@@ -606,7 +611,7 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
                 discard()
                 raise
         stopped = _learn(s, model, env, eval_env, eval_cb, factory, freq, wall_before, stop, progress_bar, rerun,
-                         checkpoint_freq)
+                         checkpoint_freq, [c for c in zoo_cbs if c is not stop_cb])
     finally:
         if run.path.exists():
             run.remove_temporaries()
@@ -615,6 +620,12 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
               f"(RESUME={run.path} continues it)")
         if on_stop is not None:
             on_stop(stopped)
+    elif stop_cb is not None and stop_cb.met_at is not None:  # the run is complete at the stop
+        s.args["stopped_at_target"] = {"steps": stop_cb.met_at, "budget": s.total}
+        s.args["steps"] = int(model.num_timesteps)
+        run.write_meta(spec.gym_id, s.hyper, s.args)
+        print(f"\nthe target was met at the evaluation after {stop_cb.met_at:,} env steps (of {s.total:,}): "
+              "training stopped there (StopAtTarget)")
     return run.path
 
 
@@ -623,9 +634,11 @@ _STOPPED = {"SIGTERM": "terminated (SIGTERM)", "SIGINT": "interrupted"}
 
 
 def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, factory: EnvFactory, freq: int,
-           wall_before: float, stop: _Stop, progress_bar: bool, rerun: bool, checkpoint_freq: int) -> str | None:
-    """The RL steps of session ``s`` up to the run's total, with the periodic evaluations, checkpoints and
-    recording, and the final save; returns the signal that stopped it (``"SIGTERM"``, ``"SIGINT"``) or None."""
+           wall_before: float, stop: _Stop, progress_bar: bool, rerun: bool, checkpoint_freq: int,
+           zoo_cbs: list[Any]) -> str | None:
+    """The RL steps of session ``s`` up to the run's total (or a :class:`StopAtTarget`), with the zoo's callbacks
+    ``zoo_cbs``, the periodic evaluations, checkpoints and recording, and the final save; returns the signal that
+    stopped it (``"SIGTERM"``, ``"SIGINT"``) or None."""
     from stable_baselines3.common.callbacks import CallbackList
 
     run, done = s.run, s.done
@@ -639,9 +652,9 @@ def _learn(s: _Session, model: Any, env: Any, eval_env: Any, eval_cb: Any, facto
         run.save_checkpoint(model, model.get_vec_normalize_env(), {**timing, "task": s.task, "algo": s.algo})
         run.write_timing(timing)
 
-    from tasks.training.callbacks import ActorWarmup, zoo_callbacks
+    from tasks.training.callbacks import ActorWarmup
 
-    callbacks: list[Any] = [*zoo_callbacks(s.hyper.get("callback")), eval_cb,
+    callbacks: list[Any] = [*zoo_cbs, eval_cb,
                             _checkpoint_callback(run, checkpoint_freq, stop, save)]
     if s.hyper.get("actor_warmup"):
         callbacks.insert(0, ActorWarmup(int(s.hyper["actor_warmup"])))
