@@ -187,14 +187,23 @@ def test_her_recipe_trains_saves_and_evaluates(algo: str, tmp_path: Path) -> Non
     assert summary["episodes"] == 2 and 0.0 <= summary["success_rate"] <= 1.0
 
 
-def test_evaluate_agent_scores_a_her_run(tmp_path: Path) -> None:
+def test_evaluate_agent_scores_a_her_run_and_its_shipped_agent(tmp_path: Path) -> None:
     from tasks.training.agent import evaluate_agent
     from tasks.training.train import train
 
     run = train("position", "sac", seed=2000, steps=80, log_dir=tmp_path, eval_freq=80, eval_episodes=1,
                 progress_bar=False, rerun=False, checkpoint_freq=0, threads=1, conf_file=HER_SAC,
                 hyper_overrides=SMOKE, env_overrides={"max_episode_steps": 50})
-    assert evaluate_agent(run, episodes=2)["episodes"] == 2
+    run_scores = evaluate_agent(run, episodes=2)
+    assert run_scores["episodes"] == 2
+    # shipped as an agent folder (the learning benchmark's seed 0): it loads without the env HER's buffer needs
+    # and plays the same episodes alike
+    from tasks.training.agent import ship
+
+    agent = ship(run, tmp_path / "agents" / "position" / "her" / "sac")
+    shipped = evaluate_agent(agent, episodes=2)
+    assert [e["final_loss"] for e in shipped["episodes_detail"]] == [e["final_loss"] for e in
+                                                                       run_scores["episodes_detail"]]
 
 
 def test_a_her_run_resumes_with_its_her_buffer(tmp_path: Path) -> None:

@@ -299,13 +299,14 @@ def ship(run: Any, dest: str | Path, score: dict[str, Any] | None = None) -> Pat
 
 
 def _save_small(algo: str, src: Path, dst: Path) -> None:
-    """``src``'s model saved to ``dst`` without its optimizers' state (Adam's moments: half the file); it
-    still loads with ``<Algo>.load`` and predicts exactly as before."""
+    """``src``'s model saved to ``dst`` without its optimizers' state (Adam's moments: half the file) and (as
+    :data:`FOR_PREDICTION` loads it) without its replay buffer's class (SB3 builds a ``HerReplayBuffer`` only with
+    the env); it still loads with ``<Algo>.load`` and predicts exactly as before."""
     import functools
 
     from tasks.catalogue.configs import algo_class
 
-    model = algo_class(algo).load(src, device="cpu")
+    model = algo_class(algo).load(src, device="cpu", custom_objects=FOR_PREDICTION)
     names, _ = model._get_torch_save_params()
     for name in names:
         if name != "policy":
