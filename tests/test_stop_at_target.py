@@ -120,3 +120,20 @@ def test_the_stop_rule_reads_success_and_the_median_final_error() -> None:
                            ({"success": 1.0, "eval_freq": 0}, "eval_freq must be an integer")):
         with pytest.raises(ValueError, match=needle):
             StopAtTarget(**kwargs)
+
+
+def test_the_gate_skips_evaluations_while_the_training_episodes_mostly_fail(tmp_path: Path) -> None:
+    from collections import deque
+
+    gated = StopAtTarget(success=1.0, gate=0.5)
+    assert not gated.worth_evaluating(SimpleNamespace(ep_success_buffer=deque([1.0] * 19)))  # under 20 episodes
+    assert not gated.worth_evaluating(SimpleNamespace(ep_success_buffer=deque([0.0] * 11 + [1.0] * 9)))
+    assert gated.worth_evaluating(SimpleNamespace(ep_success_buffer=deque([0.0] * 30 + [1.0] * 10 + [0.0] * 10)))
+    assert StopAtTarget(success=1.0).worth_evaluating(SimpleNamespace(ep_success_buffer=deque()))
+    with pytest.raises(ValueError, match="gate must be a number in"):
+        StopAtTarget(success=1.0, gate=2.0)
+    # a gate the untrained policy never opens: no evaluation falls, so none stops the run, which trains to its
+    # budget (the same target without the gate stops it at the first evaluation)
+    run = _train(tmp_path / "gated", {"success": 0.0, "eval_freq": 200, "eval_episodes": 2, "gate": 1.0})
+    assert "stopped_at_target" not in run.read_args() and run.latest_checkpoint().steps == 600
+    assert not run.evaluations.exists()

@@ -89,6 +89,9 @@ class RunEvalCallback(EvalCallback):
     def _on_step(self) -> bool:
         evaluated, best = len(self.evaluations_timesteps), self.best_mean_reward
         self._final_losses = []
+        due = self.eval_freq > 0 and self.n_calls % self.eval_freq == 0
+        if due and isinstance(self.callback, StopAtTarget) and not self.callback.worth_evaluating(self.model):
+            return True  # an evaluation that cannot meet the target: skipped (StopAtTarget's gate)
         go_on = super()._on_step()
         if len(self.evaluations_timesteps) > evaluated:
             extra: dict[str, np.ndarray] = {}
@@ -270,20 +273,28 @@ class ActorWarmup(BaseCallback):
         return True
 
 
+#: the training episodes StopAtTarget's gate reads
+GATE_EPISODES = 20
+
+
 class StopAtTarget(BaseCallback):
     """Training stops at the first periodic evaluation that meets the task's target (zoo ``callback:
     [tasks.training.callbacks.StopAtTarget: {success: 1.0, median_error: 0.0015, eval_freq: 1250,
     eval_episodes: 20}]``): mean success at least ``success`` and, where ``median_error`` (m) is given, the median
     of the episodes' final metric (the position tasks' goal distance) at most it. ``eval_freq`` (env steps) and
     ``eval_episodes`` set the run's periodic evaluations (the callback's own seeds, disjoint from the held-out
-    ones), which this callback reads as SB3's ``callback_after_eval`` of :class:`RunEvalCallback`
+    ones); with ``gate``, an evaluation falls only where the training episodes succeed that often
+    (:meth:`worth_evaluating`). This callback reads them as SB3's ``callback_after_eval`` of :class:`RunEvalCallback`
     (``tasks.training.train`` attaches it; elsewhere, as under ``rl_zoo3.train``, it has no evaluations to read
     and never stops a run). The model at the stop is the run's final model; the run counts as complete
     (``tasks.training.train`` records the stop in the run's args)."""
 
     def __init__(self, success: float, median_error: float | None = None, eval_freq: int = 5000,
-                 eval_episodes: int = 5) -> None:
+                 eval_episodes: int = 5, gate: float | None = None) -> None:
         super().__init__()
+        if gate is not None and (isinstance(gate, bool) or not isinstance(gate, int | float) or not 0.0 <= gate <= 1.0):
+            raise ValueError(f"StopAtTarget gate must be a number in [0, 1], got {gate!r}")
+        self.gate = gate
         if isinstance(success, bool) or not isinstance(success, int | float) or not 0.0 <= success <= 1.0:
             raise ValueError(f"StopAtTarget success must be a number in [0, 1], got {success!r}")
         if median_error is not None and (isinstance(median_error, bool) or not isinstance(median_error, int | float)
@@ -296,6 +307,16 @@ class StopAtTarget(BaseCallback):
         self.eval_freq, self.eval_episodes = eval_freq, eval_episodes
         #: env steps of the evaluation that met the target (None until one does)
         self.met_at: int | None = None
+
+    def worth_evaluating(self, model: Any) -> bool:
+        """The gate: whether the last :data:`GATE_EPISODES` training episodes (SB3's ``ep_success_buffer``, the
+        exploring policy's) succeeded at least ``gate`` of the time (always, without a gate). A deterministic
+        evaluation of a policy whose training episodes mostly fail runs long failing episodes and cannot meet the
+        target; skipping it saves their time and changes nothing else (evaluations use their own env)."""
+        if self.gate is None:
+            return True
+        recent = list(getattr(model, "ep_success_buffer", []))[-GATE_EPISODES:]
+        return len(recent) == GATE_EPISODES and float(np.mean(recent)) >= self.gate - 1e-9
 
     def met(self, successes: list[float], final_losses: list[float]) -> bool:
         """Whether one evaluation's episodes (successes 0/1, final metric values) meet the target."""

@@ -9,6 +9,14 @@
 #   callback seeds, never the held-out ones); training stops at the first evaluation with 100 % success and a
 #   median final distance of at most 1.5 mm, a margin under the task's target (95 %, 2 mm): the stopping rule
 #   to_target.md's arm was piloted with (seeds 2003-2005). The model at the stop is the run's final model.
+#   gate 0.5: an evaluation falls only where at least half of the last 20 training episodes succeeded. The
+#   evaluations of a failing policy run 500-step episodes at 1-2 ms a step (SB3's predict): the first runs spent
+#   over half their wall time in them. On pilot seed 2000 the training episodes first reached 0.5 at 11,250
+#   steps and its stop fell at 13,750 (training 0.9); the declared seeds' first runs, seen too, stopped where
+#   training success was 0.95-1.0. The gated reruns of the declared seeds did not repeat the first runs step
+#   for step (seed 0 stopped at 20,000 in place of 18,750): the gate is not neutral to the training, whose
+#   randomness the evaluations touch. The first runs (no gate): stopped at 18,750 / 15,000 / 15,000 steps, held
+#   out 100 % success each, median 1.41 / 1.22 / 1.12 mm, 6.6 / 5.1 / 4.1 min (0 and 1 beside two other processes).
 # - n_timesteps 30,000: the cap where no evaluation meets it.
 MagManTask/position-v0:
   n_timesteps: !!float 3e4
@@ -28,4 +36,5 @@ MagManTask/position-v0:
   env_wrapper:
     - magman_env.goal.GoalPosition
   callback:
-    - tasks.training.callbacks.StopAtTarget: {success: 1.0, median_error: 0.0015, eval_freq: 1250, eval_episodes: 20}
+    - tasks.training.callbacks.StopAtTarget: {success: 1.0, median_error: 0.0015, eval_freq: 1250, eval_episodes: 20,
+                                          gate: 0.5}
