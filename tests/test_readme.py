@@ -83,7 +83,10 @@ def test_the_tables_follow_the_catalogues(tmp_path: Path, monkeypatch: pytest.Mo
     assert len(tables.tasks_table().splitlines()) == len(TASKS) + 2
 
 
-def test_shipped_scores_teachers_and_wall_times(tmp_path: Path) -> None:
+def test_shipped_scores_teachers_and_wall_times(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from tasks.catalogue import recipes
+
+    monkeypatch.setitem(recipes.DEFAULT_RECIPES, "position", "scratch")  # the table shows the default's agent
     agents, runs = tmp_path / "agents", tmp_path / "runs"
     (agents / "position" / "scratch" / "sac").mkdir(parents=True)
     (agents / "position" / "scratch" / "sac" / "score.yml").write_text(

@@ -295,3 +295,8 @@ shaping-20-nodyn|shaping-20-nodyn|{}|20|1000:
   success_rate: 1.0
   final_loss_median: 8.5436546159217
   normalised_score: 0.9781314323308943
+position-her-fast|position|{}|20|1000:
+  policy: pid
+  success_rate: 1.0
+  final_loss_median: 0.002284851938680544
+  normalised_score: null

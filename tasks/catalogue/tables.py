@@ -365,10 +365,9 @@ def main_job_text() -> str:
     else:
         took = "not yet timed on this machine"
     budget_text = steps.text() if steps is not None else "the zoo's default number of"
-    stop_text = " (it stops at the first periodic evaluation that meets the target)" if steps and steps.stops else ""
     return (f"`make train` trains the default task, `{task}` ({short_description(TASKS[task].description)}), "
             f"with {algo_name(algo)} and the task's default recipe, `{recipe.name}` ({recipe.description}): "
-            f"{budget_text} env steps{stop_text}, {took}.")
+            f"{budget_text} env steps, {took}.")
 
 
 #: the README's generated blocks, by marker name
