@@ -201,3 +201,5 @@ def test_the_final_line_names_the_teacher_beside_the_classical(task: str, recipe
     assert line.startswith("held-out score (1 episodes, seeds 2000-2000): agent ") and teacher in line
     assert "classical " in line and (entry_teacher(RunFolder.open(run).read_hyper()) is None) == (recipe == "scratch")
     assert line.count("teacher") == (0 if recipe == "scratch" else 1)
+    # the position tasks' targets read the final distance too: the agent's and the classical controller's
+    assert line.count("median final error ") == (2 if task == "position" else 0)

@@ -725,8 +725,14 @@ def final_scores(run: Path, episodes: int = 20, first_seed: int = 1000) -> str:
     task = agent["task"]
     key = "normalised_score" if "normalised_score" in agent else "success_rate"
 
+    distance = get_task(task).metric == "distance"  # the position tasks: their targets read the final error too
+
     def show(summary: dict[str, Any]) -> str:
-        return f"{summary[key]:.3f}" if key == "normalised_score" else f"{summary[key]:.0%} success"
+        if key == "normalised_score":
+            return f"{summary[key]:.3f}"
+        error = (f", median final error {np.median([e['final_loss'] for e in summary['episodes_detail']]) * 1e3:.2f} "
+                 "mm" if distance else "")
+        return f"{summary[key]:.0%} success{error}"
 
     classical = default_controller(get_task(task))
     teacher = entry_teacher(RunFolder.open(run).read_hyper())
