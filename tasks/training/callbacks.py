@@ -277,6 +277,11 @@ class ActorWarmup(BaseCallback):
 GATE_EPISODES = 20
 
 
+def _real(value: Any) -> bool:
+    """A real number that is not a bool."""
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
 class StopAtTarget(BaseCallback):
     """Training stops at the first periodic evaluation that meets the task's target (zoo ``callback:
     [tasks.training.callbacks.StopAtTarget: {success: 1.0, median_error: 0.0015, eval_freq: 1250,
@@ -292,17 +297,15 @@ class StopAtTarget(BaseCallback):
     def __init__(self, success: float, median_error: float | None = None, eval_freq: int = 5000,
                  eval_episodes: int = 5, gate: float | None = None) -> None:
         super().__init__()
-        if gate is not None and (isinstance(gate, bool) or not isinstance(gate, int | float) or not 0.0 <= gate <= 1.0):
-            raise ValueError(f"StopAtTarget gate must be a number in [0, 1], got {gate!r}")
-        self.gate = gate
-        if isinstance(success, bool) or not isinstance(success, int | float) or not 0.0 <= success <= 1.0:
-            raise ValueError(f"StopAtTarget success must be a number in [0, 1], got {success!r}")
-        if median_error is not None and (isinstance(median_error, bool) or not isinstance(median_error, int | float)
-                                         or not median_error > 0.0):
+        for name, value in (("success", success), ("gate", gate)):
+            if value is not None and not (_real(value) and 0.0 <= value <= 1.0):
+                raise ValueError(f"StopAtTarget {name} must be a number in [0, 1], got {value!r}")
+        if median_error is not None and not (_real(median_error) and median_error > 0.0):
             raise ValueError(f"StopAtTarget median_error must be a positive number of metres, got {median_error!r}")
         for name, value in (("eval_freq", eval_freq), ("eval_episodes", eval_episodes)):
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise ValueError(f"StopAtTarget {name} must be an integer >= 1, got {value!r}")
+        self.gate = gate
         self.success, self.median_error = float(success), median_error
         self.eval_freq, self.eval_episodes = eval_freq, eval_episodes
         #: env steps of the evaluation that met the target (None until one does)
@@ -310,9 +313,9 @@ class StopAtTarget(BaseCallback):
 
     def worth_evaluating(self, model: Any) -> bool:
         """The gate: whether the last :data:`GATE_EPISODES` training episodes (SB3's ``ep_success_buffer``, the
-        exploring policy's) succeeded at least ``gate`` of the time (always, without a gate). A deterministic
-        evaluation of a policy whose training episodes mostly fail runs long failing episodes and cannot meet the
-        target; skipping it saves their time and changes nothing else (evaluations use their own env)."""
+        exploring policy's) succeeded at least ``gate`` of the time (always, without a gate). The evaluation of a
+        policy whose training episodes mostly fail plays long failing episodes and is unlikely to meet the target;
+        skipping it saves their time."""
         if self.gate is None:
             return True
         recent = list(getattr(model, "ep_success_buffer", []))[-GATE_EPISODES:]
