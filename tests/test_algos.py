@@ -90,7 +90,8 @@ def test_a_bad_key_is_one_line(algo: str, params: dict, match: str, tmp_path: Pa
         validate_hyperparams(algo, params)
     assert "\n" not in str(info.value)
     with pytest.raises(ValueError, match=match):  # through make train's code: no run folder left behind
-        train("position", algo, steps=20, log_dir=tmp_path, progress_bar=False, rerun=False, hyper_overrides=params)
+        train("position", algo, steps=20, log_dir=tmp_path, progress_bar=False, rerun=False, hyper_overrides=params,
+              recipe="scratch")
     assert not any(tmp_path.rglob("*.zip"))
 
 
@@ -100,7 +101,8 @@ def test_train_resume_and_evaluate(algo: str, tmp_path: Path) -> None:
     from tasks.training.train import train
 
     run = train("position", algo, seed=0, steps=60, log_dir=tmp_path, eval_freq=40, eval_episodes=1,
-                progress_bar=False, rerun=False, checkpoint_freq=30, threads=1, hyper_overrides=SMOKE[algo])
+                progress_bar=False, rerun=False, checkpoint_freq=30, threads=1, hyper_overrides=SMOKE[algo],
+                recipe="scratch")
     name = RunFolder.name_for("position")
     assert run == tmp_path / algo / f"{name}_1"
     for f in (f"{name}.zip", "replay_buffer.pkl", "evaluations.npz", f"{name}/vecnormalize.pkl", f"{name}/config.yml",
@@ -145,7 +147,7 @@ def test_the_learning_benchmark_takes_them() -> None:
     from tasks.learning.matrix import Cell
     from tasks.learning.runner import policy_label
 
-    args, rows, _ = parse(["--settings", "position", "--algos", "sac", "tqc", "crossq"])
+    args, rows, _ = parse(["--settings", "position", "--recipes", "scratch", "--algos", "sac", "tqc", "crossq"])
     assert args.algos == ["sac", "tqc", "crossq"] and [r.name for r in rows] == ["position"]
     assert policy_label(Cell("position", "scratch", "crossq", 0), None) == "CrossQ (pi 2x256, qf 2x1024)"
     assert policy_label(Cell("position", "scratch", "tqc", 0), None) == "TQC (2x256)"

@@ -55,7 +55,8 @@ def _references(results: Path) -> None:
 
 
 def _argv(base: Path, *extra: str, hyper: str = HYPER, seeds: int = 1) -> list[str]:
-    return ["--settings", "position", "--algos", "sac", "--seeds", str(seeds), "--workers", "1", "--episodes", "2",
+    return ["--settings", "position", "--recipes", "scratch", "--algos", "sac", "--seeds", str(seeds), "--workers", "1",
+            "--episodes", "2",
             "--log-dir", str(base / "logs"), "--results", str(base / "results"), "--agents", str(base / "agents"),
             "--hyperparams", hyper, "--poll", "0.2", "--no-figures", *extra]
 

@@ -117,7 +117,7 @@ def test_sigterm_saves_a_checkpoint_and_exits_143(tmp_path: Path) -> None:
 
 def test_a_failed_resume_leaves_the_folder_as_it_was(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     run = train("position", "sac", steps=60, log_dir=tmp_path, eval_freq=50, eval_episodes=1, progress_bar=False,
-                hyper_overrides=TINY, rerun=False, checkpoint_freq=0)
+                hyper_overrides=TINY, rerun=False, checkpoint_freq=0, recipe="scratch")
     folder = RunFolder.open(run)
 
     def refused(*args: str, match: str) -> None:
@@ -141,7 +141,7 @@ def test_a_failed_resume_leaves_the_folder_as_it_was(tmp_path: Path, capsys: pyt
 
 def test_resume_takes_the_newest_complete_checkpoint(tmp_path: Path) -> None:
     run = train("position", "sac", steps=120, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
-                progress_bar=False, hyper_overrides=TINY, rerun=False, checkpoint_freq=50)
+                progress_bar=False, hyper_overrides=TINY, rerun=False, checkpoint_freq=50, recipe="scratch")
     folder = RunFolder.open(run)
     assert [c.steps for c in folder.checkpoints()] == [100, 120]  # the newest two are kept
     newest = folder.checkpoints()[-1]

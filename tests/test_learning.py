@@ -32,8 +32,8 @@ RUN = "MagManTask-position-v0"
 
 def _learn(base: Path, *extra: str, budget: int = 300) -> subprocess.CompletedProcess:
     """The benchmark on ``base``; the row's budget is ``budget`` env steps (the hyperparameters' n_timesteps)."""
-    cmd = [sys.executable, str(ROOT / "benchmarks" / "learning.py"), "--settings", "position", "--algos", "sac",
-           "--seeds", "2", "--workers", "2", "--episodes", "2", "--eval-freq", "200",
+    cmd = [sys.executable, str(ROOT / "benchmarks" / "learning.py"), "--settings", "position", "--recipes", "scratch",
+           "--algos", "sac", "--seeds", "2", "--workers", "2", "--episodes", "2", "--eval-freq", "200",
            "--eval-episodes", "1", "--log-dir", str(base / "logs"), "--results", str(base / "results"),
            "--agents", str(base / "agents"), "--poll", "0.5", "--hyperparams", TINY + f', "n_timesteps": {budget}}}',
            *extra]

@@ -60,7 +60,8 @@ def test_every_task_trains_saves_reloads_evaluates_and_resumes(task: str, algo: 
 
 
 def test_tasks_on_one_env_have_their_own_runs_and_hyperparameters(tmp_path: Path) -> None:
-    a = train("position", "sac", steps=20, log_dir=tmp_path, progress_bar=False, hyper_overrides=TINY, rerun=False)
+    a = train("position", "sac", steps=20, log_dir=tmp_path, progress_bar=False, hyper_overrides=TINY, rerun=False,
+              recipe="scratch")
     b = train("position-delay", "sac", steps=20, log_dir=tmp_path, progress_bar=False, hyper_overrides=TINY,
               rerun=False)
     assert (a.name, b.name) == ("MagManTask-position-v0_1", "MagManTask-position-delay-v0_1")
@@ -250,7 +251,7 @@ def test_fine_tuning_refuses_an_agent_that_does_not_fit(tmp_path: Path) -> None:
     from tasks.errors import UsageError
 
     base = train("position", "sac", seed=0, steps=50, log_dir=tmp_path, eval_freq=1000, eval_episodes=1,
-                 progress_bar=False, rerun=False, hyper_overrides={**TINY, "normalize": False})
+                 progress_bar=False, rerun=False, hyper_overrides={**TINY, "normalize": False}, recipe="scratch")
     with pytest.raises(UsageError, match="does not fit this task"):
         train("shaping-nodyn", "sac", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
               hyper_overrides={"trained_agent": str(base)}, recipe="scratch")
@@ -259,5 +260,5 @@ def test_fine_tuning_refuses_an_agent_that_does_not_fit(tmp_path: Path) -> None:
               hyper_overrides={"trained_agent": str(base), "normalize": False})
     with pytest.raises(UsageError, match="does not normalise its observations"):
         train("position", "sac", steps=20, log_dir=tmp_path, progress_bar=False, rerun=False,
-              hyper_overrides={"trained_agent": str(base)})
+              hyper_overrides={"trained_agent": str(base)}, recipe="scratch")
     assert len(list((tmp_path / "sac").iterdir())) == 1  # the refused runs left no folder
