@@ -93,6 +93,7 @@ def test_a_run_stops_at_the_first_evaluation_that_meets_its_target_and_is_comple
     run = _train(tmp_path / "met", {"success": 0.0, "eval_freq": 200, "eval_episodes": 2})
     args = run.read_args()
     assert args["stopped_at_target"] == {"steps": 200, "budget": 600} and args["steps"] == 200
+    assert args["eval_episodes"] == 2  # the recipe's evaluations, not the caller's default
     assert run.latest_checkpoint().steps == 200 and run.read_timing()["num_timesteps"] == 200
     with np.load(run.evaluations) as data:  # the recipe's schedule: one evaluation of 2 episodes, at 200 steps
         assert data["timesteps"].tolist() == [200] and data["final_losses"].shape == (1, 2)

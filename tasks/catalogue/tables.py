@@ -131,7 +131,8 @@ def budget(task: str, algo: str, recipe: str | None = None) -> tuple[Recipe, Bud
         return chosen, None
     demos = entry.get("demonstrations")
     if demos is None:
-        stops = any("StopAtTarget" in str(c) for c in (entry.get("callback") or []))
+        stops = any("tasks.training.callbacks.StopAtTarget" in c for c in (entry.get("callback") or [])
+                    if isinstance(c, dict))
         return chosen, Budget(int(entry["n_timesteps"]), stops=stops)
     d = Demonstrations.parse(parse_python_literal(demos) if isinstance(demos, str) else demos)
     return chosen, Budget(int(entry["n_timesteps"]), d.iterations, d.episodes)

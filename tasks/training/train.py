@@ -570,6 +570,7 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
         zoo_cbs = zoo_callbacks(s.hyper.get("callback"))
         stop_cb = next((c for c in zoo_cbs if isinstance(c, StopAtTarget)), None)
         eval_episodes = s.eval_episodes if stop_cb is None else stop_cb.eval_episodes  # the recipe's checks
+        s.args["eval_episodes"] = eval_episodes
         freq = max(1, min(eval_freq if stop_cb is None else stop_cb.eval_freq, s.total))
         scorer = None
         if spec.env_id in SCORED_ENVS:
