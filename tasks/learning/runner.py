@@ -119,21 +119,23 @@ def run_total(run: Any, default: int) -> int:
         return default
 
 
+def _stop_of(run: Any) -> dict[str, Any] | None:
+    """The run's ``stopped_at_target`` entry (step and budget; None when it did not stop at its target)."""
+    try:
+        return run.read_args().get("stopped_at_target") or None
+    except Exception:  # an unreadable args file
+        return None
+
+
 def stopped_at_target(run: Any) -> bool:
     """Whether ``run`` ended at its target before its budget (:class:`tasks.training.callbacks.StopAtTarget`):
     complete, not to be resumed."""
-    try:
-        return bool(run.read_args().get("stopped_at_target"))
-    except Exception:
-        return False
+    return _stop_of(run) is not None
 
 
 def run_budget(run: Any, default: int) -> int:
     """The env steps ``run`` was given: :func:`run_total`, or the budget of a run stopped at its target."""
-    try:
-        stop = run.read_args().get("stopped_at_target")
-    except Exception:
-        stop = None
+    stop = _stop_of(run)
     return int(stop["budget"]) if stop else run_total(run, default)
 
 

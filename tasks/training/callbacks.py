@@ -88,10 +88,10 @@ class RunEvalCallback(EvalCallback):
 
     def _on_step(self) -> bool:
         evaluated, best = len(self.evaluations_timesteps), self.best_mean_reward
-        self._final_losses = []
-        due = self.eval_freq > 0 and self.n_calls % self.eval_freq == 0
-        if due and isinstance(self.callback, StopAtTarget) and not self.callback.worth_evaluating(self.model):
-            return True  # an evaluation that cannot meet the target: skipped (StopAtTarget's gate)
+        if self.eval_freq > 0 and self.n_calls % self.eval_freq == 0:  # an evaluation is due
+            if isinstance(self.callback, StopAtTarget) and not self.callback.worth_evaluating(self.model):
+                return True  # an evaluation unlikely to meet the target: skipped (StopAtTarget's gate)
+            self._final_losses = []
         go_on = super()._on_step()
         if len(self.evaluations_timesteps) > evaluated:
             extra: dict[str, np.ndarray] = {}
