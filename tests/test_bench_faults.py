@@ -318,6 +318,25 @@ def _given_back(tmp_path: Path) -> None:
     assert status_of(tmp_path / "logs", CELL, BUDGET, running=_queue(tmp_path).running(cli.STALE_S))[0] != "running"
 
 
+def test_a_sigterm_inside_code_that_catches_exception_still_stops_the_worker(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The signal can land anywhere before the training session takes it over, in a library's ``except
+    Exception`` too (the rigid engine's capability probe has one): the worker still stops and gives its cell
+    back, instead of training on with the cell held until its scheduler kills it."""
+    def run_job(*args: object, **kwargs: object) -> None:
+        try:
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(5.0)  # the handler runs here
+        except Exception:
+            pass
+        raise AssertionError("the worker's stop was swallowed")
+
+    monkeypatch.setattr(cli, "run_job", run_job)
+    monkeypatch.delenv("MAGMAN_WORKER_PARENT", raising=False)
+    assert cli.main([*_argv(tmp_path), "--worker"]) == 143
+    _given_back(tmp_path)
+
+
 def test_a_worker_dies_with_its_killed_scheduler_and_gives_its_cell_back(tmp_path: Path) -> None:
     proc, worker = _scheduler(tmp_path)
     try:

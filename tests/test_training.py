@@ -177,8 +177,9 @@ def test_ctrl_c_saves_the_model_and_the_replay_buffer(tmp_path: Path) -> None:
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     monitor = tmp_path / "sac" / "MagManTask-shaping-nodyn-v0_1" / "0.monitor.csv"
-    while time.time() < deadline and not (monitor.exists() and len(monitor.read_text().splitlines()) > 3):
-        time.sleep(0.5)  # two finished episodes: 400 steps in
+    while time.time() < deadline and not (monitor.exists() and len(monitor.read_text().splitlines()) > 4):
+        time.sleep(0.5)  # three finished episodes: 600 steps in (the interrupt may land after the env step
+        # that ended the third and before SB3 counts it, so the saved model is 599 steps in or more)
     proc.send_signal(signal.SIGINT)
     out, _ = proc.communicate(timeout=120)
     assert proc.returncode == 130, out[-2000:]  # 128 + SIGINT: stopped, not finished

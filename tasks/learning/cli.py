@@ -131,8 +131,10 @@ def work(args: argparse.Namespace, rows: list[Row]) -> int:
     return 1 if failed else 0
 
 
-class _Stop(Exception):
-    """SIGTERM outside a training session (inside one, training saves and returns)."""
+class _Stop(BaseException):
+    """SIGTERM outside a training session (inside one, training saves and returns). A ``BaseException``, as
+    ``KeyboardInterrupt`` is: it can land anywhere, and code that catches ``Exception`` (the rigid engine's
+    capability probe, say) must not swallow it and let the worker train on with its cell unreleased."""
 
 
 class _output_to:  # noqa: N801  (a context manager used like a function)
