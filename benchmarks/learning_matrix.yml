@@ -510,6 +510,13 @@ rows:
     target: {kind: score, threshold: 0.97, every_seed: true}
     thesis: '-'
     records: residual
+  - name: shaping-residual-arrangement
+    task: shaping
+    recipe: residual-arrangement
+    label: 'shaping, 10 balls, dynamics, forces mode: the planned arrangement (ArrangementController), its best classical controller, plus a learned residual (issue 29)'
+    target: {kind: score, threshold: 0.97, every_seed: true}
+    thesis: '-'
+    records: residual
   - name: mixing-residual
     task: mixing
     recipe: residual

@@ -40,7 +40,7 @@ ROOT = Path(__file__).resolve().parent.parent
 RECIPE = "residual"
 #: the recipes this benchmark trains and reports: the residual one (the table's main rows) and its variant on a
 #: training set rich in the teacher's failures (its records, runs and agents under their own names)
-RESIDUAL_RECIPES = (RECIPE, "residual-mined")
+RESIDUAL_RECIPES = (RECIPE, "residual-mined", "residual-arrangement")
 LOG_DIR = ROOT / "logs" / "residual"
 RECORDS = ROOT / "benchmarks" / "results" / "residual_runs"
 TABLE = ROOT / "benchmarks" / "results" / "residual.md"
@@ -253,6 +253,20 @@ def mined_section() -> str:
             + remeasured_section("residual-mined"))
 
 
+def arrangement_section() -> str:
+    """The rows of the residual-arrangement recipe (its own records), below the main table."""
+    rs = _records("residual-arrangement")
+    if not rs:
+        return ""
+    return ("\n## Recipe `residual-arrangement` (zoo_configs/recipes/residual-arrangement/)\n\nThe residual recipe's "
+            "shaping entry with shaping's strongest classical controller as the teacher, the planned arrangement "
+            "(ArrangementController), in place of the gradient flow: everything else as the main table's shaping "
+            "rows, so the two differ in the teacher only. No pilot (nothing was chosen: the entry is the residual "
+            "recipe's); scored as above, on the same held-out episodes. Figure: "
+            "[residual-arrangement_shaping.png](residual-arrangement_shaping.png).\n\n" + "\n".join(_rows(rs))
+            + "\n" + remeasured_section("residual-arrangement"))
+
+
 #: the finer periodic evaluation the declared runs were trained again with (issue 29's no-collapse rule)
 REMEASURED_EPISODES = 20
 
@@ -340,7 +354,7 @@ def report() -> str:
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
     return (head + "\n".join(rows) + "\n" + figure_links(records) + wide_note() + remeasured_section(RECIPE)
             + physics_note()
-            + mined_section()
+            + mined_section() + arrangement_section()
             + best_section() + ablation() + release_pilots())
 
 
@@ -562,7 +576,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.best_classical:
         best_classical(args.best_classical)
     if args.ship is not None:
-        for record in _records() + _records("residual-mined"):
+        for record in [r for recipe in RESIDUAL_RECIPES for r in _records(recipe)]:
             if (dest := ship_agent(record, tuple(args.ship))) is not None:
                 print(f"shipped {dest}")
     jobs = [tuple(args.run)] if args.run else [tuple(j.split(":")) for j in args.queue or []]

@@ -57,6 +57,8 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
     Recipe("residual-mined", "residual on a training set rich in the teacher's failures: half the episodes "
                              "start where it jams (ReplayStarts), a residual of the whole reach, OU exploration, "
                              "a light pull toward the teacher"),
+    Recipe("residual-arrangement", "residual on the planned arrangement (ArrangementController), shaping's best "
+                                   "classical controller, where the residual recipe keeps the gradient flow"),
     Recipe("dagger", "imitation: the relation set policy's actor taught by DAgger on the task's classical "
                      "planner, no RL update (zoo key demonstrations); on the hierarchy, the shipped no-dynamics "
                      "dagger agent taught again through it (trained_agent)"),
