@@ -29,10 +29,6 @@ the final model on the pilot episodes 2000-2019 beside the study's reference on 
   decisions as a stuck ball needs; ``mined-ou-pull-decay``: that, and the pull decayed to 0 after the warm-up;
   ``mined-ou-pull-1``: OU exploration and a pull of 1 throughout (between the pull that holds the agent at its
   teacher and none, which collapsed).
-- ``arrangement-teacher-sac`` / ``-ddpg``: the ``residual-arrangement`` recipe (the residual recipe's shaping
-  entry with the planned arrangement, shaping's best classical controller, as the teacher in place of the
-  gradient flow) as it is, before its declared runs: does the agent hold its new teacher (the no-collapse rule on
-  20 callback episodes per check) and end at or above it? Reference: the arrangement controller.
 - ``residual-reach``: whether the residual's parameterisation holds the agent at its teacher (every part of
   ``residual-parts`` ended at the teacher's score, the residual near zero). Same task and recipe;
   ``cost-0``: no residual cost in the reward (the recipe subtracts 2.0 x mean(r^2) per step);
@@ -171,10 +167,6 @@ STUDIES = {s.name: s for s in (
         "mined-ou-pull-1": {**_mined(0.5, 1.0, 2.0), **_OU,
                             "policy_kwargs": "dict(net_arch=[64, 64], teacher_pull=1.0)"},
     }, _teacher_reference, eval_freq=5_000),
-    Study("arrangement-teacher-sac", "shaping", "residual-arrangement", "sac", 30_000, {"recipe": {}},
-          _teacher_reference, eval_freq=5_000, eval_episodes=20),
-    Study("arrangement-teacher-ddpg", "shaping", "residual-arrangement", "ddpg", 30_000, {"recipe": {}},
-          _teacher_reference, eval_freq=5_000, eval_episodes=20),
 )}
 
 
