@@ -1,0 +1,59 @@
+task: shaping
+algo: sac
+seed: 2
+recipe: residual-arrangement
+steps: 30000
+wall_s: 323.4
+episodes: 20 (seeds 1000-1019)
+score: 0.9966
+teacher: arrangement
+teacher_score: 0.9988
+classical: gradient
+classical_score: 0.9778
+episode_scores:
+- 0.9974
+- 0.9965
+- 0.9975
+- 0.9966
+- 0.9978
+- 0.9976
+- 0.9967
+- 0.995
+- 0.9951
+- 0.9976
+- 0.9966
+- 0.9979
+- 0.9963
+- 0.998
+- 0.9919
+- 0.9961
+- 0.9971
+- 0.9966
+- 0.9967
+- 0.997
+curve:
+  timesteps:
+  - 5000
+  - 10000
+  - 15000
+  - 20000
+  - 25000
+  - 30000
+  mean_return:
+  - -2750.35
+  - -2748.18
+  - -2787.63
+  - -2805.03
+  - -2802.13
+  - -2820.85
+  mean_score:
+  - 0.9986
+  - 0.9986
+  - 0.9972
+  - 0.9973
+  - 0.9969
+  - 0.9969
+  score_seeds: 40002-40006
+  teacher_score: 0.9986
+callback_episodes: 5
+coils_substeps: 16
