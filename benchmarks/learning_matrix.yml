@@ -513,6 +513,7 @@ rows:
   - name: shaping-residual-arrangement
     task: shaping
     recipe: residual-arrangement
+    algos: [sac, ddpg, tqc, crossq]  # as the residual row: the same entries, another teacher
     label: 'shaping, 10 balls, dynamics, forces mode: the planned arrangement (ArrangementController), its best classical controller, plus a learned residual (issue 29)'
     target: {kind: score, threshold: 0.97, every_seed: true}
     thesis: '-'

@@ -38,8 +38,9 @@ from tasks.yaml_io import load_file
 
 ROOT = Path(__file__).resolve().parent.parent
 RECIPE = "residual"
-#: the recipes this benchmark trains and reports: the residual one (the table's main rows) and its variant on a
-#: training set rich in the teacher's failures (its records, runs and agents under their own names)
+#: the recipes this benchmark trains and reports: the residual one (the table's main rows), its variant on a
+#: training set rich in the teacher's failures and its shaping entries on the strongest classical teacher (each
+#: with its records, runs and agents under its own name)
 RESIDUAL_RECIPES = (RECIPE, "residual-mined", "residual-arrangement")
 LOG_DIR = ROOT / "logs" / "residual"
 RECORDS = ROOT / "benchmarks" / "results" / "residual_runs"
@@ -238,33 +239,31 @@ def _rows(records: list[dict[str, Any]]) -> list[str]:
     return rows
 
 
-def mined_section() -> str:
-    """The rows of the residual-mined recipe (its own records), below the main table."""
-    rs = _records("residual-mined")
-    if not rs:
-        return ""
-    return ("\n## Recipe `residual-mined` (zoo_configs/recipes/residual-mined/)\n\nThe residual recipe trained on a "
-            "set rich in its teacher's failures: half the unseeded resets (training and the callback's returns) "
-            "start one of the 28 training episodes where the arrangement planner jams (benchmarks/jam_seeds.py), "
-            "a residual of the whole reach, Ornstein-Uhlenbeck exploration and a pull of 1 toward the teacher "
-            "(the decisions and their pilots: the zoo file and the residual-mined study of ablation.md). Scored "
-            "as above, on the same held-out episodes; the callback's scored episodes are the task's own. Figure: "
-            "[residual-mined_mixing-hier.png](residual-mined_mixing-hier.png).\n\n" + "\n".join(_rows(rs)) + "\n"
-            + remeasured_section("residual-mined"))
+#: what each recipe beside the main one changes (the paragraph above its rows) and the task of its figure
+OTHER_RECIPES = {
+    "residual-mined": ("The residual recipe trained on a set rich in its teacher's failures: half the unseeded "
+                       "resets (training and the callback's returns) start one of the 28 training episodes where "
+                       "the arrangement planner jams (benchmarks/jam_seeds.py), a residual of the whole reach, "
+                       "Ornstein-Uhlenbeck exploration and a pull of 1 toward the teacher (the decisions and their "
+                       "pilots: the zoo file and the residual-mined study of ablation.md). Scored as above, on the "
+                       "same held-out episodes; the callback's scored episodes are the task's own.", "mixing-hier"),
+    "residual-arrangement": ("The residual recipe's shaping entries with shaping's strongest classical controller "
+                             "as the teacher, the planned arrangement (ArrangementController), in place of the "
+                             "gradient flow: everything else as the main table's shaping rows, so the two differ "
+                             "in the teacher only. No pilot (nothing was chosen: the entries are the residual "
+                             "recipe's); scored as above, on the same held-out episodes.", "shaping"),
+}
 
 
-def arrangement_section() -> str:
-    """The rows of the residual-arrangement recipe (its own records), below the main table."""
-    rs = _records("residual-arrangement")
+def recipe_section(recipe: str) -> str:
+    """The rows of ``recipe`` (one of :data:`OTHER_RECIPES`; its own records) below the main table."""
+    rs = _records(recipe)
     if not rs:
         return ""
-    return ("\n## Recipe `residual-arrangement` (zoo_configs/recipes/residual-arrangement/)\n\nThe residual recipe's "
-            "shaping entry with shaping's strongest classical controller as the teacher, the planned arrangement "
-            "(ArrangementController), in place of the gradient flow: everything else as the main table's shaping "
-            "rows, so the two differ in the teacher only. No pilot (nothing was chosen: the entry is the residual "
-            "recipe's); scored as above, on the same held-out episodes. Figure: "
-            "[residual-arrangement_shaping.png](residual-arrangement_shaping.png).\n\n" + "\n".join(_rows(rs))
-            + "\n" + remeasured_section("residual-arrangement"))
+    text, task = OTHER_RECIPES[recipe]
+    return (f"\n## Recipe `{recipe}` (zoo_configs/recipes/{recipe}/)\n\n{text} Figure: "
+            f"[{recipe}_{task}.png]({recipe}_{task}.png).\n\n" + "\n".join(_rows(rs)) + "\n"
+            + remeasured_section(recipe))
 
 
 #: the finer periodic evaluation the declared runs were trained again with (issue 29's no-collapse rule)
@@ -354,7 +353,7 @@ def report() -> str:
             "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
     return (head + "\n".join(rows) + "\n" + figure_links(records) + wide_note() + remeasured_section(RECIPE)
             + physics_note()
-            + mined_section() + arrangement_section()
+            + "".join(recipe_section(r) for r in OTHER_RECIPES)
             + best_section() + ablation() + release_pilots())
 
 

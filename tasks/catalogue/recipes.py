@@ -82,7 +82,7 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
 #: The recipe ``make train TASK=<task>`` trains when none is given: the best measured for the task (the learning
 #: table and benchmarks/results/residual.md, held-out seeds 1000-1019), scratch where nothing beat it.
 DEFAULT_RECIPES: dict[str, str] = {
-    "shaping": "residual", "mixing": "residual", "mixing-nodyn": "residual", "shaping-hier": "residual",
+    "shaping": "residual-arrangement", "mixing": "residual", "mixing-nodyn": "residual", "shaping-hier": "residual",
     "shaping-hier-real": "residual", "mixing-hier": "residual-mined", "shaping-20-hier": "residual",
     "shaping-nodyn": "dagger", "position": "her-fast",
     "position-1to5": "dagger-meanmax", "shaping-5to20-nodyn": "dagger", "shaping-5to15-nodyn": "dagger",
