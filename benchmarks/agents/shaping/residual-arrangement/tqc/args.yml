@@ -1,0 +1,9 @@
+algo: tqc
+env_kwargs: {}
+env_overrides: {}
+eval_episodes: 5
+recipe: residual-arrangement
+resumes: []
+seed: 0
+steps: 30000
+task: shaping
