@@ -544,8 +544,8 @@ def _save(fig: Any, ax: Any, task: str, ylabel: str, title: str, plt: Any, recip
           suffix: str = "") -> Path:
     """Label, save as ``<recipe>_<task><suffix>.png`` beside the table and close one figure."""
     ax.set_xlabel("env steps")
-    ax.set_ylabel(ylabel)
-    ax.set_title(f"{task}: {title}")
+    ax.set_ylabel(ylabel, fontsize=8)
+    ax.set_title(f"{task}: {title}", fontsize=9)  # the whole title inside a 7-inch figure
     ax.legend(fontsize=7)
     out = TABLE.parent / f"{recipe}_{task}{suffix}.png"
     fig.tight_layout()
