@@ -38,10 +38,23 @@ from tasks.yaml_io import load_file
 
 ROOT = Path(__file__).resolve().parent.parent
 RECIPE = "residual"
-#: the recipes this benchmark trains and reports: the residual one (the table's main rows), its variant on a
-#: training set rich in the teacher's failures and its shaping entries on the strongest classical teacher (each
-#: with its records, runs and agents under its own name)
-RESIDUAL_RECIPES = (RECIPE, "residual-mined", "residual-arrangement")
+#: what each recipe beside the main one changes (the paragraph above its rows) and the task of its figure
+OTHER_RECIPES = {
+    "residual-mined": ("The residual recipe trained on a set rich in its teacher's failures: half the unseeded "
+                       "resets (training and the callback's returns) start one of the 28 training episodes where "
+                       "the arrangement planner jams (benchmarks/jam_seeds.py), a residual of the whole reach, "
+                       "Ornstein-Uhlenbeck exploration and a pull of 1 toward the teacher (the decisions and their "
+                       "pilots: the zoo file and the residual-mined study of ablation.md). Scored as above, on the "
+                       "same held-out episodes; the callback's scored episodes are the task's own.", "mixing-hier"),
+    "residual-arrangement": ("The residual recipe's shaping entries with shaping's strongest classical controller "
+                             "as the teacher, the planned arrangement (ArrangementController), in place of the "
+                             "gradient flow: everything else as the main table's shaping rows, so the two differ "
+                             "in the teacher only. No pilot (nothing was chosen: the entries are the residual "
+                             "recipe's); scored as above, on the same held-out episodes.", "shaping"),
+}
+#: the recipes this benchmark trains and reports: the residual one (the table's main rows) and the others above
+#: (each with its records, runs and agents under its own name)
+RESIDUAL_RECIPES = (RECIPE, *OTHER_RECIPES)
 LOG_DIR = ROOT / "logs" / "residual"
 RECORDS = ROOT / "benchmarks" / "results" / "residual_runs"
 TABLE = ROOT / "benchmarks" / "results" / "residual.md"
@@ -237,22 +250,6 @@ def _rows(records: list[dict[str, Any]]) -> list[str]:
                     f"{'-' if target is None else f'>= {target}'} | {met} | {collapse_text(rs)} | "
                     f"{np.mean([r['wall_s'] for r in rs]) / 60:.1f} min |")
     return rows
-
-
-#: what each recipe beside the main one changes (the paragraph above its rows) and the task of its figure
-OTHER_RECIPES = {
-    "residual-mined": ("The residual recipe trained on a set rich in its teacher's failures: half the unseeded "
-                       "resets (training and the callback's returns) start one of the 28 training episodes where "
-                       "the arrangement planner jams (benchmarks/jam_seeds.py), a residual of the whole reach, "
-                       "Ornstein-Uhlenbeck exploration and a pull of 1 toward the teacher (the decisions and their "
-                       "pilots: the zoo file and the residual-mined study of ablation.md). Scored as above, on the "
-                       "same held-out episodes; the callback's scored episodes are the task's own.", "mixing-hier"),
-    "residual-arrangement": ("The residual recipe's shaping entries with shaping's strongest classical controller "
-                             "as the teacher, the planned arrangement (ArrangementController), in place of the "
-                             "gradient flow: everything else as the main table's shaping rows, so the two differ "
-                             "in the teacher only. No pilot (nothing was chosen: the entries are the residual "
-                             "recipe's); scored as above, on the same held-out episodes.", "shaping"),
-}
 
 
 def recipe_section(recipe: str) -> str:

@@ -40,17 +40,20 @@ class RunEvalCallback(EvalCallback):
       per evaluation) in ``evaluations.npz``: the curve the no-collapse criterion reads, on the task's own scale;
     - ``metric`` (optional): a reward term's name (the task's metric, e.g. the position tasks' ``distance``, m)
       whose value at each evaluation episode's last step is kept as ``final_losses`` (one row per evaluation):
-      what a target on the median final error reads."""
+      what a target on the median final error reads;
+    - ``gate`` (optional): called with the model when an evaluation is due; False skips it (StopAtTarget's
+      :meth:`StopAtTarget.worth_evaluating`)."""
 
     def __init__(self, eval_env: Any, evaluations: Path, best_model: Path, eval_freq: int,
                  n_eval_episodes: int, scorer: Callable[[Any], list[float]] | None = None,
-                 metric: str | None = None) -> None:
+                 metric: str | None = None, gate: Callable[[Any], bool] | None = None) -> None:
         super().__init__(eval_env, n_eval_episodes=n_eval_episodes, eval_freq=eval_freq, log_path=None,
                          best_model_save_path=None, deterministic=True, verbose=0)
         self.evaluations_file = Path(evaluations)
         self.best_model_file = Path(best_model)
         self.scorer = scorer
         self.metric = metric
+        self.gate = gate
         self.evaluations_scores: list[list[float]] = []
         self.evaluations_final_losses: list[list[float]] = []
         self._final_losses: list[float] = []
@@ -89,8 +92,8 @@ class RunEvalCallback(EvalCallback):
     def _on_step(self) -> bool:
         evaluated, best = len(self.evaluations_timesteps), self.best_mean_reward
         if self.eval_freq > 0 and self.n_calls % self.eval_freq == 0:  # an evaluation is due
-            if isinstance(self.callback, StopAtTarget) and not self.callback.worth_evaluating(self.model):
-                return True  # an evaluation unlikely to meet the target: skipped (StopAtTarget's gate)
+            if self.gate is not None and not self.gate(self.model):
+                return True  # an evaluation the gate expects to fail: skipped
             self._final_losses = []
         go_on = super()._on_step()
         if len(self.evaluations_timesteps) > evaluated:

@@ -577,7 +577,8 @@ def _train_session(s: _Session, eval_freq: int, progress_bar: bool, rerun: bool,
             score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + eval_episodes)
             scorer = functools.partial(score_episodes, s.task, score_seeds, factory.make)
         eval_cb = RunEvalCallback(eval_env, run.evaluations, run.best_model, freq, eval_episodes, scorer,
-                                  metric=None if spec.metric == "is_success" else spec.metric)
+                                  metric=None if spec.metric == "is_success" else spec.metric,
+                                  gate=None if stop_cb is None else stop_cb.worth_evaluating)
         if stop_cb is not None:  # SB3's callback_after_eval: it reads each evaluation as it ends
             eval_cb.callback, stop_cb.parent = stop_cb, eval_cb
         if s.history is not None:
