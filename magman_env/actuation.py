@@ -147,6 +147,12 @@ class CoilActuation:
         return (self._coils_t, self._active_gain, self._m_active, self._ball_table, self.world.owner,
                 self._body_table, self._mvec, self._msca, self._buf_drive)
 
+    @property
+    def start_drive(self) -> Drive:
+        """The Drive :meth:`magnetic_force` fills on the compiled path (the force at a control step's start;
+        compiled engines fill it too, :func:`magman_env.physics.compiled.coil_step`), overwritten by the next."""
+        return self._start
+
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:
         """Forces of all coils on all bodies at this configuration.
 

@@ -452,6 +452,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.active = np.zeros(self.n_total, dtype=bool)
         self.active[active_idx] = True
         self.active_idx = active_idx
+        self._all_active = len(active_idx) == self.n_total  # read at every step
         self.world = World.build([self.objects[i] for i in active_idx])
         # the arena's upper corner per active body: a bound of the bodies' shape clips without broadcasting
         self._upper_rows = np.tile(np.array([self.width, self.height]), (len(active_idx), 1))
@@ -629,7 +630,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _apply(self, action: FloatArray) -> None:
         if self.coils_mode:
             self.actuation.set_action(action)
-        elif len(self.active_idx) == self.n_total:
+        elif self._all_active:
             self.actuation.set_action(action.reshape(self.n_total, 2))  # a view: ``action`` is this step's own
         else:
             self.actuation.set_action(action.reshape(self.n_total, 2)[self.active_idx])
@@ -642,7 +643,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             spread = np.empty((n, action.shape[0]))
             spread[...] = action / math.sqrt(n)
             return spread
-        if len(self.active_idx) == self.n_total:
+        if self._all_active:
             return action.reshape(self.n_total, 2).copy()
         return action.reshape(self.n_total, 2)[self.active_idx]
 
@@ -652,8 +653,8 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         coil_forces = self.engine.step(self.actuation, CONTROL_PERIOD)
         self._steps += 1
         self._last_action = a
-        if len(self.active_idx) == self.n_total:
-            forces = np.asarray(coil_forces).astype(np.float64)  # a copy: the engine's array is its own
+        if self._all_active:
+            forces = np.array(coil_forces, dtype=np.float64)  # a copy: the engine's array is its own
         else:
             forces = np.full((self.n_total, 2), ABSENT)
             forces[self.active_idx] = coil_forces
@@ -681,7 +682,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _measure(self) -> FloatArray:
         """One raw frame w: every object's columns, -1 for absent ones (flat, float64)."""
         c = self.config
-        if self._frame_kernel is not None and len(self.active_idx) == self.n_total:  # one compiled call
+        if self._frame_kernel is not None and self._all_active:  # one compiled call
             true = self.engine.positions
             mean, std = c["position_error_mean"], c["position_error_std"]
             noisy = not (std == 0.0 and mean == 0.0)  # noisy_positions' draw, the same numbers
@@ -700,7 +701,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             block = np.concatenate((pos, self._task_columns()), axis=1)
         else:
             block = pos
-        if len(self.active_idx) == self.n_total:
+        if self._all_active:
             return block.reshape(-1)
         frame = np.full((self.n_total, self.observation_layout.per_object), ABSENT)
         frame[self.active_idx] = block
@@ -712,7 +713,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return frame[self.active_idx, :2].copy()
 
     def _full(self, rows: FloatArray) -> FloatArray:
-        if len(self.active_idx) == self.n_total:
+        if self._all_active:
             return rows.copy()
         out = np.full((self.n_total,) + rows.shape[1:], ABSENT)
         out[self.active_idx] = rows
@@ -762,7 +763,7 @@ class MagManEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _reward_context(self, action: FloatArray) -> dict[str, Any]:
         """Reads only: what the reward reads, the true state of the active objects and the action (tasks add
         their entries to ``super()``'s)."""
-        everyone = len(self.active_idx) == self.n_total
+        everyone = self._all_active
         return {
             "positions": self.engine.positions,
             "velocities": self.engine.velocities,

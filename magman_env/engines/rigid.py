@@ -39,10 +39,8 @@ then pymunk's exchange and step through its C functions, called from the compile
 
 from __future__ import annotations
 
-import ctypes
 import math
 from functools import cache
-from typing import Any
 
 import numpy as np
 import pymunk
@@ -187,16 +185,12 @@ def address(ptr: object) -> int:
 
 
 @cache
-def space_functions() -> tuple[Any, Any]:
-    """pymunk's ``cpSpaceStep(space, dt)`` and ``cpSpaceEachBody(space, func, data)`` as ctypes function
-    pointers taking addresses as integers, which compiled code can call
-    (:func:`magman_env.physics.compiled.substeps`); built once, shared by every engine."""
+def space_functions() -> tuple[int, int]:
+    """The addresses of pymunk's ``cpSpaceStep(space, dt)`` and ``cpSpaceEachBody(space, func, data)``, which
+    compiled code calls (:func:`magman_env.physics.compiled.substeps`); looked up once."""
     from pymunk._chipmunk_cffi import ffi, lib
 
-    step = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_double)(address(ffi.addressof(lib, "cpSpaceStep")))
-    each = ctypes.CFUNCTYPE(None, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_size_t)(
-        address(ffi.addressof(lib, "cpSpaceEachBody")))
-    return step, each
+    return address(ffi.addressof(lib, "cpSpaceStep")), address(ffi.addressof(lib, "cpSpaceEachBody"))
 
 
 class _BatchIO:
@@ -233,9 +227,9 @@ class _BatchIO:
 
     def _native_pointers(self) -> None:
         """What :func:`magman_env.physics.compiled.substeps` needs to drive pymunk from compiled code: its C
-        functions as ctypes pointers taking addresses as integers (``cpSpaceStep``, ``cpSpaceEachBody``), the
-        addresses of the space, the batched getter and setter and their records, and int32 views of the ``num``
-        fields of the buffers' arrays (pymunk's ``pmFloatArray``/``pmIntArray``: ``num`` first)."""
+        functions' addresses (``cpSpaceStep``, ``cpSpaceEachBody``), the addresses of the space, the batched
+        getter and setter and their records, and int32 views of the ``num`` fields of the buffers' arrays
+        (pymunk's ``pmFloatArray``/``pmIntArray``: ``num`` first)."""
         ffi = self._ffi
 
         def num_field(array: object) -> np.ndarray:
@@ -485,6 +479,10 @@ class RigidEngine(Engine):
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
+        io = self._io
+        if (io is not None and self.tolerance is None and isinstance(actuation, CoilActuation) and actuation.compiled
+                and io.plain()):
+            return self._coil_step(actuation, duration, io)
         start_force = actuation.magnetic_force(self.positions, self.angles)
         if self.tolerance is not None and isinstance(actuation, CoilActuation):
             self._step_adaptive(actuation, duration, start_force)
@@ -666,6 +664,45 @@ class RigidEngine(Engine):
         self.last_substeps, self.last_rejected = accepted, rejected
         self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, h_prev
 
+    def _coil_step(self, actuation: CoilActuation, duration: float, io: _BatchIO) -> np.ndarray:
+        """:meth:`step` in coils mode on the compiled path with one-call sub-steps, as one compiled call
+        (:func:`magman_env.physics.compiled.coil_step`: the start force, the sub-step count, the carried grad|B|,
+        the sub-steps with pymunk's exchange and step, the state read back): the same arithmetic and pymunk calls
+        as :meth:`_substeps_fused` after :meth:`substeps_for`, without a Python call between them. Returns the
+        planar coil force at the step's start (N, a new array)."""
+        k, vec, sca = self._kernels, self._vec, self._sca
+        base = max(1, round(duration / self.dt))
+        coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = actuation.kernel_inputs()
+        start = actuation.start_drive
+        has_prev = self._g_prev is not None and self._gain_prev is not None
+        io.check()
+        space = io.space
+        space._locked = True
+        try:
+            n = k.coil_step(duration, base, self.max_travel, max(1, self.max_substeps // base), self._inv_mass,
+                            has_prev, actuation.gain, self._gain_prev if has_prev else actuation.gain, self._dt_prev,
+                            self.positions, self.angles, self.velocities, self.angular_velocities,
+                            self._g_prev if has_prev else self._k_gprev, start.force, start.torque, start.normal,
+                            start.grad_b, io.cp_step, io.cp_each, io.space_addr, io.get_addr, io.read_addr,
+                            io.set_addr, io.write_addr, io.read_fnum, io.read_inum, io.out_num, int(io.out_num[0]),
+                            io.state, self._stride, self._rows, self._k_cols, vec, sca, self._all_balls,
+                            self.with_eddy, coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive.force,
+                            drive.torque, drive.normal, drive.grad_b, self._body, self._motion, self._k_vcol,
+                            self._k_wcol)
+        finally:
+            space._locked = False
+        if pending(space):
+            raise RuntimeError("a collision handler changed the space during a step; RigidEngine's compiled "
+                               "sub-steps do not handle that")
+        self.last_substeps, self.last_rejected = n, 0
+        self.positions, self.angles = vec[k.V_POS].copy(), sca[k.S_ANG].copy()
+        self.velocities = vec[k.V_V].copy()
+        if not self._all_balls:
+            self.angular_velocities = sca[k.S_W].copy()
+        self._g_prev, self._gain_prev, self._dt_prev = vec[k.V_GPREV].copy(), actuation.gain, duration / n
+        self.time += duration
+        return start.force.copy()
+
     def _substeps_fused(self, actuation: Actuation, n: int, dt: float, moves: bool,
                         g_prev: np.ndarray | None) -> np.ndarray | None:
         """:meth:`_substeps_compiled` with each sub-step's arithmetic in one compiled call
@@ -777,12 +814,12 @@ class RigidEngine(Engine):
         vt, gt = v.T, drive.grad_b.T  # (2, n) views: one numpy call does both components
         im = self._inv_mass
         af = drive.force.T * im  # m/s^2
-        speed = np.hypot(vt[0], vt[1])
+        speed = np.sqrt(vt[0] * vt[0] + vt[1] * vt[1])  # not np.hypot: the compiled path's sqrt, 2x faster
         moving = speed > 0.0
         # direction at the half step: eddy damping and rolling resistance act along v and cannot turn it,
         # so v + (F / m) dt / 2 predicts it to first order, which is all a second-order scheme needs
         ht = vt + af * (0.5 * dt)
-        hs = np.hypot(ht[0], ht[1])
+        hs = np.sqrt(ht[0] * ht[0] + ht[1] * ht[1])
         ahead = ((ht * vt).sum(axis=0) > 0.0) | ~moving
         if ahead.all() and (hs > 0.0).all():
             ut = ht / hs
@@ -807,7 +844,7 @@ class RigidEngine(Engine):
         phi1, phi2, decay = _phi(beta * dt)
         et = vt * decay + at * (dt * phi1)
         mt = vt * phi1 + at * (dt * phi2)
-        weak = np.hypot(af[0], af[1]) <= resist
+        weak = np.sqrt(af[0] * af[0] + af[1] * af[1]) <= resist
         held = ~moving & weak
         if held.any():
             et = np.where(held, 0.0, et)

@@ -16,12 +16,45 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 from magman_env.physics.constants import F_GAIN_LINEAR, F_GAIN_QUADRATIC, F_GAIN_SCALE, FIELD_A
 
 PHI_SERIES_BELOW = 1e-3  # z below which phi1, phi2 use their series to z^3 (as RigidEngine's _phi)
 REVERSE_LINEAR_BELOW = 1e-8  # beta s / |a_u| below which the stopping time is s / |a_u| (as _reverse)
+
+
+# --- pymunk's C functions called by address -------------------------------------------------------------
+# Addresses arrive as integers (``magman_env.engines.rigid.space_functions``): numba unboxes a ctypes function
+# object through ``ctypes.cast`` at every call, about 1.5 us each, more than a sub-step's pymunk call costs.
+_VOID_P = ir.IntType(8).as_pointer()
+
+
+@intrinsic
+def _space_step(typingctx, fn, space, dt):  # noqa: ANN001, ANN202 (numba's intrinsic protocol)
+    """``cpSpaceStep(space, dt)`` through the function at address ``fn`` (``space`` an address, ``dt`` s)."""
+    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+        f, sp, step = args
+        fnty = ir.FunctionType(ir.VoidType(), [_VOID_P, ir.DoubleType()])
+        builder.call(builder.inttoptr(f, fnty.as_pointer()), [builder.inttoptr(sp, _VOID_P), step])
+        return context.get_dummy_value()
+
+    return types.void(fn, space, types.float64), codegen
+
+
+@intrinsic
+def _each_body(typingctx, fn, space, func, data):  # noqa: ANN001, ANN202 (numba's intrinsic protocol)
+    """``cpSpaceEachBody(space, func, data)`` through the function at address ``fn`` (all addresses)."""
+    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+        f, sp, it, rec = args
+        fnty = ir.FunctionType(ir.VoidType(), [_VOID_P, _VOID_P, _VOID_P])
+        builder.call(builder.inttoptr(f, fnty.as_pointer()),
+                     [builder.inttoptr(sp, _VOID_P), builder.inttoptr(it, _VOID_P), builder.inttoptr(rec, _VOID_P)])
+        return context.get_dummy_value()
+
+    return types.void(fn, space, func, data), codegen
 
 
 # --- the kernels --------------------------------------
@@ -236,11 +269,11 @@ def advance(v: np.ndarray, w: np.ndarray, force: np.ndarray, torque: np.ndarray,
         im, iinert, rolling, casing, eddy = body[i, 0], body[i, 1], body[i, 2], body[i, 3], body[i, 4]
         vx, vy = v[i, 0], v[i, 1]
         ax, ay = force[i, 0] * im, force[i, 1] * im
-        speed = math.hypot(vx, vy)
+        speed = math.sqrt(vx * vx + vy * vy)
         moving = speed > 0.0
         hx = vx + ax * (0.5 * dt)
         hy = vy + ay * (0.5 * dt)
-        hs = math.hypot(hx, hy)
+        hs = math.sqrt(hx * hx + hy * hy)
         ahead = (hx * vx + hy * vy > 0.0) or not moving
         if ahead and hs > 0.0:
             ux, uy = hx / hs, hy / hs
@@ -266,7 +299,7 @@ def advance(v: np.ndarray, w: np.ndarray, force: np.ndarray, torque: np.ndarray,
         ey = vy * decay + aty * (dt * phi1)
         mx = vx * phi1 + atx * (dt * phi2)
         my = vy * phi1 + aty * (dt * phi2)
-        weak = math.hypot(ax, ay) <= resist
+        weak = math.sqrt(ax * ax + ay * ay) <= resist
         if not moving and weak:
             ex = ey = mx = my = 0.0
         if moving and ex * ux + ey * uy < 0.0:
@@ -470,7 +503,8 @@ def substep(gather: bool, rec: np.ndarray, stride: int, rows: np.ndarray, cols: 
 
 
 @njit(cache=True, error_model="numpy")
-def substeps(n: int, space_step, each_body, space: int, get_fn: int, read_rec: int, set_fn: int, write_rec: int,
+def substeps(n: int, space_step: int, each_body: int, space: int, get_fn: int, read_rec: int, set_fn: int,
+             write_rec: int,
              read_fnum: np.ndarray, read_inum: np.ndarray, out_num: np.ndarray, out_count: int, rec: np.ndarray,
              stride: int,
              rows: np.ndarray, cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, moves: bool, use_prev: bool,
@@ -483,8 +517,8 @@ def substeps(n: int, space_step, each_body, space: int, get_fn: int, read_rec: i
     into the bodies (``cpSpaceEachBody`` with pymunk's batched setter on ``write_rec``), ``cpSpaceStep``, the
     state back into ``rec`` (the batched getter on ``read_rec``).
 
-    ``space_step`` and ``each_body`` are ctypes function pointers (``cpSpaceStep``, ``cpSpaceEachBody``) taking
-    addresses as integers; ``space``, ``get_fn``, ``set_fn``, ``read_rec`` and ``write_rec`` are addresses.
+    ``space_step`` and ``each_body`` are the addresses of ``cpSpaceStep`` and ``cpSpaceEachBody``; ``space``,
+    ``get_fn``, ``set_fn``, ``read_rec`` and ``write_rec`` are addresses too (integers).
     ``read_fnum`` and ``read_inum`` view the ``num`` fields of the read buffer's float and int arrays (reset to 0
     before a read), ``out_num`` that of the motion buffer (0 while pymunk reads it, then ``out_count`` again)."""
     for s in range(n):
@@ -492,12 +526,45 @@ def substeps(n: int, space_step, each_body, space: int, get_fn: int, read_rec: i
                 with_eddy, dt, coils_t, gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal,
                 grad, body, motion, vcol, wcol)
         out_num[0] = 0
-        each_body(space, set_fn, write_rec)
+        _each_body(each_body, space, set_fn, write_rec)
         out_num[0] = out_count
-        space_step(space, dt)
+        _space_step(space_step, space, dt)
         read_fnum[0] = 0
         read_inum[0] = 0
-        each_body(space, get_fn, read_rec)
+        _each_body(each_body, space, get_fn, read_rec)
+
+
+@njit(cache=True, error_model="numpy")
+def coil_step(duration: float, base: int, max_travel: float, cap: int, inv_mass: np.ndarray, has_prev: bool,
+              gain: np.ndarray, gain_prev: np.ndarray, dt_prev: float, positions: np.ndarray, angles: np.ndarray,
+              velocities: np.ndarray, angular: np.ndarray, g_prev: np.ndarray, start_force: np.ndarray,
+              start_torque: np.ndarray, start_normal: np.ndarray, start_grad: np.ndarray, space_step: int,
+              each_body: int, space: int, get_fn: int, read_rec: int, set_fn: int, write_rec: int,
+              read_fnum: np.ndarray, read_inum: np.ndarray, out_num: np.ndarray, out_count: int, rec: np.ndarray,
+              stride: int, rows: np.ndarray, cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, all_balls: bool,
+              with_eddy: bool, coils_t: np.ndarray, active_gain: np.ndarray, m_active: int, balls: np.ndarray,
+              owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray, force: np.ndarray,
+              torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray, motion: np.ndarray,
+              vcol: int, wcol: int) -> int:
+    """One coils-mode control step of ``duration`` s of RigidEngine on the compiled path, in one call (what
+    ``RigidEngine.step`` does with one-call sub-steps, the same arithmetic and pymunk calls in the same order):
+    the coil force at the start (:func:`coil_bodies` without the field, into ``start_*``), the sub-step count
+    (:func:`substep_count`), grad|B| of the last sub-step carried over (``g_prev``, T/m) where ``has_prev``, the
+    gains ``gain`` equal ``gain_prev`` and the last step's sub-step ``dt_prev`` (s) is this one's, the state
+    loaded (:func:`load_state`), :func:`substeps`, the state pymunk left read back (:func:`gather_rows`).
+    Returns the number of sub-steps; the new state is in ``vec``, ``sca``."""
+    coil_bodies(positions, angles, all_balls, False, coils_t, active_gain, m_active, balls, owner, bodies, mvec,
+                msca, start_force, start_torque, start_normal, start_grad)
+    n = substep_count(velocities, start_force, inv_mass, duration, base, max_travel, cap)
+    dt = duration / n
+    use_prev = has_prev and same_values(gain_prev, gain) and dt_prev == dt
+    load_state(positions, angles, velocities, angular, g_prev, use_prev, vec, sca)
+    substeps(n, space_step, each_body, space, get_fn, read_rec, set_fn, write_rec, read_fnum, read_inum, out_num,
+             out_count, rec, stride, rows, cols, vec, sca, True, use_prev, all_balls, with_eddy, dt, coils_t,
+             active_gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion,
+             vcol, wcol)
+    gather_rows(rec, stride, rows, cols, vec, sca)
+    return n
 
 
 @njit(cache=True, error_model="numpy")
@@ -649,8 +716,8 @@ def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: fl
                  owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray, start_force: np.ndarray,
                  start_torque: np.ndarray, start_normal: np.ndarray, start_grad: np.ndarray, free: np.ndarray,
                  c: np.ndarray, d: np.ndarray, weight: np.ndarray, distance: float, prev_valid: np.ndarray,
-                 dt_prev: np.ndarray, n_sub: np.ndarray, dt_out: np.ndarray, time: np.ndarray, space_step,  # noqa: ANN001
-                 each_body, spaces: np.ndarray, get_fn: int, read_recs: np.ndarray,  # noqa: ANN001
+                 dt_prev: np.ndarray, n_sub: np.ndarray, dt_out: np.ndarray, time: np.ndarray, space_step: int,
+                 each_body: int, spaces: np.ndarray, get_fn: int, read_recs: np.ndarray,
                  read_fnum: np.ndarray, read_inum: np.ndarray, set_fn: int, write_recs: np.ndarray,
                  out_num: np.ndarray, out_count: int, state: np.ndarray, stride: int, rows: np.ndarray,
                  cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, all_balls: bool, with_eddy: bool,
