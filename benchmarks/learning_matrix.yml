@@ -34,7 +34,7 @@ rows:
   - name: position-her-fast
     task: position
     recipe: her-fast
-    algos: [sac]
+    algos: [sac, ddpg, tqc]  # issue 31; no CrossQ: sb3-contrib's has no MultiInputPolicy for HER's dict observations
     label: position, 1 ball, velocities, HER with 2x64 networks, stopped at the first evaluation meeting the target
     target: {kind: success, threshold: 0.95, max_median_error: 0.002}
     thesis: learned

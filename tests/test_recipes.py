@@ -53,9 +53,10 @@ def test_bad_recipes_are_one_line() -> None:
     with pytest.raises(UsageError, match="recipe 'residual' has no sac entry for task 'position'"):
         recipe_conf_file("position", "sac", "residual")
     assert recipe_conf_file("position-delay", "sac")[0].name == SCRATCH  # no default recipe: the plain zoo entry
-    # a default recipe without the algorithm's entry (her-fast has SAC only): the plain zoo entry
+    # a default recipe without the algorithm's entry (her-fast has no CrossQ): the plain zoo entry
     assert recipe_conf_file("position", "sac")[0].name == "her-fast"
-    assert recipe_conf_file("position", "ddpg")[0].name == SCRATCH
+    assert recipe_conf_file("position", "tqc")[0].name == "her-fast"
+    assert recipe_conf_file("position", "crossq")[0].name == SCRATCH
 
 
 def smoke_overrides(hyper: dict) -> dict:
