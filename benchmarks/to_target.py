@@ -93,6 +93,16 @@ ARMS: dict[str, Arm] = {
     "her-sac-w64-slim-fused-margin": Arm(HER_CONF, "sac", FUSED_W64_SLIM,
                                          label="HER-SAC, 2x64, slim info, fused Adam, check at 100 % and 1.5 mm",
                                          check_target=(1.0, 0.0015)),
+    # what the width and the update-to-data ratio do to the margin arm (the her-fast recipe, make train's default
+    # on position): its 2x256 networks (the her recipe's width), and one update per 2 env steps (UTD 0.5)
+    "her-sac-slim-fused-margin": Arm(HER_CONF, "sac", {**SLIM, "policy_kwargs": "dict(net_arch=[256, 256], "
+                                                                                "optimizer_kwargs=dict(fused=True))"},
+                                     label="HER-SAC, 2x256, slim info, fused Adam, check at 100 % and 1.5 mm",
+                                     check_target=(1.0, 0.0015)),
+    "her-sac-w64-slim-fused-margin-utd0.5": Arm(HER_CONF, "sac", {**FUSED_W64_SLIM, **UTD_HALF},
+                                                label="HER-SAC, 2x64, slim info, fused Adam, check at 100 % and 1.5 "
+                                                      "mm, 1 update per 2 steps",
+                                                check_target=(1.0, 0.0015)),
     # the HER recipe's SAC entry trained by TQC (SAC's keys, sb3-contrib's defaults for the quantile critics)
     "her-tqc-w64-slim": Arm(HER_CONF, "tqc", {**W64, **SLIM}, label="HER-TQC, 2x64, slim info"),
 }

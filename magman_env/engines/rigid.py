@@ -33,8 +33,10 @@ On the compiled path the fixed-step sub-steps of a control step are one compiled
 (:func:`magman_env.physics.compiled.substeps`): per sub-step, read back pymunk's state, the drive at the
 midpoint, the velocity update, the motion record (:func:`~magman_env.physics.compiled.substep`; no allocation),
 then pymunk's exchange and step through its C functions, called from the compiled code by address
-(:class:`_BatchIO`); custom force laws and the error-controlled steps call the kernels one by one
-(:meth:`RigidEngine._substeps_compiled`, :meth:`RigidEngine._step_adaptive`).
+(:class:`_BatchIO`); in coils mode the whole control step is one compiled call
+(:func:`magman_env.physics.compiled.coil_step`: the start force and the sub-step count as well); custom force
+laws and the error-controlled steps call the kernels one by one (:meth:`RigidEngine._substeps_compiled`,
+:meth:`RigidEngine._step_adaptive`).
 """
 
 from __future__ import annotations

@@ -264,7 +264,9 @@ def advance(v: np.ndarray, w: np.ndarray, force: np.ndarray, torque: np.ndarray,
     drive held. ``body`` (n, 5) holds 1/m (1/kg), 1/I (1/(kg m^2), 0 for balls), C_rr, the casing rate k
     (1/s) and the eddy rate C_eddy / m (m/(T s): times |u . grad|B|| in T/m gives 1/s); see the engine's
     docstrings for the scheme. ``g_prev`` (grad|B| one sub-step earlier) is read only when ``use_prev``;
-    ``ratio`` = 2 dt / (dt_prev + dt) rescales its difference where the two sub-steps differ (1: equal)."""
+    ``ratio`` = 2 dt / (dt_prev + dt) rescales its difference where the two sub-steps differ (1: equal).
+    Lengths are sqrt(x^2 + y^2), as on the numpy path (libm's hypot, which guards against overflow and underflow
+    no speed or force here comes near, took 40 % of this kernel's time)."""
     for i in range(v.shape[0]):
         im, iinert, rolling, casing, eddy = body[i, 0], body[i, 1], body[i, 2], body[i, 3], body[i, 4]
         vx, vy = v[i, 0], v[i, 1]
