@@ -150,7 +150,7 @@ class CoilActuation:
     @property
     def start_drive(self) -> Drive:
         """The Drive :meth:`magnetic_force` fills on the compiled path (the force at a control step's start;
-        compiled engines fill it too, :func:`magman_env.physics.compiled.coil_step`), overwritten by the next."""
+        compiled engines fill it too, :func:`magman_env.physics.compiled.engine_step`), overwritten by the next."""
         return self._start
 
     def drive(self, positions: FloatArray, angles: FloatArray) -> Drive:

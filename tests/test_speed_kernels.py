@@ -55,7 +55,7 @@ def test_fused_substep_matches_the_per_kernel_loop(kwargs: dict[str, object]) ->
 
 class _CountedKernels:
     """The compiled kernels' module as an engine's ``_kernels``, counting the calls of the one-call sub-steps
-    (``substeps``, and ``coil_step``, which calls it within a whole coils-mode control step) and saying whether
+    (``substeps``, and ``engine_step``, which calls it within a whole control step) and saying whether
     one is running (so a pymunk callback can tell it was called from within them)."""
 
     def __init__(self, module: Any) -> None:
@@ -76,8 +76,8 @@ class _CountedKernels:
     def substeps(self, *args: Any) -> None:
         self._counted(self._module.substeps, args)
 
-    def coil_step(self, *args: Any) -> int:
-        return self._counted(self._module.coil_step, args)
+    def engine_step(self, *args: Any) -> int:
+        return self._counted(self._module.engine_step, args)
 
 
 def _use(counted: _CountedKernels, python_loop: bool) -> Callable[[Any], None]:
@@ -126,8 +126,7 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
         env = make(**kwargs)
         one_call = _track(env, steps, fallback=False, options=options, after_reset=_use(counted, False))
         assert counted.calls == steps - 1
-        # coils mode: the whole control step in one call; forces mode: its sub-steps
-        assert counted.names == {"coil_step" if kwargs["simulation_mode"] == "coils" else "substeps"}
+        assert counted.names == {"engine_step"}  # the whole control step in one call
         from_one_call = dict(fired)
         loop = _track(env, steps, fallback=False, options=options, after_reset=_use(counted, True))
         assert counted.calls == steps - 1  # none in the Python loop

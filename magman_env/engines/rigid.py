@@ -33,8 +33,8 @@ On the compiled path the fixed-step sub-steps of a control step are one compiled
 (:func:`magman_env.physics.compiled.substeps`): per sub-step, read back pymunk's state, the drive at the
 midpoint, the velocity update, the motion record (:func:`~magman_env.physics.compiled.substep`; no allocation),
 then pymunk's exchange and step through its C functions, called from the compiled code by address
-(:class:`_BatchIO`); in coils mode the whole control step is one compiled call
-(:func:`magman_env.physics.compiled.coil_step`: the start force and the sub-step count as well); custom force
+(:class:`_BatchIO`); so is the whole control step, the sub-step count included
+(:func:`magman_env.physics.compiled.engine_step`; in coils mode the start force too); custom force
 laws and the error-controlled steps call the kernels one by one (:meth:`RigidEngine._substeps_compiled`,
 :meth:`RigidEngine._step_adaptive`).
 """
@@ -482,9 +482,10 @@ class RigidEngine(Engine):
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
         io = self._io
-        if (io is not None and self.tolerance is None and isinstance(actuation, CoilActuation) and actuation.compiled
-                and io.plain()):
-            return self._coil_step(actuation, duration, io)
+        if io is not None and self.tolerance is None and io.plain():
+            moves = isinstance(actuation, CoilActuation)
+            if not moves or actuation.compiled:
+                return self._one_call_step(actuation, duration, io, moves)
         start_force = actuation.magnetic_force(self.positions, self.angles)
         if self.tolerance is not None and isinstance(actuation, CoilActuation):
             self._step_adaptive(actuation, duration, start_force)
@@ -666,31 +667,38 @@ class RigidEngine(Engine):
         self.last_substeps, self.last_rejected = accepted, rejected
         self._g_prev, self._gain_prev, self._dt_prev = g_prev, actuation.gain, h_prev
 
-    def _coil_step(self, actuation: CoilActuation, duration: float, io: _BatchIO) -> np.ndarray:
-        """:meth:`step` in coils mode on the compiled path with one-call sub-steps, as one compiled call
-        (:func:`magman_env.physics.compiled.coil_step`: the start force, the sub-step count, the carried grad|B|,
-        the sub-steps with pymunk's exchange and step, the state read back): the same arithmetic and pymunk calls
-        as :meth:`_substeps_fused` after :meth:`substeps_for`, without a Python call between them. Returns the
-        planar coil force at the step's start (N, a new array)."""
+    def _one_call_step(self, actuation: Actuation, duration: float, io: _BatchIO, moves: bool) -> np.ndarray:
+        """:meth:`step` on the compiled path with one-call sub-steps, as one compiled call
+        (:func:`magman_env.physics.compiled.engine_step`: in coils mode the start force, then the sub-step count,
+        the carried grad|B|, the sub-steps with pymunk's exchange and step, the state read back): the same
+        arithmetic and pymunk calls as :meth:`_substeps_fused` after :meth:`substeps_for`, without a Python call
+        between them (``moves``: coils mode). Returns the planar coil force at the step's start (N; coils mode a
+        new array, forces mode the requested forces, as :meth:`step`)."""
         k, vec, sca = self._kernels, self._vec, self._sca
         base = max(1, round(duration / self.dt))
-        coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = actuation.kernel_inputs()
-        start = actuation.start_drive
-        has_prev = self._g_prev is not None and self._gain_prev is not None
+        if moves:
+            assert isinstance(actuation, CoilActuation)
+            coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = actuation.kernel_inputs()
+            start, gains = actuation.start_drive, actuation.gain
+            has_prev = self._g_prev is not None and self._gain_prev is not None
+        else:
+            drive = start = actuation.drive(self.positions, self.angles)
+            coils_t, gain, m_active, balls, owner, bodies, mvec, msca = self._no_coils
+            gains, has_prev = gain, False
         io.check()
         space = io.space
         space._locked = True
         try:
-            n = k.coil_step(duration, base, self.max_travel, max(1, self.max_substeps // base), self._inv_mass,
-                            has_prev, actuation.gain, self._gain_prev if has_prev else actuation.gain, self._dt_prev,
-                            self.positions, self.angles, self.velocities, self.angular_velocities,
-                            self._g_prev if has_prev else self._k_gprev, start.force, start.torque, start.normal,
-                            start.grad_b, io.cp_step, io.cp_each, io.space_addr, io.get_addr, io.read_addr,
-                            io.set_addr, io.write_addr, io.read_fnum, io.read_inum, io.out_num, int(io.out_num[0]),
-                            io.state, self._stride, self._rows, self._k_cols, vec, sca, self._all_balls,
-                            self.with_eddy, coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive.force,
-                            drive.torque, drive.normal, drive.grad_b, self._body, self._motion, self._k_vcol,
-                            self._k_wcol)
+            n = k.engine_step(moves, duration, base, self.max_travel, max(1, self.max_substeps // base),
+                              self._inv_mass, has_prev, gains, self._gain_prev if has_prev else gains, self._dt_prev,
+                              self.positions, self.angles, self.velocities, self.angular_velocities,
+                              self._g_prev if has_prev else self._k_gprev, start.force, start.torque, start.normal,
+                              start.grad_b, io.cp_step, io.cp_each, io.space_addr, io.get_addr, io.read_addr,
+                              io.set_addr, io.write_addr, io.read_fnum, io.read_inum, io.out_num,
+                              int(io.out_num[0]), io.state, self._stride, self._rows, self._k_cols, vec, sca,
+                              self._all_balls, self.with_eddy, coils_t, gain, m_active, balls, owner, bodies, mvec,
+                              msca, drive.force, drive.torque, drive.normal, drive.grad_b, self._body, self._motion,
+                              self._k_vcol, self._k_wcol)
         finally:
             space._locked = False
         if pending(space):
@@ -701,9 +709,10 @@ class RigidEngine(Engine):
         self.velocities = vec[k.V_V].copy()
         if not self._all_balls:
             self.angular_velocities = sca[k.S_W].copy()
-        self._g_prev, self._gain_prev, self._dt_prev = vec[k.V_GPREV].copy(), actuation.gain, duration / n
+        if moves:
+            self._g_prev, self._gain_prev, self._dt_prev = vec[k.V_GPREV].copy(), gains, duration / n
         self.time += duration
-        return start.force.copy()
+        return start.force.copy() if moves else start.force
 
     def _substeps_fused(self, actuation: Actuation, n: int, dt: float, moves: bool,
                         g_prev: np.ndarray | None) -> np.ndarray | None:

@@ -537,32 +537,38 @@ def substeps(n: int, space_step: int, each_body: int, space: int, get_fn: int, r
 
 
 @njit(cache=True, error_model="numpy")
-def coil_step(duration: float, base: int, max_travel: float, cap: int, inv_mass: np.ndarray, has_prev: bool,
-              gain: np.ndarray, gain_prev: np.ndarray, dt_prev: float, positions: np.ndarray, angles: np.ndarray,
-              velocities: np.ndarray, angular: np.ndarray, g_prev: np.ndarray, start_force: np.ndarray,
-              start_torque: np.ndarray, start_normal: np.ndarray, start_grad: np.ndarray, space_step: int,
-              each_body: int, space: int, get_fn: int, read_rec: int, set_fn: int, write_rec: int,
-              read_fnum: np.ndarray, read_inum: np.ndarray, out_num: np.ndarray, out_count: int, rec: np.ndarray,
-              stride: int, rows: np.ndarray, cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, all_balls: bool,
-              with_eddy: bool, coils_t: np.ndarray, active_gain: np.ndarray, m_active: int, balls: np.ndarray,
-              owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray, force: np.ndarray,
-              torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray, motion: np.ndarray,
-              vcol: int, wcol: int) -> int:
-    """One coils-mode control step of ``duration`` s of RigidEngine on the compiled path, in one call (what
-    ``RigidEngine.step`` does with one-call sub-steps, the same arithmetic and pymunk calls in the same order):
-    the coil force at the start (:func:`coil_bodies` without the field, into ``start_*``), the sub-step count
-    (:func:`substep_count`), grad|B| of the last sub-step carried over (``g_prev``, T/m) where ``has_prev``, the
-    gains ``gain`` equal ``gain_prev`` and the last step's sub-step ``dt_prev`` (s) is this one's, the state
+def engine_step(moves: bool, duration: float, base: int, max_travel: float, cap: int, inv_mass: np.ndarray,
+                has_prev: bool, gain: np.ndarray, gain_prev: np.ndarray, dt_prev: float, positions: np.ndarray,
+                angles: np.ndarray, velocities: np.ndarray, angular: np.ndarray, g_prev: np.ndarray,
+                start_force: np.ndarray, start_torque: np.ndarray, start_normal: np.ndarray, start_grad: np.ndarray,
+                space_step: int, each_body: int, space: int, get_fn: int, read_rec: int, set_fn: int,
+                write_rec: int, read_fnum: np.ndarray, read_inum: np.ndarray, out_num: np.ndarray, out_count: int,
+                rec: np.ndarray, stride: int, rows: np.ndarray, cols: np.ndarray, vec: np.ndarray, sca: np.ndarray,
+                all_balls: bool, with_eddy: bool, coils_t: np.ndarray, active_gain: np.ndarray, m_active: int,
+                balls: np.ndarray, owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray,
+                force: np.ndarray, torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray,
+                motion: np.ndarray, vcol: int, wcol: int) -> int:
+    """One control step of ``duration`` s of RigidEngine on the compiled path, in one call (what
+    ``RigidEngine.step`` does with one-call sub-steps, the same arithmetic and pymunk calls in the same order).
+    Coils mode (``moves``): the coil force at the start (:func:`coil_bodies` without the field, into
+    ``start_*``) sets the sub-step count (:func:`substep_count`), and grad|B| of the last sub-step (``g_prev``,
+    T/m) carries over where ``has_prev``, the gains ``gain`` equal ``gain_prev`` and the last step's sub-step
+    ``dt_prev`` (s) is this one's; forces mode: ``force``, ``torque``, ``normal``, ``grad`` hold the drive
+    (the requested forces set the count; ``start_*``, the gains and ``g_prev`` are not read). Then the state
     loaded (:func:`load_state`), :func:`substeps`, the state pymunk left read back (:func:`gather_rows`).
     Returns the number of sub-steps; the new state is in ``vec``, ``sca``."""
-    coil_bodies(positions, angles, all_balls, False, coils_t, active_gain, m_active, balls, owner, bodies, mvec,
-                msca, start_force, start_torque, start_normal, start_grad)
-    n = substep_count(velocities, start_force, inv_mass, duration, base, max_travel, cap)
+    if moves:
+        coil_bodies(positions, angles, all_balls, False, coils_t, active_gain, m_active, balls, owner, bodies,
+                    mvec, msca, start_force, start_torque, start_normal, start_grad)
+        first = start_force
+    else:
+        first = force
+    n = substep_count(velocities, first, inv_mass, duration, base, max_travel, cap)
     dt = duration / n
-    use_prev = has_prev and same_values(gain_prev, gain) and dt_prev == dt
+    use_prev = moves and has_prev and same_values(gain_prev, gain) and dt_prev == dt
     load_state(positions, angles, velocities, angular, g_prev, use_prev, vec, sca)
     substeps(n, space_step, each_body, space, get_fn, read_rec, set_fn, write_rec, read_fnum, read_inum, out_num,
-             out_count, rec, stride, rows, cols, vec, sca, True, use_prev, all_balls, with_eddy, dt, coils_t,
+             out_count, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, with_eddy, dt, coils_t,
              active_gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion,
              vcol, wcol)
     gather_rows(rec, stride, rows, cols, vec, sca)
