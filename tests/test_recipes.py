@@ -57,6 +57,10 @@ def test_bad_recipes_are_one_line() -> None:
     assert recipe_conf_file("position", "sac")[0].name == "her-fast"
     assert recipe_conf_file("position", "tqc")[0].name == "her-fast"
     assert recipe_conf_file("position", "crossq")[0].name == SCRATCH
+    # an algorithm whose own best is another recipe (DEFAULT_RECIPE_EXCEPTIONS), though the default has its entry
+    assert RECIPES["her-fast"].has("position", "ddpg")
+    assert recipe_conf_file("position", "ddpg")[0].name == SCRATCH
+    assert recipe_conf_file("position", "ddpg", "her-fast")[0].name == "her-fast"  # still there when asked for
 
 
 def smoke_overrides(hyper: dict) -> dict:

@@ -88,6 +88,9 @@ DEFAULT_RECIPES: dict[str, str] = {
     "position-1to5": "dagger-meanmax", "shaping-5to20-nodyn": "dagger", "shaping-5to15-nodyn": "dagger",
     "mixing-4to20-nodyn": "dagger-pairs",
 }
+#: Where an algorithm's own best differs from its task's default (learning table, held-out seeds 1000-1019): her-fast
+#: DDPG (its 2x64 networks) ended at 0 % success on position, where scratch DDPG reached 97 %.
+DEFAULT_RECIPE_EXCEPTIONS: dict[tuple[str, str], str] = {("position", "ddpg"): SCRATCH}
 
 
 def get_recipe(name: str) -> Recipe:
@@ -97,15 +100,18 @@ def get_recipe(name: str) -> Recipe:
     return RECIPES[name]
 
 
-def default_recipe(task: str) -> str:
-    """The name of ``task``'s default recipe."""
+def default_recipe(task: str, algo: str | None = None) -> str:
+    """The name of ``task``'s default recipe (for ``algo``, where :data:`DEFAULT_RECIPE_EXCEPTIONS` names
+    another)."""
+    if algo is not None and (task, algo) in DEFAULT_RECIPE_EXCEPTIONS:
+        return DEFAULT_RECIPE_EXCEPTIONS[task, algo]
     return DEFAULT_RECIPES.get(task, SCRATCH)
 
 
 def recipe_conf_file(task: str, algo: str, recipe: str | None = None) -> tuple[Recipe, Path]:
     """The recipe (``recipe`` or the task's default) and its zoo file for ``algo``; a :class:`UsageError`
     naming the recipes that have ``task`` when the chosen one has no entry for it."""
-    chosen = get_recipe(recipe if recipe is not None else default_recipe(task))
+    chosen = get_recipe(recipe if recipe is not None else default_recipe(task, algo))
     if not chosen.has(task, algo):
         if recipe is None and RECIPES[SCRATCH].has(task, algo):  # the default lacks this algorithm: the zoo's
             chosen = RECIPES[SCRATCH]
