@@ -107,6 +107,16 @@ def test_shipped_scores_teachers_and_wall_times(tmp_path: Path, monkeypatch: pyt
     assert wall is not None and wall.text(2000) == "15 min" and wall.text(4000) == "15 min at 2,000 steps"
     assert tables.recorded_wall("position", "sac", "residual", runs) is None
     assert tables.task_row("position", agents_dir=agents, runs_dir=runs)[5] == "SAC 95%, 1.50 mm"
+    # an algorithm whose own default is another recipe shows that recipe's agent, named
+    (agents / "position" / "her-fast" / "ddpg").mkdir(parents=True)
+    (agents / "position" / "her-fast" / "ddpg" / "score.yml").write_text(
+        "setting: position\nsteps: 2000\nepisodes: 20\nfirst_seed: 1000\nparams: {}\nsuccess_rate: 0.5\n"
+        "final_loss_median: 9e-3\nnormalised_score: null\n")
+    monkeypatch.setitem(recipes.DEFAULT_RECIPE_EXCEPTIONS, ("position", "sac"), "her-fast")
+    assert tables.shipped_text("position", "scratch", agents) == "SAC 95%, 1.50 mm"
+    assert tables.shipped_text("position", "scratch", agents, defaults=True) == "-"  # SAC's own is her-fast
+    monkeypatch.setitem(recipes.DEFAULT_RECIPE_EXCEPTIONS, ("position", "ddpg"), "her-fast")
+    assert tables.shipped_text("position", "scratch", agents, defaults=True) == "DDPG 50%, 9.00 mm (her-fast)"
 
 
 def test_markdown_safe_keeps_code_spans() -> None:

@@ -234,11 +234,17 @@ def score_text(metric: str, score: dict[str, Any], short: bool = False) -> str:
 
 
 # --- the tables ---------------------------------------------------------------------------------------------
-def shipped_text(task: str, recipe: str, agents_dir: Path = AGENTS_DIR) -> str:
-    """``SAC 0.976; DDPG 0.977``: the shipped agents of ``task`` learned with ``recipe``, ``-`` without one."""
+def shipped_text(task: str, recipe: str, agents_dir: Path = AGENTS_DIR, defaults: bool = False) -> str:
+    """``SAC 0.976; DDPG 0.977``: the shipped agents of ``task`` learned with ``recipe``, ``-`` without one;
+    ``defaults``: each algorithm's with its own default recipe (``recipe`` the task's), named where it is another
+    (``DDPG 100%, 2.67 mm (scratch)``)."""
     metric = TASKS[task].metric
-    shipped = [f"{algo_name(algo)} {score_text(metric, s, short=True)}" for algo in ALGOS
-               if (s := shipped_score(task, algo, recipe, agents_dir)) is not None]
+    shipped = []
+    for algo in ALGOS:
+        own = default_recipe(task, algo) if defaults else recipe
+        if (s := shipped_score(task, algo, own, agents_dir)) is not None:
+            shipped.append(f"{algo_name(algo)} {score_text(metric, s, short=True)}"
+                           + (f" ({own})" if own != recipe else ""))
     return "; ".join(shipped) or "-"
 
 
@@ -253,11 +259,11 @@ def task_row(name: str, full: bool = False, agents_dir: Path = AGENTS_DIR, runs_
         steps += f" (DDPG {ddpg.text()})"
     wall = recorded_wall(name, "sac", recipe.name, runs_dir)
     return [f"`{name}`", spec.description if full else short_description(spec.description), recipe.name, steps,
-            wall.text(sac.steps if sac else None) if wall else "-", shipped_text(name, recipe.name, agents_dir)]
+            wall.text(sac.steps if sac else None) if wall else "-", shipped_text(name, recipe.name, agents_dir, True)]
 
 
 TASK_HEADERS = ("task", "description", "default recipe", "budget (SAC env steps)", "wall per run here (SAC)",
-                "shipped agent of the default recipe (seed 0)")
+                "shipped agent of the default recipe (seed 0; another recipe named where it is an algorithm's default)")
 
 
 def tasks_table(full: bool = False) -> str:
@@ -269,7 +275,7 @@ def tasks_brief() -> str:
     """The README's tasks table: name, default recipe and its shipped agents' scores (``make tasks`` prints
     descriptions, budgets and wall times)."""
     return markdown_table(("task", "default recipe", "shipped (seed 0, held out)"),
-                          ([f"`{name}`", default_recipe(name), shipped_text(name, default_recipe(name))]
+                          ([f"`{name}`", default_recipe(name), shipped_text(name, default_recipe(name), defaults=True)]
                            for name in TASKS))
 
 

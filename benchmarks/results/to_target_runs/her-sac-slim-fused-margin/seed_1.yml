@@ -11,8 +11,8 @@ protocol: 2
 eval_every: 1250
 target: success >= 95% and median final distance <= 2 mm on check seeds 3000-3019,
   then scored on held-out seeds 1000-1019
-steps: 12500
-wall_s: 254.8
+steps: 17500
+wall_s: 401.0
 to_target: null
 evaluations:
 - steps: 1250
@@ -75,7 +75,31 @@ evaluations:
   median_error_m: 0.0020117423728898895
   eval_wall_s: 0.6
   load_avg_1min: 2.72
+- steps: 13750
+  wall_s: 282.9
+  success_rate: 1.0
+  median_error_m: 0.001707755905658679
+  eval_wall_s: 0.4
+  load_avg_1min: 2.56
+- steps: 15000
+  wall_s: 321.2
+  success_rate: 1.0
+  median_error_m: 0.0017825054055564515
+  eval_wall_s: 1.0
+  load_avg_1min: 2.91
+- steps: 16250
+  wall_s: 361.4
+  success_rate: 1.0
+  median_error_m: 0.0017184574953423722
+  eval_wall_s: 0.6
+  load_avg_1min: 2.96
+- steps: 17500
+  wall_s: 401.0
+  success_rate: 1.0
+  median_error_m: 0.0017869364307074817
+  eval_wall_s: 0.7
+  load_avg_1min: 2.98
 check_target:
 - 1.0
 - 0.0015
-steps_per_s: 49.1
+steps_per_s: 43.6

@@ -13,8 +13,8 @@ protocol: 2
 eval_every: 1250
 target: success >= 95% and median final distance <= 2 mm on check seeds 3000-3019,
   then scored on held-out seeds 1000-1019
-steps: 2500
-wall_s: 14.2
+steps: 13750
+wall_s: 103.4
 to_target: null
 evaluations:
 - steps: 1250
@@ -29,7 +29,61 @@ evaluations:
   median_error_m: 0.09883539333102287
   eval_wall_s: 7.2
   load_avg_1min: 2.69
+- steps: 3750
+  wall_s: 20.0
+  success_rate: 0.0
+  median_error_m: 0.07408656786952718
+  eval_wall_s: 6.7
+  load_avg_1min: 2.61
+- steps: 5000
+  wall_s: 26.8
+  success_rate: 0.0
+  median_error_m: 0.03804958542046469
+  eval_wall_s: 6.7
+  load_avg_1min: 2.48
+- steps: 6250
+  wall_s: 36.8
+  success_rate: 0.0
+  median_error_m: 0.02430269273180915
+  eval_wall_s: 9.5
+  load_avg_1min: 2.71
+- steps: 7500
+  wall_s: 52.8
+  success_rate: 0.0
+  median_error_m: 0.017066217582482925
+  eval_wall_s: 10.4
+  load_avg_1min: 2.93
+- steps: 8750
+  wall_s: 63.1
+  success_rate: 0.0
+  median_error_m: 0.012369170559367466
+  eval_wall_s: 10.1
+  load_avg_1min: 2.95
+- steps: 10000
+  wall_s: 74.7
+  success_rate: 0.1
+  median_error_m: 0.007383406309690367
+  eval_wall_s: 8.7
+  load_avg_1min: 2.96
+- steps: 11250
+  wall_s: 85.2
+  success_rate: 0.9
+  median_error_m: 0.0037868391381478492
+  eval_wall_s: 1.4
+  load_avg_1min: 2.97
+- steps: 12500
+  wall_s: 94.7
+  success_rate: 1.0
+  median_error_m: 0.0023897606438929163
+  eval_wall_s: 0.6
+  load_avg_1min: 2.98
+- steps: 13750
+  wall_s: 103.4
+  success_rate: 1.0
+  median_error_m: 0.0017818471090822
+  eval_wall_s: 0.4
+  load_avg_1min: 2.9
 check_target:
 - 1.0
 - 0.0015
-steps_per_s: 175.8
+steps_per_s: 133.0
