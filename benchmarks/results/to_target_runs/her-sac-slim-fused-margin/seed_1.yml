@@ -11,8 +11,8 @@ protocol: 2
 eval_every: 1250
 target: success >= 95% and median final distance <= 2 mm on check seeds 3000-3019,
   then scored on held-out seeds 1000-1019
-steps: 17500
-wall_s: 401.0
+steps: 30000
+wall_s: 640.0
 to_target: null
 evaluations:
 - steps: 1250
@@ -99,7 +99,67 @@ evaluations:
   median_error_m: 0.0017869364307074817
   eval_wall_s: 0.7
   load_avg_1min: 2.98
+- steps: 18750
+  wall_s: 426.1
+  success_rate: 1.0
+  median_error_m: 0.0031559850141536306
+  eval_wall_s: 0.4
+  load_avg_1min: 2.71
+- steps: 20000
+  wall_s: 449.3
+  success_rate: 1.0
+  median_error_m: 0.0022517465274251246
+  eval_wall_s: 0.5
+  load_avg_1min: 2.46
+- steps: 21250
+  wall_s: 472.9
+  success_rate: 1.0
+  median_error_m: 0.0029379724026238115
+  eval_wall_s: 0.4
+  load_avg_1min: 2.3
+- steps: 22500
+  wall_s: 496.4
+  success_rate: 0.95
+  median_error_m: 0.003002074936304804
+  eval_wall_s: 0.6
+  load_avg_1min: 2.2
+- steps: 23750
+  wall_s: 520.1
+  success_rate: 1.0
+  median_error_m: 0.0027648020850338886
+  eval_wall_s: 0.4
+  load_avg_1min: 2.14
+- steps: 25000
+  wall_s: 544.0
+  success_rate: 0.9
+  median_error_m: 0.002884174945993797
+  eval_wall_s: 1.0
+  load_avg_1min: 2.08
+- steps: 26250
+  wall_s: 566.8
+  success_rate: 0.9
+  median_error_m: 0.003782475588717006
+  eval_wall_s: 1.0
+  load_avg_1min: 2.06
+- steps: 27500
+  wall_s: 591.5
+  success_rate: 0.95
+  median_error_m: 0.0045060766064901996
+  eval_wall_s: 0.7
+  load_avg_1min: 2.04
+- steps: 28750
+  wall_s: 616.1
+  success_rate: 0.75
+  median_error_m: 0.004757192939433124
+  eval_wall_s: 1.9
+  load_avg_1min: 2.02
+- steps: 30000
+  wall_s: 640.0
+  success_rate: 0.75
+  median_error_m: 0.004769986924211638
+  eval_wall_s: 2.0
+  load_avg_1min: 2.01
 check_target:
 - 1.0
 - 0.0015
-steps_per_s: 43.6
+steps_per_s: 46.9

@@ -13,9 +13,11 @@ protocol: 2
 eval_every: 1250
 target: success >= 95% and median final distance <= 2 mm on check seeds 3000-3019,
   then scored on held-out seeds 1000-1019
-steps: 13750
-wall_s: 103.4
-to_target: null
+steps: 18750
+wall_s: 129.3
+to_target:
+  steps: 18750
+  wall_s: 129.3
 evaluations:
 - steps: 1250
   wall_s: 3.7
@@ -83,7 +85,34 @@ evaluations:
   median_error_m: 0.0017818471090822
   eval_wall_s: 0.4
   load_avg_1min: 2.9
+- steps: 15000
+  wall_s: 111.1
+  success_rate: 0.85
+  median_error_m: 0.0024036164464094657
+  eval_wall_s: 1.2
+  load_avg_1min: 2.84
+- steps: 16250
+  wall_s: 117.2
+  success_rate: 1.0
+  median_error_m: 0.002615962856949261
+  eval_wall_s: 0.5
+  load_avg_1min: 2.77
+- steps: 17500
+  wall_s: 123.5
+  success_rate: 1.0
+  median_error_m: 0.0020856882251140537
+  eval_wall_s: 0.4
+  load_avg_1min: 2.65
+- steps: 18750
+  wall_s: 129.3
+  success_rate: 1.0
+  median_error_m: 0.0007503031781288113
+  eval_wall_s: 0.3
+  load_avg_1min: 2.6
 check_target:
 - 1.0
 - 0.0015
-steps_per_s: 133.0
+steps_per_s: 145.0
+held_out:
+  success_rate: 1.0
+  median_error_m: 0.0010000579586198946
