@@ -481,21 +481,18 @@ class RigidEngine(Engine):
 
     def step(self, actuation: Actuation, duration: float) -> np.ndarray:
         """One control step of ``duration`` s as n sub-steps of the exponential midpoint scheme (module doc)."""
-        io = self._io
-        if io is not None and self.tolerance is None and io.plain():
-            moves = isinstance(actuation, CoilActuation)
-            if not moves or actuation.compiled:
-                return self._one_call_step(actuation, duration, io, moves)
+        io, moves = self._io, isinstance(actuation, CoilActuation)
+        if io is not None and io.plain() and (not moves or (actuation.compiled and self.tolerance is None)):
+            return self._one_call_step(actuation, duration, io, moves)  # (forces mode has no error control)
         start_force = actuation.magnetic_force(self.positions, self.angles)
-        if self.tolerance is not None and isinstance(actuation, CoilActuation):
+        if self.tolerance is not None and moves:
             self._step_adaptive(actuation, duration, start_force)
             self.time += duration
             return start_force
         n = self.substeps_for(duration, start_force)
         self.last_substeps, self.last_rejected = n, 0
         dt = duration / n
-        v, w = self.velocities, self.angular_velocities
-        moves = isinstance(actuation, CoilActuation)  # forces mode: the drive does not depend on the pose
+        v, w = self.velocities, self.angular_velocities  # forces mode (not moves): the drive ignores the pose
         # grad|B| at the previous sub-step's midpoint, while the currents (so the field) are unchanged
         same_field = moves and self._gain_prev is not None and self._same(self._gain_prev, actuation.gain)
         g_prev = self._g_prev if same_field and self._dt_prev == dt else None
@@ -718,9 +715,11 @@ class RigidEngine(Engine):
                         g_prev: np.ndarray | None) -> np.ndarray | None:
         """:meth:`_substeps_compiled` with each sub-step's arithmetic in one compiled call
         (:func:`magman_env.physics.compiled.substep`: the last sub-step's state read back from pymunk, the
-        drive at the midpoint, the end and mean velocities, the motion record) and pymunk driven through
-        :class:`_BatchIO`; the same scheme and arithmetic. Returns grad|B| at the last sub-step's midpoint
-        (a new array) in coils mode, else None."""
+        drive at the midpoint, the end and mean velocities, the motion record) and pymunk driven from Python
+        through :class:`_BatchIO` (``Space.step`` where it has bookkeeping to do, as at a space's first step;
+        otherwise :meth:`step` makes the whole control step one compiled call, :meth:`_one_call_step`); the
+        same scheme and arithmetic. Returns grad|B| at the last sub-step's midpoint (a new array) in coils mode,
+        else None."""
         k, io = self._kernels, self._io
         vec, sca = self._vec, self._sca
         use_prev = g_prev is not None
@@ -736,26 +735,12 @@ class RigidEngine(Engine):
         rec, stride, rows, cols = io.state, self._stride, self._rows, self._k_cols
         all_balls, eddy, body, motion, vcol, wcol = (self._all_balls, self.with_eddy, self._body, self._motion,
                                                      self._k_vcol, self._k_wcol)
-        if io.plain():  # every sub-step and pymunk's exchange and step in one compiled call
-            space = io.space
-            space._locked = True
-            try:
-                k.substeps(n, io.cp_step, io.cp_each, io.space_addr, io.get_addr, io.read_addr, io.set_addr,
-                           io.write_addr, io.read_fnum, io.read_inum, io.out_num, int(io.out_num[0]), rec, stride,
-                           rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t, gain, m_active,
-                           balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion, vcol, wcol)
-            finally:
-                space._locked = False
-            if pending(space):
-                raise RuntimeError("a collision handler changed the space during a step; RigidEngine's compiled "
-                                   "sub-steps do not handle that")
-        else:
-            for s in range(n):
-                k.substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t,
-                          gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body,
-                          motion, vcol, wcol)
-                use_prev = use_prev or moves
-                io.advance(dt)
+        for s in range(n):
+            k.substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, eddy, dt, coils_t, gain,
+                      m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion, vcol,
+                      wcol)
+            use_prev = use_prev or moves
+            io.advance(dt)
         k.gather_rows(rec, stride, rows, cols, vec, sca)
         self.positions, self.angles = vec[k.V_POS].copy(), sca[k.S_ANG].copy()
         self.velocities = vec[k.V_V].copy()

@@ -4,9 +4,9 @@ cache, on first use only). Each is a loop over balls (and coils) that writes int
 The coil sums (:func:`_force_sums`, :func:`_field_sums`) may reorder their additions (``SUM_FASTMATH``) so
 that they vectorise; everything else keeps the numpy path's order of operations. :func:`substep` is one whole
 sub-step of the rigid engine's fixed scheme up to pymunk, on the engine's state arrays (rows ``V_*``, ``S_*``),
-:func:`substeps` a control step's sub-steps with pymunk's C functions called by address, and
-:func:`control_step` a whole control step of many worlds (the batched engine, calling :func:`substeps` on each
-world's slices).
+:func:`substeps` a control step's sub-steps with pymunk's C functions called by address, :func:`engine_step` a
+whole control step of one engine (start force, sub-step count, :func:`substeps`) and :func:`control_step` one of
+many worlds (the batched engine, calling :func:`substeps` on each world's slices).
 
 Units are SI throughout (m, s, N, T, A).
 """

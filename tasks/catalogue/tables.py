@@ -259,7 +259,8 @@ def task_row(name: str, full: bool = False, agents_dir: Path = AGENTS_DIR, runs_
         steps += f" (DDPG {ddpg.text()})"
     wall = recorded_wall(name, "sac", recipe.name, runs_dir)
     return [f"`{name}`", spec.description if full else short_description(spec.description), recipe.name, steps,
-            wall.text(sac.steps if sac else None) if wall else "-", shipped_text(name, recipe.name, agents_dir, True)]
+            wall.text(sac.steps if sac else None) if wall else "-",
+            shipped_text(name, recipe.name, agents_dir, defaults=True)]
 
 
 TASK_HEADERS = ("task", "description", "default recipe", "budget (SAC env steps)", "wall per run here (SAC)",
