@@ -76,8 +76,7 @@ class BatchedRigidEngine:
         self.coils_mode = isinstance(actuation, CoilActuation)
         self.all_balls, self.with_eddy = engine._all_balls, engine.with_eddy
         # the single engine's settings (RigidEngine.substeps_for, compiled.substep_count)
-        self._base = max(1, round(duration / engine.dt))
-        self._cap = max(1, engine.max_substeps // self._base)
+        self._base, self._cap = engine.substep_plan(duration)
         self._max_travel = float(engine.max_travel)
         self._inv_mass = np.ascontiguousarray(engine._inv_mass, dtype=np.float64)
         self._body = engine._body

@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import math
 from functools import cache
+from typing import Any
 
 import numpy as np
 import pymunk
@@ -467,10 +468,15 @@ class RigidEngine(Engine):
         return float((np.sqrt((self.velocities**2).sum(axis=1))
                       + np.sqrt((force**2).sum(axis=1)) * self._inv_mass * duration).max())
 
+    def substep_plan(self, duration: float) -> tuple[int, int]:
+        """(base, cap): the nominal sub-steps of a control step of ``duration`` s (at least 1) and how many times
+        as many :meth:`substeps_for` may take (``max_substeps`` in all)."""
+        base = max(1, round(duration / self.dt))
+        return base, max(1, self.max_substeps // base)
+
     def substeps_for(self, duration: float, force: np.ndarray) -> int:
         """Sub-steps needed so no body travels more than ``max_travel`` in one (at least duration / dt)."""
-        base = max(1, round(duration / self.dt))
-        cap = max(1, self.max_substeps // base)
+        base, cap = self.substep_plan(duration)
         if self._kernels is not None:  # the batched engine's count too
             return int(self._kernels.substep_count(self.velocities, force, self._inv_mass, duration, base,
                                                    self.max_travel, cap))
@@ -672,22 +678,20 @@ class RigidEngine(Engine):
         between them (``moves``: coils mode). Returns the planar coil force at the step's start (N; coils mode a
         new array, forces mode the requested forces, as :meth:`step`)."""
         k, vec, sca = self._kernels, self._vec, self._sca
-        base = max(1, round(duration / self.dt))
+        base, cap = self.substep_plan(duration)
+        coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = self._kernel_drive(actuation, moves)
         if moves:
             assert isinstance(actuation, CoilActuation)
-            coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = actuation.kernel_inputs()
             start, gains = actuation.start_drive, actuation.gain
             has_prev = self._g_prev is not None and self._gain_prev is not None
         else:
-            drive = start = actuation.drive(self.positions, self.angles)
-            coils_t, gain, m_active, balls, owner, bodies, mvec, msca = self._no_coils
-            gains, has_prev = gain, False
+            start, gains, has_prev = drive, gain, False
         io.check()
         space = io.space
         space._locked = True
         try:
-            n = k.engine_step(moves, duration, base, self.max_travel, max(1, self.max_substeps // base),
-                              self._inv_mass, has_prev, gains, self._gain_prev if has_prev else gains, self._dt_prev,
+            n = k.engine_step(moves, duration, base, self.max_travel, cap, self._inv_mass, has_prev, gains,
+                              self._gain_prev if has_prev else gains, self._dt_prev,
                               self.positions, self.angles, self.velocities, self.angular_velocities,
                               self._g_prev if has_prev else self._k_gprev, start.force, start.torque, start.normal,
                               start.grad_b, io.cp_step, io.cp_each, io.space_addr, io.get_addr, io.read_addr,
@@ -702,10 +706,7 @@ class RigidEngine(Engine):
             raise RuntimeError("a collision handler changed the space during a step; RigidEngine's compiled "
                                "sub-steps do not handle that")
         self.last_substeps, self.last_rejected = n, 0
-        self.positions, self.angles = vec[k.V_POS].copy(), sca[k.S_ANG].copy()
-        self.velocities = vec[k.V_V].copy()
-        if not self._all_balls:
-            self.angular_velocities = sca[k.S_W].copy()
+        self._take_state()
         if moves:
             self._g_prev, self._gain_prev, self._dt_prev = vec[k.V_GPREV].copy(), gains, duration / n
         self.time += duration
@@ -725,11 +726,7 @@ class RigidEngine(Engine):
         use_prev = g_prev is not None
         k.load_state(self.positions, self.angles, self.velocities, self.angular_velocities,
                      g_prev if use_prev else self._k_gprev, use_prev, vec, sca)
-        if moves:
-            coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = actuation.kernel_inputs()
-        else:
-            drive = actuation.drive(self.positions, self.angles)
-            coils_t, gain, m_active, balls, owner, bodies, mvec, msca = self._no_coils
+        coils_t, gain, m_active, balls, owner, bodies, mvec, msca, drive = self._kernel_drive(actuation, moves)
         force, torque, normal, grad = drive.force, drive.torque, drive.normal, drive.grad_b
         io.check()
         rec, stride, rows, cols = io.state, self._stride, self._rows, self._k_cols
@@ -742,11 +739,25 @@ class RigidEngine(Engine):
             use_prev = use_prev or moves
             io.advance(dt)
         k.gather_rows(rec, stride, rows, cols, vec, sca)
+        self._take_state()
+        return vec[k.V_GPREV].copy() if moves else None
+
+    def _kernel_drive(self, actuation: Actuation, moves: bool) -> tuple[Any, ...]:
+        """What the compiled sub-step reads of the actuation: coils mode (``moves``) the powered coils, their
+        gains and count, the bodies' tables, scratch and the Drive its results go into
+        (:meth:`CoilActuation.kernel_inputs`); forces mode stand-ins for those and the step's constant drive."""
+        if moves:
+            return actuation.kernel_inputs()
+        return (*self._no_coils, actuation.drive(self.positions, self.angles))
+
+    def _take_state(self) -> None:
+        """The pose and velocities the compiled sub-steps left in the state arrays, as the engine's own (new
+        arrays: they outlive the next step, which overwrites the state arrays)."""
+        k, vec, sca = self._kernels, self._vec, self._sca
         self.positions, self.angles = vec[k.V_POS].copy(), sca[k.S_ANG].copy()
         self.velocities = vec[k.V_V].copy()
-        if not all_balls:
+        if not self._all_balls:
             self.angular_velocities = sca[k.S_W].copy()
-        return vec[k.V_GPREV].copy() if moves else None
 
     def _substeps_compiled(self, actuation: Actuation, n: int, dt: float, moves: bool,
                            g_prev: np.ndarray | None) -> np.ndarray | None:

@@ -737,11 +737,11 @@ def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: fl
     arithmetic and pymunk calls.
 
     Coils mode (``moves``): the gains of the currents (:func:`compact_gains` into ``gain``, ``coils_t``,
-    ``active_gain``, ``m_active``) and the coil force at the start of the step (:func:`coil_bodies` without the
-    field into ``start_*``); forces mode: the requested forces (actions as (n, 2) N) into ``force`` and their
-    drive (:func:`force_drive`) into ``normal``, ``grad``. Then the sub-step count ``n_sub``
-    (:func:`substep_count`) and length ``dt_out``; grad|B| of the last sub-step carries over where the gains
-    equal ``gain_prev`` (valid where ``prev_valid``) and ``dt_prev`` is the same. The sub-steps are
+    ``active_gain``, ``m_active``); forces mode: the requested forces (actions as (n, 2) N) into ``force`` and
+    their drive (:func:`force_drive`) into ``normal``, ``grad``. Then the single engine's :func:`engine_step` on
+    world k's slices: in coils mode the coil force at the start (into ``start_*``), the sub-step count (into
+    ``n_sub``, their length into ``dt_out``), grad|B| of the last sub-step carried over where the gains equal
+    ``gain_prev`` (valid where ``prev_valid``) and ``dt_prev`` is the same; the sub-steps are
     :func:`substeps` on world k's space ``spaces[k]``, records ``read_recs[k]``, ``write_recs[k]`` and ``num``
     fields ``read_fnum[k]``, ``read_inum[k]``, ``out_num[k]`` (``out_count`` the motion record's floats);
     addresses are integers. At the end the state pymunk left (:func:`gather_rows`), the gains and dt grad|B|
@@ -754,28 +754,23 @@ def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: fl
     for k in sel:
         if moves:
             m_active[k] = compact_gains(actions[k], coils, gain[k], coils_t[k], active_gain[k])
-            coil_bodies(vec[k, V_POS], sca[k, S_ANG], all_balls, False, coils_t[k], active_gain[k], m_active[k],
-                        balls, owner, bodies, mvec, msca, start_force[k], start_torque[k], start_normal[k],
-                        start_grad[k])
-            first = start_force[k]
         else:
             fk = force[k]
             for i in range(n_bodies):
                 fk[i, 0] = actions[k, 2 * i]
                 fk[i, 1] = actions[k, 2 * i + 1]
             force_drive(fk, free, c, d, weight, distance, normal[k], grad[k])
-            first = fk
-        n = substep_count(vec[k, V_V], first, inv_mass, duration, base, max_travel, cap)
+        # the single engine's step on world k's slices (its state loaded from where it already is)
+        n = engine_step(moves, duration, base, max_travel, cap, inv_mass, prev_valid[k], gain[k], gain_prev[k],
+                        dt_prev[k], vec[k, V_POS], sca[k, S_ANG], vec[k, V_V], sca[k, S_W], vec[k, V_GPREV],
+                        start_force[k], start_torque[k], start_normal[k], start_grad[k], space_step, each_body,
+                        spaces[k], get_fn, read_recs[k], set_fn, write_recs[k], read_fnum[k:k + 1],
+                        read_inum[k:k + 1], out_num[k:k + 1], out_count, state[k], stride, rows[k], cols, vec[k],
+                        sca[k], all_balls, with_eddy, coils_t[k], active_gain[k], m_active[k], balls, owner,
+                        bodies, mvec, msca, force[k], torque[k], normal[k], grad[k], body, motion[k], vcol, wcol)
         dt = duration / n
         n_sub[k] = n
         dt_out[k] = dt
-        use_prev = moves and prev_valid[k] and same_values(gain_prev[k], gain[k]) and dt_prev[k] == dt
-        substeps(n, space_step, each_body, spaces[k], get_fn, read_recs[k], set_fn, write_recs[k],
-                 read_fnum[k:k + 1], read_inum[k:k + 1], out_num[k:k + 1], out_count, state[k], stride, rows[k],
-                 cols, vec[k], sca[k], moves, use_prev, all_balls, with_eddy, dt, coils_t[k], active_gain[k],
-                 m_active[k], balls, owner, bodies, mvec, msca, force[k], torque[k], normal[k], grad[k], body,
-                 motion[k], vcol, wcol)
-        gather_rows(state[k], stride, rows[k], cols, vec[k], sca[k])
         if moves:
             gain_prev[k, :] = gain[k, :]
             prev_valid[k] = True
