@@ -46,7 +46,8 @@ class PositionReward:
 
     ``ctx`` keys: positions (N, 2), velocities (N, 2), goals (N, 2), action_per_object (N, k); optional
     balls_done (N,) bool, the task's own done test, and goal_distances (N,) m, the task's
-    :func:`goal_distances` of this state, used instead of recomputing them.
+    :func:`goal_distances` of this state, used instead of recomputing them; with those, optional
+    goal_distance_total (m, their :func:`rewards.total`) and balls_done_count (int, the done balls).
     """
 
     TERMS = ("distance", "action", "ball_done", "all_done", "finish_closeness")
@@ -65,9 +66,11 @@ class PositionReward:
         done = ctx.get("balls_done")
         if done is None:
             done = balls_done(pos, vel, goals, self.tolerance, self.speed_tolerance, dist)
+        dist_total, n_done = ctx.get("goal_distance_total"), ctx.get("balls_done_count")
         n = len(pos)
-        distance = total(dist) / n
-        n_done = np.count_nonzero(done)
+        distance = (total(dist) if dist_total is None else dist_total) / n
+        if n_done is None:
+            n_done = np.count_nonzero(done)
         all_done = float(n_done == done.size)
         return {
             "distance": distance,

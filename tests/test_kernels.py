@@ -314,6 +314,7 @@ def test_small_kernels_match_numpy() -> None:
 
 def test_position_progress_kernel_matches_the_reward_functions() -> None:
     from magman_env.physics import compiled as k
+    from rewards import total
     from rewards.position import GOAL_TOLERANCE, SPEED_TOLERANCE, balls_done, goal_distances
 
     rng = np.random.default_rng(3)
@@ -324,10 +325,11 @@ def test_position_progress_kernel_matches_the_reward_functions() -> None:
     pos[0] = goals[0] + [GOAL_TOLERANCE, 0.0]  # exactly at the tolerance: not done
     vel[1] = [SPEED_TOLERANCE, 0.0]
     dist, done = np.empty(n), np.empty(n, dtype=bool)
-    k.goal_progress(pos, vel, goals, GOAL_TOLERANCE, SPEED_TOLERANCE, dist, done)
+    got_total, count = k.goal_progress(pos, vel, goals, GOAL_TOLERANCE, SPEED_TOLERANCE, dist, done)
     want = goal_distances(pos, goals)
     np.testing.assert_allclose(dist, want, rtol=1e-15, atol=0.0)
     np.testing.assert_array_equal(done, balls_done(pos, vel, goals, distances=want))
+    assert got_total == total(dist) and count == int(done.sum())  # the reward's own sum of these distances
     assert 0 < done.sum() < n and not done[0] and not done[1]
 
 

@@ -71,13 +71,17 @@ def test_position_terms_equal_the_plain_computation_on_random_states() -> None:
         want = reference_position_terms(pos, vel, goals, act)
         plain = reward.terms({"positions": pos, "velocities": vel, "goals": goals, "action_per_object": act})
         dist = goal_distances(pos, goals)
+        done = balls_done(pos, vel, goals, distances=dist)
         given = reward.terms({"positions": pos, "velocities": vel, "goals": goals, "action_per_object": act,
-                              "goal_distances": dist, "balls_done": balls_done(pos, vel, goals, distances=dist)})
-        for got in (plain, given):
+                              "goal_distances": dist, "balls_done": done})
+        counted = reward.terms({"positions": pos, "velocities": vel, "goals": goals, "action_per_object": act,
+                                "goal_distances": dist, "balls_done": done, "goal_distance_total": total(dist),
+                                "balls_done_count": int(np.count_nonzero(done))})
+        for got in (plain, given, counted):
             assert list(got) == list(PositionReward.TERMS)
             for k, v in want.items():
                 assert abs(got[k] - v) <= ROUNDING * max(abs(v), 1.0), (k, got[k], v)
-        assert plain == given
+        assert plain == given == counted
 
 
 def plain_step_values(env: gym.Env, action: np.ndarray) -> tuple[np.ndarray, dict[str, float]]:

@@ -9,6 +9,7 @@ import numpy as np
 
 from magman_env.core import MagManEnv
 from magman_env.physics import kernels
+from rewards import total
 from rewards.position import GOAL_TOLERANCE, SPEED_TOLERANCE, PositionReward, balls_done, goal_distances
 
 #: Decision (issue 27): goals of different balls are at least their two radii apart, so every pair can rest on
@@ -97,11 +98,13 @@ class PositionEnv(MagManEnv):
         if self._progress_kernel is not None:  # the same test in one compiled call (new arrays each step)
             n = len(self.goals)
             self.distances, self.done = np.empty(n), np.empty(n, dtype=bool)
-            self._progress_kernel(self.engine.positions, self.engine.velocities, self.goals, GOAL_TOLERANCE,
-                                  SPEED_TOLERANCE, self.distances, self.done)
+            self.distance_total, self.n_done = self._progress_kernel(
+                self.engine.positions, self.engine.velocities, self.goals, GOAL_TOLERANCE, SPEED_TOLERANCE,
+                self.distances, self.done)
             return
         self.distances = goal_distances(self.engine.positions, self.goals)
         self.done = balls_done(self.engine.positions, self.engine.velocities, self.goals, distances=self.distances)
+        self.distance_total, self.n_done = total(self.distances), int(np.count_nonzero(self.done))
 
     def _task_columns(self) -> np.ndarray:
         return self.goals
@@ -109,11 +112,12 @@ class PositionEnv(MagManEnv):
     def _reward_context(self, action: np.ndarray) -> dict[str, Any]:
         ctx = super()._reward_context(action)
         ctx["goals"], ctx["balls_done"], ctx["goal_distances"] = self.goals, self.done, self.distances
+        ctx["goal_distance_total"], ctx["balls_done_count"] = self.distance_total, self.n_done
         return ctx
 
     def _task_outcome(self, terms: Mapping[str, float]) -> tuple[bool, bool]:
         """Success (and termination) when every ball is done."""
-        done = bool(np.count_nonzero(self.done) == self.done.size)
+        done = self.n_done == self.done.size
         return done, done
 
     def _task_scene(self) -> dict[str, Any]:

@@ -659,14 +659,21 @@ def saturate(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> bool:
 
 @njit(cache=True, error_model="numpy")
 def goal_progress(positions: np.ndarray, velocities: np.ndarray, goals: np.ndarray, tolerance: float,
-                  speed_tolerance: float, distances: np.ndarray, done: np.ndarray) -> None:
+                  speed_tolerance: float, distances: np.ndarray, done: np.ndarray) -> tuple[float, int]:
     """The position task's per-step test (``rewards.position.goal_distances`` and ``balls_done``): each ball's
     distance to its goal (m) into ``distances`` and, into ``done``, whether it is under ``tolerance`` m with a
-    speed under ``speed_tolerance`` m/s."""
+    speed under ``speed_tolerance`` m/s. Returns the distances' sum (m; added in turn from the first, as
+    ``rewards.total`` adds a small array) and the number of done balls."""
+    total = 0.0
+    count = 0
     for i in range(positions.shape[0]):
         d = math.hypot(positions[i, 0] - goals[i, 0], positions[i, 1] - goals[i, 1])
         distances[i] = d
-        done[i] = d < tolerance and math.hypot(velocities[i, 0], velocities[i, 1]) < speed_tolerance
+        total += d
+        ok = d < tolerance and math.hypot(velocities[i, 0], velocities[i, 1]) < speed_tolerance
+        done[i] = ok
+        count += ok
+    return total, count
 
 
 @njit(cache=True, error_model="numpy")
