@@ -19,6 +19,7 @@ import magman_env  # noqa: F401  (registers the ids)
 from magman_env.bodies import Ball
 from magman_env.core import PLACEMENT_TRIES, ball_outline, outlines_clash
 from magman_env.palette import rotate
+from magman_env.physics import kernels
 from magman_env.sensing import DelayLine
 from rewards import squared_sum, total, weighted_sum
 from rewards.position import PositionReward, balls_done, goal_distances
@@ -103,28 +104,31 @@ def plain_step_values(env: gym.Env, action: np.ndarray) -> tuple[np.ndarray, dic
                                     {"simulation_mode": "coils", "n_objects": 6},
                                     {"simulation_mode": "forces", "n_objects": 6}])
 @pytest.mark.parametrize("subset", [False, True])
-def test_position_step_equals_the_plain_computation(kwargs: dict[str, object], subset: bool) -> None:
-    env = gym.make("MagMan/Position-v0", **kwargs)
-    env.reset(seed=4, options={"min_objects": 2, "max_objects": 4} if subset else None)
-    env.action_space.seed(4)
-    previous = None
-    for _ in range(25):
-        action = env.action_space.sample()
-        obs, reward, _, _, info = env.step(action)
-        a = np.clip(action.astype(np.float64), env.action_space.low, env.action_space.high)
-        frame, terms = plain_step_values(env, a)
-        np.testing.assert_array_equal(obs, frame.astype(np.float32))
-        assert set(info["reward_terms"]) == set(PositionReward.TERMS)
-        for k, v in terms.items():
-            assert abs(info["reward_terms"][k] - v) <= ROUNDING * max(abs(v), 1.0), (k, info["reward_terms"][k], v)
-        want = sum(w * terms[k] for k, w in env.unwrapped.reward_weights.items())
-        assert abs(reward - want) <= ROUNDING * max(abs(want), 1.0)
-        assert obs.dtype == np.float32 and (previous is None or not np.shares_memory(obs, previous))
-        for key in ("true_positions", "true_velocities", "coil_forces"):  # copies, not the env's own arrays
-            assert not np.shares_memory(info[key], env.unwrapped.engine.positions)
-            assert not np.shares_memory(info[key], env.unwrapped.engine.velocities)
-        previous = obs
-    env.close()
+@pytest.mark.parametrize("path", ["numba", "numpy"])
+def test_position_step_equals_the_plain_computation(kwargs: dict[str, object], subset: bool, path: str) -> None:
+    with kernels.backend(path):  # the env's kernels (the progress test's sums among them), as built and reset
+        env = gym.make("MagMan/Position-v0", **kwargs)
+        assert (env.unwrapped._progress_kernel is not None) == (path == "numba")
+        env.reset(seed=4, options={"min_objects": 2, "max_objects": 4} if subset else None)
+        env.action_space.seed(4)
+        previous = None
+        for _ in range(25):
+            action = env.action_space.sample()
+            obs, reward, _, _, info = env.step(action)
+            a = np.clip(action.astype(np.float64), env.action_space.low, env.action_space.high)
+            frame, terms = plain_step_values(env, a)
+            np.testing.assert_array_equal(obs, frame.astype(np.float32))
+            assert set(info["reward_terms"]) == set(PositionReward.TERMS)
+            for k, v in terms.items():
+                assert abs(info["reward_terms"][k] - v) <= ROUNDING * max(abs(v), 1.0), (k, info["reward_terms"][k], v)
+            want = sum(w * terms[k] for k, w in env.unwrapped.reward_weights.items())
+            assert abs(reward - want) <= ROUNDING * max(abs(want), 1.0)
+            assert obs.dtype == np.float32 and (previous is None or not np.shares_memory(obs, previous))
+            for key in ("true_positions", "true_velocities", "coil_forces"):  # copies, not the env's own arrays
+                assert not np.shares_memory(info[key], env.unwrapped.engine.positions)
+                assert not np.shares_memory(info[key], env.unwrapped.engine.velocities)
+            previous = obs
+        env.close()
 
 
 @pytest.mark.parametrize("delay", [0, 1, 3])
