@@ -140,6 +140,52 @@ def test_one_call_sub_steps_match_the_python_loop(kwargs: dict[str, object], opt
         assert in_one_call == 0
 
 
+@pytest.mark.parametrize(("kwargs", "options"), [
+    ({"simulation_mode": "coils", "objects": ["ball15", "ball20", "ball10"]}, None),
+    ({"simulation_mode": "coils", "objects": ["ball15", "triangle"]}, TOUCHING),  # contacts through pre_solve
+    ({"simulation_mode": "forces", "n_objects": 3},  # two balls towards each other, one towards a wall
+     {"starting_positions": np.array([[0.05, 0.1], [0.08, 0.1], [0.03, 0.04]]),
+      "starting_velocities": np.array([[0.4, 0.0], [-0.4, 0.0], [0.0, -0.4]])}),
+])
+def test_in_place_exchange_with_pymunk_matches_its_batched_getter_and_setter(
+        kwargs: dict[str, object], options: dict[str, Any] | None, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The one-call step reads and writes pymunk's bodies in place (compiled.read_bodies / write_bodies at the
+    offsets rigid.body_offsets finds): the trajectory of pymunk's batched getter and setter, bit for bit (the
+    same doubles move; no arithmetic differs), through contacts with balls, polygons and walls."""
+    offsets = rigid.body_offsets()
+    assert offsets is not None and len(set(offsets.tolist())) == 4 and not (offsets % 8).any()
+    tracks = {}
+    with kernels.backend("numba"):
+        env = make(**kwargs)
+        seen: list[bool] = []
+        for direct in (True, False):
+            monkeypatch.setattr(rigid, "DIRECT_BODY_ACCESS", direct)
+            tracks[direct] = _track(env, 60, fallback=False, options=options,
+                                    after_reset=lambda engine: seen.append(engine._direct))
+        assert seen == [True, False]
+    assert np.abs(tracks[True][-1] - tracks[True][0]).max() > 1e-3
+    np.testing.assert_array_equal(tracks[True], tracks[False])
+
+
+def test_in_place_exchange_needs_a_space_that_never_sleeps_and_the_getters_values() -> None:
+    """rigid.direct_access refuses a space whose bodies may sleep (there setting a velocity also wakes bodies)
+    and offsets whose doubles are not what pymunk's getter reads; the engine then keeps the getter and setter."""
+    with kernels.backend("numba"):
+        env = make(simulation_mode="coils", n_objects=3)
+        env.reset(seed=1)
+        for _ in range(5):  # moving: no field reads the same as another
+            env.step(env.action_space.high)
+        engine = env.unwrapped.engine
+        assert engine._direct
+        io = engine._io
+        io.read()
+        args = (engine._ptrs, engine._offsets, io.state, engine._rows, engine._stride, engine._k_cols)
+        assert rigid.direct_access(engine.space, *args)
+        assert not rigid.direct_access(engine.space, engine._ptrs, engine._offsets[[0, 2, 1, 3]], *args[2:])
+        engine.space.sleep_time_threshold = 0.5
+        assert not rigid.direct_access(engine.space, *args)
+
+
 def test_compiled_pre_solve_matches_the_python_callbacks(monkeypatch: pytest.MonkeyPatch) -> None:
     """The compiled pre-solve callbacks (callbacks.restitution_pre_solve) give the Python callbacks' trajectory
     (to rounding, tests/tolerance.py), with a ball and a triangle bouncing into each other and the triangle into

@@ -93,6 +93,11 @@ class BatchedRigidEngine:
         self._motion = np.zeros((B, self._n_rows, self._mstride))
         self._motion_floats = self._n_rows * self._mstride
         self._rows = np.zeros((B, n), dtype=np.intp)
+        # each world's bodies in place (the single engine's exchange, rigid.direct_access), where every world's
+        # engine allows it
+        self._ptrs = np.zeros((B, n), dtype=np.int64)
+        self._direct = self._template._direct
+        self._offsets = self._template._offsets
         # the drive of the sub-steps and of the step's start (force N, torque N m, normal N, grad|B| T/m)
         self._drive = (np.zeros((B, n, 2)), np.zeros((B, n)), np.zeros((B, n)), np.zeros((B, n, 2)))
         self._start = (np.zeros((B, n, 2)), np.zeros((B, n)), np.zeros((B, n)), np.zeros((B, n, 2)))
@@ -184,6 +189,10 @@ class BatchedRigidEngine:
         _first_step_checks(space)
         self._motion[k] = 0.0  # the static body's row stays zero (the walls must not move)
         self._rows[k] = engine._rows
+        if engine._direct != self._direct or not np.array_equal(engine._offsets, self._offsets):
+            raise ValueError(f"BatchedRigidEngine.attach: world {k}'s engine exchanges state with pymunk otherwise "
+                             "than the batch's (rigid.direct_access)")
+        self._ptrs[k] = engine._ptrs
         self._read_num[k] = 0
         self._lib.cpSpaceEachBody(space._space, self._getter, self._ffi.addressof(self._recs, k))
         if self._read_num[k] != self._count_floats:
@@ -276,7 +285,8 @@ class BatchedRigidEngine:
                 self._cp_step, self._cp_each, self._spaces, self._get_fn, self._read_recs, self._read_num,
                 self._read_inum, self._set_fn, self._write_recs, self._write_num, self._motion_floats, self._state,
                 self._stride, self._rows, self._cols, self._vec, self._sca, self.all_balls, self.with_eddy, force,
-                torque, normal, grad, self._body, self._motion, self._vcol, self._wcol)
+                torque, normal, grad, self._body, self._motion, self._vcol, self._wcol, self._direct, self._ptrs,
+                self._offsets)
 
 
 def _first_step_checks(space: Any) -> None:

@@ -34,7 +34,9 @@ On the compiled path the fixed-step sub-steps of a control step are one compiled
 midpoint, the velocity update, the motion record (:func:`~magman_env.physics.compiled.substep`; no allocation),
 then pymunk's exchange and step through its C functions, called from the compiled code by address
 (:class:`_BatchIO`); so is the whole control step, the sub-step count included
-(:func:`magman_env.physics.compiled.engine_step`; in coils mode the start force too); custom force
+(:func:`magman_env.physics.compiled.engine_step`; in coils mode the start force too), whose exchange reads and
+writes pymunk's bodies in place where :func:`direct_access` allows (the doubles pymunk's batched getter and
+setter would copy, at the ``cpBody`` offsets :func:`body_offsets` finds; a space that never sleeps); custom force
 laws and the error-controlled steps call the kernels one by one (:meth:`RigidEngine._substeps_compiled`,
 :meth:`RigidEngine._step_adaptive`).
 """
@@ -185,6 +187,72 @@ def address(ptr: object) -> int:
     from pymunk._chipmunk_cffi import ffi
 
     return int(ffi.cast("uintptr_t", ptr))
+
+
+#: False: the compiled sub-steps exchange state with pymunk through its batched getter and setter (tests compare)
+DIRECT_BODY_ACCESS = True
+#: bytes of a cpBody that :func:`body_offsets` searches (chipmunk 7's cpBody is about 280 bytes; its position,
+#: velocity, angle and angular velocity lie in the first 128)
+BODY_SCAN_BYTES = 160
+#: the distinct values :func:`body_offsets` writes through pymunk's API and looks for (exact in binary)
+_PROBE = {"position": (1234.5678125, -8765.4321875), "angle": (0.6180339887,), "velocity": (-4321.03125, 2468.015625),
+          "angular_velocity": (97.53125,)}
+
+
+@cache
+def body_offsets() -> np.ndarray | None:
+    """Byte offsets of a pymunk body's position (x, y), angle, velocity (x, y) and angular velocity in chipmunk's
+    ``cpBody`` (int64 (4,)), for the compiled sub-steps to read and write them in place
+    (:func:`magman_env.physics.compiled.read_bodies`, ``write_bodies``); None where they are not found.
+
+    Found once per process on a throwaway body: distinct values set through pymunk's API are looked for among the
+    struct's first :data:`BODY_SCAN_BYTES` (each must occur once, and position x and y, velocity x and y side by
+    side), then other values written at the offsets found must read back through the API."""
+    from pymunk._chipmunk_cffi import ffi
+
+    body = pymunk.Body(1.0, 1.0)
+    for name, value in _PROBE.items():
+        setattr(body, name, value if len(value) > 1 else value[0])
+    base = ffi.cast("char *", body._body)
+    raw = np.frombuffer(ffi.buffer(base, BODY_SCAN_BYTES), dtype=np.float64).copy()
+    offsets = []
+    for value in _PROBE.values():
+        hits = [i for i in range(len(raw) - len(value) + 1)
+                if all(raw[i + j] == x for j, x in enumerate(value))]
+        if len(hits) != 1:
+            return None
+        offsets.append(8 * hits[0])
+    slots = {name: ffi.cast("double *", base + off) for name, off in zip(_PROBE, offsets, strict=True)}
+    slots["velocity"][0], slots["velocity"][1], slots["angular_velocity"][0] = 3.25, -7.5, 0.125
+    if tuple(body.velocity) != (3.25, -7.5) or body.angular_velocity != 0.125:
+        return None
+    return np.array(offsets, dtype=np.int64)
+
+
+def body_addresses(bodies: list[pymunk.Body]) -> np.ndarray:
+    """The addresses of the bodies' ``cpBody`` structs (int64)."""
+    return np.array([address(b._body) for b in bodies], dtype=np.int64)
+
+
+def direct_access(space: pymunk.Space, ptrs: np.ndarray, offsets: np.ndarray | None, state: np.ndarray,
+                  rows: np.ndarray, stride: int, cols: np.ndarray) -> bool:
+    """Whether the compiled sub-steps may exchange state with the bodies at ``ptrs`` in place: the offsets were
+    found (:func:`body_offsets`), the space never puts bodies to sleep (so setting a velocity through pymunk
+    only writes it), and what the offsets read equals pymunk's batched getter's record ``state`` (rows
+    ``rows``, ``stride`` floats each, columns ``cols`` of position, angle, velocity, angular velocity)."""
+    from pymunk._chipmunk_cffi import ffi
+
+    if not DIRECT_BODY_ACCESS or offsets is None or space.sleep_time_threshold != math.inf:
+        return False
+    p, a, v, w = (int(c) for c in cols)
+    for ptr, row in zip(ptrs.tolist(), rows.tolist(), strict=True):
+        mem = ffi.cast("double *", ptr)
+        got = [mem[(int(offsets[0]) >> 3) + j] for j in range(2)] + [mem[int(offsets[1]) >> 3]]
+        got += [mem[(int(offsets[2]) >> 3) + j] for j in range(2)] + [mem[int(offsets[3]) >> 3]]
+        rec = state[row * stride:(row + 1) * stride]
+        if got != [rec[p], rec[p + 1], rec[a], rec[v], rec[v + 1], rec[w]]:
+            return False
+    return True
 
 
 @cache
@@ -453,6 +521,14 @@ class RigidEngine(Engine):
             self._io = _BatchIO(self.space, self._out, self._n_rows * self._stride)
         except (AttributeError, ImportError):  # another pymunk: pymunk.batch's functions
             self._io = None
+        # the one-call step's exchange with pymunk in place (compiled.read_bodies / write_bodies), where it reads
+        # what pymunk's getter reads
+        self._ptrs = body_addresses(self._bodies)
+        self._offsets = body_offsets()
+        self._direct = self._io is not None and direct_access(self.space, self._ptrs, self._offsets, self._io.state,
+                                                              self._rows, self._stride, self._k_cols)
+        if self._offsets is None:
+            self._offsets = np.zeros(4, dtype=np.int64)
 
     # --- dynamics ----------------------------------------------------------------------------------
     def _same(self, a: np.ndarray, b: np.ndarray) -> bool:
@@ -699,7 +775,7 @@ class RigidEngine(Engine):
                               int(io.out_num[0]), io.state, self._stride, self._rows, self._k_cols, vec, sca,
                               self._all_balls, self.with_eddy, coils_t, gain, m_active, balls, owner, bodies, mvec,
                               msca, drive.force, drive.torque, drive.normal, drive.grad_b, self._body, self._motion,
-                              self._k_vcol, self._k_wcol)
+                              self._k_vcol, self._k_wcol, self._direct, self._ptrs, self._offsets)
         finally:
             space._locked = False
         if pending(space):

@@ -57,6 +57,32 @@ def _each_body(typingctx, fn, space, func, data):  # noqa: ANN001, ANN202 (numba
     return types.void(fn, space, func, data), codegen
 
 
+# pymunk's bodies read and written in place: chipmunk's cpBody holds its position, angle, velocity and angular
+# velocity as doubles at fixed byte offsets (``magman_env.engines.rigid.body_offsets`` finds and checks them), so a
+# sub-step's exchange with pymunk is a few loads and stores instead of two cpSpaceEachBody calls (about 1 us each
+# at 20 bodies, with a call through pymunk's batched getter or setter per body).
+_F64_P = ir.DoubleType().as_pointer()
+
+
+@intrinsic
+def _load_f64(typingctx, addr):  # noqa: ANN001, ANN202 (numba's intrinsic protocol)
+    """The double at address ``addr`` (an integer)."""
+    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+        return builder.load(builder.inttoptr(args[0], _F64_P))
+
+    return types.float64(addr), codegen
+
+
+@intrinsic
+def _store_f64(typingctx, addr, value):  # noqa: ANN001, ANN202 (numba's intrinsic protocol)
+    """Store the double ``value`` at address ``addr`` (an integer)."""
+    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+        builder.store(args[1], builder.inttoptr(args[0], _F64_P))
+        return context.get_dummy_value()
+
+    return types.void(addr, types.float64), codegen
+
+
 # --- the kernels --------------------------------------
 @njit(cache=True, inline="always")
 def _gain(i: float) -> float:
@@ -373,9 +399,16 @@ def gather_state(rec: np.ndarray, stride: int, rows: np.ndarray, cols: np.ndarra
         velocities[i, 0] = rec[base + vc]
         velocities[i, 1] = rec[base + vc + 1]
         angular[i] = rec[base + wc]
-        v[i, 0] = (velocities[i, 0] - v_avg[i, 0]) + v_end[i, 0]
-        v[i, 1] = (velocities[i, 1] - v_avg[i, 1]) + v_end[i, 1]
-        w[i] = w_end[i] + (angular[i] - w_avg[i])
+        _carry(i, velocities, angular, v_end, w_end, v_avg, w_avg, v, w)
+
+
+@njit(cache=True, inline="always")
+def _carry(i: int, velocities: np.ndarray, angular: np.ndarray, v_end: np.ndarray, w_end: np.ndarray,
+           v_avg: np.ndarray, w_avg: np.ndarray, v: np.ndarray, w: np.ndarray) -> None:
+    """Body i's carried end velocities v = v_end + (pymunk's velocity - v_avg), likewise w (m/s, rad/s)."""
+    v[i, 0] = (velocities[i, 0] - v_avg[i, 0]) + v_end[i, 0]
+    v[i, 1] = (velocities[i, 1] - v_avg[i, 1]) + v_end[i, 1]
+    w[i] = w_end[i] + (angular[i] - w_avg[i])
 
 
 @njit(cache=True, error_model="numpy")
@@ -426,6 +459,37 @@ def gather_rows(rec: np.ndarray, stride: int, rows: np.ndarray, cols: np.ndarray
     record, the carried end velocities v = v_end + (pymunk's velocity - v_avg)."""
     gather_state(rec, stride, rows, cols, vec[V_END], sca[S_WEND], vec[V_AVG], sca[S_WAVG], vec[V_POS],
                  sca[S_ANG], vec[V_VEL], sca[S_OMEGA], vec[V_V], sca[S_W])
+
+
+@njit(cache=True, error_model="numpy")
+def read_bodies(ptrs: np.ndarray, offsets: np.ndarray, vec: np.ndarray, sca: np.ndarray) -> None:
+    """:func:`gather_rows` from pymunk's bodies in place: body i's position, angle, velocity and angular
+    velocity read at address ``ptrs[i]`` plus ``offsets`` (bytes: p, a, v, w of chipmunk's cpBody), the
+    same doubles pymunk's batched getter copies, then the carried end velocities."""
+    pos, ang, vel, omg = vec[V_POS], sca[S_ANG], vec[V_VEL], sca[S_OMEGA]
+    op, oa, ov, ow = offsets[0], offsets[1], offsets[2], offsets[3]
+    for i in range(ptrs.shape[0]):
+        b = ptrs[i]
+        pos[i, 0] = _load_f64(b + op)
+        pos[i, 1] = _load_f64(b + op + 8)
+        ang[i] = _load_f64(b + oa)
+        vel[i, 0] = _load_f64(b + ov)
+        vel[i, 1] = _load_f64(b + ov + 8)
+        omg[i] = _load_f64(b + ow)
+        _carry(i, vel, omg, vec[V_END], sca[S_WEND], vec[V_AVG], sca[S_WAVG], vec[V_V], sca[S_W])
+
+
+@njit(cache=True, error_model="numpy")
+def write_bodies(ptrs: np.ndarray, offsets: np.ndarray, v_avg: np.ndarray, w_avg: np.ndarray) -> None:
+    """The mean velocities (m/s) and angular velocities (rad/s) into pymunk's bodies in place (what pymunk's
+    batched setter does through cpBodySetVelocity and cpBodySetAngularVelocity, whose only other effect, waking
+    the body, does nothing in a space that never sleeps)."""
+    ov, ow = offsets[2], offsets[3]
+    for i in range(ptrs.shape[0]):
+        b = ptrs[i]
+        _store_f64(b + ov, v_avg[i, 0])
+        _store_f64(b + ov + 8, v_avg[i, 1])
+        _store_f64(b + ow, w_avg[i])
 
 
 @njit(cache=True, error_model="numpy")
@@ -513,20 +577,29 @@ def substeps(n: int, space_step: int, each_body: int, space: int, get_fn: int, r
              all_balls: bool, with_eddy: bool, dt: float, coils_t: np.ndarray, gain: np.ndarray, m_active: int,
              balls: np.ndarray, owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray,
              force: np.ndarray, torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray,
-             motion: np.ndarray, vcol: int, wcol: int) -> None:
+             motion: np.ndarray, vcol: int, wcol: int, direct: bool, ptrs: np.ndarray, offsets: np.ndarray
+             ) -> None:
     """``n`` sub-steps of RigidEngine's fixed scheme in one call: each is :func:`substep` and then pymunk's own
     exchange and step through its C functions (what ``_BatchIO.advance`` does from Python): the mean velocities
     into the bodies (``cpSpaceEachBody`` with pymunk's batched setter on ``write_rec``), ``cpSpaceStep``, the
-    state back into ``rec`` (the batched getter on ``read_rec``).
+    state back into ``rec`` (the batched getter on ``read_rec``). ``direct``: the exchange in place instead
+    (:func:`write_bodies` before the step, :func:`read_bodies` at the next sub-step's start; the bodies at
+    ``ptrs``, their fields at ``offsets``): the same doubles in and out, and ``rec`` is left as it was.
 
     ``space_step`` and ``each_body`` are the addresses of ``cpSpaceStep`` and ``cpSpaceEachBody``; ``space``,
     ``get_fn``, ``set_fn``, ``read_rec`` and ``write_rec`` are addresses too (integers).
     ``read_fnum`` and ``read_inum`` view the ``num`` fields of the read buffer's float and int arrays (reset to 0
     before a read), ``out_num`` that of the motion buffer (0 while pymunk reads it, then ``out_count`` again)."""
     for s in range(n):
-        substep(s > 0, rec, stride, rows, cols, vec, sca, moves, use_prev or (moves and s > 0), all_balls,
-                with_eddy, dt, coils_t, gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal,
-                grad, body, motion, vcol, wcol)
+        if direct and s > 0:
+            read_bodies(ptrs, offsets, vec, sca)
+        substep(s > 0 and not direct, rec, stride, rows, cols, vec, sca, moves, use_prev or (moves and s > 0),
+                all_balls, with_eddy, dt, coils_t, gain, m_active, balls, owner, bodies, mvec, msca, force, torque,
+                normal, grad, body, motion, vcol, wcol)
+        if direct:
+            write_bodies(ptrs, offsets, vec[V_AVG], sca[S_WAVG])
+            _space_step(space_step, space, dt)
+            continue
         out_num[0] = 0
         _each_body(each_body, space, set_fn, write_rec)
         out_num[0] = out_count
@@ -547,7 +620,8 @@ def engine_step(moves: bool, duration: float, base: int, max_travel: float, cap:
                 all_balls: bool, with_eddy: bool, coils_t: np.ndarray, active_gain: np.ndarray, m_active: int,
                 balls: np.ndarray, owner: np.ndarray, bodies: np.ndarray, mvec: np.ndarray, msca: np.ndarray,
                 force: np.ndarray, torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray,
-                motion: np.ndarray, vcol: int, wcol: int) -> int:
+                motion: np.ndarray, vcol: int, wcol: int, direct: bool, ptrs: np.ndarray, offsets: np.ndarray
+                ) -> int:
     """One control step of ``duration`` s of RigidEngine on the compiled path, in one call (what
     ``RigidEngine.step`` does with one-call sub-steps, the same arithmetic and pymunk calls in the same order).
     Coils mode (``moves``): the coil force at the start (:func:`coil_bodies` without the field, into
@@ -555,8 +629,9 @@ def engine_step(moves: bool, duration: float, base: int, max_travel: float, cap:
     T/m) carries over where ``has_prev``, the gains ``gain`` equal ``gain_prev`` and the last step's sub-step
     ``dt_prev`` (s) is this one's; forces mode: ``force``, ``torque``, ``normal``, ``grad`` hold the drive
     (the requested forces set the count; ``start_*``, the gains and ``g_prev`` are not read). Then the state
-    loaded (:func:`load_state`), :func:`substeps`, the state pymunk left read back (:func:`gather_rows`).
-    Returns the number of sub-steps; the new state is in ``vec``, ``sca``."""
+    loaded (:func:`load_state`), :func:`substeps`, the state pymunk left read back (:func:`gather_rows`; with
+    ``direct`` from the bodies in place, :func:`read_bodies`). Returns the number of sub-steps; the new state is
+    in ``vec``, ``sca``."""
     if moves:
         coil_bodies(positions, angles, all_balls, False, coils_t, active_gain, m_active, balls, owner, bodies,
                     mvec, msca, start_force, start_torque, start_normal, start_grad)
@@ -570,8 +645,11 @@ def engine_step(moves: bool, duration: float, base: int, max_travel: float, cap:
     substeps(n, space_step, each_body, space, get_fn, read_rec, set_fn, write_rec, read_fnum, read_inum, out_num,
              out_count, rec, stride, rows, cols, vec, sca, moves, use_prev, all_balls, with_eddy, dt, coils_t,
              active_gain, m_active, balls, owner, bodies, mvec, msca, force, torque, normal, grad, body, motion,
-             vcol, wcol)
-    gather_rows(rec, stride, rows, cols, vec, sca)
+             vcol, wcol, direct, ptrs, offsets)
+    if direct:
+        read_bodies(ptrs, offsets, vec, sca)
+    else:
+        gather_rows(rec, stride, rows, cols, vec, sca)
     return n
 
 
@@ -737,7 +815,8 @@ def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: fl
                  out_num: np.ndarray, out_count: int, state: np.ndarray, stride: int, rows: np.ndarray,
                  cols: np.ndarray, vec: np.ndarray, sca: np.ndarray, all_balls: bool, with_eddy: bool,
                  force: np.ndarray, torque: np.ndarray, normal: np.ndarray, grad: np.ndarray, body: np.ndarray,
-                 motion: np.ndarray, vcol: int, wcol: int) -> None:
+                 motion: np.ndarray, vcol: int, wcol: int, direct: bool, ptrs: np.ndarray, offsets: np.ndarray
+                 ) -> None:
     """One control step of ``duration`` s of every world named in ``sel`` (indices into the leading axis of
     every per-world array) under its saturated ``actions`` (B, A): what RigidEngine.step does on the compiled
     path with one-call sub-steps, on that world's slices, so world k does exactly its single engine's
@@ -751,7 +830,8 @@ def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: fl
     ``gain_prev`` (valid where ``prev_valid``) and ``dt_prev`` is the same; the sub-steps are
     :func:`substeps` on world k's space ``spaces[k]``, records ``read_recs[k]``, ``write_recs[k]`` and ``num``
     fields ``read_fnum[k]``, ``read_inum[k]``, ``out_num[k]`` (``out_count`` the motion record's floats);
-    addresses are integers. At the end the state pymunk left (:func:`gather_rows`), the gains and dt grad|B|
+    addresses are integers (``direct``: the exchange in place, world k's bodies at ``ptrs[k]``, see
+    :func:`substeps`). At the end the state pymunk left (:func:`gather_rows`), the gains and dt grad|B|
     was taken with, and ``time`` (B,) s advanced.
 
     Per-world arrays: ``vec`` (B, VEC_ROWS, n, 2) and ``sca`` (B, SCA_ROWS, n), ``state`` (B, capacity)
@@ -774,7 +854,8 @@ def control_step(sel: np.ndarray, actions: np.ndarray, moves: bool, duration: fl
                         spaces[k], get_fn, read_recs[k], set_fn, write_recs[k], read_fnum[k:k + 1],
                         read_inum[k:k + 1], out_num[k:k + 1], out_count, state[k], stride, rows[k], cols, vec[k],
                         sca[k], all_balls, with_eddy, coils_t[k], active_gain[k], m_active[k], balls, owner,
-                        bodies, mvec, msca, force[k], torque[k], normal[k], grad[k], body, motion[k], vcol, wcol)
+                        bodies, mvec, msca, force[k], torque[k], normal[k], grad[k], body, motion[k], vcol, wcol,
+                        direct, ptrs[k], offsets)
         dt = duration / n
         n_sub[k] = n
         dt_out[k] = dt
