@@ -245,12 +245,11 @@ def direct_access(space: pymunk.Space, ptrs: np.ndarray, offsets: np.ndarray | N
     if not DIRECT_BODY_ACCESS or offsets is None or space.sleep_time_threshold != math.inf:
         return False
     p, a, v, w = (int(c) for c in cols)
+    op, oa, ov, ow = (int(o) // 8 for o in offsets)  # in doubles
     for ptr, row in zip(ptrs.tolist(), rows.tolist(), strict=True):
-        mem = ffi.cast("double *", ptr)
-        got = [mem[(int(offsets[0]) >> 3) + j] for j in range(2)] + [mem[int(offsets[1]) >> 3]]
-        got += [mem[(int(offsets[2]) >> 3) + j] for j in range(2)] + [mem[int(offsets[3]) >> 3]]
-        rec = state[row * stride:(row + 1) * stride]
-        if got != [rec[p], rec[p + 1], rec[a], rec[v], rec[v + 1], rec[w]]:
+        mem, rec = ffi.cast("double *", ptr), state[row * stride:(row + 1) * stride]
+        if [mem[op], mem[op + 1], mem[oa], mem[ov], mem[ov + 1], mem[ow]] != \
+                [rec[p], rec[p + 1], rec[a], rec[v], rec[v + 1], rec[w]]:
             return False
     return True
 
@@ -470,6 +469,8 @@ class RigidEngine(Engine):
             b.angle = float(a)
             b.angular_velocity = 0.0
             self.space.reindex_shapes_for_body(b)
+        if getattr(self, "_direct", False):
+            self._direct = self._check_direct()
 
     def _body_rows(self) -> np.ndarray:
         """Row of each of our bodies in pymunk's batch records. The batch also holds the static body that
@@ -522,13 +523,20 @@ class RigidEngine(Engine):
         except (AttributeError, ImportError):  # another pymunk: pymunk.batch's functions
             self._io = None
         # the one-call step's exchange with pymunk in place (compiled.read_bodies / write_bodies), where it reads
-        # what pymunk's getter reads
+        # what pymunk's getter reads (checked again at each reset, on the placed bodies)
         self._ptrs = body_addresses(self._bodies)
-        self._offsets = body_offsets()
-        self._direct = self._io is not None and direct_access(self.space, self._ptrs, self._offsets, self._io.state,
-                                                              self._rows, self._stride, self._k_cols)
-        if self._offsets is None:
-            self._offsets = np.zeros(4, dtype=np.int64)
+        found = body_offsets()
+        self._offsets = found if found is not None else np.zeros(4, dtype=np.int64)
+        self._direct = self._check_direct(found is not None)
+
+    def _check_direct(self, found: bool = True) -> bool:
+        """Whether the one-call step may exchange state with the bodies in place (:func:`direct_access` on a fresh
+        read of pymunk's state)."""
+        if self._io is None or not found:
+            return False
+        self._io.read()
+        return direct_access(self.space, self._ptrs, self._offsets, self._io.state, self._rows, self._stride,
+                             self._k_cols)
 
     # --- dynamics ----------------------------------------------------------------------------------
     def _same(self, a: np.ndarray, b: np.ndarray) -> bool:
