@@ -424,6 +424,7 @@ class RigidEngine(Engine):
         self._motion = np.zeros((self._n_rows, self._mstride))  # rows of static bodies stay zero
         self._kernels = kernels.kernels() if kernels.compiled() else None
         self._io: _BatchIO | None = None  # pymunk's C functions (compiled path; see _init_compiled)
+        self._direct = False  # the one-call step's exchange with pymunk in place (see _init_compiled)
         self._c_pre_solve: dict[tuple[int, int], float] | None = None  # the compiled pre-solve callbacks' values
         if self._kernels is not None:
             self._init_compiled()
@@ -469,7 +470,7 @@ class RigidEngine(Engine):
             b.angle = float(a)
             b.angular_velocity = 0.0
             self.space.reindex_shapes_for_body(b)
-        if getattr(self, "_direct", False):
+        if self._direct:  # checked again on the placed bodies (at build they sat at the origin)
             self._direct = self._check_direct()
 
     def _body_rows(self) -> np.ndarray:
@@ -527,12 +528,12 @@ class RigidEngine(Engine):
         self._ptrs = body_addresses(self._bodies)
         found = body_offsets()
         self._offsets = found if found is not None else np.zeros(4, dtype=np.int64)
-        self._direct = self._check_direct(found is not None)
+        self._direct = self._check_direct()
 
-    def _check_direct(self, found: bool = True) -> bool:
+    def _check_direct(self) -> bool:
         """Whether the one-call step may exchange state with the bodies in place (:func:`direct_access` on a fresh
         read of pymunk's state)."""
-        if self._io is None or not found:
+        if self._io is None or body_offsets() is None:
             return False
         self._io.read()
         return direct_access(self.space, self._ptrs, self._offsets, self._io.state, self._rows, self._stride,
