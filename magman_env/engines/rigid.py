@@ -24,7 +24,8 @@ more than half the smallest radius in a sub-step (model.md 6: bodies cannot pass
 ``tolerance``, so the midpoint scheme's position error per sub-step, |v| dt^3 omega^2 / 24 with omega^2 the
 coil stiffness over the mass, stays below it.
 
-State moves in and out of pymunk through ``pymunk.batch``; nothing loops in Python over bodies.
+State moves in and out of pymunk through ``pymunk.batch`` (the compiled one-call step reads and writes the bodies
+in place, below); nothing loops in Python over bodies.
 
 Two implementations of the same arithmetic: the compiled kernels of :mod:`magman_env.physics.kernels`
 (default; every per-body array of a sub-step in buffers the engine owns, written in place) and the numpy
