@@ -60,7 +60,9 @@ def test_every_zoo_entry_validates(algo: str) -> None:
     if algo == "crossq":  # the published defaults: no target network, lr 1e-3, UTD 1, actor every 3rd step
         assert "tau" not in position and position["learning_rate"] == 1e-3 and position["policy_delay"] == 3
         assert position["train_freq"] == position["gradient_steps"] == 1
-        assert position["policy_kwargs"]["net_arch"] == {"pi": [256, 256], "qf": [1024, 1024]}
+        assert position["policy_kwargs"]["net_arch"] == {"pi": [256, 256], "qf": [256, 256]}  # this machine's width
+        precise = task_hyperparams(algo, "position-precise")["policy_kwargs"]["net_arch"]
+        assert precise == {"pi": [256, 256], "qf": [1024, 1024]}  # the published width elsewhere
     else:
         assert position["policy_kwargs"] == {"net_arch": [256, 256], "n_critics": 2, "n_quantiles": 25}
         assert position["top_quantiles_to_drop_per_net"] == 2
@@ -149,7 +151,8 @@ def test_the_learning_benchmark_takes_them() -> None:
 
     args, rows, _ = parse(["--settings", "position", "--recipes", "scratch", "--algos", "sac", "tqc", "crossq"])
     assert args.algos == ["sac", "tqc", "crossq"] and [r.name for r in rows] == ["position"]
-    assert policy_label(Cell("position", "scratch", "crossq", 0), None) == "CrossQ (pi 2x256, qf 2x1024)"
+    assert policy_label(Cell("position", "scratch", "crossq", 0), None) == "CrossQ (pi 2x256, qf 2x256)"
+    assert policy_label(Cell("position-precise", "scratch", "crossq", 0), None) == "CrossQ (pi 2x256, qf 2x1024)"
     assert policy_label(Cell("position", "scratch", "tqc", 0), None) == "TQC (2x256)"
     with pytest.raises(SystemExit):
         parse(["--algos", "td3"])

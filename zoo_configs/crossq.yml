@@ -41,9 +41,14 @@ MagMan/Brownian-v0: &crossq-brownian
   <<: *crossq-position
 
 # The catalogue's tasks: the same overrides as zoo_configs/sac.yml (see its comments for why).
+# Decision (issue 31): position's critics are 2x256, as coil-arena's below and for the same reason: at 2x1024 the
+# learning row's 100k steps take 3-4 h a run on one core here (over the hour a run has); with 2x256 CrossQ met the
+# stopping check on 3 of 3 seeds in 14.7 min (benchmarks/results/to_target.md, arm crossq-qf256). The other position
+# tasks keep the published width.
 MagManTask/position-v0:
   <<: *crossq-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
+  policy_kwargs: "dict(net_arch=dict(pi=[256, 256], qf=[256, 256]))"
 MagManTask/position-precise-v0:
   <<: *crossq-position
   normalize: "dict(norm_obs=True, norm_reward=False)"
