@@ -66,9 +66,12 @@ STEPS = 30_000
 #: PLANNER_20 on seeds 2000-2002 (the pilot seeds; the arrangement planner, the recipe's teacher, 0.993)
 PLANNER_20 = 0.929
 SHAPING_20_TARGET = round(PLANNER_20 + 0.03, 3)
+#: not one of issue 29's rows (its list has shaping without dynamics among the imitations below their teachers: the
+#: DAgger student 0.933 against the gradient flow's 0.980); declared before its runs as shaping's own target
+SHAPING_NODYN_TARGET = 0.97
 #: the issue's targets (normalised score, every seed) for the tasks the recipe has
 TARGETS = {"shaping": 0.97, "mixing": 0.85, "mixing-nodyn": 0.88, "shaping-hier": 0.95, "shaping-hier-real": 0.93,
-           "mixing-hier": 0.80, "shaping-20-hier": SHAPING_20_TARGET}
+           "mixing-hier": 0.80, "shaping-20-hier": SHAPING_20_TARGET, "shaping-nodyn": SHAPING_NODYN_TARGET}
 SEEDS = (0, 1, 2)
 #: env steps the recipe holds the actor at the teacher (its ActorWarmup callback)
 WARMUP = 10_000
@@ -407,7 +410,8 @@ def physics_note() -> str:
 
 
 #: the strongest classical controller known per task (issue 29's comparison), scored by ``--best-classical``
-BEST_CLASSICAL = {"shaping": "arrangement", "mixing": "arrangement", "mixing-nodyn": "arrangement",
+BEST_CLASSICAL = {"shaping": "arrangement", "shaping-nodyn": "arrangement", "mixing": "arrangement",
+                  "mixing-nodyn": "arrangement",
                   "shaping-hier": "arrangement-planner", "shaping-hier-real": "arrangement-planner",
                   "mixing-hier": "arrangement-planner", "shaping-20-hier": "arrangement-planner"}
 BEST_FILE = TABLE.parent / "residual_best_classical.yml"

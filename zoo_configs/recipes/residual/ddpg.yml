@@ -31,6 +31,13 @@ MagManTask/mixing-nodyn-v0:
   <<: *ddpg-residual
   env_wrapper:
     - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}
+# Shaping without dynamics on the planned arrangement, the task's best classical controller on the pilot seeds
+# (2000-2019: ArrangementController 0.999, the gradient flow 0.980; `make baseline TASK=shaping-nodyn FIRST_SEED=2000
+# CONTROLLER=...`); everything else as shaping's entry.
+MagManTask/shaping-nodyn-v0:
+  <<: *ddpg-residual
+  env_wrapper:
+    - magman_env.residual.ResidualAction: {teacher: arrangement, scale: 0.1, residual_cost: 2.0}
 # Through the planner hierarchy (coils mode, dynamics; one step = one decision held 10 control steps), on the
 # planned arrangement as a planner (ArrangementPlanner; seeds 2000-2002: shaping-hier 0.999 against the
 # gradient-flow planner's 0.932, shaping-hier-real 0.976 against 0.898, mixing-hier 0.861 against 0.682).
