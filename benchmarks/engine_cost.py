@@ -116,6 +116,17 @@ def capture(kwargs: dict[str, object], seed: int = 0) -> tuple[gym.Env, RigidEng
     return env, engine, captured[0]
 
 
+def pose_keeper(engine: RigidEngine) -> Callable[[], None]:
+    """A function that puts the engine's pymunk bodies back at their pose and velocities of now (before each
+    replayed call, so every call does the same work)."""
+    kept = [(b, tuple(b.position), b.angle, tuple(b.velocity), b.angular_velocity) for b in engine._bodies]
+
+    def put_back() -> None:
+        for b, p, a, v, w in kept:
+            b.position, b.angle, b.velocity, b.angular_velocity = p, a, v, w
+    return put_back
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--calls", type=int, default=300)
@@ -124,11 +135,7 @@ def main() -> None:
     args = parser.parse_args()
     case, kwargs, _ = CASES[0]
     env, engine, call = capture(kwargs)
-    bodies = [(b, tuple(b.position), b.angle, tuple(b.velocity), b.angular_velocity) for b in engine._bodies]
-
-    def put_back() -> None:
-        for b, p, a, v, w in bodies:
-            b.position, b.angle, b.velocity, b.angular_velocity = p, a, v, w
+    put_back = pose_keeper(engine)
 
     def engine_call(call_args: list[Any]) -> Callable[[], float]:
         def run() -> float:

@@ -370,3 +370,23 @@ def test_substep_count_matches_the_numpy_path() -> None:
             assert got == want, (duration, speed)
             counts.add((duration, got))
     assert {(0.02, 16), (0.02, 32), (0.02, fast.max_substeps), (0.013, 10), (0.013, 20)} <= counts
+
+
+
+def test_engine_cost_benchmark_replays_the_same_step() -> None:
+    """benchmarks/engine_cost.py times one captured ``engine_step`` call again and again: each replay (pymunk's
+    bodies put back first) does the same work, the same sub-steps to the same end state."""
+    from benchmarks import engine_cost
+    from magman_env.physics import compiled
+
+    env, engine, call = engine_cost.capture({"simulation_mode": "coils", "n_objects": 3})
+    put_back = engine_cost.pose_keeper(engine)
+    vec = call[engine_cost._PARAMS.index("vec")]
+    ends, counts = [], []
+    for _ in range(2):
+        put_back()
+        counts.append(compiled.engine_step(*call))
+        ends.append(vec.copy())
+    env.close()
+    assert counts[0] == counts[1] == engine.last_substeps > 1
+    np.testing.assert_array_equal(ends[0], ends[1])
