@@ -532,6 +532,13 @@ rows:
     target: {kind: score, threshold: 0.88, every_seed: true}
     thesis: '-'
     records: residual
+  - name: shaping-nodyn-residual
+    task: shaping-nodyn
+    recipe: residual
+    label: 'shaping, 10 balls, no dynamics: the planned arrangement (ArrangementController) plus a learned residual (issue 29)'
+    target: {kind: score, threshold: 0.97, every_seed: true}
+    thesis: '-'
+    records: residual
   - name: shaping-hier-residual
     task: shaping-hier
     recipe: residual
