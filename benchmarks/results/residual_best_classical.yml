@@ -13,3 +13,6 @@ shaping-hier:
 shaping-hier-real:
   controller: arrangement-planner
   score: 0.9915
+shaping-nodyn:
+  controller: arrangement
+  score: 0.9988

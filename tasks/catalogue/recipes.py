@@ -84,7 +84,7 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
 DEFAULT_RECIPES: dict[str, str] = {
     "shaping": "residual-arrangement", "mixing": "residual", "mixing-nodyn": "residual", "shaping-hier": "residual",
     "shaping-hier-real": "residual", "mixing-hier": "residual-mined", "shaping-20-hier": "residual",
-    "shaping-nodyn": "dagger", "position": "her-fast",
+    "shaping-nodyn": "residual", "position": "her-fast",
     "position-1to5": "dagger-meanmax", "shaping-5to20-nodyn": "dagger", "shaping-5to15-nodyn": "dagger",
     "mixing-4to20-nodyn": "dagger-pairs",
 }
