@@ -398,3 +398,26 @@ def test_make_train_passes_the_seed_only_when_given_or_new(given: list[str], see
     line = " ".join(proc.stdout.replace("\\\n", " ").split())
     assert "tasks.cli train" in line
     assert ("--seed" not in line) if seed is None else (f"--seed {seed}" in line)
+
+
+def test_two_workers_creating_a_new_queue_table_at_once(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Two workers on a new database both find no table and both create it: the second one's CREATE fails (SQLite:
+    'table magman_jobs already exists'); it then uses the table the first made, and a real error still raises."""
+    import sqlalchemy as sa
+
+    url = sqlite_url(tmp_path / "queue.db")
+    first = JobQueue(url, "learning")
+    first.add(["a", "b"])
+    original = sa.MetaData.create_all
+
+    def late_check(self, bind, tables=None, checkfirst=True) -> None:  # noqa: ANN001  (the other's table appeared after the check)
+        original(self, bind, tables=tables, checkfirst=False)
+
+    monkeypatch.setattr(sa.MetaData, "create_all", late_check)
+    with pytest.raises(sa.exc.OperationalError, match="already exists"):
+        late_check(first.table.metadata, first.engine)  # what the second worker's CREATE meets
+    second = JobQueue(url, "learning")
+    assert second.claim("w2", stale_s=60.0) == "a" and set(second.jobs()) == {"a", "b"}
+    monkeypatch.setattr(sa.inspect(first.engine).__class__, "has_table", lambda self, name, schema=None: False)
+    with pytest.raises(sa.exc.OperationalError):
+        JobQueue(url, "learning")  # the CREATE failed and there is no table: not swallowed

@@ -91,7 +91,12 @@ class JobQueue:
             sa.Column("result", sa.Text, nullable=True),
             sa.Column("error", sa.Text, nullable=True),
         )
-        meta.create_all(self.engine, checkfirst=True)
+        try:
+            meta.create_all(self.engine, checkfirst=True)
+        except sa.exc.DBAPIError:
+            # two workers starting on a new database: both checked, the other created the table first
+            if not sa.inspect(self.engine).has_table(TABLE):
+                raise
 
     def _where(self, key: str) -> Any:
         return sa.and_(self.table.c.queue == self.queue, self.table.c.key == key)
