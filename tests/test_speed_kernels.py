@@ -372,7 +372,6 @@ def test_substep_count_matches_the_numpy_path() -> None:
     assert {(0.02, 16), (0.02, 32), (0.02, fast.max_substeps), (0.013, 10), (0.013, 20)} <= counts
 
 
-
 def test_engine_cost_benchmark_replays_the_same_step() -> None:
     """benchmarks/engine_cost.py times one captured ``engine_step`` call again and again: each replay (pymunk's
     bodies put back first) does the same work, the same sub-steps to the same end state."""
