@@ -1,0 +1,59 @@
+task: shaping-nodyn
+algo: ddpg
+seed: 1
+recipe: residual
+steps: 30000
+wall_s: 271.3
+episodes: 20 (seeds 1000-1019)
+score: 0.9988
+teacher: arrangement
+teacher_score: 0.9988
+classical: gradient
+classical_score: 0.9795
+episode_scores:
+- 0.9987
+- 0.999
+- 0.9989
+- 0.9987
+- 0.9987
+- 0.9984
+- 0.9989
+- 0.9987
+- 0.9985
+- 0.9987
+- 0.9986
+- 0.9988
+- 0.9991
+- 0.9989
+- 0.9988
+- 0.9988
+- 0.9986
+- 0.9988
+- 0.9989
+- 0.9988
+curve:
+  timesteps:
+  - 5000
+  - 10000
+  - 15000
+  - 20000
+  - 25000
+  - 30000
+  mean_return:
+  - -1961.45
+  - -1993.62
+  - -1983.24
+  - -1972.82
+  - -1973.65
+  - -1964.0
+  mean_score:
+  - 0.9988
+  - 0.9988
+  - 0.9988
+  - 0.9988
+  - 0.9988
+  - 0.9988
+  score_seeds: 40001-40020
+  teacher_score: 0.9988
+callback_episodes: 20
+coils_substeps: 16
