@@ -71,19 +71,6 @@ def _repeat_divider(calls: int, s: np.ndarray) -> float:
     return acc
 
 
-def _engine(env: gym.Env) -> RigidEngine:
-    """The env's rigid engine (wherever the env keeps it)."""
-    seen: list[Any] = [env.unwrapped]
-    while seen:
-        obj = seen.pop()
-        for value in vars(obj).values():
-            if isinstance(value, RigidEngine):
-                return value
-            if hasattr(value, "__dict__") and value.__class__.__module__.startswith("magman_env"):
-                seen.append(value)
-    raise RuntimeError("no RigidEngine found in the env")
-
-
 def capture(kwargs: dict[str, object], seed: int = 0) -> tuple[gym.Env, RigidEngine, list[Any]]:
     """The env, its engine and the arguments of one ``engine_step`` call after :data:`WARM_STEPS` steps."""
     env = gym.make("MagMan/Position-v0", **kwargs)
@@ -92,7 +79,9 @@ def capture(kwargs: dict[str, object], seed: int = 0) -> tuple[gym.Env, RigidEng
     action = env.action_space.sample()
     for _ in range(WARM_STEPS):
         env.step(action)
-    engine = _engine(env)
+    engine = env.unwrapped.engine
+    if not isinstance(engine, RigidEngine):
+        raise RuntimeError(f"{kwargs} has no rigid engine (simulate_dynamics off?)")
     kernels, captured = engine._kernels, []
 
     class Recorder:
