@@ -4,12 +4,33 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from tasks.evaluation import aggregate
 from tasks.evaluation.aggregate import iqm, iqm_interval, probability_of_improvement
 
 
 def test_iqm_is_the_scipy_trimmed_mean_of_the_middle_half():
     values = np.random.default_rng(3).normal(size=40)
     assert iqm(values) == pytest.approx(stats.trim_mean(values, 0.25))
+
+
+def test_the_bootstraps_iqm_is_rliables_float_for_float():
+    """The bootstrap's own IQM (no scipy wrapper) gives rliable's floats: sizes 1-13, ties, several tasks."""
+    from rliable import metrics
+
+    rng = np.random.default_rng(7)
+    for shape in [(n,) for n in range(1, 14)] + [(3, 2), (4, 3), (5, 7), (2, 1)]:
+        for values in (rng.normal(size=shape), rng.integers(0, 3, size=shape).astype(float)):
+            assert aggregate._iqm_of(values) == float(metrics.aggregate_iqm(values)), shape
+
+
+def test_the_interval_is_rliables_with_its_own_iqm(monkeypatch):
+    """The same interval as the bootstrap with rliable's (slow) aggregate_iqm in it."""
+    from rliable import metrics
+
+    values = np.random.default_rng(8).uniform(size=(6, 2))
+    fast = iqm_interval(values)
+    monkeypatch.setattr(aggregate, "_iqm_of", lambda x: float(metrics.aggregate_iqm(x)))
+    assert iqm_interval(values) == fast
 
 
 def test_interval_brackets_the_point_and_is_reproducible():

@@ -29,6 +29,16 @@ def _matrix(scores: Sequence[float] | np.ndarray) -> np.ndarray:
     return arr
 
 
+def _iqm_of(x: np.ndarray) -> float:
+    """rliable's ``aggregate_iqm`` of ``x`` (``scipy.stats.trim_mean(x, 0.25, axis=None)``) without scipy's
+    argument-checking wrapper, which took 0.5 ms of each of the bootstrap's 2,000 resamples: the same partition and
+    the same mean of the same slice, so the same float (tested against rliable)."""
+    a = np.ravel(x)
+    low = int(0.25 * a.size)
+    high = a.size - low
+    return float(np.mean(np.partition(a, (low, high - 1))[low:high]))
+
+
 def iqm(scores: Sequence[float] | np.ndarray) -> float:
     """The interquartile mean of all values of ``scores`` (rliable's ``aggregate_iqm``)."""
     from rliable import metrics
@@ -64,7 +74,7 @@ def iqm_interval(scores: Sequence[float] | np.ndarray) -> tuple[float, float, fl
     point = float(metrics.aggregate_iqm(arr))
     if arr.shape[0] < 2:
         return point, point, point
-    return (point, *_bootstrap({"x": arr}, lambda x: np.array([metrics.aggregate_iqm(x)])))
+    return (point, *_bootstrap({"x": arr}, lambda x: np.array([_iqm_of(x)])))
 
 
 def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, reps: int = REPS
