@@ -21,7 +21,7 @@ pytest.importorskip("stable_baselines3")
 from magman_env.physics.constants import LOOP_DELAY_FRAMES_REAL, POSITION_NOISE_STD_REAL  # noqa: E402
 from tasks.catalogue.tasks import get_task  # noqa: E402
 from tasks.learning.matrix import Cell, load_matrix  # noqa: E402
-from tasks.learning.records import record_path, thin_curve  # noqa: E402
+from tasks.learning.records import read_references, record_path, thin_curve  # noqa: E402
 from tasks.learning.report import mean_error_text, verdict, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -346,6 +346,29 @@ def test_a_table_imported_back_into_records_gives_its_rows_again(bench: Path, tm
     agent = bench / "agents" / "position" / "scratch" / "sac"
     seed0 = yaml.safe_load((agent / "score.yml").read_text())["final_loss_median"]
     assert new[7].endswith(f"median error {seed0 * 1e3:.2f} mm (seed 0; the others' not kept)")
+
+
+def test_rows_of_one_task_at_the_same_settings_share_one_evaluated_reference(tmp_path: Path,
+                                                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    from tasks.evaluation import evaluate as harness
+    from tasks.learning.references import reference, reference_key
+
+    calls: list[str] = []
+    real = harness.evaluate
+
+    def counted(task: str, **kwargs: object) -> dict:
+        calls.append(task)
+        return real(task, **kwargs)
+
+    monkeypatch.setattr(harness, "evaluate", counted)
+    first = ROWS["position"]
+    other = dataclasses.replace(first, name="position-other-recipe", recipe="her")
+    a, b = reference(first, tmp_path, 1, 1000), reference(other, tmp_path, 1, 1000)
+    assert calls == ["position"] and a == b and a["success_rate"] in (0.0, 1.0)
+    reference(other, tmp_path, 1, 1001)  # other episodes: evaluated
+    assert calls == ["position", "position"]
+    assert set(read_references(tmp_path)) == {reference_key(first, 1, 1000), reference_key(other, 1, 1000),
+                                              reference_key(other, 1, 1001)}
 
 
 def test_an_error_that_was_not_kept_is_not_judged() -> None:

@@ -1,7 +1,9 @@
 """The classical reference of each row: its task's default controller (PID, allocator, gradient flow) scored by
 the harness on the row's held-out episodes, cached in ``benchmarks/results/learning_references.yml`` under
 ``<row name>|<task>|<params JSON>|<episodes>|<first seed>``. A residual row's reference is the teacher its
-records name, with the score they hold (same episodes), so nothing is evaluated for it."""
+records name, with the score they hold (same episodes), so nothing is evaluated for it. Rows of one task at the
+same settings (a recipe's variants) have the same reference: it is evaluated once and copied under each row's
+key (the harness is deterministic: the same controller on the same episodes)."""
 
 from __future__ import annotations
 
@@ -40,6 +42,12 @@ def reference(row: Row, results: Path, episodes: int, first_seed: int) -> dict[s
         return cache[key]
     if row.records == "residual":
         return _residual_reference(row, results)
+    settings = key.split("|", 1)[1]
+    same = next((v for k, v in cache.items() if k.split("|", 1)[1] == settings), None)
+    if same is not None:
+        cache[key] = dict(same)
+        write_references(results, cache)
+        return cache[key]
     from tasks.evaluation.evaluate import evaluate
 
     task, params = row.reference or (row.task, row.eval_params)
