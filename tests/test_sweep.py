@@ -32,12 +32,13 @@ def spec_file(tmp_path: Path, name: str, steps: int = 40, **extra: object) -> Pa
     return path
 
 
-def assert_grid_done_once(study: optuna.Study) -> None:
+def assert_grid_done_once(study: optuna.Study, algos: tuple[str, ...] = ("sac", "ddpg"), seeds: int = 2) -> None:
+    """Every point of spec_file's grid (over ``algos``) completed once, each with a run and a score per seed."""
     done = study.get_trials(states=(TrialState.COMPLETE,))
     points = sorted((t.params["algo"], t.params["net_arch"]) for t in done)
-    assert points == sorted([(a, n) for a in ("sac", "ddpg") for n in ("8", "8-8")])
+    assert points == sorted([(a, n) for a in algos for n in ("8", "8-8")])
     for t in done:
-        assert len(t.user_attrs["runs"]) == 2 and len(t.user_attrs["scores"]) == 2
+        assert len(t.user_attrs["runs"]) == seeds and len(t.user_attrs["scores"]) == seeds
 
 
 def test_two_workers_on_sqlite_run_every_grid_point_once(tmp_path: Path) -> None:
@@ -66,7 +67,12 @@ def test_two_workers_on_postgresql(tmp_path: Path) -> None:
 
 
 def test_a_killed_worker_leaves_the_study_consistent(tmp_path: Path) -> None:
-    path = spec_file(tmp_path, "grid-kill", steps=400)
+    """A worker killed (SIGKILL) in a trial: the next worker fails that trial after the heartbeat's grace and
+    runs the point again. Two grid points and one seed, enough for a trial to be running when the kill comes."""
+    path = spec_file(tmp_path, "grid-kill", steps=400, seeds=[0])
+    grid = yaml.safe_load(path.read_text())
+    grid["grid"]["algo"] = ["sac"]
+    path.write_text(yaml.safe_dump(grid))
     env = {**os.environ, "MAGMAN_SWEEP_HEARTBEAT": "1", "MAGMAN_SWEEP_GRACE": "3"}
     spec = load_spec(path)
     url = f"sqlite:///{tmp_path / 'kill.db'}"
@@ -88,7 +94,7 @@ def test_a_killed_worker_leaves_the_study_consistent(tmp_path: Path) -> None:
     done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
     study = optuna.load_study(study_name=spec["study"], storage=url)
-    assert_grid_done_once(study)
+    assert_grid_done_once(study, ("sac",), seeds=1)
     failed = study.get_trials(states=(TrialState.FAIL,))
     assert len(failed) == 1  # the killed trial, retried as a new one
     assert not study.get_trials(states=(TrialState.RUNNING, TrialState.WAITING))
