@@ -23,14 +23,30 @@ def test_the_bootstraps_iqm_is_rliables_float_for_float():
             assert aggregate._iqm_of(values) == float(metrics.aggregate_iqm(values)), shape
 
 
-def test_the_interval_is_rliables_with_its_own_iqm(monkeypatch):
-    """The same interval as the bootstrap with rliable's (slow) aggregate_iqm in it."""
+def test_the_bootstraps_probability_of_improvement_is_rliables_float_for_float():
+    """Ties within and across the two, equal columns, run counts that differ, one to four tasks."""
     from rliable import metrics
 
-    values = np.random.default_rng(8).uniform(size=(6, 2))
-    fast = iqm_interval(values)
+    rng = np.random.default_rng(9)
+    for nx, ny, tasks in ((3, 3, 1), (2, 5, 3), (4, 4, 2), (1, 3, 4), (5, 2, 1)):
+        for ties in (False, True):
+            x, y = ((rng.integers(0, 3, size=(n, tasks)) / 2 if ties else rng.uniform(size=(n, tasks)))
+                    for n in (nx, ny))
+            assert aggregate._poi_of(x, y) == float(metrics.probability_of_improvement(x, y)), (nx, ny, tasks)
+    same = rng.uniform(size=(3, 2))
+    assert aggregate._poi_of(same, same.copy()) == float(metrics.probability_of_improvement(same, same)) == 0.5
+
+
+def test_the_intervals_are_rliables_with_its_own_functions(monkeypatch):
+    """The same intervals as the bootstraps with rliable's (slow) aggregate_iqm and probability of improvement."""
+    from rliable import metrics
+
+    values, other = np.random.default_rng(8).uniform(size=(6, 2)), np.random.default_rng(10).uniform(size=(4, 2))
+    fast, fast_poi = iqm_interval(values), probability_of_improvement(values, other, reps=300)
     monkeypatch.setattr(aggregate, "_iqm_of", lambda x: float(metrics.aggregate_iqm(x)))
+    monkeypatch.setattr(aggregate, "_poi_of", lambda x, y: float(metrics.probability_of_improvement(x, y)))
     assert iqm_interval(values) == fast
+    assert probability_of_improvement(values, other, reps=300) == fast_poi
 
 
 def test_interval_brackets_the_point_and_is_reproducible():

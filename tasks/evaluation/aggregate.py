@@ -31,12 +31,29 @@ def _matrix(scores: Sequence[float] | np.ndarray) -> np.ndarray:
 
 def _iqm_of(x: np.ndarray) -> float:
     """rliable's ``aggregate_iqm`` of ``x`` (``scipy.stats.trim_mean(x, 0.25, axis=None)``) without scipy's
-    argument-checking wrapper, which took 0.5 ms of each of the bootstrap's 2,000 resamples: the same partition and
+    argument-checking wrapper, which took 0.5 ms of each of the bootstrap's 2,000 resamples (so :func:`_poi_of`
+    for the probability of improvement's): the same partition and
     the same mean of the same slice, so the same float (tested against rliable)."""
     a = np.ravel(x)
     low = int(0.25 * a.size)
     high = a.size - low
     return float(np.mean(np.partition(a, (low, high - 1))[low:high]))
+
+
+def _poi_of(x: np.ndarray, y: np.ndarray) -> float:
+    """rliable's ``probability_of_improvement`` of ``x`` over ``y`` ((runs, tasks) each) without scipy: per task,
+    0.5 where the two columns are equal, else the Mann-Whitney U of x (the pairs x > y plus half the ties, which
+    is what scipy's rank sum gives, exactly: both are small multiples of 0.5) over the pair count; then the mean
+    over tasks. The same floats (tested against rliable)."""
+    probs = []
+    for t in range(x.shape[1]):
+        a, b = x[:, t], y[:, t]
+        if np.array_equal(a, b):
+            probs.append(0.5)
+        else:
+            u = np.sum(a[:, None] > b[None, :]) + 0.5 * np.sum(a[:, None] == b[None, :])
+            probs.append(float(u) / (len(a) * len(b)))
+    return float(np.mean(probs))
 
 
 def iqm(scores: Sequence[float] | np.ndarray) -> float:
@@ -91,7 +108,7 @@ def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[floa
     if min(a.shape[0], b.shape[0]) < 2:
         return point, point, point
     def poi(s: np.ndarray, t: np.ndarray) -> np.ndarray:
-        return np.array([metrics.probability_of_improvement(s, t)])
+        return np.array([_poi_of(s, t)])
 
     return (point, *_bootstrap({"xy": [a, b]}, poi, reps))
 
