@@ -54,10 +54,11 @@ import yaml
 from tasks.errors import UsageError
 from tasks.paths import RESULTS_DIR, ROOT
 from tasks.training.run_folder import RunFolder, atomic_write_text
+from tasks.training.seeds import PILOT_SEEDS_FROM
 from tasks.yaml_io import load_file
 
 PILOT_EPISODES, PILOT_FIRST_SEED = 20, 2000
-PILOT_SEEDS = 2000  # ablations run on seeds from here (0-2 are the declared seeds, 1000-1019 held out)
+PILOT_SEEDS = PILOT_SEEDS_FROM  # ablations run on seeds from here (0-2 declared, 1000-1019 held out)
 LOG_DIR = ROOT / "logs" / "ablation"
 RECORDS = RESULTS_DIR / "ablation"
 TABLE = RESULTS_DIR / "ablation.md"

@@ -34,6 +34,7 @@ from tasks.errors import UsageError
 from tasks.evaluation.evaluate import default_controller, episode_scores, evaluate
 from tasks.training.agent import evaluate_agent
 from tasks.training.run_folder import RunFolder, atomic_write_text
+from tasks.training.seeds import is_pilot
 from tasks.yaml_io import load_file
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -231,21 +232,24 @@ def collapse_text(rs: list[dict[str, Any]]) -> str:
 
 
 def _rows(records: list[dict[str, Any]]) -> list[str]:
-    """The table of ``records``: one row per task and algorithm, every recorded seed."""
+    """The table of ``records``: one row per task and algorithm, every recorded seed; pilot seeds
+    (:func:`tasks.training.seeds.is_pilot`) in a row of their own below, not judged against the target."""
     rows = ["| task | algorithm | seeds | env steps | score, mean (min - max; per seed) | teacher (same episodes) | "
             "task's classical | target | met | no collapse | wall per run |",
             "|---|---|---|---:|---|---|---|---|---|---|---|"]
-    by: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    by: dict[tuple[str, str, bool], list[dict[str, Any]]] = {}
     for r in records:
-        by.setdefault((r["task"], r["algo"]), []).append(r)
-    for (task, algo), rs in sorted(by.items()):
+        by.setdefault((r["task"], r["algo"], is_pilot(r["seed"])), []).append(r)
+    for (task, algo, pilot), rs in sorted(by.items()):
         rs.sort(key=lambda r: r["seed"])
         s = [r["score"] for r in rs]
         target = TARGETS.get(task)
         met = "-" if target is None else ("met, every seed" if min(s) >= target else
                                           ("met on the mean" if np.mean(s) >= target else "**missed**"))
+        if pilot:
+            met = "- (pilot seeds: not judged)"
         beat = sum(r["score"] > r["teacher_score"] for r in rs)
-        rows.append(f"| {task} | {algo} | {', '.join(str(r['seed']) for r in rs)} | "
+        rows.append(f"| {task} | {algo}{' (pilot)' if pilot else ''} | {', '.join(str(r['seed']) for r in rs)} | "
                     f"{', '.join(sorted({format(int(r['steps']), ',') for r in rs}))} | **{np.mean(s):.3f}** "
                     f"({min(s):.3f} - {max(s):.3f}; {', '.join(f'{x:.3f}' for x in s)}) | "
                     f"{rs[0]['teacher']} {rs[0]['teacher_score']:.3f} (above it: {beat} of {len(rs)}) | "
@@ -350,7 +354,8 @@ def report() -> str:
             "another run (and other work) on the other core. No collapse (issue 29): after the first 10 % of "
             "the budget, no periodic evaluation (5 callback episodes, seeds 40000 + seed, never held out) more "
             "than 0.02 below the teacher on the same episodes; runs recorded before the periodic evaluations "
-            "kept the normalised score have no curve for it. Written by `benchmarks/residual.py --report`.\n\n")
+            "kept the normalised score have no curve for it. Pilot seeds (2000 and up) are in rows of their "
+            "own, out of the declared seeds' means and verdicts. Written by `benchmarks/residual.py --report`.\n\n")
     return (head + "\n".join(rows) + "\n" + figure_links(records) + wide_note() + remeasured_section(RECIPE)
             + physics_note()
             + "".join(recipe_section(r) for r in OTHER_RECIPES)

@@ -31,6 +31,14 @@ def test_a_row_lists_every_seed_and_the_target(tmp_path: Path, monkeypatch) -> N
         (tmp_path / f"shaping-sac-{seed}.yml").write_text(yaml.safe_dump(rec))
     row = next(line for line in bench.report().splitlines() if line.startswith("| shaping | sac"))
     assert "0.980, 0.960" in row and "above it: 1 of 2" in row and "met on the mean" in row
+    # a pilot seed's run: a row of its own, out of the declared seeds' mean and verdict
+    rec = yaml.safe_load((tmp_path / "shaping-sac-1.yml").read_text())
+    (tmp_path / "shaping-sac-2000.yml").write_text(yaml.safe_dump({**rec, "seed": 2000, "score": 0.5}))
+    lines = bench.report().splitlines()
+    row = next(line for line in lines if line.startswith("| shaping | sac |"))
+    assert "| 0, 1 |" in row and "**0.970**" in row and "met on the mean" in row
+    pilot = next(line for line in lines if line.startswith("| shaping | sac (pilot) |"))
+    assert "| 2000 |" in pilot and "0.500" in pilot and "pilot seeds: not judged" in pilot
 
 
 def test_a_run_measured_again_on_more_callback_episodes_is_kept_apart_and_reported_beside_the_first(

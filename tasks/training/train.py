@@ -41,6 +41,7 @@ from tasks.paths import ROOT
 from tasks.policies.demonstrations import has_state as has_dagger_state
 from tasks.training.envs import EnvFactory, normalize_kwargs, zoo_wrappers
 from tasks.training.run_folder import LOG_DIR, Checkpoint, RunFolder, atomic_path, env_folder_name
+from tasks.training.seeds import HELD_OUT_SEEDS
 from tasks.training.threads import DEFAULT_THREADS, set_threads
 
 __all__ = ["DEFAULT_CHECKPOINT", "LOG_DIR", "RunFolder", "build_model", "env_folder_name", "main",
@@ -60,9 +61,6 @@ REPLAY_BUFFERS = ("ReplayBuffer", "DictReplayBuffer", "HerReplayBuffer",
 HER_BUFFERS = ("HerReplayBuffer", "tasks.policies.her_buffer.SlimHerReplayBuffer")
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 MAX_SEED = 2**31 - 1
-#: Env seeds kept for scoring final models (``benchmarks/learning.py`` and ``make evaluate`` use 1000-1019):
-#: no training env, periodic evaluation or recorder is ever reset with one of them (see :func:`env_seed`).
-HELD_OUT_SEEDS = range(1000, 2000)
 #: offsets of the env seed streams from the run's seed: training env, periodic evaluation (EvalCallback),
 #: the Rerun recorder's episodes, the expert's demonstrations (zoo key ``demonstrations``)
 SEED_OFFSETS = {"train": 0, "eval": 10_000, "recorder": 20_000, "demo": 30_000, "score": 40_000}
