@@ -134,6 +134,21 @@ def test_a_record_and_its_folder_are_one_run_and_a_pilot_is_its_own_group(dirs):
     assert "0 (no final)" in text  # the pilot: no held-out score, its return is not a score
 
 
+def test_a_pilot_seeds_record_is_a_group_of_its_own(dirs):
+    """Same recipe and hyperparameters, seed 2000: not one of the declared seeds' runs."""
+    logs, results, out = dirs
+    for seed, score in ((0, 0.97), (1, 0.99), (2000, 0.5)):
+        residual_record(results, "shaping", "sac", seed, score, [-10.0, -9.0])
+    runs = compare.assign_variants(compare.runs_of_task("shaping", logs, results))
+    groups = compare.group_runs(runs, None, False)
+    assert sorted(groups) == ["residual / sac", "residual / sac [pilot seed]"]
+    assert [r.seed for r in groups["residual / sac"]] == [0, 1]
+    _, _, rows = compare.compare_task(runs, "shaping", None, None, out, results, False)
+    assert rows[0].label == "residual / sac" and rows[0].iqm == iqm_interval([0.97, 0.99])
+    (method,) = compare.methods_of(compare.committed_records(results))
+    assert method.scores == {"shaping": [0.97, 0.99]}  # across tasks: the declared seeds only
+
+
 def test_runs_are_grouped_by_what_differs(dirs):
     logs, results, out = dirs
     for seed in range(2):
@@ -178,6 +193,14 @@ def test_the_classical_line_comes_from_the_records_or_the_references(dirs):
     assert compare.classical_of("shaping-nodyn", [], results, "score") == ("gradient", 0.98,
                                                                             "learning_references.yml")
     assert compare.classical_of("shaping-nodyn", [], results, "success") is None
+    # a row whose reference is another task's at its defaults: found under the row's own name
+    (results / "learning_references.yml").write_text(yaml.safe_dump({
+        "position-precise|position|{}|20|1000": {"policy": "pid", "success_rate": 1.0, "normalised_score": None},
+        "position-real|position|{\"delay\": 2}|20|1000": {"policy": "pid", "success_rate": 0.5}}))
+    assert compare.classical_of("position-precise", [], results, "success") == ("pid", 1.0,
+                                                                                "learning_references.yml")
+    assert compare.classical_of("position", [], results, "success") == ("pid", 1.0, "learning_references.yml")
+    assert compare.classical_of("position-real", [], results, "success") is None  # not at its defaults
     residual_record(results, "shaping", "sac", 0, 0.97, [-1.0], classical=0.91)
     runs = compare.committed_records(results)
     assert compare.classical_of("shaping", runs, results, "score")[:2] == ("gradient", 0.91)
@@ -262,3 +285,12 @@ def test_smoke_on_the_committed_shaping_records(tmp_path):
     for label in ("residual / sac", "residual / ddpg"):
         assert by[label].seeds == [0, 1, 2] and all(held for _, held in by[label].finals)
     assert rows[0].label == "residual / sac" and figure.exists() and "| residual / ddpg | 0, 1, 2 |" in text
+
+
+def test_the_committed_across_tasks_page_is_what_the_committed_records_give(tmp_path):
+    """benchmarks/results/compare/compare_across_tasks.md as `make compare` (no TASK) writes it from the records
+    under benchmarks/results: a record added without the page written again fails here."""
+    results = ROOT / "benchmarks" / "results"
+    _, path = compare.across_tasks(results, tmp_path)
+    assert path.read_text() == (results / "compare" / "compare_across_tasks.md").read_text(), \
+        "run `make compare` and commit benchmarks/results/compare/compare_across_tasks.md"

@@ -44,6 +44,7 @@ import numpy as np
 from tasks.catalogue.legacy import LEGACY_TASKS, split_legacy
 from tasks.errors import Parser, UsageError
 from tasks.training.run_folder import LOG_DIR, RunFolder
+from tasks.training.seeds import is_pilot
 from tasks.yaml_io import safe_load
 
 RESULTS = Path("benchmarks") / "results"
@@ -57,6 +58,8 @@ BY = ("algo", "recipe", "run")
 UNRECORDED = "unrecorded"
 #: hyperparameters that are a run's budget rather than its recipe
 BUDGET_KEYS = ("n_timesteps",)
+#: the variant of every run on a pilot seed
+PILOT_VARIANT = "pilot seed"
 #: differing hyperparameters named in a variant's label
 VARIANT_KEYS = 3
 #: env parameters that change a setting's object count
@@ -309,7 +312,9 @@ def assign_variants(runs: Sequence[Run]) -> list[Run]:
     """Each run folder whose hyperparameters differ from its (task, recipe, algorithm)'s reference gets a
     ``variant`` naming what differs. The reference: the hyperparameters of the recorded runs (the most common),
     else the most common of all (the first run's on a tie). Records without a folder train the committed
-    recipe: the reference."""
+    recipe: the reference. A run on a pilot seed (:func:`tasks.training.seeds.is_pilot`) is a variant of its own,
+    ``pilot seed``, whatever its hyperparameters (with theirs named after it where they differ), so it never
+    joins the declared seeds' aggregates."""
     out = list(runs)
     groups: dict[tuple[str, str, str], list[int]] = {}
     for i, r in enumerate(runs):
@@ -323,6 +328,9 @@ def assign_variants(runs: Sequence[Run]) -> list[Run]:
         for i, h in hypers.items():
             if h != ref:
                 out[i] = replace(runs[i], variant=_variant_label(dict(h), dict(ref)))
+    for i, r in enumerate(out):
+        if is_pilot(r.seed):
+            out[i] = replace(r, variant=PILOT_VARIANT + (f", {r.variant}" if r.variant else ""))
     return out
 
 
@@ -476,7 +484,9 @@ class GroupRow:
 def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> tuple[str, float, str] | None:
     """The classical controller's held-out (name, score, where it is recorded): the records' ``classical_score``
     (normalised score), else ``learning_references.yml``'s entry for the task (its normalised score or success
-    rate)."""
+    rate): the task's own row first, then a row whose reference is the task's, then the task's row whose
+    reference is another task's at its defaults (position-precise's is the PID on position: the same episodes,
+    only the finish bonus differs)."""
     if metric == "score":
         for r in runs:
             if r.classical is not None:
@@ -489,9 +499,12 @@ def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> 
     matches = []
     for name, ref in refs.items():
         fields = str(name).split("|")
-        if len(fields) >= 3 and split_legacy(fields[1])[0] == task and fields[2] == "{}" and isinstance(ref, dict) \
-                and ref.get(key) is not None:
-            matches.append((fields[0] != task, str(ref.get("policy", "classical")), float(ref[key])))
+        if len(fields) < 3 or fields[2] != "{}" or not isinstance(ref, dict) or ref.get(key) is None:
+            continue
+        own, referred = fields[0] == task, split_legacy(fields[1])[0] == task
+        if own or referred:
+            matches.append((0 if own and referred else 1 if referred else 2, str(ref.get("policy", "classical")),
+                            float(ref[key])))
     if not matches:
         return None
     _, policy, value = min(matches, key=lambda m: m[0])
@@ -675,11 +688,11 @@ class Method:
 
 
 def methods_of(runs: Sequence[Run]) -> list[Method]:
-    """Held-out normalised final scores of ``runs`` per (recipe, algorithm) and task (runs without one left
-    out)."""
+    """Held-out normalised final scores of ``runs`` per (recipe, algorithm) and task (runs without one, and
+    runs on pilot seeds, left out)."""
     table: dict[str, dict[str, list[tuple[int, float]]]] = {}
     for r in runs:
-        if "score" in r.final and r.final["score"][1]:
+        if "score" in r.final and r.final["score"][1] and not is_pilot(r.seed):
             table.setdefault(f"{r.recipe} / {r.algo}", {}).setdefault(r.task, []).append((r.seed, r.final["score"][0]))
     return [Method(label, {t: [v for _, v in sorted(s)] for t, s in sorted(by.items())})
             for label, by in table.items()]
@@ -724,12 +737,12 @@ def render_across(methods: Sequence[Method]) -> str:
     ranked = sorted(((m, *method_iqm(m)) for m in methods), key=lambda x: -x[1][0])
     out = ["# Across tasks: recipes and algorithms (rliable)", "",
            f"Each run's {HELD_OUT}, from the committed records (benchmarks/results/residual_runs, learning_runs); "
-           "tasks without a normalised score (position, coil-arena, brownian-coverage) and records scored at other "
-           "object counts only are left out. IQM over (run, task) with its 95 % stratified bootstrap interval "
-           "(tasks.evaluation.aggregate); the rows cover different tasks, so compare them through the second table: "
-           "the "
-           "probability that a run of A scores above a run of B on the same task, averaged over the tasks both "
-           "have, for every two of one recipe (algorithms) or of one algorithm (recipes).", "",
+           "tasks without a normalised score (position, coil-arena, brownian-coverage), records scored at other "
+           "object counts only and runs on pilot seeds (2000 and up) are left out. IQM over (run, task) with its "
+           "95 % stratified bootstrap interval (tasks.evaluation.aggregate); the rows cover different tasks, so "
+           "compare them through the second table: the probability that a run of A scores above a run of B on "
+           "the same task, averaged over the tasks both have, for every two of one recipe (algorithms) or of one "
+           "algorithm (recipes).", "",
            "| recipe / algo | tasks | runs | IQM [95 % CI] | note |", "|---|---|---:|---|---|"]
     out += [f"| {m.label} | {', '.join(f'{t} ({len(v)})' for t, v in m.scores.items())} | {m.runs} | "
             f"{_interval(iqm, 'score')} | {note} |" for m, iqm, note in ranked]
