@@ -38,7 +38,7 @@ import yaml
 
 from tasks.errors import UsageError
 from tasks.training.run_folder import atomic_write_text
-from tasks.training.seeds import PILOT_SEEDS_FROM
+from tasks.training.seeds import DECLARED_SEEDS, PILOT_SEEDS_FROM
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -84,9 +84,7 @@ PROTOCOL = 2
 TARGET_SUCCESS = 0.95
 TARGET_MEDIAN_ERROR = 0.002  # m
 MAX_STEPS = 50_000
-PILOT_SEEDS = PILOT_SEEDS_FROM  # pilots use seeds from here
-#: the seeds of the comparison (as every learning row's: 0, the shipped one, 1 and 2), declared in advance
-DECLARED_SEEDS = (0, 1, 2)
+PILOT_SEEDS = PILOT_SEEDS_FROM  # pilots use seeds from here; the comparison's are DECLARED_SEEDS, as every row's
 
 
 def check_seed(seed: int) -> int:

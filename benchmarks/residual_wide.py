@@ -32,7 +32,7 @@ from benchmarks.table import save_table  # noqa: E402
 from tasks.evaluation.evaluate import episode_scores, evaluate  # noqa: E402
 from tasks.training.agent import evaluate_agent  # noqa: E402
 from tasks.training.run_folder import RunFolder, atomic_write_text  # noqa: E402
-from tasks.training.train import HELD_OUT_SEEDS  # noqa: E402
+from tasks.training.seeds import HELD_OUT_SEEDS  # noqa: E402
 from tasks.yaml_io import load_file  # noqa: E402
 
 RECORDS = Path(__file__).resolve().parent / "results" / "residual_wide.yml"

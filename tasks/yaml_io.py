@@ -7,8 +7,9 @@ text. :class:`Loader` adds YAML 1.2's core-schema float pattern (``1e-3``, ``-2E
 
 Decision: the text is parsed by libyaml (PyYAML's ``CSafeLoader``) where PyYAML was built with it, as the
 pinned wheels are; the resolvers and constructors are the same Python ones, so the values are the same (every
-YAML file in the repository is read by both and compared in tests/test_yaml_io.py). The learning report reads a
-thousand records and took 10 s of its 30 in the pure-Python parser. :data:`PurePythonLoader` is the other.
+YAML file in the repository is read by both and compared in tests/test_yaml_io.py). The reports read hundreds
+of records: the repository's 589 YAML files take 0.6 s with libyaml against 2.6 s with the pure-Python parser
+(:class:`PurePythonLoader`, the loader where PyYAML has no libyaml).
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ def _construct_float(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> float:
     return float(text)
 
 
-for _cls in {PurePythonLoader, Loader}:
+for _cls in dict.fromkeys((PurePythonLoader, Loader)):
     _add_rules(_cls)
 
 

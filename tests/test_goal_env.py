@@ -238,7 +238,7 @@ def test_the_her_benchmark_checks_the_target_off_the_held_out_seeds(tmp_path: Pa
     """benchmarks/her.py checks the target on its check seeds (never training, callback or held-out ones) and
     writes a protocol-2 record that continues where it stopped."""
     from benchmarks import her
-    from tasks.training.train import HELD_OUT_SEEDS
+    from tasks.training.seeds import HELD_OUT_SEEDS
 
     assert not set(her.CHECK) & set(HELD_OUT_SEEDS)
     tiny = {"learning_starts": 50, "batch_size": 16, "policy_kwargs": "dict(net_arch=[16, 16])"}

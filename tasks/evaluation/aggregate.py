@@ -31,9 +31,8 @@ def _matrix(scores: Sequence[float] | np.ndarray) -> np.ndarray:
 
 def _iqm_of(x: np.ndarray) -> float:
     """rliable's ``aggregate_iqm`` of ``x`` (``scipy.stats.trim_mean(x, 0.25, axis=None)``) without scipy's
-    argument-checking wrapper, which took 0.5 ms of each of the bootstrap's 2,000 resamples (so :func:`_poi_of`
-    for the probability of improvement's): the same partition and
-    the same mean of the same slice, so the same float (tested against rliable)."""
+    argument-checking wrapper, which took 0.5 ms of each of the bootstrap's 2,000 resamples: the same partition
+    and the same mean of the same slice, so the same float (tested against rliable)."""
     a = np.ravel(x)
     low = int(0.25 * a.size)
     high = a.size - low
