@@ -124,7 +124,7 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None, recipe: s
             callback: int = CALLBACK_EPISODES) -> dict[str, Any]:
     """Train (or resume) one run of ``recipe`` to ``steps`` (default: the recipe's budget), with ``callback``
     episodes per periodic evaluation, score it and its teachers, write and return its record."""
-    from tasks.training.train import env_seed, train_to
+    from tasks.training.train import train_to
 
     steps = budget(task, algo, recipe) if steps is None else steps
     out = record_path(task, algo, seed, recipe, callback)
@@ -146,11 +146,7 @@ def run_one(task: str, algo: str, seed: int, steps: int | None = None, recipe: s
         curve = {"timesteps": [int(t) for t in ev["timesteps"]],
                  "mean_return": [round(float(r), 2) for r in ev["results"].mean(axis=1)]}
         if "scores" in ev.files:  # the normalised score of each periodic evaluation (callback seeds)
-            curve["mean_score"] = [round(float(x), 4) for x in ev["scores"].mean(axis=1)]
-            n = int(ev["scores"].shape[1])
-            score_seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + n)
-            curve["score_seeds"] = f"{score_seeds.start}-{score_seeds.stop - 1}"
-            curve["teacher_score"] = _score(evaluate(task, controller=teacher, seeds=score_seeds))
+            curve.update(score_curve(task, teacher, seed, ev["scores"]))
     record = {"task": task, "algo": algo, "seed": seed, "recipe": recipe, "steps": steps,
               "wall_s": round(float(timing.get("wall_s", time.perf_counter() - start)), 1),
               "episodes": f"{EPISODES} (seeds {FIRST_SEED}-{FIRST_SEED + EPISODES - 1})",
@@ -200,6 +196,62 @@ def ship_agent(record: dict[str, Any], log_dirs: tuple[Path, ...] = ()) -> Path 
     return ship(runs[-1].path, dest, score)
 
 
+def score_curve(task: str, teacher: str, seed: int, scores: np.ndarray) -> dict[str, Any]:
+    """The record's normalised-score curve from a run's periodic evaluations ``scores`` (evaluations, episodes):
+    each evaluation's mean and its episodes' scores, the callback seeds, and the teacher on those episodes (mean
+    and per episode), so a fall below the teacher can be read as one jam or several."""
+    from tasks.training.train import env_seed
+
+    n = int(scores.shape[1])
+    seeds = range(env_seed(seed, "score"), env_seed(seed, "score") + n)
+    teacher_summary = evaluate(task, controller=teacher, seeds=seeds)
+    return {"mean_score": [round(float(x), 4) for x in scores.mean(axis=1)],
+            "episode_scores": [[round(float(x), 4) for x in row] for row in scores],
+            "score_seeds": f"{seeds.start}-{seeds.stop - 1}", "teacher_score": _score(teacher_summary),
+            "teacher_episode_scores": [round(float(x), 4) for x in episode_scores(teacher_summary)]}
+
+
+def backfill_episode_scores(recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> int:
+    """Add the per-episode periodic scores (:func:`score_curve`) to the records of ``recipe`` written before
+    they were kept, where the run folder is still here and its periodic evaluations are the record's; the
+    rest of each record is left as it is. Returns how many records it wrote."""
+    written = 0
+    for path in sorted((RECORDS / _sub(recipe, callback)).glob("*.yml")):
+        record = load_file(path)
+        curve = record.get("curve") or {}
+        if "mean_score" not in curve or "episode_scores" in curve:
+            continue
+        runs = RunFolder.find(run_dir(record["task"], record["algo"], int(record["seed"]), recipe, callback),
+                              record["algo"], record["task"])
+        if not runs:
+            continue
+        with np.load(runs[-1].evaluations) as ev:
+            scores, steps = ev["scores"], [int(t) for t in ev["timesteps"]]
+        if steps != curve["timesteps"] or [round(float(x), 4) for x in scores.mean(axis=1)] != curve["mean_score"]:
+            print(f"{path.name}: its run folder's evaluations are not the record's, left as it is", flush=True)
+            continue
+        update = score_curve(record["task"], record["teacher"], int(record["seed"]), scores)
+        if update["teacher_score"] != curve["teacher_score"]:
+            # the teacher plays these episodes otherwise now (a chaotic task moved by last-bit changes of the
+            # engine since the run): its episodes as the run saw them are those of an evaluation during the
+            # actor's warm-up (the actor held at a zero residual plays the teacher), where their mean is its score
+            held = next((i for i, row in enumerate(update["mean_score"]) if row == curve["teacher_score"]), None)
+            if held is None:
+                print(f"{path.name}: the teacher scores {update['teacher_score']} on the callback episodes now, "
+                      f"{curve['teacher_score']} when recorded, and no evaluation matches it; left as it is",
+                      flush=True)
+                continue
+            update.update(teacher_score=curve["teacher_score"], teacher_episode_scores=update["episode_scores"][held],
+                          teacher_episodes_from=f"the periodic evaluation at {steps[held]:,} env steps (actor held at "
+                                                f"the teacher; the harness's teacher scores {update['teacher_score']} "
+                                                "on these episodes with today's engine)")
+        record["curve"] = {**curve, **update}
+        atomic_write_text(path, yaml.safe_dump(record, sort_keys=False, width=120))
+        written += 1
+        print(f"{path.name}: per-episode periodic scores added", flush=True)
+    return written
+
+
 def _records(recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> list[dict[str, Any]]:
     folder = RECORDS / _sub(recipe, callback)
     return [load_file(p) for p in sorted(folder.glob("*.yml"))] if folder.is_dir() else []
@@ -220,6 +272,27 @@ def worst_drop(record: dict[str, Any]) -> float | None:
     t, score = np.asarray(curve["timesteps"]), np.asarray(curve["mean_score"])
     after = score[t > COLLAPSE_AFTER * int(record["steps"])]
     return None if not len(after) else round(float(curve["teacher_score"] - after.min()), 4)
+
+
+#: an episode is lost (won) where the agent's score is this far below (above) the teacher's (a jam: a ball left
+#: away from its place; benchmarks/residual_wide.py's rule)
+JAM_GAP = 0.01
+
+
+def worst_churn(record: dict[str, Any]) -> tuple[int, int] | None:
+    """At the periodic evaluation :func:`worst_drop` reads (the worst after the first 10 % of the budget): how
+    many callback episodes the agent lost and won against its teacher by more than :data:`JAM_GAP`; None for
+    records that kept the evaluations' means only."""
+    curve = record.get("curve") or {}
+    if "episode_scores" not in curve or "teacher_episode_scores" not in curve:
+        return None
+    t, score = np.asarray(curve["timesteps"]), np.asarray(curve["mean_score"])
+    after = np.flatnonzero(t > COLLAPSE_AFTER * int(record["steps"]))
+    if not len(after):
+        return None
+    agent = np.asarray(curve["episode_scores"][int(after[np.argmin(score[after])])])
+    teacher = np.asarray(curve["teacher_episode_scores"])
+    return int((agent < teacher - JAM_GAP).sum()), int((agent > teacher + JAM_GAP).sum())
 
 
 def collapse_text(rs: list[dict[str, Any]]) -> str:
@@ -323,15 +396,20 @@ def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
             "code, and what in between moved its numbers is not known. Not "
             "shipped (the shipped agents are the first runs). "
             f"Figure: {figures}.\n",
+            f"Lost / won at the worst: at that evaluation, the callback episodes where the agent is more than "
+            f"{JAM_GAP} below / above the teacher on the same episode (one jam, or several; `-` for records that "
+            "kept each evaluation's mean only).\n",
             f"| task | algorithm | seed | held out (this run) | held out (first run) | worst periodic below the "
-            f"teacher, {callback} episodes | the same, {CALLBACK_EPISODES} episodes (first run) | no collapse | "
-            "wall | reproduced |", "|---|---|---:|---:|---:|---:|---:|---|---:|---|"]
+            f"teacher, {callback} episodes | lost / won at the worst | the same, {CALLBACK_EPISODES} episodes "
+            "(first run) | no collapse | wall | reproduced |", "|---|---|---:|---:|---:|---:|---:|---:|---|---:|---|"]
     for r in sorted(again, key=lambda r: (r["task"], r["algo"], r["seed"])):
         f = first.get((r["task"], r["algo"], r["seed"]))
         drop, old = worst_drop(r), worst_drop(f) if f else None
         verdict = "-" if drop is None else ("held" if drop <= COLLAPSE_MARGIN else "**fell**")
+        churn = worst_churn(r)
         rows.append(f"| {r['task']} | {r['algo']} | {r['seed']} | {r['score']:.4f} | "
                     f"{f['score'] if f else float('nan'):.4f} | {'-' if drop is None else f'{drop:+.3f}'} | "
+                    f"{'-' if churn is None else f'{churn[0]} / {churn[1]}'} | "
                     f"{'-' if old is None else f'{old:+.3f}'} | {verdict} | {r['wall_s'] / 60:.1f} min | "
                     f"{reproduced(recipe, r, f)} |")
     drops = [d for d in map(worst_drop, again) if d is not None]
@@ -570,6 +648,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="episodes per periodic evaluation of --run and --queue (a run given another count than "
                              f"{CALLBACK_EPISODES} is recorded in callback-N/ and not shipped)")
     parser.add_argument("--report", action="store_true")
+    parser.add_argument("--backfill-episodes", action="store_true",
+                        help="add the per-episode periodic scores to the records of --recipe and --callback-episodes "
+                             "whose run folders are here (then --report)")
     parser.add_argument("--ship", nargs="*", type=Path, metavar="LOG_DIR",
                         help="ship every recorded seed-0 run found under logs/residual (and these folders)")
     parser.add_argument("--best-classical", nargs="+", metavar="TASK", choices=sorted(BEST_CLASSICAL))
@@ -580,6 +661,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--callback-episodes must be >= 1")
     if args.best_classical:
         best_classical(args.best_classical)
+    if args.backfill_episodes:
+        print(f"{backfill_episode_scores(args.recipe, args.callback_episodes)} records written", flush=True)
     if args.ship is not None:
         for record in [r for recipe in RESIDUAL_RECIPES for r in _records(recipe)]:
             if (dest := ship_agent(record, tuple(args.ship))) is not None:
@@ -595,7 +678,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{task} {algo} seed {seed}: failed: {err}", flush=True)
             failed.append(f"{task}:{algo}:{seed}")
         TABLE.write_text(report())
-    if args.report or jobs or args.best_classical:
+    if args.report or jobs or args.best_classical or args.backfill_episodes:
         TABLE.write_text(report())
         for recipe in RESIDUAL_RECIPES:
             for task in sorted({r["task"] for r in _records(recipe)}):

@@ -27,7 +27,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from benchmarks.residual import RECIPE, RESIDUAL_RECIPES, run_dir, teacher_of  # noqa: E402
+from benchmarks.residual import JAM_GAP, RECIPE, RESIDUAL_RECIPES, run_dir, teacher_of  # noqa: E402
 from benchmarks.table import save_table  # noqa: E402
 from tasks.evaluation.evaluate import episode_scores, evaluate  # noqa: E402
 from tasks.training.agent import evaluate_agent  # noqa: E402
@@ -37,8 +37,6 @@ from tasks.yaml_io import load_file  # noqa: E402
 
 RECORDS = Path(__file__).resolve().parent / "results" / "residual_wide.yml"
 FIRST_SEED, EPISODES = 5000, 100
-#: an episode's score more than this below the other's counts as one it loses (a jam, at shaping's scale)
-JAM_GAP = 0.01
 
 
 def paired(agent: list[float], teacher: list[float]) -> dict[str, float]:

@@ -59,13 +59,18 @@ def test_a_run_measured_again_on_more_callback_episodes_is_kept_apart_and_report
                "classical_score": 0.70, "wall_s": 600.0, "callback_episodes": callback,
                "curve": {"timesteps": [5000, 30000, 60000], "mean_return": [-1.0] * 3, "mean_score": scores,
                          "teacher_score": 0.85}}
+        if callback == 20:  # four of its episodes kept: the worst evaluation after 10 % (30,000) lost 2, won 1
+            rec["curve"]["episode_scores"] = [[0.85] * 4, [0.80, 0.825, 0.865, 0.85], [0.86] * 4]
+            rec["curve"]["teacher_episode_scores"] = [0.85] * 4
         path = bench.record_path("mixing-hier", "ddpg", 1, "residual-mined", callback)
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(yaml.safe_dump(rec))
     assert [r["callback_episodes"] for r in bench._records("residual-mined")] == [5]
     row = next(line for line in bench.remeasured_section("residual-mined").splitlines()
                if line.startswith("| mixing-hier | ddpg | 1 |"))
-    assert row.split(" | ")[3:8] == ["0.8520", "0.8520", "+0.015", "+0.070", "held"]
+    assert row.split(" | ")[3:9] == ["0.8520", "0.8520", "+0.015", "2 / 1", "+0.070", "held"]
+    first = bench._records("residual-mined")[0]
+    assert bench.worst_churn(first) is None  # kept each evaluation's mean only
     assert bench.remeasured_section("residual") == ""
 
 
