@@ -27,13 +27,13 @@
 - task: shaping-hier-real
   teacher: arrangement-planner
   coils_substeps: 16
-  teacher_score: 0.9873
+  teacher_score: 0.991
   agents:
     sac:
-      score: 0.9863
+      score: 0.9933
       score_at_4: 0.9972
       teacher_at_4: 0.9915
     ddpg:
-      score: 0.9862
+      score: 0.9941
       score_at_4: 0.9978
       teacher_at_4: 0.9915
