@@ -262,16 +262,23 @@ def _records(recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -> list[di
 COLLAPSE_AFTER, COLLAPSE_MARGIN = 0.1, 0.02
 
 
-def worst_drop(record: dict[str, Any]) -> float | None:
-    """How far the run's worst periodic evaluation after the first 10 % of its budget fell below its teacher
-    on the same callback episodes (normalised score; negative: above it); None for runs recorded before the
-    periodic evaluations kept the normalised score."""
+def _worst(record: dict[str, Any]) -> int | None:
+    """The index of the run's worst periodic evaluation (normalised score) after the first 10 % of its budget;
+    None for runs recorded before the periodic evaluations kept the normalised score, or with none after it."""
     curve = record.get("curve") or {}
     if "mean_score" not in curve or "teacher_score" not in curve:
         return None
     t, score = np.asarray(curve["timesteps"]), np.asarray(curve["mean_score"])
-    after = score[t > COLLAPSE_AFTER * int(record["steps"])]
-    return None if not len(after) else round(float(curve["teacher_score"] - after.min()), 4)
+    after = np.flatnonzero(t > COLLAPSE_AFTER * int(record["steps"]))
+    return int(after[np.argmin(score[after])]) if len(after) else None
+
+
+def worst_drop(record: dict[str, Any]) -> float | None:
+    """How far the run's worst periodic evaluation after the first 10 % of its budget fell below its teacher
+    on the same callback episodes (normalised score; negative: above it); None where :func:`_worst` is."""
+    if (i := _worst(record)) is None:
+        return None
+    return round(float(record["curve"]["teacher_score"] - record["curve"]["mean_score"][i]), 4)
 
 
 #: an episode is lost (won) where the agent's score is this far below (above) the teacher's (a jam: a ball left
@@ -284,14 +291,9 @@ def worst_churn(record: dict[str, Any]) -> tuple[int, int] | None:
     many callback episodes the agent lost and won against its teacher by more than :data:`JAM_GAP`; None for
     records that kept the evaluations' means only."""
     curve = record.get("curve") or {}
-    if "episode_scores" not in curve or "teacher_episode_scores" not in curve:
+    if "episode_scores" not in curve or "teacher_episode_scores" not in curve or (i := _worst(record)) is None:
         return None
-    t, score = np.asarray(curve["timesteps"]), np.asarray(curve["mean_score"])
-    after = np.flatnonzero(t > COLLAPSE_AFTER * int(record["steps"]))
-    if not len(after):
-        return None
-    agent = np.asarray(curve["episode_scores"][int(after[np.argmin(score[after])])])
-    teacher = np.asarray(curve["teacher_episode_scores"])
+    agent, teacher = np.asarray(curve["episode_scores"][i]), np.asarray(curve["teacher_episode_scores"])
     return int((agent < teacher - JAM_GAP).sum()), int((agent > teacher + JAM_GAP).sum())
 
 
