@@ -206,6 +206,30 @@ def test_the_classical_line_comes_from_the_records_or_the_references(dirs):
     assert compare.classical_of("shaping", runs, results, "score")[:2] == ("gradient", 0.91)
 
 
+def test_a_task_whose_target_is_an_error_is_compared_on_it_lower_better(dirs):
+    """coil-arena (target: the median relative force error): the table's metric is the error, the IQM of each
+    group's errors, the seeds below the classical controller's and the probability of a lower error."""
+    logs, results, out = dirs
+    root = results / "learning_runs" / "coil-arena" / "scratch"
+    for algo, errors in (("sac", [0.04, 0.05, 0.06]), ("ddpg", [0.03, 0.035, 0.07])):
+        for seed, error in enumerate(errors):
+            learning_record(root / algo / f"seed_{seed}.yml", "coil-arena",
+                            {"coil-arena": setting(None, None, final_loss_median=error)})
+    (results / "learning_references.yml").write_text(yaml.safe_dump({
+        "coil-arena|coil-arena|{}|20|1000": {"policy": "allocator", "success_rate": None,
+                                             "final_loss_median": 0.045, "normalised_score": None}}))
+    runs = compare.runs_of_task("coil-arena", None, results)
+    assert compare.table_metric(runs, None, "coil-arena") == "error"
+    assert compare.table_metric(runs, None) == "score"  # no task given: the first metric that a run has
+    text, _, rows = compare.compare_task(runs, "coil-arena", None, None, out, results, False)
+    by = {r.label: r for r in rows}
+    assert by["scratch / sac"].iqm == iqm_interval([0.04, 0.05, 0.06])
+    assert by["scratch / sac"].above_classical == 1 and by["scratch / ddpg"].above_classical == 2  # below 0.045
+    # P(DDPG's error < SAC's): pairs (d, s) with d < s: 0.03 and 0.035 beat all three, 0.07 none -> 6 / 9
+    assert by["scratch / ddpg"].poi[0] == pytest.approx(6 / 9)
+    assert "seeds below classical" in text and "P(< scratch / sac)" in text and "allocator 0.0450" in text
+
+
 def test_mean_curve_over_seeds_with_other_evaluation_steps():
     x, mean, low, high = compare.mean_curve([(np.array([0.0, 10, 20]), np.array([1.0, 2, 3])),
                                              (np.array([0.0, 10]), np.array([3.0, 4]))])

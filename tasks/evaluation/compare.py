@@ -51,8 +51,13 @@ RESULTS = Path("benchmarks") / "results"
 OUT_DIR = RESULTS / "compare"
 RESIDUAL_DIR, LEARNING_DIR, REFERENCES_FILE = "residual_runs", "learning_runs", "learning_references.yml"
 #: curve and final metrics, in the order the figure falls back through them
-METRICS = ("score", "return", "success")
-METRIC_TEXT = {"score": "normalised score", "return": "mean return", "success": "success rate"}
+METRICS = ("score", "return", "success", "error")
+METRIC_TEXT = {"score": "normalised score", "return": "mean return", "success": "success rate",
+               "error": "median final error"}
+#: the metrics where lower is better: "error" is the harness's median final loss (the task's distance in m, or
+#: coil tasks' relative force error), the metric of the learning rows whose target is an error (kind ``force``)
+LOWER_IS_BETTER = ("error",)
+ERROR_TARGETS = ("force",)
 BY = ("algo", "recipe", "run")
 #: the recipe of a run folder whose args.yml has none (trained before recipes were recorded)
 UNRECORDED = "unrecorded"
@@ -218,7 +223,7 @@ def run_of_learning_record(path: Path, root: Path) -> Run:
     score = headline_setting(r, names)
     final: dict[str, tuple[float, bool]] = {}
     if score is not None:
-        for metric, key in (("score", "normalised_score"), ("success", "success_rate")):
+        for metric, key in (("score", "normalised_score"), ("success", "success_rate"), ("error", "final_loss_median")):
             if score.get(key) is not None:
                 final[metric] = (float(score[key]), True)
     steps = r.get("steps")
@@ -450,11 +455,22 @@ def order_groups(groups: dict[str, list[Run]], task: str) -> dict[str, list[Run]
 
 
 # --- numbers -------------------------------------------------------------------------------------------------
-def table_metric(runs: Sequence[Run], metric: str | None) -> str:
-    """``metric``, else the first of score, success, return that a run has a final of."""
+def table_metric(runs: Sequence[Run], metric: str | None, task: str | None = None) -> str:
+    """``metric``, else ``error`` for a task whose learning row's target is an error (coil-arena's relative force
+    error) where a run has one, else the first of score, success, return that a run has a final of."""
     if metric:
         return metric
+    if task is not None and _target_kind(task) in ERROR_TARGETS and any("error" in r.final for r in runs):
+        return "error"
     return next((m for m in ("score", "success", "return") if any(m in r.final for r in runs)), "score")
+
+
+def _target_kind(task: str) -> str | None:
+    """The target kind of ``task``'s own row in the learning matrix (None where it has none)."""
+    from tasks.learning.matrix import load_matrix
+
+    row = load_matrix().get(task)
+    return row.kind if row is not None and row.task == task else None
 
 
 def curve_metric(groups: dict[str, list[Run]], metric: str | None) -> str | None:
@@ -493,7 +509,7 @@ def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> 
                 return r.classical[0], r.classical[1], "/".join(Path(r.source.split(" + ")[-1]).parts[-2:])
     path = Path(results) / REFERENCES_FILE
     refs = _read_yaml(path) if path.exists() else {}
-    key = {"score": "normalised_score", "success": "success_rate"}.get(metric)
+    key = {"score": "normalised_score", "success": "success_rate", "error": "final_loss_median"}.get(metric)
     if key is None:
         return None
     matches = []
@@ -513,11 +529,14 @@ def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> 
 
 def summarise(groups: dict[str, list[Run]], metric: str, classical: float | None) -> list[GroupRow]:
     """Each group's row: finals of ``metric`` per seed, their IQM and interval
-    (:func:`tasks.evaluation.aggregate.iqm_interval`), seeds above ``classical``, the probability of improvement over
-    the first group's finals (:func:`tasks.evaluation.aggregate.probability_of_improvement`, seeds as runs)."""
+    (:func:`tasks.evaluation.aggregate.iqm_interval`), seeds better than ``classical`` (above it; below it for a
+    metric in :data:`LOWER_IS_BETTER`), the probability of improvement over the first group's finals
+    (:func:`tasks.evaluation.aggregate.probability_of_improvement`, seeds as runs; on the negated values where
+    lower is better, so it is the probability of a lower error)."""
     from tasks.evaluation.aggregate import iqm_interval, probability_of_improvement
 
     rows, first = [], None
+    sign = -1.0 if metric in LOWER_IS_BETTER else 1.0
     for label, runs in groups.items():
         scored = [r for r in runs if metric in r.final]
         finals = [r.final[metric] for r in scored]
@@ -528,8 +547,9 @@ def summarise(groups: dict[str, list[Run]], metric: str, classical: float | None
         rows.append(GroupRow(
             label, [r.seed for r in scored] + [r.seed for r in runs if metric not in r.final], finals,
             iqm_interval(values) if values else None,
-            sum(v > classical for v in values) if values and classical is not None else None,
-            probability_of_improvement(values, first) if values and first is not None else None,
+            sum(sign * v > sign * classical for v in values) if values and classical is not None else None,
+            probability_of_improvement([sign * v for v in values], [sign * v for v in first])
+            if values and first is not None else None,
             sorted({r.steps for r in runs if r.steps}), float(np.mean(walls)) / 60 if walls else None))
     return rows
 
@@ -554,11 +574,11 @@ def _lines(runs: Iterable[Run], metric: str, classical: tuple[str, float, str] |
            ) -> list[tuple[str, float]]:
     """The horizontal lines of a panel: the classical controller's and each distinct teacher's score (on the
     curve's episodes for the curve panel where recorded, else held out). Scores only."""
-    if metric != "score" and not (metric == "success" and classical):
+    if metric != "score" and not (metric in ("success", "error") and classical):
         return []
     out: dict[str, float] = {}
     if classical is not None:
-        out[f"classical {classical[0]} (held out) {classical[1]:.3f}"] = classical[1]
+        out[f"classical {classical[0]} (held out) {_fmt(classical[1], metric)}"] = classical[1]
     if metric == "score":
         for r in runs:
             teacher, where = (r.curve_teacher, "curve episodes") if curve and r.curve_teacher else (r.teacher,
@@ -625,7 +645,8 @@ def _final_panel(ax: Any, rows: Sequence[GroupRow], metric: str, groups: dict[st
 
 # --- the table -----------------------------------------------------------------------------------------------
 def _fmt(value: float, metric: str) -> str:
-    return f"{value:,.0f}" if metric == "return" else f"{value:.4f}" if metric == "score" else f"{value:.3f}"
+    return f"{value:,.0f}" if metric == "return" else f"{value:.4f}" if metric in ("score", "error") else \
+        f"{value:.3f}"
 
 
 def _interval(triple: tuple[float, float, float] | None, metric: str) -> str:
@@ -640,17 +661,20 @@ def render_table(task: str, rows: Sequence[GroupRow], metric: str, classical: tu
     """The markdown page: what the numbers are, then one row per group."""
     ref = next((r.label for r in rows if r.iqm is not None), "-")
     cl = f"classical ({classical[0]})" if classical else "classical"
+    better, cmp = ("below", "<") if metric in LOWER_IS_BETTER else ("above", ">")
     head = [f"# {task}: {len(rows)} groups", "",
             f"Final: {HELD_OUT if metric == 'score' else METRIC_TEXT[metric]} as recorded; `*` = the run's last "
             "periodic evaluation (its callback seeds, not held out). IQM with its 95 % stratified bootstrap "
             "interval over seeds (tasks.evaluation.aggregate, 2,000 resamples, seeded). P(> first): the probability of "
-            f"improvement over the first group's seeds (**{ref}**), seeds as runs. Classical: "
+            f"improvement over the first group's seeds (**{ref}**), seeds as runs"
+            + (" (P(< first) for an error: the probability of a lower one)" if metric in LOWER_IS_BETTER else "")
+            + ". Classical: "
             + (f"{classical[0]} {_fmt(classical[1], metric)}, held out, from {classical[2]}." if classical else
                "none recorded.")
             + f" Figure `{figure.name}`: {METRIC_TEXT.get(ymetric or '', 'no curve')}"
             + (", mean over seeds with a min-max band." if ymetric else "."), "",
             f"| group | seeds | env steps | final {METRIC_TEXT[metric]} per seed | IQM [95 % CI] | {cl} | "
-            f"seeds above classical | P(> {ref}) [95 % CI] | wall per run |",
+            f"seeds {better} classical | P({cmp} {ref}) [95 % CI] | wall per run |",
             "|---|---|---:|---|---|---:|---:|---|---:|"]
     body = []
     for r in rows:
@@ -765,7 +789,7 @@ def compare_task(runs: Sequence[Run], task: str, by: str | None, metric: str | N
     runs = assign_variants(runs)
     groups = order_groups(group_runs(runs, by, differing_only), task) if by != "run" else \
         group_runs(runs, by, differing_only)
-    metric = table_metric(runs, metric)
+    metric = table_metric(runs, metric, task)
     classical = classical_of(task, runs, results, metric)
     rows = summarise(groups, metric, classical[1] if classical else None)
     ymetric = curve_metric(groups, metric if metric != "success" or any("success" in r.curves for r in runs)
@@ -796,7 +820,8 @@ def _parser() -> Parser:
                    help="run folders, folders holding them, or record files (globs allowed)")
     p.add_argument("--by", choices=BY, default=None, help="group by algorithm, recipe, or one group per run")
     p.add_argument("--metric", choices=sorted(METRICS), default=None,
-                   help="the table's final value and the figure's y (default: score, else success, else return)")
+                   help="the table's final value and the figure's y (default: error where the task's target is an "
+                        "error, else score, else success, else return)")
     p.add_argument("--across-tasks", action="store_true", help="rliable's aggregate over every task's records")
     p.add_argument("--out", type=Path, default=OUT_DIR)
     p.add_argument("--log-dir", type=Path, default=LOG_DIR, help="where run folders are looked for (no --runs)")
