@@ -200,7 +200,11 @@ def test_the_classical_line_comes_from_the_records_or_the_references(dirs):
     assert compare.classical_of("position-precise", [], results, "success") == ("pid", 1.0,
                                                                                 "learning_references.yml")
     assert compare.classical_of("position", [], results, "success") == ("pid", 1.0, "learning_references.yml")
-    assert compare.classical_of("position-real", [], results, "success") is None  # not at its defaults
+    # the task's own row scored with other env parameters (the delay its agents are scored with): its own line
+    assert compare.classical_of("position-real", [], results, "success") == ("pid", 0.5, "learning_references.yml")
+    (results / "learning_references.yml").write_text(yaml.safe_dump({
+        "shaping-nodyn|shaping-nodyn|{\"n_objects\": 5}|20|1000": {"policy": "gradient", "normalised_score": 0.5}}))
+    assert compare.classical_of("shaping-nodyn", [], results, "score") is None  # at another object count
     residual_record(results, "shaping", "sac", 0, 0.97, [-1.0], classical=0.91)
     runs = compare.committed_records(results)
     assert compare.classical_of("shaping", runs, results, "score")[:2] == ("gradient", 0.91)

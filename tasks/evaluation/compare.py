@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import glob
 import itertools
+import json
 import math
 from collections import Counter
 from collections.abc import Iterable, Sequence
@@ -500,9 +501,10 @@ class GroupRow:
 def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> tuple[str, float, str] | None:
     """The classical controller's held-out (name, score, where it is recorded): the records' ``classical_score``
     (normalised score), else ``learning_references.yml``'s entry for the task (its normalised score or success
-    rate): the task's own row first, then a row whose reference is the task's, then the task's row whose
-    reference is another task's at its defaults (position-precise's is the PID on position: the same episodes,
-    only the finish bonus differs)."""
+    rate): the task's own row at its defaults first, then a row whose reference is the task's at its defaults,
+    then the task's own row whose reference is another task's or has other env parameters at the task's object
+    counts (position-precise's is the PID on position: the same episodes, only the finish bonus differs;
+    position-delay's the PID with the delay and the noise its agents are scored with)."""
     if metric == "score":
         for r in runs:
             if r.classical is not None:
@@ -515,12 +517,16 @@ def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> 
     matches = []
     for name, ref in refs.items():
         fields = str(name).split("|")
-        if len(fields) < 3 or fields[2] != "{}" or not isinstance(ref, dict) or ref.get(key) is None:
+        if len(fields) < 3 or not isinstance(ref, dict) or ref.get(key) is None:
             continue
-        own, referred = fields[0] == task, split_legacy(fields[1])[0] == task
-        if own or referred:
-            matches.append((0 if own and referred else 1 if referred else 2, str(ref.get("policy", "classical")),
-                            float(ref[key])))
+        try:
+            params = json.loads(fields[2])
+        except json.JSONDecodeError:
+            continue
+        own, referred, defaults = fields[0] == task, split_legacy(fields[1])[0] == task, params == {}
+        if (own or referred) and defaults or own and isinstance(params, dict) and not COUNT_KEYS & set(params):
+            matches.append((0 if own and referred and defaults else 1 if referred and defaults else 2,
+                            str(ref.get("policy", "classical")), float(ref[key])))
     if not matches:
         return None
     _, policy, value = min(matches, key=lambda m: m[0])
