@@ -492,6 +492,7 @@ class GroupRow:
     seeds: list[int]
     finals: list[tuple[float, bool]]
     iqm: tuple[float, float, float] | None
+    #: seeds better than the classical controller: above it, or below it for a metric in LOWER_IS_BETTER
     above_classical: int | None
     poi: tuple[float, float, float] | None
     steps: list[int]
