@@ -26,6 +26,8 @@ endif
 STUDY ?=
 RUNS ?=
 RUN ?=
+# METRIC: make compare's table value, one of score, success, return, error (default: the task's own)
+METRIC ?=
 AGENT ?=
 TRAINED_AGENT ?=
 FIRST_SEED ?= 1000
@@ -122,7 +124,7 @@ report: $(STAMP)
 # task's committed records (compare_across_tasks.md). docs/compare.md.
 compare: $(STAMP)
 	$(PY) -m tasks.cli compare $(if $(call given,TASK),--task $(TASK),$(if $(RUNS),,--across-tasks)) \
-		$(if $(RUNS),--runs $(RUNS))
+		$(if $(RUNS),--runs $(RUNS)) $(if $(METRIC),--metric $(METRIC))
 
 view: $(STAMP)
 	@test -n "$(RUN)$(AGENT)" || (echo "usage: make view RUN=logs/sac/MagManTask-position-v0_1 | AGENT=benchmarks/agents/position/scratch/sac" >&2 && exit 2)
