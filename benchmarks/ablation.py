@@ -54,11 +54,10 @@ import yaml
 from tasks.errors import UsageError
 from tasks.paths import RESULTS_DIR, ROOT
 from tasks.training.run_folder import RunFolder, atomic_write_text
-from tasks.training.seeds import PILOT_SEEDS_FROM
+from tasks.training.seeds import PILOT_SEEDS_FROM, is_pilot
 from tasks.yaml_io import load_file
 
 PILOT_EPISODES, PILOT_FIRST_SEED = 20, 2000
-PILOT_SEEDS = PILOT_SEEDS_FROM  # ablations run on seeds from here (0-2 declared, 1000-1019 held out)
 LOG_DIR = ROOT / "logs" / "ablation"
 RECORDS = RESULTS_DIR / "ablation"
 TABLE = RESULTS_DIR / "ablation.md"
@@ -191,8 +190,8 @@ def run_variant(study: Study, variant: str, seed: int, log_dir: Path = LOG_DIR,
     from tasks.training.agent import evaluate_agent
     from tasks.training.train import train_to
 
-    if seed < PILOT_SEEDS:
-        raise UsageError(f"seed {seed}: ablations run on pilot seeds (>= {PILOT_SEEDS})")
+    if not is_pilot(seed):
+        raise UsageError(f"seed {seed}: ablations run on pilot seeds (>= {PILOT_SEEDS_FROM})")
     if variant not in study.variants:
         raise UsageError(f"study {study.name} has no variant {variant!r}; valid: {', '.join(study.variants)}")
     path = record_path(study.name, variant, seed, records)
@@ -271,7 +270,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--study", choices=sorted(STUDIES))
     parser.add_argument("--variants", nargs="+", default=[])
-    parser.add_argument("--seed", type=int, default=PILOT_SEEDS)
+    parser.add_argument("--seed", type=int, default=PILOT_SEEDS_FROM)
     parser.add_argument("--report", action="store_true")
     args = parser.parse_args(argv)
     if args.variants and not args.study:

@@ -38,7 +38,7 @@ import yaml
 
 from tasks.errors import UsageError
 from tasks.training.run_folder import atomic_write_text
-from tasks.training.seeds import DECLARED_SEEDS, PILOT_SEEDS_FROM
+from tasks.training.seeds import DECLARED_SEEDS, PILOT_SEEDS_FROM, is_pilot
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -84,13 +84,12 @@ PROTOCOL = 2
 TARGET_SUCCESS = 0.95
 TARGET_MEDIAN_ERROR = 0.002  # m
 MAX_STEPS = 50_000
-PILOT_SEEDS = PILOT_SEEDS_FROM  # pilots use seeds from here; the comparison's are DECLARED_SEEDS, as every row's
 
 
 def check_seed(seed: int) -> int:
-    if seed not in DECLARED_SEEDS and seed < PILOT_SEEDS:
+    if seed not in DECLARED_SEEDS and not is_pilot(seed):
         raise UsageError(f"seed {seed}: the declared seeds are {', '.join(map(str, DECLARED_SEEDS))} and pilot "
-                         f"seeds are {PILOT_SEEDS} and up")
+                         f"seeds are {PILOT_SEEDS_FROM} and up")
     return seed
 
 
@@ -127,8 +126,8 @@ def run(arm: str, seed: int, steps: int = MAX_STEPS, eval_every: int = 5000, ful
     if arm not in arms:
         raise UsageError(f"unknown arm {arm!r}; valid: {', '.join(arms)}")
     check_seed(seed)
-    if validate and seed < PILOT_SEEDS:
-        raise UsageError(f"seed {seed}: validation scores are for pilot runs (seeds {PILOT_SEEDS} and up)")
+    if validate and not is_pilot(seed):
+        raise UsageError(f"seed {seed}: validation scores are for pilot runs (seeds {PILOT_SEEDS_FROM} and up)")
     if not 1 <= steps <= MAX_STEPS or eval_every < 1:
         raise UsageError(f"steps must be 1..{MAX_STEPS} and eval_every >= 1 (got {steps}, {eval_every})")
     set_threads(1)

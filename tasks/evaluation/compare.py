@@ -525,7 +525,7 @@ def classical_of(task: str, runs: Sequence[Run], results: Path, metric: str) -> 
         except json.JSONDecodeError:
             continue
         own, referred, defaults = fields[0] == task, split_legacy(fields[1])[0] == task, params == {}
-        if (own or referred) and defaults or own and isinstance(params, dict) and not COUNT_KEYS & set(params):
+        if referred and defaults or own and isinstance(params, dict) and not COUNT_KEYS & set(params):
             matches.append((0 if own and referred and defaults else 1 if referred and defaults else 2,
                             str(ref.get("policy", "classical")), float(ref[key])))
     if not matches:
