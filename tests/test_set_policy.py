@@ -299,15 +299,16 @@ def test_updates_are_the_same_with_the_critics_weights_read_as_constants_in_the_
     assert all(p.requires_grad for p in m.policy.critic.parameters())
 
 
-def test_set_policies_use_foreach_optimizers_unless_told() -> None:
+def test_set_policies_use_fused_adam_unless_told() -> None:
     env = build("plain")
     for algo in ("sac", "ddpg"):
         m = model(algo, env)
-        assert all(g["foreach"] is True for g in m.policy.critic.optimizer.param_groups)
-        assert all(g["foreach"] is True for g in m.policy.actor.optimizer.param_groups)
+        assert all(g["fused"] is True for g in m.policy.critic.optimizer.param_groups)
+        assert all(g["fused"] is True for g in m.policy.actor.optimizer.param_groups)
     told = SAC(POLICY_NAME, env, policy_kwargs={**SMALL, **layout_kwargs(env), "optimizer_kwargs": {"foreach": False}},
                device="cpu")
     assert told.policy.critic.optimizer.param_groups[0]["foreach"] is False
+    assert not told.policy.critic.optimizer.param_groups[0]["fused"]
 
 
 def test_log_prob_is_sb3s_with_every_object_present() -> None:

@@ -39,7 +39,7 @@ in-place ReLUs, computes the mask's float forms once per forward for the actor o
 pools with one multiply (none when every object is present) and a custom backward, and batches the
 relation's pairs: its max pool needs no pair tensor (relu is monotone), its mean one (B, N, N, P) tensor.
 The critics skip the weight gradients of the actor loss (:class:`SetCritic`), the optimizers are
-multi-tensor (``foreach``), and building a set policy tells glibc to keep freed memory
+torch's fused Adam (:mod:`tasks.policies.optimizers`), and building a set policy tells glibc to keep freed memory
 (:func:`retain_freed_memory`). The outputs are those of :meth:`SetEncoder.reference`, the straightforward
 computation (bit for bit on the shipped agents; tested on random inputs, gradients too).
 
@@ -74,6 +74,7 @@ from stable_baselines3.td3.policies import TD3Policy
 from torch import nn
 
 from magman_env.layout import ABSENT, ObservationLayout, observation_layout
+from tasks.policies.optimizers import fast_optimizer_kwargs
 
 __all__ = ["POLICY_NAME", "SetActor", "SetCritic", "SetSACActor", "SetSACPolicy", "SetTD3Policy", "adapt_model",
            "infer_layout", "is_set_policy", "layout_from", "layout_kwargs", "register", "retain_freed_memory"]
@@ -610,17 +611,6 @@ def retain_freed_memory() -> bool:
     return _memory_retained
 
 
-def _optimizer_kwargs(optimizer_class: type[th.optim.Optimizer], kwargs: dict[str, Any] | None) -> dict[str, Any]:
-    """``kwargs`` with ``foreach=True`` unless given, where the optimizer takes it: the same update in a few
-    multi-tensor ops instead of a dozen per parameter tensor (a set critic has 26; Adam's step 2.1 -> 1.6 ms)."""
-    import inspect
-
-    out = dict(kwargs or {})
-    if "foreach" in inspect.signature(optimizer_class).parameters:
-        out.setdefault("foreach", True)
-    return out
-
-
 # --- the policies --------------------------------------------------------------------------------------------
 def _set_kwargs(observation_space: spaces.Space, action_space: spaces.Space, layout: LayoutLike | None,
                 net_arch: Any, pooling: str) -> dict[str, Any]:
@@ -642,12 +632,12 @@ class _SetParts:
                 optimizer_class: type[th.optim.Optimizer], optimizer_kwargs: dict[str, Any] | None
                 ) -> dict[str, Any]:
         """The set arguments checked and kept (``_set``), before SB3's constructor runs; returns the
-        optimizer's keyword arguments (``foreach`` by default)."""
+        optimizer's keyword arguments (fused Adam by default, :mod:`tasks.policies.optimizers`)."""
         if features_extractor_class is not None:
             raise ValueError("SetPolicy reads the flat observation itself: no features_extractor_class")
         self._set = _set_kwargs(observation_space, action_space, layout, net_arch, pooling)
         retain_freed_memory()
-        return _optimizer_kwargs(optimizer_class, optimizer_kwargs)
+        return fast_optimizer_kwargs(optimizer_class, optimizer_kwargs)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()  # type: ignore[misc]

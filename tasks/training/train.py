@@ -88,7 +88,8 @@ def env_seed(seed: int, stream: str, done: int = 0) -> int:
 
 def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # type: ignore[no-untyped-def]
     """The SB3 constructor arguments of zoo hyperparameters ``hyper`` on ``env`` (``policy`` and the zoo's own
-    keys left out; ``policy_kwargs`` parsed, the set policy's layout added; DDPG's action noise built from
+    keys left out; ``policy_kwargs`` parsed, the set policy's layout added, torch's fused Adam unless the entry
+    chooses ``optimizer_kwargs`` (:mod:`tasks.policies.optimizers`); DDPG's action noise built from
     ``noise_type`` / ``noise_std``; ``replay_buffer_class`` by name, one of :data:`REPLAY_BUFFERS`, e.g.
     ``HerReplayBuffer`` on a goal env, with ``replay_buffer_kwargs`` a dict or its zoo string)."""
     params = {k: v for k, v in hyper.items() if k not in ZOO_ONLY}
@@ -115,6 +116,7 @@ def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # ty
         params["replay_buffer_kwargs"] = parse_python_literal(params["replay_buffer_kwargs"])
     if not isinstance(params.get("replay_buffer_kwargs", {}), dict):
         raise ValueError(f"replay_buffer_kwargs must be a dict, got {params['replay_buffer_kwargs']!r}")
+    from tasks.policies.optimizers import with_fast_optimizer
     from tasks.policies.set_policy import is_set_policy, layout_kwargs
 
     if is_set_policy(hyper["policy"]):  # the object-set policy reads the env's layout (tasks/policies/set_policy.py)
@@ -122,6 +124,8 @@ def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # ty
             raise ValueError("policy SetPolicy reads the raw observation through its layout: normalize and "
                              "frame_stack are not supported with it (HistoryStack is)")
         params["policy_kwargs"] = {**layout_kwargs(env), **params.get("policy_kwargs", {})}
+    # torch's fused Adam unless the entry chooses (tasks/policies/optimizers.py: the same update, faster)
+    params["policy_kwargs"] = with_fast_optimizer(params.get("policy_kwargs"))
     if hyper.get("noise_type"):
         from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
 
