@@ -83,7 +83,8 @@ def test_the_optimizer_checks_control_arm_is_sb3s_adam() -> None:
     for algo in ("sac", "ddpg"):
         assert overrides("fused", algo) == {}
         _, conf = recipe_conf_file(TASK, algo)
-        entry = parse_python_literal(load_hyperparams(algo, get_task(TASK).gym_id, conf)["policy_kwargs"])
+        entry = load_hyperparams(algo, get_task(TASK).gym_id, conf)["policy_kwargs"]
+        entry = parse_python_literal(entry) if isinstance(entry, str) else entry
         control = overrides("sb3-adam", algo)["policy_kwargs"]
         assert control == {**entry, "optimizer_kwargs": {"fused": False}}
         assert fast_optimizer_kwargs(th.optim.Adam, control["optimizer_kwargs"]) == {"fused": False}
