@@ -4,9 +4,9 @@ Run: ``.venv/bin/python benchmarks/update_levers.py [--rounds 5]``. One process,
 shaping-nodyn (10 balls) as ``benchmarks/policy_cost.py`` builds it; every A/B is timed in alternating rounds in
 the same process and reported as medians, so a load change moves both sides alike. The rows:
 
-* ``torch.compile`` (inductor, C++ on this CPU) of a set critic's encoder (:meth:`SetEncoder.encode`: the
-  per-object MLP, the pools, the head; forward and backward of a sum of its outputs), against the eager encoder
-  the policies run; the first call's compile time apart.
+* ``torch.compile`` (inductor, C++ on this CPU; default mode and ``max-autotune-no-cudagraphs``) of a set critic's
+  encoder (:meth:`SetEncoder.encode`: the per-object MLP, the pools, the head; forward and backward of a sum of
+  its outputs), against the eager encoder the policies run; the first call's compile time apart.
 * Adam's step on the SAC critics' parameters: SB3's default (``foreach`` left to torch: one loop of small ops
   per parameter on CPU), ``foreach=True`` (the set policies' setting,
   :func:`~tasks.policies.set_policy._optimizer_kwargs`) and ``fused=True`` (one kernel per parameter), on the
@@ -67,18 +67,22 @@ def encoder_row(pooling: str, rounds: int) -> tuple[str, dict[str, float], str]:
     enc = SetEncoder(14, [64, 64], 64, th.nn.ReLU, True, relation=None if pooling == "meanmax" else (0, 1))
     x, mask = th.randn(BATCH, 10, 14), th.ones(BATCH, 10, dtype=th.bool)
     m = _Mask(mask, x.dtype)
-    compiled = th.compile(enc.encode, dynamic=False)
+    compiled = {"torch.compile": th.compile(enc.encode, dynamic=False),
+                "max-autotune": th.compile(enc.encode, mode="max-autotune-no-cudagraphs", dynamic=False)}
 
     def step(f: Callable[..., th.Tensor]) -> None:
         enc.zero_grad(set_to_none=True)
         f(x, m).sum().backward()
 
-    start = time.perf_counter()
-    step(compiled)
-    compile_s = time.perf_counter() - start
-    ms = interleaved({"eager": lambda: step(enc.encode), "torch.compile": lambda: step(compiled)}, 50, rounds)
+    first = []
+    for name, fn in compiled.items():
+        start = time.perf_counter()
+        step(fn)
+        first.append(f"{name} {time.perf_counter() - start:.0f} s")
+    ms = interleaved({"eager": lambda: step(enc.encode),
+                      **{name: (lambda fn=fn: step(fn)) for name, fn in compiled.items()}}, 50, rounds)
     return (f"set critic encoder ({pooling}), forward + backward", ms,
-            f"first call {compile_s:.0f} s (compiling, or loading inductor's on-disk cache)")
+            f"first call: {', '.join(first)} (compiling, or loading inductor's on-disk cache)")
 
 
 def optimizer_rows(policy: str, rounds: int) -> list[tuple[str, dict[str, float], str]]:
