@@ -57,7 +57,9 @@ def record_path(arm: str, algo: str, seed: int) -> Path:
 
 
 def run(arm: str, algo: str, seed: int) -> dict[str, Any]:
-    """Train (or resume) one arm's run and write its record; returns it (an existing record as it is)."""
+    """Train (or resume) one arm's run and write its record; returns it (an existing record as it is). The
+    record's ``policy_kwargs`` are the entry's with the arm's overrides (make train's fused default is added when
+    the model is built, so the ``fused`` arm's show none)."""
     path = record_path(arm, algo, seed)
     if path.exists():
         return yaml.safe_load(path.read_text())
@@ -74,10 +76,10 @@ def run(arm: str, algo: str, seed: int) -> dict[str, Any]:
     agent = evaluate_agent(folder, episodes=EPISODES, first_seed=FIRST_SEED)
     teacher = entry_teacher(rf.read_hyper())
     timing = rf.read_timing()
-    optimizer = rf.read_hyper().get("policy_kwargs", {})
     record = {"arm": arm, "task": TASK, "recipe": default_recipe(TASK, algo), "algo": algo, "seed": seed,
               "steps": int(timing["num_timesteps"]), "wall_s": round(float(timing["wall_s"]), 1),
-              "sessions": len(timing.get("segments", [])), "policy_kwargs": str(optimizer),
+              "sessions": len(timing.get("segments", [])),
+              "policy_kwargs": str(rf.read_hyper().get("policy_kwargs", {})),
               "episodes": f"{EPISODES} (seeds {seeds.start}-{seeds.stop - 1})",
               "score": round(float(agent["normalised_score"]), 4), "teacher": teacher,
               "teacher_score": round(float(evaluate(TASK, controller=teacher, seeds=seeds)["normalised_score"]), 4),

@@ -8,9 +8,9 @@ the same process and reported as medians, so a load change moves both sides alik
   encoder (:meth:`SetEncoder.encode`: the per-object MLP, the pools, the head; forward and backward of a sum of
   its outputs), against the eager encoder the policies run; the first call's compile time apart.
 * Adam's step on the SAC critics' parameters: SB3's default (``foreach`` left to torch: one loop of small ops
-  per parameter on CPU), ``foreach=True`` (the set policies' setting,
-  :func:`~tasks.policies.set_policy._optimizer_kwargs`) and ``fused=True`` (one kernel per parameter), on the
-  flat MLP's and the mean/max set policy's critics.
+  per parameter on CPU), ``foreach=True`` (the set policies' setting until 2026-12-24) and ``fused=True`` (one
+  kernel per parameter, what :mod:`tasks.policies.optimizers` asks for now), on the flat MLP's and the mean/max set
+  policy's critics.
 * The target networks' Polyak update: SB3's ``polyak_update`` (a ``mul_`` and an ``add_`` per parameter) against
   one ``torch._foreach_lerp_``.
 * The whole SAC update (``model.train``) with SB3's default Adam and with ``make train``'s fused Adam

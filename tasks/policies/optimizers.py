@@ -6,11 +6,12 @@ does the same update (Adam's formula; the floats differ in rounding only, tested
 ``benchmarks/results/update_levers.md`` measured the step of SAC's [256, 256] critics 1.21 -> 0.30 ms and a
 whole SAC update of that MLP on shaping-nodyn 0.92x the time (one thread, same process), and ``make train
 TASK=shaping`` on seeds 0-2 0.92x (SAC) and 0.93x (DDPG) the wall time with held-out scores within 0.0006
-(``benchmarks/results/optimizer_check.md``). ``make train``
-(:func:`tasks.training.train.model_params`) and the set policies ask for it through SB3's own extension point,
-``policy_kwargs["optimizer_kwargs"]``; a zoo entry that gives ``foreach`` or ``fused`` there keeps its choice,
-and another optimiser class gets ``foreach=True`` where it takes it. ``python -m rl_zoo3.train`` on the same
-entries runs SB3's default Adam (the same learning, slower).
+(``benchmarks/results/optimizer_check.md``).
+
+``make train`` (:func:`tasks.training.train.model_params`) and the set policies ask for it through SB3's own
+extension point, ``policy_kwargs["optimizer_kwargs"]``; a zoo entry that gives ``foreach`` or ``fused`` there keeps
+its choice, and another optimiser class gets ``foreach=True`` where it takes it. ``python -m rl_zoo3.train`` on the
+same entries runs SB3's default Adam (the same learning, slower).
 """
 
 from __future__ import annotations
