@@ -8,9 +8,11 @@ task's env, their buffers filled with 600 env steps, and ``model.train`` timed o
 steps (batch 256, one torch thread). The FLOPs of one update are counted by ``torch.utils.flop_counter`` (the
 matrix products of forward and backward passes, actor and critics; elementwise ops not counted) over
 :data:`FLOP_STEPS` updates and averaged, so an actor updated every 2nd or 3rd step (TD3's and CrossQ's
-``policy_delay``) counts at its share; the set critics compute no weight gradients for the actor loss
-(:class:`~tasks.policies.set_policy.SetCritic`), so their rows count fewer products than the same networks in
-SB3's critic would. The matmul rate is the best of float32 ``n x n`` products (n = 256, 512,
+``policy_delay``) counts at its share; the set critics and make train's SAC and DDPG MLP critics compute no
+weight gradients for the actor loss (:class:`~tasks.policies.set_policy.SetCritic`,
+:mod:`tasks.policies.constant_critic`; before 2026-12-24 21:00 the MLP rows counted them), so those rows count
+fewer products than the same networks in SB3's critic would (TQC's and CrossQ's critics are sb3-contrib's). The
+matmul rate is the best of float32 ``n x n`` products (n = 256, 512,
 1024) on one thread, measured in the same process; the compute bound of a row is its FLOPs at that rate, and
 "x bound" its measured time over that bound (1 would be the matmuls alone at the machine's rate). The last two
 columns split it (:func:`time_shares`): the rate the products reach inside the update (small and skinny products

@@ -14,8 +14,9 @@ the same process and reported as medians, so a load change moves both sides alik
 * The target networks' Polyak update: SB3's ``polyak_update`` (a ``mul_`` and an ``add_`` per parameter) against
   one ``torch._foreach_lerp_``.
 * The whole SAC update (``model.train``) with SB3's default Adam and with ``make train``'s fused Adam
-  (:mod:`tasks.policies.optimizers`), and for the set policy also with ``torch.set_flush_denormal`` on (denormal
-  floats in ReLU networks can make x86 arithmetic slow).
+  (:mod:`tasks.policies.optimizers`), with critics that compute their weights' gradients in the actor's loss (SB3's)
+  and that do not (``make train``'s, :mod:`tasks.policies.constant_critic`; the set critics alike), and for the set
+  policy also with ``torch.set_flush_denormal`` on (denormal floats in ReLU networks can make x86 arithmetic slow).
 
 Prints a Markdown table, saved to ``benchmarks/results/update_levers.md`` (``--no-save``: print only).
 """
@@ -107,22 +108,30 @@ def optimizer_rows(policy: str, rounds: int) -> list[tuple[str, dict[str, float]
              interleaved({"SB3 polyak_update": lambda: polyak_update(params, target, 0.005), "foreach lerp": lerp},
                          200, rounds), "")]
     # the whole update with SB3's default Adam (its per-tensor loop) and with make train's fused Adam, the same
-    # parameters stepped alternately by the two optimiser pairs
+    # parameters stepped alternately by the two optimiser pairs, and with the critics computing their weights'
+    # gradients in the actor's loss (SB3's) or not (make train's: tasks/policies/constant_critic.py)
     fused = (model.actor.optimizer, model.critic.optimizer)
     plain = tuple(th.optim.Adam(o.param_groups[0]["params"], lr=o.param_groups[0]["lr"], fused=False) for o in fused)
 
-    def train_with(optimizers: tuple[th.optim.Optimizer, ...], flush: bool = False) -> Callable[[], object]:
+    critic_class = type(model.critic)
+
+    def train_with(optimizers: tuple[th.optim.Optimizer, ...], flush: bool = False,
+                   constant: bool = True) -> Callable[[], object]:
         def run() -> None:
             model.actor.optimizer, model.critic.optimizer = optimizers
             th.set_flush_denormal(flush)
+            critic_class.detach_weights_for_action_gradients = constant
             model.train(gradient_steps=20, batch_size=BATCH)
         return run
 
-    variants = {"SB3's Adam": train_with(plain), "fused Adam (make train's)": train_with(fused)}
+    variants = {"SB3's Adam, SB3's critic": train_with(plain, constant=False),
+                "fused Adam, SB3's critic": train_with(fused, constant=False),
+                "fused Adam, constant critic (make train's)": train_with(fused)}
     if policy == "SetPolicy":
-        variants["fused, flush denormal on"] = train_with(fused, flush=True)
+        variants["the same, flush denormal on"] = train_with(fused, flush=True)
     ms = interleaved(variants, 1, rounds)
     th.set_flush_denormal(False)
+    critic_class.detach_weights_for_action_gradients = True
     rows.append((f"whole SAC update ({policy}{', meanmax' if policy == 'SetPolicy' else ' [256, 256]'}), "
                  "20 updates a call", {k: v / 20 for k, v in ms.items()}, ""))
     return rows

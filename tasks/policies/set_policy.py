@@ -74,6 +74,7 @@ from stable_baselines3.td3.policies import TD3Policy
 from torch import nn
 
 from magman_env.layout import ABSENT, ObservationLayout, observation_layout
+from tasks.policies.constant_critic import weights_as_constants
 from tasks.policies.optimizers import fast_optimizer_kwargs
 
 __all__ = ["POLICY_NAME", "SetActor", "SetCritic", "SetSACActor", "SetSACPolicy", "SetTD3Policy", "adapt_model",
@@ -548,16 +549,8 @@ class SetCritic(_SetModule, BaseModel):
             self.q_networks.append(q)
 
     def _values(self, obs: th.Tensor, actions: th.Tensor, nets: Sequence[nn.Module]) -> tuple[th.Tensor, ...]:
-        frozen: list[nn.Parameter] = []
-        if self.detach_weights_for_action_gradients and th.is_grad_enabled() and actions.requires_grad:
-            frozen = [p for q in nets for p in q.parameters() if p.requires_grad]
-        for p in frozen:
-            p.requires_grad_(False)
-        try:
+        with weights_as_constants(nets if self.detach_weights_for_action_gradients else (), actions):
             return self._q_values(obs, actions, nets)
-        finally:
-            for p in frozen:
-                p.requires_grad_(True)
 
     def _q_values(self, obs: th.Tensor, actions: th.Tensor, nets: Sequence[nn.Module]) -> tuple[th.Tensor, ...]:
         with th.set_grad_enabled(th.is_grad_enabled() and not self.share_features_extractor):

@@ -141,8 +141,11 @@ def model_params(algo: str, hyper: dict[str, Any], env) -> dict[str, Any]:  # ty
 
 
 def build_model(algo: str, hyper: dict[str, Any], env, seed: int, tb_dir: Path | None):  # type: ignore[no-untyped-def]
-    """The SB3 model from zoo hyperparameters (see :func:`model_params`)."""
-    return algo_class(algo)(hyper["policy"], env, seed=seed, verbose=0,
+    """The SB3 model from zoo hyperparameters (see :func:`model_params`); SAC's and DDPG's ``MlpPolicy`` and
+    ``MultiInputPolicy`` as :mod:`tasks.policies.constant_critic`'s classes (the same updates, less work)."""
+    from tasks.policies.constant_critic import policy_class
+
+    return algo_class(algo)(policy_class(algo, hyper["policy"]), env, seed=seed, verbose=0,
                             tensorboard_log=str(tb_dir) if tb_dir is not None else None,
                             **model_params(algo, hyper, env))
 
