@@ -69,3 +69,25 @@ def test_other_policies_are_left_as_named() -> None:
 
     assert issubclass(policy_class("ddpg", "MlpPolicy"), TD3Policy)  # DDPG is SB3's TD3 underneath
     assert policy_class("sac", dict) is dict
+
+
+@pytest.mark.parametrize("algo", ["sac", "ddpg"])
+def test_the_residual_policys_critics_are_constant_in_the_actor_loss_and_update_alike(algo: str) -> None:
+    """ResidualPolicy (SAC, DDPG) builds ConstantWeightsCritic (LayerNorm critics too), and its updates with the
+    weights read as constants are those with SB3's behaviour (the class flag off), to 1e-7."""
+    from tests.test_residual import _short
+
+    states = []
+    for constant in (True, False):
+        ConstantWeightsCritic.detach_weights_for_action_gradients = constant
+        try:
+            model = algo_class(algo)("ResidualPolicy", _short("shaping"), learning_starts=10, buffer_size=100, seed=0,
+                                     batch_size=16, policy_kwargs={"net_arch": [16, 16], "critic_layer_norm": True})
+            assert isinstance(model.critic, ConstantWeightsCritic)
+            model.learn(30)
+            model.train(gradient_steps=10, batch_size=16)
+        finally:
+            ConstantWeightsCritic.detach_weights_for_action_gradients = True
+        states.append({k: v.clone() for k, v in model.policy.state_dict().items()})
+    for key in states[0]:
+        assert th.allclose(states[0][key], states[1][key], atol=1e-7, rtol=0), key

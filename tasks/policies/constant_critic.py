@@ -8,8 +8,9 @@ the same floats (the weights after 20 SAC or DDPG updates from the same seed are
 minus that work. The set critics (:class:`tasks.policies.set_policy.SetCritic`) do the same.
 
 ``make train`` (:func:`tasks.training.train.build_model`) builds ``policy: "MlpPolicy"`` and ``"MultiInputPolicy"``
-of SAC and DDPG with these classes (:func:`policy_class`); the zoo names and ``python -m rl_zoo3.train`` are
-unchanged. A model saved with one names its class, so ``SAC.load`` imports this module (installed with the
+of SAC and DDPG with these classes (:func:`policy_class`), and the residual recipe's SAC and DDPG policies
+(:mod:`tasks.policies.residual_policy`) build their critics so too; the zoo names and ``python -m rl_zoo3.train``
+are unchanged. A model saved with one names its class, so ``SAC.load`` imports this module (installed with the
 project). Measured: ``benchmarks/results/update_levers.md`` (with fused Adam, a SAC update of the [256, 256] MLP
 on shaping-nodyn 0.85x SB3's time).
 """
@@ -27,7 +28,7 @@ from stable_baselines3.sac import policies as sac_policies
 from stable_baselines3.td3 import policies as td3_policies
 from torch import nn
 
-__all__ = ["ConstantWeightsCritic", "policy_class", "weights_as_constants"]
+__all__ = ["ConstantCriticMixin", "ConstantWeightsCritic", "policy_class", "weights_as_constants"]
 
 
 @contextmanager
@@ -65,7 +66,7 @@ class ConstantWeightsCritic(ContinuousCritic):
             return super().q1_forward(obs, actions)
 
 
-class _ConstantCritic:
+class ConstantCriticMixin:
     """Builds :class:`ConstantWeightsCritic` where SB3's policy builds ``ContinuousCritic`` (same arguments)."""
 
     def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> ConstantWeightsCritic:
@@ -73,19 +74,19 @@ class _ConstantCritic:
         return ConstantWeightsCritic(**kwargs).to(self.device)  # type: ignore[attr-defined]
 
 
-class SACMlpPolicy(_ConstantCritic, sac_policies.SACPolicy):
+class SACMlpPolicy(ConstantCriticMixin, sac_policies.SACPolicy):
     """SAC's ``MlpPolicy`` with :class:`ConstantWeightsCritic` critics."""
 
 
-class SACMultiInputPolicy(_ConstantCritic, sac_policies.MultiInputPolicy):
+class SACMultiInputPolicy(ConstantCriticMixin, sac_policies.MultiInputPolicy):
     """SAC's ``MultiInputPolicy`` (dict observations, HER) with :class:`ConstantWeightsCritic` critics."""
 
 
-class TD3MlpPolicy(_ConstantCritic, td3_policies.TD3Policy):
+class TD3MlpPolicy(ConstantCriticMixin, td3_policies.TD3Policy):
     """TD3's (and DDPG's) ``MlpPolicy`` with :class:`ConstantWeightsCritic` critics."""
 
 
-class TD3MultiInputPolicy(_ConstantCritic, td3_policies.MultiInputPolicy):
+class TD3MultiInputPolicy(ConstantCriticMixin, td3_policies.MultiInputPolicy):
     """TD3's (and DDPG's) ``MultiInputPolicy`` with :class:`ConstantWeightsCritic` critics."""
 
 

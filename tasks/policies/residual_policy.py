@@ -17,7 +17,9 @@ SAC pilots (seed 2000, shaping and mixing) fell 30 % in return within 5,000 step
 
 sb3-contrib's TQC and CrossQ (issue 31) take it too: their actors are SAC's squashed Gaussian (the same zeroed
 mean, first std and pull); ``critic_layer_norm`` works on TQC's quantile critics and is refused for CrossQ, whose
-critics normalise with batch renormalisation already.
+critics normalise with batch renormalisation already. The SAC and DDPG policies' critics read their weights as
+constants in the actor's loss (:class:`~tasks.policies.constant_critic.ConstantCriticMixin`: the same updates as
+SB3's critics, less work).
 
 Importing the module adds the name to ``SAC.policy_aliases``, ``TD3.policy_aliases`` (which DDPG shares),
 ``TQC.policy_aliases`` and ``CrossQ.policy_aliases``;
@@ -43,6 +45,8 @@ from stable_baselines3.sac.policies import Actor as SACActor
 from stable_baselines3.sac.policies import SACPolicy
 from stable_baselines3.td3.policies import Actor as TD3Actor
 from stable_baselines3.td3.policies import TD3Policy
+
+from tasks.policies.constant_critic import ConstantCriticMixin
 
 POLICY_NAME = "ResidualPolicy"
 #: Decision: SAC's first exploration, as a fraction of the residual range (SB3's default is e^0 = 1).
@@ -182,7 +186,7 @@ class _ResidualGaussian(_PulledActor):
                 "teacher_pull": self.teacher_pull, "critic_layer_norm": self.critic_layer_norm}
 
 
-class ResidualSACPolicy(_ResidualGaussian, SACPolicy):
+class ResidualSACPolicy(_ResidualGaussian, ConstantCriticMixin, SACPolicy):
     """SAC's ``MlpPolicy`` with the actor's mean layer zeroed and log-std started at log(``residual_std``)."""
 
     actor_class = PulledSACActor
@@ -206,7 +210,7 @@ for _cls, _base in ((ResidualSACPolicy, SACPolicy), (ResidualTQCPolicy, TQCPolic
     _with_keywords(_cls, _base, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL, critic_layer_norm=False)
 
 
-class ResidualTD3Policy(_PulledActor, TD3Policy):
+class ResidualTD3Policy(_PulledActor, ConstantCriticMixin, TD3Policy):
     """TD3's / DDPG's ``MlpPolicy`` with the actor's last linear layer zeroed (and the target actor with it) and
     the actor pulled toward a zero residual by ``teacher_pull``."""
 
