@@ -107,7 +107,9 @@ def report() -> list[str]:
             "and with SB3's default Adam (`optimizer_kwargs=dict(fused=False)`), the two runs of a seed at the same "
             "time, one per core, one torch thread each (`benchmarks/optimizer_check.py`); held-out score on seeds "
             "1000-1019 beside the teacher's on the same episodes. Wall time: training only (the run folder's "
-            "timing.yml).", "",
+            "timing.yml). The committed records were trained at commit 1db578b, before make train's critics "
+            "skipped the actor loss's weight gradients (tasks/policies/constant_critic.py: the same updates, so "
+            "the same scores; both arms have them in a run made since).", "",
             "| algorithm | seed | fused Adam: wall | SB3's Adam: wall | fused / SB3 wall | fused: score | SB3's Adam: "
             "score | the residual benchmark's record (SB3's Adam) | teacher |",
             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
