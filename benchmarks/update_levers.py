@@ -17,6 +17,8 @@ the same process and reported as medians, so a load change moves both sides alik
   (:mod:`tasks.policies.optimizers`), with critics that compute their weights' gradients in the actor's loss (SB3's)
   and that do not (``make train``'s, :mod:`tasks.policies.constant_critic`; the set critics alike), and for the set
   policy also with ``torch.set_flush_denormal`` on (denormal floats in ReLU networks can make x86 arithmetic slow).
+* The whole SAC and DDPG update of ``make train TASK=shaping``'s recipe (ResidualPolicy, [64, 64]) with SB3's
+  critics and with the constant ones.
 
 Prints a Markdown table, saved to ``benchmarks/results/update_levers.md`` (``--no-save``: print only).
 """
@@ -137,6 +139,36 @@ def optimizer_rows(policy: str, rounds: int) -> list[tuple[str, dict[str, float]
     return rows
 
 
+def residual_row(algo: str, rounds: int) -> tuple[str, dict[str, float], str]:
+    """The whole update of ``make train TASK=shaping``'s recipe (residual-arrangement: ResidualPolicy, [64, 64]) with
+    the critics computing their weights' gradients in the actor's loss (SB3's) and not (make train's)."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from tasks.catalogue.configs import load_hyperparams, validate_hyperparams
+    from tasks.catalogue.recipes import recipe_conf_file
+    from tasks.catalogue.tasks import get_task
+    from tasks.policies.constant_critic import ConstantWeightsCritic
+    from tasks.training.envs import EnvFactory
+    from tasks.training.train import build_model
+
+    recipe, conf = recipe_conf_file("shaping", algo)
+    hyper = validate_hyperparams(algo, {**load_hyperparams(algo, get_task("shaping").gym_id, conf),
+                                        "learning_starts": 100, "normalize": False})
+    model = build_model(algo, hyper, DummyVecEnv([EnvFactory("shaping", hyper).make]), seed=0, tb_dir=None)
+    model.learn(600)
+
+    def train_with(constant: bool) -> Callable[[], object]:
+        def run() -> None:
+            ConstantWeightsCritic.detach_weights_for_action_gradients = constant
+            model.train(gradient_steps=20, batch_size=BATCH)
+        return run
+
+    ms = interleaved({"SB3's critic": train_with(False), "constant critic (make train's)": train_with(True)}, 1, rounds)
+    ConstantWeightsCritic.detach_weights_for_action_gradients = True
+    return (f"whole {algo.upper()} update of make train TASK=shaping ({recipe.name}: ResidualPolicy [64, 64], "
+            "fused Adam), 20 updates a call", {k: v / 20 for k, v in ms.items()}, "")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--rounds", type=int, default=5)
@@ -155,6 +187,7 @@ def main() -> None:
     measured = [encoder_row(pooling, args.rounds) for pooling in ("meanmax", "relation")]
     for policy in ("MlpPolicy", "SetPolicy"):
         measured += optimizer_rows(policy, args.rounds)
+    measured += [residual_row(algo, args.rounds) for algo in ("sac", "ddpg")]
     for what, ms, note in measured:
         names = list(ms)
         first = ms[names[0]]

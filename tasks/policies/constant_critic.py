@@ -12,7 +12,7 @@ of SAC and DDPG with these classes (:func:`policy_class`), and the residual reci
 (:mod:`tasks.policies.residual_policy`) build their critics so too; the zoo names and ``python -m rl_zoo3.train``
 are unchanged. A model saved with one names its class, so ``SAC.load`` imports this module (installed with the
 project). Measured: ``benchmarks/results/update_levers.md`` (with fused Adam, a SAC update of the [256, 256] MLP
-on shaping-nodyn 0.85x SB3's time).
+on shaping-nodyn 0.85-0.87x SB3's time; the residual recipe's [64, 64] networks 0.97-0.99x).
 """
 
 from __future__ import annotations

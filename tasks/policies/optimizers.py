@@ -3,7 +3,7 @@
 SB3 builds every policy's optimiser as ``optimizer_class(params, lr, **optimizer_kwargs)``, ``th.optim.Adam`` by
 default, and on CPU torch's Adam then runs one loop of small operations per parameter tensor. ``fused=True``
 does the same update (Adam's formula; the floats differ in rounding only, tested) in one kernel per tensor:
-``benchmarks/results/update_levers.md`` measured the step of SAC's [256, 256] critics 0.85 -> 0.24 ms and a
+``benchmarks/results/update_levers.md`` measured the step of SAC's [256, 256] critics 0.79 -> 0.23 ms and a
 whole SAC update of that MLP on shaping-nodyn 0.92-0.94x the time (one thread, same process), and ``make train
 TASK=shaping`` on seeds 0-2 0.92x (SAC) and 0.93x (DDPG) the wall time with held-out scores within 0.0006
 (``benchmarks/results/optimizer_check.md``).
