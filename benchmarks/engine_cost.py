@@ -183,10 +183,7 @@ def main() -> None:
             f"{times['sums'] / whole:.0%} |",
             f"| their floor: 1/s and sqrt(1/s) per pair only (x {substeps} sub-steps) | {times['floor']:.1f} | "
             f"{times['floor'] / whole:.0%} |"]
-    if args.no_save:
-        print("\n".join(rows))
-    else:
-        save_table(rows, "engine_cost")
+    save_table(rows, "engine_cost", save=not args.no_save)
 
 
 if __name__ == "__main__":

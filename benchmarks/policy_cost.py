@@ -166,10 +166,7 @@ def main() -> None:
                     f"{r['ms'] / bound_ms:.1f} | {r['flops'] / r['matmul_s'] / 1e9:.1f} | "
                     f"{matmul:.0%} / {optimizer:.0%} / {1 - matmul - optimizer:.0%} |")
         print(rows[-1], flush=True)
-    if args.no_save:
-        print("\n" + "\n".join(rows))
-    else:
-        save_table(rows, "policy_cost")
+    save_table(rows, "policy_cost", save=not args.no_save)
 
 if __name__ == "__main__":
     main()

@@ -195,10 +195,7 @@ def main() -> None:
         change = ", ".join(f"{n} {ms[n] / first:.2f}x" for n in names[1:])
         rows.append(f"| {what} | {shown} | {change} | {note} |")
         print(rows[-1], flush=True)
-    if args.no_save:
-        print("\n" + "\n".join(rows))
-    else:
-        save_table(rows, "update_levers")
+    save_table(rows, "update_levers", save=not args.no_save)
 
 
 if __name__ == "__main__":

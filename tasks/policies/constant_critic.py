@@ -54,15 +54,12 @@ class ConstantWeightsCritic(ContinuousCritic):
     #: read the Q networks' weights as constants when the actions carry a gradient
     detach_weights_for_action_gradients = True
 
-    def _constant(self, nets: list[nn.Module]) -> list[nn.Module]:
-        return nets if self.detach_weights_for_action_gradients else []
-
     def forward(self, obs: th.Tensor, actions: th.Tensor) -> tuple[th.Tensor, ...]:
-        with weights_as_constants(self._constant(self.q_networks), actions):
+        with weights_as_constants(self.q_networks if self.detach_weights_for_action_gradients else (), actions):
             return super().forward(obs, actions)
 
     def q1_forward(self, obs: th.Tensor, actions: th.Tensor) -> th.Tensor:
-        with weights_as_constants(self._constant(self.q_networks[:1]), actions):
+        with weights_as_constants(self.q_networks[:1] if self.detach_weights_for_action_gradients else (), actions):
             return super().q1_forward(obs, actions)
 
 
