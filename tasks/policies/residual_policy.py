@@ -15,7 +15,15 @@ SAC pilots (seed 2000, shaping and mixing) fell 30 % in return within 5,000 step
 ``critic_layer_norm`` (default False) puts a LayerNorm after each hidden layer of every critic and its target
 (before the activation), the critics of RLPD (Ball et al. 2023) that keep Q from extrapolating far off the data.
 
-sb3-contrib's TQC and CrossQ (issue 31) take it too: their actors are SAC's squashed Gaussian (the same zeroed
+``q_gate`` (default False; SAC and DDPG / TD3) filters the deterministic action through the critics (a Q-filter, as
+Nair et al. 2018 filter their demonstration loss): per observation the residual r is played only where the critics
+(their minimum, the value the actor is trained on) rate it above the teacher's own action, min_i Q_i(s, r) >
+min_i Q_i(s, 0); elsewhere the residual is 0 and the teacher plays. Only ``predict(deterministic=True)`` is filtered
+(evaluations, ``make evaluate``, the shipped agent): SB3 collects with ``deterministic=False``, so the training is
+the same floats with the gate on or off. Decision (issue 29): a guard against the residual playing worse than the
+teacher where the teacher is already near its optimum, where no evaluation should fall below it.
+
+sb3-contrib's TQC and CrossQ (issue 31) take the rest too: their actors are SAC's squashed Gaussian (the same zeroed
 mean, first std and pull); ``critic_layer_norm`` works on TQC's quantile critics and is refused for CrossQ, whose
 critics normalise with batch renormalisation already. The SAC and DDPG policies' critics read their weights as
 constants in the actor's loss (:class:`~tasks.policies.constant_critic.ConstantCriticMixin`: the same updates as
@@ -109,6 +117,25 @@ class PulledTD3Actor(TD3Actor):
         return out
 
 
+def q_filtered(critic: th.nn.Module, obs: Any, action: th.Tensor) -> th.Tensor:
+    """``action`` (a batch of residuals) where ``critic``'s Q networks (their minimum) rate it above the zero
+    residual (the teacher's action) at ``obs``, else 0."""
+    rated = th.cat(critic(obs, action), dim=1).min(dim=1, keepdim=True).values
+    teacher = th.cat(critic(obs, th.zeros_like(action)), dim=1).min(dim=1, keepdim=True).values
+    return th.where(rated > teacher, action, th.zeros_like(action))
+
+
+class _QGate:
+    """``_predict`` of a SAC or TD3 policy with ``q_gate``: the deterministic action Q-filtered (see the module)."""
+
+    q_gate: bool = False
+    critic: Any
+
+    def _predict(self, observation: Any, deterministic: bool = False) -> th.Tensor:
+        action = super()._predict(observation, deterministic=deterministic)  # type: ignore[misc]
+        return q_filtered(self.critic, observation, action) if self.q_gate and deterministic else action
+
+
 def _zero(layer: th.nn.Module) -> None:
     with th.no_grad():
         for p in layer.parameters():
@@ -165,10 +192,13 @@ class _ResidualGaussian(_PulledActor):
     actor: Any
 
     def __init__(self, *args: Any, residual_std: float = RESIDUAL_STD, teacher_pull: float = TEACHER_PULL,
-                 critic_layer_norm: bool = False, **kwargs: Any) -> None:
+                 critic_layer_norm: bool = False, q_gate: bool = False, **kwargs: Any) -> None:
+        self.q_gate = _check_flag(q_gate, "q_gate")
+        if self.q_gate and not isinstance(self, _QGate):
+            raise ValueError(f"q_gate is for SAC's and DDPG's / TD3's residual policies, not {type(self).__name__}")
         self.residual_std = float(residual_std)
         self.teacher_pull = _check_pull(teacher_pull)
-        self.critic_layer_norm = _check_flag(critic_layer_norm)
+        self.critic_layer_norm = _check_flag(critic_layer_norm, "critic_layer_norm")
         if self.critic_layer_norm and not self.layer_norm_ok:
             raise ValueError(f"critic_layer_norm is not for {type(self).__name__}: its critics normalise with "
                              "batch renormalisation already")
@@ -183,10 +213,10 @@ class _ResidualGaussian(_PulledActor):
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         return {**super()._get_constructor_parameters(), "residual_std": self.residual_std,  # type: ignore[misc]
-                "teacher_pull": self.teacher_pull, "critic_layer_norm": self.critic_layer_norm}
+                "teacher_pull": self.teacher_pull, "critic_layer_norm": self.critic_layer_norm, "q_gate": self.q_gate}
 
 
-class ResidualSACPolicy(_ResidualGaussian, ConstantCriticMixin, SACPolicy):
+class ResidualSACPolicy(_QGate, _ResidualGaussian, ConstantCriticMixin, SACPolicy):
     """SAC's ``MlpPolicy`` with the actor's mean layer zeroed and log-std started at log(``residual_std``)."""
 
     actor_class = PulledSACActor
@@ -207,24 +237,26 @@ class ResidualCrossQPolicy(_ResidualGaussian, CrossQPolicy):
 
 for _cls, _base in ((ResidualSACPolicy, SACPolicy), (ResidualTQCPolicy, TQCPolicy),
                     (ResidualCrossQPolicy, CrossQPolicy)):
-    _with_keywords(_cls, _base, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL, critic_layer_norm=False)
+    _with_keywords(_cls, _base, residual_std=RESIDUAL_STD, teacher_pull=TEACHER_PULL, critic_layer_norm=False,
+                   q_gate=False)
 
 
-class ResidualTD3Policy(_PulledActor, ConstantCriticMixin, TD3Policy):
+class ResidualTD3Policy(_QGate, _PulledActor, ConstantCriticMixin, TD3Policy):
     """TD3's / DDPG's ``MlpPolicy`` with the actor's last linear layer zeroed (and the target actor with it) and
     the actor pulled toward a zero residual by ``teacher_pull``."""
 
     actor_class = PulledTD3Actor
 
     def __init__(self, *args: Any, teacher_pull: float = TEACHER_PULL, critic_layer_norm: bool = False,
-                 **kwargs: Any) -> None:
+                 q_gate: bool = False, **kwargs: Any) -> None:
         self.teacher_pull = _check_pull(teacher_pull)
-        self.critic_layer_norm = _check_flag(critic_layer_norm)
+        self.critic_layer_norm = _check_flag(critic_layer_norm, "critic_layer_norm")
+        self.q_gate = _check_flag(q_gate, "q_gate")
         super().__init__(*args, **kwargs)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         return {**super()._get_constructor_parameters(), "teacher_pull": self.teacher_pull,
-                "critic_layer_norm": self.critic_layer_norm}
+                "critic_layer_norm": self.critic_layer_norm, "q_gate": self.q_gate}
 
     def _build(self, lr_schedule: Any) -> None:
         super()._build(lr_schedule)
@@ -233,7 +265,7 @@ class ResidualTD3Policy(_PulledActor, ConstantCriticMixin, TD3Policy):
         self.actor_target.load_state_dict(self.actor.state_dict())
 
 
-_with_keywords(ResidualTD3Policy, TD3Policy, teacher_pull=TEACHER_PULL, critic_layer_norm=False)
+_with_keywords(ResidualTD3Policy, TD3Policy, teacher_pull=TEACHER_PULL, critic_layer_norm=False, q_gate=False)
 
 
 def _check_pull(value: float) -> float:
@@ -242,9 +274,9 @@ def _check_pull(value: float) -> float:
     return float(value)
 
 
-def _check_flag(value: bool) -> bool:
+def _check_flag(value: bool, name: str) -> bool:
     if not isinstance(value, bool):
-        raise ValueError(f"critic_layer_norm must be True or False, got {value!r}")
+        raise ValueError(f"{name} must be True or False, got {value!r}")
     return value
 
 
