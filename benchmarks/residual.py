@@ -52,6 +52,12 @@ OTHER_RECIPES = {
                              "gradient flow: everything else as the main table's shaping rows, so the two differ "
                              "in the teacher only. No pilot (nothing was chosen: the entries are the residual "
                              "recipe's); scored as above, on the same held-out episodes.", "shaping"),
+    "residual-gated": ("The residual recipe's shaping-hier-real entries with the deterministic action Q-filtered "
+                       "(`q_gate=True`): the residual is played only where the critics (their minimum) rate it "
+                       "above the teacher's own action, else the teacher plays. Only the deterministic action is "
+                       "filtered, so each run trains the same floats as the residual recipe's run of its seed "
+                       "(checked on the runs' monitor files); the periodic evaluations, the held-out score and "
+                       "the shipped agent are the filtered controller's.", "shaping-hier-real"),
 }
 #: the recipes this benchmark trains and reports: the residual one (the table's main rows) and the others above
 #: (each with its records, runs and agents under its own name)
@@ -377,7 +383,7 @@ def remeasured_section(recipe: str, callback: int = REMEASURED_EPISODES) -> str:
     """The runs of ``recipe`` trained again with ``callback`` episodes per periodic evaluation: each one's
     held-out score beside the first run's (equal where the training reproduced) and its worst periodic
     evaluation below the teacher at both resolutions."""
-    again = _records(recipe, callback)
+    again = [r for r in _records(recipe, callback) if not is_pilot(r["seed"])]  # pilots: benchmarks/q_gate.py
     if not again:
         return ""
     first = {(r["task"], r["algo"], r["seed"]): r for r in _records(recipe)}
@@ -586,7 +592,8 @@ def figure(task: str, recipe: str = RECIPE, callback: int = CALLBACK_EPISODES) -
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rs = [r for r in _records(recipe, callback) if r["task"] == task]
+    rs = [r for r in _records(recipe, callback) if r["task"] == task
+          and (callback == CALLBACK_EPISODES or not is_pilot(r["seed"]))]  # the reruns' figures: declared seeds
     if not rs:
         return None
     scored = [r for r in rs if _has_score_curve(r)]

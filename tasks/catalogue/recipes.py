@@ -59,6 +59,8 @@ RECIPES: dict[str, Recipe] = {r.name: r for r in [
                              "a light pull toward the teacher"),
     Recipe("residual-arrangement", "residual on the planned arrangement (ArrangementController), shaping's best "
                                    "classical controller, where the residual recipe keeps the gradient flow"),
+    Recipe("residual-gated", "residual with the deterministic action Q-filtered (q_gate): the residual played "
+                             "only where the critics rate it above the teacher's own action"),
     Recipe("dagger", "imitation: the relation set policy's actor taught by DAgger on the task's classical "
                      "planner, no RL update (zoo key demonstrations); on the hierarchy, the shipped no-dynamics "
                      "dagger agent taught again through it (trained_agent)"),
