@@ -8,13 +8,17 @@ import sys
 import numpy as np
 import pytest
 from conftest import make
+from tolerance import RTOL_64
 
 from magman_env.actuation import Drive
 from magman_env.physics import coil_model, kernels
 from magman_env.physics.constants import BALL_SPECS
 
 pytestmark = pytest.mark.skipif(not kernels._NUMBA, reason="numba is not installed")
-RTOL = 1e-12
+#: the tests' tolerance for two code paths (tests/tolerance.py). Was 1e-12, which failed on an AVX-512 CPU
+#: (2026-12-24): numpy's X86_V4 ``exp`` kernels round differently from numba's libm, and the advance kernel's
+#: exponential update amplifies that to 4e-12 of scale on one call (1.4e-13 with NPY_DISABLE_CPU_FEATURES="X86_V4")
+RTOL = RTOL_64
 
 
 def random_setup(rng: np.random.Generator, n: int = 20, m: int = 64) -> tuple[np.ndarray, ...]:

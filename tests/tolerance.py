@@ -15,8 +15,11 @@ passes through zero does not demand an impossible relative accuracy).
   ``tests/test_regression.py``'s 31 recorded cases): numba compiled for a generic x86-64 CPU in place of this
   one's (``NUMBA_CPU_NAME=generic``: no AVX, no FMA, other vector widths) at most 4e-4 of it; numpy without its
   AVX2 kernels (``NPY_DISABLE_CPU_FEATURES=X86_V3``) 1.2e-4, as with them; the pure-numpy kernels
-  (``MAGMAN_KERNELS=numpy``) 0.18 (of a float32 observation: under one ulp). A 1e-6 relative change of the
-  model's constants is 230x over it (``test_regression.test_tolerance_catches_a_real_change``).
+  (``MAGMAN_KERNELS=numpy``) 0.18 (of a float32 observation: under one ulp). On an AVX-512 CPU (2026-12-24)
+  numpy's X86_V4 ``exp`` kernels round unlike numba's libm: one call of the advance kernel differs by 4e-12 of
+  scale (``tests/test_kernels.py``, whose own 1e-12 then failed; ``NPY_DISABLE_CPU_FEATURES="X86_V4"``: 1.4e-13).
+  A 1e-6 relative change of the model's constants is 230x over it
+  (``test_regression.test_tolerance_catches_a_real_change``).
 - float32 (observations): :data:`RTOL_32`, four float32 ulps of scale, the resolution they are stored at.
 
 Flags, counts and other integers must be equal.
