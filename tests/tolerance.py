@@ -30,6 +30,7 @@ AVX2 kernels; about twice the time, the kernels compiled again into their own ca
     NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR=/tmp/numba-generic NPY_DISABLE_CPU_FEATURES=X86_V3 make test
 
 2026-12-23: 1,265 passed, 2 skipped (24 min beside two training runs).
+2026-12-24, on an AVX-512 CPU: 1,358 passed, 3 skipped (7.3 min, nothing else running).
 """
 
 from __future__ import annotations
