@@ -296,7 +296,7 @@ def test_make_vec_batched_equals_dummy(tmp_path: Path, monkeypatch: pytest.Monke
     """EnvFactory.make_vec with n_envs > 1 on a batched task gives the DummyVecEnv's episodes (observations,
     rewards, dones, terminal observations, episode stats) and its monitor files' rows."""
     batched, dummy = _batched_and_dummy(tmp_path, monkeypatch)
-    assert np.array_equal(batched.reset(), dummy.reset())
+    assert_same(batched.reset(), dummy.reset(), "reset")
     rng = np.random.default_rng(0)
     episodes = 0
     for _ in range(45):
@@ -337,7 +337,7 @@ def test_set_options_then_reset_matches_dummy(tmp_path: Path, monkeypatch: pytes
         for venv in (batched, dummy):
             if options is not None:
                 venv.set_options(options)
-        assert np.array_equal(batched.reset(), dummy.reset())
+        assert_same(batched.reset(), dummy.reset(), "reset")
         positions = batched.last_info["true_positions"]
         if options is per_world:
             np.testing.assert_array_equal(positions[0], start)
@@ -364,7 +364,7 @@ def test_env_method_and_set_attr_reach_the_worlds(tmp_path: Path, monkeypatch: p
     assert batched.get_attr("marker", indices=[2]) == dummy.get_attr("marker", indices=[2]) == [7.0]
     with pytest.raises(AttributeError):
         batched.get_attr("marker", indices=[0])
-    assert np.array_equal(batched.reset(), dummy.reset())
+    assert_same(batched.reset(), dummy.reset(), "reset")
     positions = batched.last_info["true_positions"]
     assert np.abs(positions[1] - centre).max() < 5 * std
     assert np.abs(positions[[0, 2]] - centre).max() > 5 * std
