@@ -69,8 +69,6 @@ def play_rate(task: str, algo: str, seed: int) -> dict[str, float] | None:
     :data:`RATE_EPISODES` of its callback episodes, the median Q gap min Q(s, r) - min Q(s, 0) (normalised reward
     units) and the mean |r| (of the residual's range); from the run folder where it is here (then kept in
     :data:`CHECKS`), else from :data:`CHECKS`; None where neither has it."""
-    import torch as th
-
     from tasks.evaluation.evaluate import evaluate
     from tasks.policies import residual_policy
     from tasks.training.agent import Agent
@@ -86,22 +84,21 @@ def play_rate(task: str, algo: str, seed: int) -> dict[str, float] | None:
     agent = Agent.open(runs[-1].parent)
     gaps: list[float] = []
     sizes: list[float] = []
-    filtered = residual_policy.q_filtered
+    gap = residual_policy.q_gap
 
-    def counted(critic: Any, obs: Any, action: Any) -> Any:
-        rated = th.cat(critic(obs, action), dim=1).min(dim=1).values
-        teacher = th.cat(critic(obs, th.zeros_like(action)), dim=1).min(dim=1).values
-        gaps.extend((rated - teacher).tolist())
+    def counted(critic: Any, obs: Any, action: Any) -> Any:  # the filter's own gap, recorded as it is used
+        out = gap(critic, obs, action)
+        gaps.extend(out[:, 0].tolist())
         sizes.extend(action.abs().mean(dim=1).tolist())
-        return filtered(critic, obs, action)
+        return out
 
     first = env_seed(seed, "score")
-    residual_policy.q_filtered = counted
+    residual_policy.q_gap = counted
     try:
         evaluate(task, model=agent.load_model(), seeds=range(first, first + RATE_EPISODES),
                  make_env=agent.factory(None, None).make)
     finally:
-        residual_policy.q_filtered = filtered
+        residual_policy.q_gap = gap
     g = np.asarray(gaps)
     rate = {"decisions": int(len(g)), "passed": round(float((g > 0).mean()), 4),
             "median_gap": round(float(np.median(g)), 6), "mean_abs_residual": round(float(np.mean(sizes)), 5)}
@@ -111,9 +108,8 @@ def play_rate(task: str, algo: str, seed: int) -> dict[str, float] | None:
 
 
 def _after_warmup(record: dict[str, Any]) -> list[tuple[int, float]]:
-    curve = record["curve"]
-    return [(int(t), round(float(s) - float(curve["teacher_score"]), 4))
-            for t, s in zip(curve["timesteps"], curve["mean_score"], strict=True) if t > rb.WARMUP]
+    """:func:`_curve` after the warm-up, rounded as the table prints it."""
+    return [(t, round(v, 4)) for t, v in _curve(record) if t > rb.WARMUP]
 
 
 def pairs() -> list[tuple[dict[str, Any], dict[str, Any]]]:

@@ -117,12 +117,18 @@ class PulledTD3Actor(TD3Actor):
         return out
 
 
-def q_filtered(critic: th.nn.Module, obs: Any, action: th.Tensor) -> th.Tensor:
-    """``action`` (a batch of residuals) where ``critic``'s Q networks (their minimum) rate it above the zero
-    residual (the teacher's action) at ``obs``, else 0."""
+def q_gap(critic: th.nn.Module, obs: Any, action: th.Tensor) -> th.Tensor:
+    """min_i Q_i(s, r) - min_i Q_i(s, 0) of ``critic``'s Q networks at ``obs`` (B, 1): how far they rate the batch
+    of residuals ``action`` above the zero residual (the teacher's action)."""
     rated = th.cat(critic(obs, action), dim=1).min(dim=1, keepdim=True).values
     teacher = th.cat(critic(obs, th.zeros_like(action)), dim=1).min(dim=1, keepdim=True).values
-    return th.where(rated > teacher, action, th.zeros_like(action))
+    return rated - teacher
+
+
+def q_filtered(critic: th.nn.Module, obs: Any, action: th.Tensor) -> th.Tensor:
+    """``action`` (a batch of residuals) where ``critic``'s Q networks (their minimum) rate it above the zero
+    residual (the teacher's action) at ``obs`` (:func:`q_gap` > 0), else 0."""
+    return th.where(q_gap(critic, obs, action) > 0, action, th.zeros_like(action))
 
 
 class _QGate:
